@@ -1,0 +1,5 @@
+# transport: FFT autocorrelation and MSD, and the fits that give D.
+src_libcouette_a_SOURCES += \
+  src/transport/corr.c src/transport/corr.h \
+  src/transport/msd.c src/transport/msd.h \
+  src/transport/fits.c src/transport/fits.h

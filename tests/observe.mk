@@ -1,0 +1,12 @@
+# Tests of the transport library and the observables (included from
+# tests/local.mk).
+check_PROGRAMS += tests/check_corr tests/check_fits
+TESTS += tests/check_corr tests/check_fits
+
+tests_check_corr_SOURCES = tests/check_corr.c
+tests_check_corr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_corr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+tests_check_fits_SOURCES = tests/check_fits.c
+tests_check_fits_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_fits_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
