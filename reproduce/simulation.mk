@@ -1,0 +1,1 @@
+# reproduce targets for the simulation figures (added by their author)

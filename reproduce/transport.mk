@@ -1,0 +1,1 @@
+# reproduce targets for the transport figures (added by their author)

@@ -1,0 +1,12 @@
+/* couette bench (kinetic): placeholder until its module lands (its author replaces this file). */
+#include <config.h>
+#include "cli/commands.h"
+#include <stdio.h>
+
+int
+bench_kinetic (int argc, char **argv)
+{
+  cli_error ("bench", "kinetic benchmark: not built in this version yet");
+  return 2;
+}
+

@@ -1,0 +1,36 @@
+/* couette: helpers shared by the subcommands. */
+#include <config.h>
+#include "cli/commands.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+void
+cli_error (const char *sub, const char *fmt, ...)
+{
+  va_list ap;
+  fprintf (stderr, "couette %s: ", sub);
+  va_start (ap, fmt);
+  vfprintf (stderr, fmt, ap);
+  va_end (ap);
+  fputc ('\n', stderr);
+}
+
+void
+cli_version (void)
+{
+  printf ("couette (%s) %s\n"
+          "Copyright (C) 2026 the couette authors.\n"
+          "License GPLv3+: GNU GPL version 3 or later "
+          "<https://gnu.org/licenses/gpl.html>.\n"
+          "This is free software: you are free to change and redistribute it.\n"
+          "There is NO WARRANTY, to the extent permitted by law.\n",
+          PACKAGE_NAME, PACKAGE_VERSION);
+}
+
+int
+cli_usage_error (const char *sub)
+{
+  fprintf (stderr, "Try 'couette %s --help' for more information.\n", sub);
+  return 2;
+}

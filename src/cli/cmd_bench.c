@@ -1,0 +1,49 @@
+/* couette bench: the benchmarks.  Each prints one line per case,
+ * `bench CASE key=value ...`, so that speed is always reported beside the
+ * error it buys. */
+#include <config.h>
+#include "cli/commands.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static void
+bench_usage (FILE *out)
+{
+  fprintf (out,
+           "Usage: couette bench [--kinetic | --dem | --speed-error] [OPTION]...\n"
+           "Run the benchmarks and print one line per case:\n"
+           "  bench CASE key=value ...\n"
+           "\n"
+           "With no selector: the event-driven engine (elastic periodic fluids at\n"
+           "area fractions 0.3 and 0.5 with N = 1e3, 1e4, 1e5, and the paper's\n"
+           "cell), in collisions per CPU second.\n"
+           "\n"
+           "  --kinetic      convergence of the Jenkins-Richman density iteration\n"
+           "                 and quadrature (error against grid points against time)\n"
+           "  --dem          the soft-sphere engine on the paper's cell, in\n"
+           "                 particle-steps per CPU second\n"
+           "  --speed-error  soft-sphere engine over stiffness and time step against\n"
+           "                 the event-driven reference: cost against profile error\n"
+           "  -h, --help     display this help and exit\n"
+           "\n"
+           "Options after the selector go to that benchmark; see its --help,\n"
+           "e.g. 'couette bench --kinetic --help'.\n");
+}
+
+int
+cmd_bench (int argc, char **argv)
+{
+  if (argc >= 2 && (!strcmp (argv[1], "--help") || !strcmp (argv[1], "-h")))
+    {
+      bench_usage (stdout);
+      return 0;
+    }
+  if (argc >= 2 && !strcmp (argv[1], "--kinetic"))
+    return bench_kinetic (argc - 1, argv + 1);
+  if (argc >= 2 && !strcmp (argv[1], "--dem"))
+    return bench_dem (argc - 1, argv + 1);
+  if (argc >= 2 && !strcmp (argv[1], "--speed-error"))
+    return bench_dem_speed_error (argc - 1, argv + 1);
+  return bench_edmd (argc, argv);
+}

@@ -1,0 +1,270 @@
+/* couette jr: the symmetric Jenkins-Richman steady state of a scene. */
+#include <config.h>
+#include "cli/commands.h"
+#include "io/h5.h"
+#include "kinetic/input.h"
+#include "kinetic/jr.h"
+#include "status.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD };
+
+static void
+jr_usage (FILE *out)
+{
+  fprintf (out,
+    "Usage: couette jr [OPTION]...\n"
+    "Solve the symmetric steady state of the Jenkins-Richman equations with\n"
+    "the JR bumpy-wall boundary conditions for a scene, and write it to the\n"
+    "group /jr of an HDF5 file.\n"
+    "\n"
+    "Inputs (a scene file, or the default scene, with overrides):\n"
+    "      --scene=FILE          scene file (INI); default: the paper's cell\n"
+    "      --e-n=E               normal restitution, 0 < E < 1\n"
+    "      --area-fraction=NU    mean area fraction over the width L\n"
+    "      --ly=LY               box height (wall-disk centres at +-LY/2)\n"
+    "      --radius=R            disk radius (sigma = 2 R)\n"
+    "      --mass=M              disk mass\n"
+    "      --spacing=D           wall-disk spacing; sin(theta) = D/(2 sigma)\n"
+    "      --wall-speed=U        wall speed: walls at +-U\n"
+    "      --width=L             channel width of the theory (default\n"
+    "                            LY - 1.5 R, the width the area fraction\n"
+    "                            refers to)\n"
+    "      --theta=RAD           bumpiness angle (overrides --spacing)\n"
+    "Numerics:\n"
+    "      --points=N            profile points written, >= 2 (default 201)\n"
+    "      --quad=N              Gauss-Legendre points for the mean area\n"
+    "                            fraction on the half width (default 32)\n"
+    "Output:\n"
+    "  -o, --output=FILE         HDF5 file to write (group /jr)\n"
+    "  -p, --print               print the scalars as `name = value` lines\n"
+    "  -h, --help                display this help and exit\n"
+    "  -V, --version             output version information and exit\n"
+    "\n"
+    "Scalars: lambda, lambda_scaled (lambda/sqrt(1-e_n)), S_over_N, slip,\n"
+    "T_center, T_wall, nu_center, nu_wall, shear_rate_center, normal_stress,\n"
+    "shear_stress, and the relative residuals of the three wall boundary\n"
+    "conditions (resid_normal, resid_tangential, resid_energy), which the\n"
+    "leading-order theory leaves at O(1 - e_n) and O(sigma/L).\n"
+    "Datasets: y, nu, rho, T, w, u, shear_rate (du/dy).\n"
+    "\n"
+    "At least one of --output and --print must be given.\n"
+    "Exit status: 0 on success, 2 on bad input, 1 on numerical failure.\n");
+}
+
+/* The scalar results, in the order printed. */
+typedef struct
+{
+  const char *name;
+  double value;
+} jr_scalar;
+
+static size_t
+jr_scalars (const jr_solution *s, jr_scalar *out)
+{
+  const jr_params *p = &s->par;
+  double x = 0.5 * s->lambda, up = p->wall_u - s->slip;
+  size_t n = 0;
+#define PUT(nm, v) (out[n].name = (nm), out[n].value = (v), n++)
+  PUT ("lambda", s->lambda);
+  PUT ("lambda_scaled", s->lambda_scaled);
+  PUT ("S_over_N", s->s_over_n);
+  PUT ("slip", s->slip);
+  PUT ("T_center", s->amplitude * s->amplitude);
+  PUT ("T_wall", pow (s->amplitude * cosh (x), 2));
+  PUT ("nu_center", s->nu_center);
+  PUT ("nu_wall", s->nu_wall);
+  PUT ("shear_rate_center", up * 2.0 / p->width
+                            * (x > 0 ? x / sinh (x) : 1.0));
+  PUT ("normal_stress", s->normal_stress);
+  PUT ("shear_stress", s->shear_stress);
+  PUT ("mean_nu", s->mean_nu);
+  PUT ("resid_normal", s->resid_normal);
+  PUT ("resid_tangential", s->resid_tangential);
+  PUT ("resid_energy", s->resid_energy);
+  PUT ("iterations", s->iterations);
+  PUT ("sigma", p->sigma);
+  PUT ("width", p->width);
+  PUT ("L_over_sigma", p->width / p->sigma);
+  PUT ("theta", p->theta);
+  PUT ("e_n", p->e_n);
+  PUT ("area_fraction", p->area_fraction);
+  PUT ("U", p->wall_u);
+#undef PUT
+  return n;
+}
+
+static int
+jr_write (const char *path, int argc, char **argv, const couette_scene *sc,
+          const jr_solution *s, const jr_scalar *sc_list, size_t n_scalars,
+          jr_workspace *w, size_t points, couette_status *status)
+{
+  h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
+  const char *names[] = { "y", "nu", "rho", "T", "w", "u", "shear_rate" };
+  double *col[7];
+  h5out *out;
+  hid_t g;
+  size_t i, k;
+  int rc = 0;
+
+  for (k = 0; k < 7; k++)
+    if (!(col[k] = malloc (points * sizeof (double))))
+      {
+        while (k-- > 0)
+          free (col[k]);
+        return couette_fail (status, COUETTE_ENOMEM, "jr: out of memory");
+      }
+  for (i = 0; i < points && !rc; i++)
+    {
+      jr_fields f;
+      double y = s->par.width * (-0.5 + (double) i / (double) (points - 1));
+      rc = jr_fields_at (w, s, y, &f, status);
+      col[0][i] = y;
+      col[1][i] = f.nu;
+      col[2][i] = f.rho;
+      col[3][i] = f.T;
+      col[4][i] = sqrt (f.T);
+      col[5][i] = f.u;
+      col[6][i] = f.du;
+    }
+  out = rc ? NULL : h5out_create (path, &prov, status);
+  if (!out)
+    rc = rc ? rc : status->code;
+  else if ((g = h5out_group (out, "/jr", status)) < 0)
+    rc = status->code;
+  else
+    {
+      for (k = 0; k < 7 && !rc; k++)
+        rc = h5_write_vector (g, names[k], col[k], points, status);
+      for (k = 0; k < n_scalars && !rc; k++)
+        rc = h5_write_scalar (g, sc_list[k].name, sc_list[k].value, status);
+      H5Gclose (g);
+    }
+  if (out)
+    {
+      if (rc)
+        h5out_abort (out);
+      else
+        rc = h5out_commit (out, status);
+    }
+  for (k = 0; k < 7; k++)
+    free (col[k]);
+  return rc;
+}
+
+int
+cmd_jr (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    { "scene", required_argument, NULL, OPT_INPUT },
+    { "e-n", required_argument, NULL, OPT_INPUT },
+    { "area-fraction", required_argument, NULL, OPT_INPUT },
+    { "ly", required_argument, NULL, OPT_INPUT },
+    { "radius", required_argument, NULL, OPT_INPUT },
+    { "mass", required_argument, NULL, OPT_INPUT },
+    { "spacing", required_argument, NULL, OPT_INPUT },
+    { "wall-speed", required_argument, NULL, OPT_INPUT },
+    { "width", required_argument, NULL, OPT_INPUT },
+    { "theta", required_argument, NULL, OPT_INPUT },
+    { "points", required_argument, NULL, OPT_POINTS },
+    { "quad", required_argument, NULL, OPT_QUAD },
+    { "output", required_argument, NULL, 'o' },
+    { "print", no_argument, NULL, 'p' },
+    { "help", no_argument, NULL, 'h' },
+    { "version", no_argument, NULL, 'V' },
+    { NULL, 0, NULL, 0 }
+  };
+  couette_status status;
+  jr_input in;
+  jr_params par;
+  jr_solution sol;
+  jr_scalar scalars[32];
+  couette_scene *scene = NULL;
+  jr_workspace *w = NULL;
+  const char *output = NULL;
+  double num;
+  size_t points = 201, quad = 32, n, i;
+  int c, idx, known, print = 0, rc;
+
+  couette_gsl_quiet ();
+  couette_status_clear (&status);
+  jr_input_init (&in);
+  optind = 1;
+  while ((c = getopt_long (argc, argv, "o:phV", longopts, &idx)) != -1)
+    switch (c)
+      {
+      case OPT_INPUT:
+        if (jr_input_set (&in, longopts[idx].name, optarg, &known, &status))
+          {
+            cli_error ("jr", "%s", status.msg);
+            return cli_usage_error ("jr");
+          }
+        break;
+      case OPT_POINTS:
+      case OPT_QUAD:
+        if (jr_input_number (longopts[idx].name, optarg, &num, &status)
+            || !(num >= 2 && num <= 1e6 && num == floor (num)))
+          {
+            cli_error ("jr", "--%s = '%s': allowed a whole number 2..1e6",
+                       longopts[idx].name, optarg);
+            return cli_usage_error ("jr");
+          }
+        if (c == OPT_POINTS)
+          points = (size_t) num;
+        else
+          quad = (size_t) num;
+        break;
+      case 'o':
+        output = optarg;
+        break;
+      case 'p':
+        print = 1;
+        break;
+      case 'h':
+        jr_usage (stdout);
+        return 0;
+      case 'V':
+        cli_version ();
+        return 0;
+      default:
+        return cli_usage_error ("jr");
+      }
+  if (optind < argc)
+    {
+      cli_error ("jr", "unexpected argument '%s'", argv[optind]);
+      return cli_usage_error ("jr");
+    }
+  if (!output && !print)
+    {
+      cli_error ("jr", "nothing to do: give --output=FILE or --print");
+      return cli_usage_error ("jr");
+    }
+
+  rc = jr_input_params (&in, &par, &scene, &status);
+  if (!rc)
+    w = jr_alloc (quad, &status);
+  if (!rc && !w)
+    rc = status.code;
+  if (!rc)
+    rc = jr_solve (w, &par, &sol, &status);
+  if (!rc)
+    {
+      n = jr_scalars (&sol, scalars);
+      if (print)
+        for (i = 0; i < n; i++)
+          printf ("%s = %.17g\n", scalars[i].name, scalars[i].value);
+      if (output)
+        rc = jr_write (output, argc, argv, scene, &sol, scalars, n, w, points,
+                       &status);
+    }
+  if (rc)
+    cli_error ("jr", "%s", status.msg);
+  jr_free (w);
+  scene_free (scene);
+  return rc ? couette_exit_code (rc) : 0;
+}

@@ -1,0 +1,11 @@
+/* couette simulate: placeholder until its module lands (its author replaces this file). */
+#include <config.h>
+#include "cli/commands.h"
+#include <stdio.h>
+
+int
+cmd_simulate (int argc, char **argv)
+{
+  cli_error ("simulate", "not built in this version yet");
+  return 2;
+}

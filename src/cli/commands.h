@@ -1,0 +1,28 @@
+/* couette: the subcommands of the program.  Each takes the argument vector
+ * with argv[0] = the subcommand's name and returns the exit status. */
+#ifndef COUETTE_CLI_COMMANDS_H
+#define COUETTE_CLI_COMMANDS_H
+
+int cmd_simulate (int argc, char **argv);
+int cmd_jr (int argc, char **argv);
+int cmd_stability (int argc, char **argv);
+int cmd_diffusion (int argc, char **argv);
+int cmd_export (int argc, char **argv);
+int cmd_info (int argc, char **argv);
+int cmd_bench (int argc, char **argv);
+
+/* Benchmarks, each printing `bench CASE key=value ...` lines. */
+int bench_edmd (int argc, char **argv);
+int bench_kinetic (int argc, char **argv);
+int bench_dem (int argc, char **argv);
+int bench_dem_speed_error (int argc, char **argv);
+
+/* Shared by the subcommands: print "couette SUB: message" on stderr. */
+void cli_error (const char *sub, const char *fmt, ...)
+  __attribute__ ((format (printf, 2, 3)));
+/* The usual --version text. */
+void cli_version (void);
+/* Print "Try 'couette SUB --help'." on stderr and return 2. */
+int cli_usage_error (const char *sub);
+
+#endif

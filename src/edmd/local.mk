@@ -1,0 +1,1 @@
+# edmd: sources of the edmd module (added by its author)

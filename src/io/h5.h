@@ -1,0 +1,81 @@
+/* couette: HDF5 output helpers.
+ *
+ * A file is written under a temporary name beside its target and renamed
+ * over the target only when it is complete (h5out_commit), so an
+ * interrupted command leaves either the old file or a complete new one.
+ * Every file carries provenance attributes on its root group: package
+ * version, command line, creation time, seed and the scene text.
+ *
+ * Reading: h5in_open refuses files that are not HDF5 or carry no couette
+ * provenance, with a message naming the file, instead of crashing.  */
+#ifndef COUETTE_IO_H5_H
+#define COUETTE_IO_H5_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <hdf5.h>
+#include "status.h"
+
+typedef struct h5out h5out;
+
+/* Provenance recorded on the root of every file. */
+typedef struct
+{
+  int argc;
+  char **argv;             /* command line */
+  uint64_t seed;           /* RNG seed, 0 if none */
+  const char *scene_text;  /* may be NULL */
+  const char *scene_path;  /* may be NULL */
+} h5_provenance;
+
+/* Create TARGET.tmp.XXXXXX beside TARGET and write provenance. */
+h5out *h5out_create (const char *target, const h5_provenance *prov,
+                     couette_status *status);
+/* Root group id, for writing. */
+hid_t h5out_root (h5out *out);
+/* Create (or open) a group by path, e.g. "/profiles"; parents made too.
+ * The caller closes it with H5Gclose. Negative on failure. */
+hid_t h5out_group (h5out *out, const char *path, couette_status *status);
+/* Close the file and rename it over the target. */
+int h5out_commit (h5out *out, couette_status *status);
+/* Close and delete the temporary file (an error path). Accepts NULL. */
+void h5out_abort (h5out *out);
+
+/* Writers on any location (group or file id).  All return 0 or a status. */
+int h5_write_attr_double (hid_t loc, const char *name, double value,
+                          couette_status *status);
+int h5_write_attr_int (hid_t loc, const char *name, long long value,
+                       couette_status *status);
+int h5_write_attr_string (hid_t loc, const char *name, const char *value,
+                          couette_status *status);
+/* A 1-D double dataset of length N. */
+int h5_write_vector (hid_t loc, const char *name, const double *data,
+                     size_t n, couette_status *status);
+/* A 2-D double dataset, ROWS x COLS, row-major. */
+int h5_write_matrix (hid_t loc, const char *name, const double *data,
+                     size_t rows, size_t cols, couette_status *status);
+/* A 1-D int64 dataset. */
+int h5_write_ivector (hid_t loc, const char *name, const int64_t *data,
+                      size_t n, couette_status *status);
+/* Scalar results of a group are stored as double attributes; these are
+ * what `couette info` prints. */
+#define h5_write_scalar h5_write_attr_double
+
+/* Reading. */
+hid_t h5in_open (const char *path, couette_status *status);
+void h5in_close (hid_t file);
+/* Read a 1-D or 2-D double dataset; *DATA is malloc'd, *ROWS x *COLS
+ * (COLS = 1 for a vector). */
+int h5_read_dataset (hid_t file, const char *path, double **data,
+                     size_t *rows, size_t *cols, couette_status *status);
+int h5_read_attr_double (hid_t loc, const char *obj, const char *name,
+                         double *value, couette_status *status);
+/* *VALUE is malloc'd. */
+int h5_read_attr_string (hid_t loc, const char *obj, const char *name,
+                         char **value, couette_status *status);
+int h5_has (hid_t file, const char *path);
+
+/* Silence HDF5's own error-stack printing (we report through status). */
+void h5_quiet (void);
+
+#endif

@@ -1,0 +1,17 @@
+# The internal library and the program.  Each module adds its sources to
+# src_libcouette_a_SOURCES from its own fragment.
+noinst_LIBRARIES += src/libcouette.a
+src_libcouette_a_SOURCES = src/status.c src/status.h
+
+include src/io/local.mk
+src_libcouette_a_SOURCES += src/scene.c src/scene.h
+include src/edmd/local.mk
+include src/dem/local.mk
+include src/observe/local.mk
+include src/kinetic/local.mk
+include src/transport/local.mk
+
+bin_PROGRAMS += src/couette
+src_couette_SOURCES =
+include src/cli/local.mk
+src_couette_LDADD = src/libcouette.a $(COUETTE_LIBS)

@@ -1,0 +1,1 @@
+# observe: sources of the observe module (added by its author)

@@ -1,0 +1,37 @@
+/* couette: the observables of a run, each computed only when the scene
+ * asks for it ([observe]).
+ *
+ * The driver calls observe_sample at every sampling instant of the
+ * measurement phase (every observe.sample_every) with a frame and the
+ * engine's tally, and observe_write once at the end.  Profiles carry a
+ * block-averaged standard error; time series, snapshots, the pressure
+ * tensor and wall-sequence counts are written as given in design.md.  */
+#ifndef COUETTE_OBSERVE_H
+#define COUETTE_OBSERVE_H
+
+#include "scene.h"
+#include "status.h"
+#include "io/h5.h"
+#include "observe/frame.h"
+
+typedef struct couette_observers couette_observers;
+
+/* T_MEASURE is the length of the measurement phase (for sizing buffers). */
+couette_observers *observe_alloc (const couette_scene *scene, double t_measure,
+                                  couette_status *status);
+/* Called at each sample; FRAME->t is the simulated time. */
+int observe_sample (couette_observers *obs, const couette_frame *frame,
+                    const couette_tally *tally, couette_status *status);
+/* Time of the next wanted sample (the driver advances the engine to it);
+ * +infinity when nothing more is wanted. */
+double observe_next_time (const couette_observers *obs);
+/* Write every group that was asked for (/profiles, /timeseries,
+ * /snapshots, /pressure, /walls, /transport) and the run's scalar results
+ * (on /results as attributes) into OUT. */
+int observe_write (couette_observers *obs, h5out *out, couette_status *status);
+/* Save and restore the accumulated sums (checkpoints). */
+int observe_save (const couette_observers *obs, hid_t group, couette_status *status);
+int observe_load (couette_observers *obs, hid_t group, couette_status *status);
+void observe_free (couette_observers *obs);
+
+#endif

@@ -1,0 +1,1 @@
+# tests of the dem module (added by its author)

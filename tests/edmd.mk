@@ -1,0 +1,1 @@
+# tests of the edmd module (added by its author)

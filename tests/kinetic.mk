@@ -1,0 +1,1 @@
+# tests of the kinetic module (added by its author)

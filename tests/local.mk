@@ -1,0 +1,36 @@
+# Tests: Check unit tests (TAP through automake's tap-driver.sh) and shell
+# tests (*.sh, plain exit status: 0 pass, 77 skip, other fail).
+TEST_EXTENSIONS = .sh
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+SH_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = \
+  CK_TAP_LOG_FILE_NAME=-; export CK_TAP_LOG_FILE_NAME; \
+  CK_VERBOSITY=silent; export CK_VERBOSITY; \
+  COUETTE='$(abs_top_builddir)/src/couette'; export COUETTE; \
+  srcdir='$(srcdir)'; export srcdir; \
+  top_srcdir='$(top_srcdir)'; export top_srcdir; \
+  top_builddir_tests='$(abs_top_builddir)/tests'; export top_builddir_tests;
+
+TESTS_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+TESTS_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+
+check_PROGRAMS += tests/check_scene tests/check_h5 tests/make_sample_h5
+tests_make_sample_h5_SOURCES = tests/make_sample_h5.c
+tests_make_sample_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
+TESTS += tests/check_scene tests/check_h5
+tests_check_scene_SOURCES = tests/check_scene.c
+tests_check_scene_CFLAGS = $(TESTS_CFLAGS)
+tests_check_scene_LDADD = $(TESTS_LDADD)
+tests_check_h5_SOURCES = tests/check_h5.c
+tests_check_h5_CFLAGS = $(TESTS_CFLAGS)
+tests_check_h5_LDADD = $(TESTS_LDADD)
+
+# The program as a user meets it: bad scenes, help, info and export.
+TESTS += tests/cli-basics.sh tests/bad-scenes.sh
+EXTRA_DIST += tests/cli-basics.sh tests/bad-scenes.sh \
+  tests/testlib.sh tests/scenes
+
+include tests/kinetic.mk
+include tests/edmd.mk
+include tests/observe.mk
+include tests/dem.mk
