@@ -29,3 +29,10 @@ include src/local.mk
 include tests/local.mk
 include doc/local.mk
 include reproduce/local.mk
+
+# Benchmarks: speed against error, printed, never asserted in a test.
+bench: all
+	$(top_builddir)/src/couette$(EXEEXT) bench
+	$(top_builddir)/src/couette$(EXEEXT) bench --kinetic
+	$(top_builddir)/src/couette$(EXEEXT) bench --dem
+.PHONY: bench
