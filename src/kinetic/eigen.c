@@ -8,6 +8,9 @@
 #include <lapacke.h>
 
 #define EIGEN_MAX_N 16
+/* real parts closer than this times the largest |eigenvalue| are a tie:
+   zgeev is backward stable, so its eigenvalues carry errors of that size */
+#define EIGEN_TIE 1e-12
 
 static int
 by_real_then_imag (const void *pa, const void *pb)
@@ -46,5 +49,21 @@ eigen_values (size_t n, const double complex *a, double complex *eval,
   for (i = 0; i < n; i++)
     eval[i] = w[i];
   qsort (eval, n, sizeof *eval, by_real_then_imag);
+  /* a pair whose real parts agree to round-off (e.g. a complex-conjugate
+     pair of a real matrix) is a tie: order it by the imaginary part, so
+     that round-off does not decide the order */
+  {
+    double scale = 0;
+    for (i = 0; i < n; i++)
+      scale = fmax (scale, cabs (eval[i]));
+    for (i = 0; i + 1 < n; i++)
+      if (fabs (creal (eval[i + 1]) - creal (eval[i])) <= EIGEN_TIE * scale
+          && cimag (eval[i]) > cimag (eval[i + 1]))
+        {
+          double complex tmp = eval[i];
+          eval[i] = eval[i + 1];
+          eval[i + 1] = tmp;
+        }
+  }
   return 0;
 }

@@ -1,7 +1,9 @@
 /* couette: eigenvalues of a small complex general matrix (LAPACKE_zgeev;
  * GSL has no complex non-Hermitian eigensolver).
  *
- * Order: ascending real part, ties broken by ascending imaginary part.
+ * Order: ascending real part; real parts within 1e-12 of the largest
+ * |eigenvalue| of each other count as equal and are ordered by ascending
+ * imaginary part.
  * With the convention d/dt x = -A x the first eigenvalue is the least
  * stable mode: Re < 0 means unstable. */
 #ifndef COUETTE_KINETIC_EIGEN_H

@@ -400,9 +400,15 @@ jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
       for (it = 0; it < JR_MAX_ITER && rc == GSL_CONTINUE; it++)
         {
           gsl_root_fsolver_iterate (w->outer);
+          /* C to 1e-14 relative, or the mean to round-off */
           rc = gsl_root_test_interval (gsl_root_fsolver_x_lower (w->outer),
                                        gsl_root_fsolver_x_upper (w->outer),
-                                       4 * DBL_EPSILON, 0);
+                                       1e-14, 0);
+          if (rc == GSL_CONTINUE
+              && fabs (mean_minus_target (gsl_root_fsolver_root (w->outer),
+                                          &mr))
+                 <= 2 * DBL_EPSILON * par->area_fraction)
+            rc = GSL_SUCCESS;
         }
       if (mc.failed)
         return status->code;

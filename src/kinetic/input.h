@@ -1,0 +1,37 @@
+/* couette: the inputs of the kinetic commands -- a scene file (or the
+ * default scene) with optional overrides -- turned into jr_params.
+ * Shared by `couette jr`, `couette stability` and the kinetic bench. */
+#ifndef COUETTE_KINETIC_INPUT_H
+#define COUETTE_KINETIC_INPUT_H
+
+#include "kinetic/jr.h"
+#include "scene.h"
+#include "status.h"
+
+/* Every number is NAN when not given. */
+typedef struct
+{
+  const char *scene_path;   /* NULL: the default scene */
+  double e_n, area_fraction, ly, radius, mass, spacing, wall_u;
+  double width;             /* L; default Ly - 1.5 r */
+  double theta;             /* radians; default asin(spacing / (2 sigma)) */
+} jr_input;
+
+void jr_input_init (jr_input *in);
+
+/* Set the input named NAME (an option name without "--": scene, e-n,
+ * area-fraction, ly, radius, mass, spacing, wall-speed, width, theta) from
+ * TEXT.  Returns 1 (not 0) in *KNOWN when NAME is one of these. */
+int jr_input_set (jr_input *in, const char *name, const char *text,
+                  int *known, couette_status *status);
+
+/* A number from TEXT for option NAME, with a message naming both. */
+int jr_input_number (const char *name, const char *text, double *value,
+                     couette_status *status);
+
+/* The parameters; *SCENE (caller frees with scene_free) is the scene used,
+ * for provenance. */
+int jr_input_params (const jr_input *in, jr_params *par,
+                     couette_scene **scene, couette_status *status);
+
+#endif

@@ -1,0 +1,8 @@
+# kinetic: the JR steady state, the hydrodynamic right-hand side, the local
+# stability matrix and its eigenvalues.
+src_libcouette_a_SOURCES += src/kinetic/jr.c src/kinetic/jr.h \
+  src/kinetic/hydro.c src/kinetic/hydro.h \
+  src/kinetic/stability.c src/kinetic/stability.h \
+  src/kinetic/eigen.c src/kinetic/eigen.h \
+  src/kinetic/scan.c src/kinetic/scan.h \
+  src/kinetic/input.c src/kinetic/input.h
