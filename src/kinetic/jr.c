@@ -353,11 +353,13 @@ jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
     if (!(2.0 - e2 > 0))
       return couette_fail (status, COUETTE_ENUMERIC,
                            "jr: lambda sigma / L = %g exceeds "
-                           "sqrt(2 (1 - e_n)): the leading-order lambda "
-                           "equation has no shear stress here (L/sigma = %g "
-                           "too small for theta = %g)",
-                           lam * par->sigma / par->width,
-                           par->width / par->sigma, par->theta);
+                           "sqrt(2 (1 - e_n)) = %g: the leading-order "
+                           "lambda equation leaves no shear stress (the wall "
+                           "factor K(theta = %g) = %g needs K < sqrt2 L/sigma "
+                           "= %g near e_n = 1, and (1 - e_n) K^2 < 4 for "
+                           "large lambda)",
+                           lam * par->sigma / par->width, sqrt (2 * q),
+                           par->theta, k, M_SQRT2 * par->width / par->sigma);
     sn_scaled = sqrt ((2.0 - e2) / M_PI);
   }
   sn = sq * sn_scaled;
