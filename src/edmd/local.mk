@@ -1,1 +1,12 @@
-# edmd: sources of the edmd module (added by its author)
+# edmd: the event-driven engine for hard disks, its initial conditions and
+# the engine table.
+src_libcouette_a_SOURCES += \
+  src/edmd/state.c src/edmd/state.h \
+  src/edmd/cells.c src/edmd/cells.h \
+  src/edmd/queue.c src/edmd/queue.h \
+  src/edmd/predict.h \
+  src/edmd/collide.c src/edmd/collide.h \
+  src/edmd/walls.c src/edmd/walls.h \
+  src/edmd/edmd.c src/edmd/edmd.h \
+  src/edmd/engine_ops.c src/edmd/engine_ops.h \
+  src/init.c src/init.h src/engine.c src/engine.h

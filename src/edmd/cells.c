@@ -1,0 +1,71 @@
+/* edmd: cell grid. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "edmd/cells.h"
+
+int
+edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
+                 double min_size, size_t n)
+{
+  memset (c, 0, sizeof *c);
+  c->ncx = (int) floor (lx / min_size);
+  c->ncy = (int) floor (ly / min_size);
+  if (c->ncx < 3 || c->ncy < (periodic_y ? 3 : 1))
+    return -1;
+  c->periodic_y = periodic_y;
+  c->lx = lx;
+  c->ly = ly;
+  c->width = lx / c->ncx;
+  c->height = ly / c->ncy;
+  c->inv_width = 1 / c->width;
+  c->inv_height = 1 / c->height;
+  c->y0 = -0.5 * ly;
+  size_t ncell = (size_t) c->ncx * (size_t) c->ncy;
+  size_t m = n ? n : 1;
+  c->head = malloc (ncell * sizeof (int32_t));
+  c->next = malloc (m * sizeof (int32_t));
+  c->prev = malloc (m * sizeof (int32_t));
+  c->cell = malloc (m * sizeof (int32_t));
+  if (!c->head || !c->next || !c->prev || !c->cell)
+    {
+      edmd_cells_release (c);
+      return -2;
+    }
+  edmd_cells_clear (c);
+  return 0;
+}
+
+void
+edmd_cells_release (edmd_cells *c)
+{
+  free (c->head);
+  free (c->next);
+  free (c->prev);
+  free (c->cell);
+  memset (c, 0, sizeof *c);
+}
+
+void
+edmd_cells_clear (edmd_cells *c)
+{
+  size_t ncell = (size_t) c->ncx * (size_t) c->ncy;
+  for (size_t k = 0; k < ncell; k++)
+    c->head[k] = -1;
+}
+
+int32_t
+edmd_cells_locate (const edmd_cells *c, double x, double y)
+{
+  int cx = (int) floor (x * c->inv_width);
+  int cy = (int) floor ((y - c->y0) * c->inv_height);
+  if (cx < 0)
+    cx = 0;
+  if (cx >= c->ncx)
+    cx = c->ncx - 1;
+  if (cy < 0)
+    cy = 0;
+  if (cy >= c->ncy)
+    cy = c->ncy - 1;
+  return cy * c->ncx + cx;
+}

@@ -1,0 +1,110 @@
+/* edmd: the cell grid and cell-crossing events.
+ *
+ * The box is cut into NCX x NCY cells no smaller than a disk diameter, so
+ * a disk can only touch disks in its own and the eight neighbouring cells.
+ * Each cell holds a doubly linked list of its disks.  A disk leaves its
+ * cell through a crossing event; its cell index is then updated by one
+ * step (not recomputed from the position), so round-off can never put a
+ * disk in a cell it has not reached.  With walls the grid spans
+ * -Ly/2 <= y <= Ly/2 and the first and last rows are the only ones whose
+ * disks can reach a wall disk or the backstop.  */
+#ifndef COUETTE_EDMD_CELLS_H
+#define COUETTE_EDMD_CELLS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct
+{
+  int ncx, ncy;
+  int periodic_y;
+  double lx, ly;
+  double width, height;      /* cell size */
+  double inv_width, inv_height;
+  double y0;                 /* lower edge of the grid: -Ly/2 */
+  int32_t *head;             /* first disk of each cell, -1 if empty */
+  int32_t *next, *prev;      /* per disk */
+  int32_t *cell;             /* per disk */
+} edmd_cells;
+
+/* Directions of a crossing. */
+enum { EDMD_CROSS_LEFT, EDMD_CROSS_RIGHT, EDMD_CROSS_DOWN, EDMD_CROSS_UP };
+
+/* A grid over LX x LY with cells at least MIN_SIZE wide and high, for N
+ * disks.  Returns 0, or -1 when the box holds fewer than 3 cells in a
+ * periodic direction (the neighbour lists would repeat a cell), -2 when
+ * out of memory. */
+int edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
+                     double min_size, size_t n);
+void edmd_cells_release (edmd_cells *c);
+
+/* The cell containing (x, y), clamped into the grid. */
+int32_t edmd_cells_locate (const edmd_cells *c, double x, double y);
+
+void edmd_cells_clear (edmd_cells *c);
+
+static inline void
+edmd_cells_insert (edmd_cells *c, int32_t i, int32_t cell)
+{
+  int32_t h = c->head[cell];
+  c->cell[i] = cell;
+  c->prev[i] = -1;
+  c->next[i] = h;
+  if (h >= 0)
+    c->prev[h] = i;
+  c->head[cell] = i;
+}
+
+static inline void
+edmd_cells_remove (edmd_cells *c, int32_t i)
+{
+  int32_t p = c->prev[i], nx = c->next[i];
+  if (p >= 0)
+    c->next[p] = nx;
+  else
+    c->head[c->cell[i]] = nx;
+  if (nx >= 0)
+    c->prev[nx] = p;
+}
+
+/* Time until a disk at (X, Y) with velocity (VX, VY) leaves CELL, and the
+ * direction.  A disk found outside its cell by round-off leaves at once.
+ * Walls: no crossing through the outer edges of the first and last rows. */
+static inline double
+edmd_cells_crossing (const edmd_cells *c, int32_t cell, double x, double y,
+                     double vx, double vy, int *dir)
+{
+  int cx = cell % c->ncx, cy = cell / c->ncx;
+  double tx = __builtin_inf (), ty = __builtin_inf ();
+  int dx = 0, dy = 0;
+  if (vx > 0)
+    {
+      tx = ((cx + 1) * c->width - x) / vx;
+      dx = EDMD_CROSS_RIGHT;
+    }
+  else if (vx < 0)
+    {
+      tx = (cx * c->width - x) / vx;
+      dx = EDMD_CROSS_LEFT;
+    }
+  if (vy > 0 && (c->periodic_y || cy < c->ncy - 1))
+    {
+      ty = (c->y0 + (cy + 1) * c->height - y) / vy;
+      dy = EDMD_CROSS_UP;
+    }
+  else if (vy < 0 && (c->periodic_y || cy > 0))
+    {
+      ty = (c->y0 + cy * c->height - y) / vy;
+      dy = EDMD_CROSS_DOWN;
+    }
+  double t = tx;
+  *dir = dx;
+  if (ty < tx)
+    {
+      t = ty;
+      *dir = dy;
+    }
+  return t > 0 ? t : 0;
+}
+
+#endif

@@ -1,0 +1,739 @@
+/* edmd: the event loop. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "edmd/edmd.h"
+#include "edmd/predict.h"
+
+/* Overlaps deeper than this (squared contact distance, relative) are not
+ * round-off of the contact computation itself (~1e-16) and are counted
+ * in tally.overlaps_fixed when an approaching pair is resolved. */
+#define OVERLAP_COUNTED 1e-10
+
+/* ---- prediction ---------------------------------------------------- */
+
+/* Predict disk I's next event from the present and enter it in the
+ * calendar.  I must stand at the present. */
+static void
+predict (edmd_sim *sim, size_t i)
+{
+  edmd_state *s = &sim->s;
+  const edmd_cells *c = &sim->cells;
+  const double t = sim->t;
+  const double xi = s->x[i], yi = s->y[i], vxi = s->vx[i], vyi = s->vy[i];
+  const double sigma2 = sim->sigma2;
+  const int32_t cell = c->cell[i];
+  const int cx = cell % c->ncx, cy = cell / c->ncx;
+  int dir;
+  double t_cross = edmd_cells_crossing (c, cell, xi, yi, vxi, vyi, &dir);
+  double best = t_cross;
+  int32_t partner = EDMD_EV_CROSS;
+  uint32_t aux = (uint32_t) dir;
+
+  for (int dcy = -1; dcy <= 1; dcy++)
+    {
+      int cy2 = cy + dcy;
+      double shift_y = 0;
+      if (cy2 < 0 || cy2 >= c->ncy)
+        {
+          if (!c->periodic_y)
+            continue;
+          shift_y = cy2 < 0 ? -c->ly : c->ly;
+          cy2 = cy2 < 0 ? cy2 + c->ncy : cy2 - c->ncy;
+        }
+      for (int dcx = -1; dcx <= 1; dcx++)
+        {
+          int cx2 = cx + dcx;
+          double shift_x = 0;
+          if (cx2 < 0)
+            {
+              cx2 += c->ncx;
+              shift_x = -c->lx;
+            }
+          else if (cx2 >= c->ncx)
+            {
+              cx2 -= c->ncx;
+              shift_x = c->lx;
+            }
+          double ox = shift_x - xi, oy = shift_y - yi;
+          for (int32_t j = c->head[cy2 * c->ncx + cx2]; j >= 0; j = c->next[j])
+            {
+              if ((size_t) j == i)
+                continue;
+              double dtj = t - s->t[j];
+              double dvx = s->vx[j] - vxi, dvy = s->vy[j] - vyi;
+              double dx = s->x[j] + s->vx[j] * dtj + ox;
+              double dy = s->y[j] + s->vy[j] * dtj + oy;
+              double tj = edmd_predict_pair (dx, dy, dvx, dvy, sigma2);
+              if (tj < best)
+                {
+                  best = tj;
+                  partner = j;
+                  aux = s->stamp[j];
+                }
+            }
+        }
+    }
+
+  if (sim->walls.present && (cy == 0 || cy == c->ncy - 1))
+    {
+      const edmd_walls *wl = &sim->walls;
+      for (int w = 0; w < 2; w++)
+        {
+          if ((w == 0 && cy != 0) || (w == 1 && cy != c->ncy - 1))
+            continue;
+          double rel = fabs (vxi - wl->u[w]);
+          double h = t_cross;
+          int horizon = 0;
+          if (rel * h > wl->reach)
+            {
+              h = wl->reach / rel;
+              horizon = 1;
+            }
+          int k;
+          double tw = edmd_walls_predict (wl, w, t, xi, yi, vxi, vyi, h,
+                                          sigma2, &k);
+          if (tw < best)
+            {
+              best = tw;
+              partner = EDMD_EV_WALL_DISK;
+              aux = (uint32_t) (w * (int) wl->disks + k);
+            }
+          else if (horizon && h < best)
+            {
+              best = h;
+              partner = EDMD_EV_HORIZON;
+              aux = 0;
+            }
+          if (wl->backstop)
+            {
+              double gap = wl->backstop_y[w] - yi;
+              double vy_out = w ? vyi : -vyi;
+              if (vy_out > 0)
+                {
+                  double tb = (w ? gap : -gap) / vy_out;
+                  if (tb < 0)
+                    tb = 0;
+                  if (tb < best)
+                    {
+                      best = tb;
+                      partner = EDMD_EV_BACKSTOP;
+                      aux = (uint32_t) w;
+                    }
+                }
+            }
+        }
+    }
+
+  sim->q.event[i].partner = partner;
+  sim->q.event[i].aux = aux;
+  edmd_queue_set (&sim->q, i, t + best);
+}
+
+/* ---- collisions ---------------------------------------------------- */
+
+static int
+collapse (edmd_sim *sim, size_t i, double interval, const char *what,
+          couette_status *status)
+{
+  edmd_state *s = &sim->s;
+  return couette_fail (status, COUETTE_ECOLLAPSE,
+                       "inelastic collapse at t = %.17g: disk %d at "
+                       "(%.6g, %.6g) collided again (%s) after %.3g, below "
+                       "collisions.collapse_dt = %.3g",
+                       edmd_time (sim), (int) s->id[i], s->x[i], s->y[i],
+                       what, interval, sim->collapse_dt);
+}
+
+/* Interval since disk I's last collision; and whether the TC model makes
+ * this collision elastic. */
+static inline double
+since_last (const edmd_sim *sim, size_t i)
+{
+  return sim->t - sim->s.last_collision[i];
+}
+
+static int
+collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
+{
+  edmd_state *s = &sim->s;
+  const double t = sim->t;
+  edmd_state_move (s, i, t);
+  edmd_state_move (s, j, t);
+  double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i];
+  dx -= sim->lx * nearbyint (dx / sim->lx);
+  if (sim->cells.periodic_y)
+    dy -= sim->ly * nearbyint (dy / sim->ly);
+  double d2 = dx * dx + dy * dy;
+  if (d2 < sim->sigma2 * (1 - OVERLAP_COUNTED))
+    sim->tally.overlaps_fixed++;
+  double inv = 1 / sqrt (d2);
+  double nx = dx * inv, ny = dy * inv;
+  double di = since_last (sim, i), dj = since_last (sim, j);
+  const edmd_contact *c = &sim->gas;
+  if (sim->tc > 0 && (di < sim->tc || dj < sim->tc))
+    c = &sim->gas_elastic;
+  double vxi = s->vx[i], vyi = s->vy[i];
+  edmd_impulse imp;
+  if (sim->rough && c != &sim->gas_elastic)
+    edmd_collide_rough (c, nx, ny, &s->vx[i], &s->vy[i], &s->w[i],
+                        &s->vx[j], &s->vy[j], &s->w[j], &imp);
+  else
+    edmd_collide_smooth (c, nx, ny, &s->vx[i], &s->vy[i], &s->vx[j],
+                         &s->vy[j], &imp);
+  couette_tally *ty = &sim->tally;
+  ty->collisions++;
+  ty->dissipated += sim->mass * imp.loss;
+  if (sim->count_virial)
+    {
+      double jx = sim->mass * (s->vx[i] - vxi), jy = sim->mass * (s->vy[i] - vyi);
+      ty->virial[0] += -dx * jx;
+      ty->virial[1] += -dx * jy;
+      ty->virial[2] += -dy * jx;
+      ty->virial[3] += -dy * jy;
+    }
+  s->stamp[i]++;
+  s->stamp[j]++;
+  s->last_collision[i] = t;
+  s->last_collision[j] = t;
+  s->last_wall_disk[i] = -1;
+  s->last_wall_disk[j] = -1;
+  predict (sim, i);
+  predict (sim, j);
+  double shortest = di < dj ? di : dj;
+  if (shortest < sim->collapse_dt)
+    return collapse (sim, di < dj ? i : j, shortest, "with a disk", status);
+  return 0;
+}
+
+/* Disk I against an immovable obstacle of wall W with unit normal (nx, ny)
+ * from the disk to the obstacle; CODE names the wall disk for the sequence
+ * counts (-1: the backstop). */
+static int
+collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
+                  int32_t code, couette_status *status)
+{
+  edmd_state *s = &sim->s;
+  const double t = sim->t;
+  double di = since_last (sim, i);
+  const edmd_contact *c = &sim->wall;
+  if (sim->tc > 0 && di < sim->tc)
+    c = &sim->wall_elastic;
+  double u = sim->walls.u[w];
+  double vxi = s->vx[i], vyi = s->vy[i];
+  edmd_impulse imp;
+  edmd_collide_wall (c, nx, ny, u, 0, &s->vx[i], &s->vy[i],
+                     (sim->rough && c != &sim->wall_elastic) ? &s->w[i] : NULL,
+                     &imp);
+  couette_tally *ty = &sim->tally;
+  double jx = sim->mass * (s->vx[i] - vxi), jy = sim->mass * (s->vy[i] - vyi);
+  if (code >= 0)
+    {
+      ty->wall_collisions[w]++;
+      if (sim->count_sequences)
+        {
+          int32_t last = s->last_wall_disk[i];
+          if (last >= 0 && last != code
+              && last / (int32_t) sim->walls.disks == w)
+            ty->wall_sequences[w]++;
+        }
+    }
+  else
+    ty->backstop_collisions[w]++;
+  s->last_wall_disk[i] = code;
+  ty->dissipated += sim->mass * imp.loss;
+  /* The wall's work is its impulse times its velocity (the wall disk has
+   * no spin and a constant velocity). */
+  ty->wall_work[w] += jx * u;
+  ty->wall_impulse[w][0] += jx;
+  ty->wall_impulse[w][1] += jy;
+  s->stamp[i]++;
+  s->last_collision[i] = t;
+  predict (sim, i);
+  if (di < sim->collapse_dt)
+    return collapse (sim, i, di, code >= 0 ? "with a wall disk" : "with the backstop",
+                     status);
+  return 0;
+}
+
+static int
+collide_wall_disk (edmd_sim *sim, size_t i, uint32_t aux, couette_status *status)
+{
+  edmd_state *s = &sim->s;
+  int w = (int) (aux / sim->walls.disks), k = (int) (aux % sim->walls.disks);
+  edmd_state_move (s, i, sim->t);
+  double xk, yk;
+  edmd_walls_disk (&sim->walls, w, k, sim->t, s->x[i], &xk, &yk);
+  double dx = xk - s->x[i], dy = yk - s->y[i];
+  double d2 = dx * dx + dy * dy;
+  if (d2 < sim->sigma2 * (1 - OVERLAP_COUNTED))
+    sim->tally.overlaps_fixed++;
+  double inv = 1 / sqrt (d2);
+  return collide_obstacle (sim, i, w, dx * inv, dy * inv, (int32_t) aux, status);
+}
+
+static int
+collide_backstop (edmd_sim *sim, size_t i, int w, couette_status *status)
+{
+  edmd_state_move (&sim->s, i, sim->t);
+  return collide_obstacle (sim, i, w, 0, w ? 1 : -1, -1, status);
+}
+
+/* ---- cell crossings ------------------------------------------------ */
+
+static void
+cross (edmd_sim *sim, size_t i, int dir)
+{
+  edmd_state *s = &sim->s;
+  edmd_cells *c = &sim->cells;
+  edmd_state_move (s, i, sim->t);
+  int32_t cell = c->cell[i];
+  int cx = cell % c->ncx, cy = cell / c->ncx;
+  switch (dir)
+    {
+    case EDMD_CROSS_RIGHT:
+      if (++cx == c->ncx)
+        {
+          cx = 0;
+          s->x[i] -= c->lx;
+          s->image_x[i]++;
+        }
+      break;
+    case EDMD_CROSS_LEFT:
+      if (--cx < 0)
+        {
+          cx = c->ncx - 1;
+          s->x[i] += c->lx;
+          s->image_x[i]--;
+        }
+      break;
+    case EDMD_CROSS_UP:
+      if (++cy == c->ncy)
+        {
+          cy = 0;
+          s->y[i] -= c->ly;
+          s->image_y[i]++;
+        }
+      break;
+    default:
+      if (--cy < 0)
+        {
+          cy = c->ncy - 1;
+          s->y[i] += c->ly;
+          s->image_y[i]--;
+        }
+      break;
+    }
+  edmd_cells_remove (c, (int32_t) i);
+  edmd_cells_insert (c, (int32_t) i, cy * c->ncx + cx);
+  predict (sim, i);
+}
+
+/* ---- rebuilding ---------------------------------------------------- */
+
+void
+edmd_sync (edmd_sim *sim)
+{
+  for (size_t i = 0; i < sim->s.n; i++)
+    edmd_state_move (&sim->s, i, sim->t);
+}
+
+/* Put disks into the cells of their positions, in memory order. */
+static void
+fill_cells (edmd_sim *sim)
+{
+  edmd_cells *c = &sim->cells;
+  edmd_cells_clear (c);
+  for (size_t i = sim->s.n; i-- > 0;)
+    edmd_cells_insert (c, (int32_t) i,
+                       edmd_cells_locate (c, sim->s.x[i], sim->s.y[i]));
+}
+
+/* Renumber the disks in cell order (a counting sort by cell). */
+static void
+sort_by_cell (edmd_sim *sim)
+{
+  size_t n = sim->s.n;
+  size_t ncell = (size_t) sim->cells.ncx * (size_t) sim->cells.ncy;
+  size_t *order = malloc ((n ? n : 1) * sizeof (size_t));
+  if (!order)
+    return;   /* sorting only speeds things up: skip it */
+  size_t k = 0;
+  for (size_t cell = 0; cell < ncell; cell++)
+    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->cells.next[j])
+      order[k++] = (size_t) j;
+  if (k == n)
+    edmd_state_permute (&sim->s, order);
+  free (order);
+}
+
+/* Wrap disk I into 0 <= x < Lx (and -Ly/2 <= y < Ly/2 in a periodic box),
+ * counting images.  Exact comparisons make it idempotent, so a state
+ * saved after wrapping is wrapped again to itself. */
+static void
+wrap (edmd_sim *sim, size_t i)
+{
+  edmd_state *s = &sim->s;
+  while (s->x[i] >= sim->lx)
+    {
+      s->x[i] -= sim->lx;
+      s->image_x[i]++;
+    }
+  while (s->x[i] < 0)
+    {
+      s->x[i] += sim->lx;
+      s->image_x[i]--;
+    }
+  if (!sim->cells.periodic_y)
+    return;
+  while (s->y[i] >= 0.5 * sim->ly)
+    {
+      s->y[i] -= sim->ly;
+      s->image_y[i]++;
+    }
+  while (s->y[i] < -0.5 * sim->ly)
+    {
+      s->y[i] += sim->ly;
+      s->image_y[i]--;
+    }
+}
+
+/* Put the disks in the scene's numbering, so that what follows depends
+ * on the state alone and not on the order a run happened to hold. */
+static void
+canonical_order (edmd_sim *sim)
+{
+  size_t n = sim->s.n;
+  size_t *order = malloc ((n ? n : 1) * sizeof (size_t));
+  if (!order)
+    return;
+  for (size_t i = 0; i < n; i++)
+    order[sim->s.id[i]] = i;
+  edmd_state_permute (&sim->s, order);
+  free (order);
+}
+
+void
+edmd_rebuild (edmd_sim *sim)
+{
+  edmd_state *s = &sim->s;
+  double now = sim->t;
+  edmd_sync (sim);
+  for (size_t i = 0; i < s->n; i++)
+    {
+      wrap (sim, i);
+      s->t[i] = 0;
+      s->last_collision[i] -= now;
+    }
+  sim->origin += now;
+  sim->t = 0;
+  edmd_walls_rebase (&sim->walls, now);
+  canonical_order (sim);
+  fill_cells (sim);
+  sort_by_cell (sim);
+  fill_cells (sim);
+  for (size_t i = 0; i < s->n; i++)
+    predict (sim, i);
+  double k = floor (sim->origin / sim->rebase_every);
+  sim->next_rebase = (k + 1) * sim->rebase_every;
+  sim->next_sort = sim->events_total + (uint64_t) EDMD_SORT_EVENTS * (s->n + 1);
+}
+
+/* ---- the loop ------------------------------------------------------ */
+
+int
+edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
+{
+  edmd_queue *q = &sim->q;
+  for (;;)
+    {
+      double end = t_end - sim->origin;
+      double rebase_at = sim->next_rebase - sim->origin;
+      if (sim->events_total >= sim->next_sort)
+        edmd_rebuild (sim);
+      size_t i = edmd_queue_next (q);
+      double te = q->time[i];
+      if (te > end || te > rebase_at)
+        {
+          if (end <= rebase_at)
+            {
+              if (end > sim->t)
+                sim->t = end;
+              return 0;
+            }
+          sim->t = rebase_at;
+          edmd_rebuild (sim);
+          continue;
+        }
+      sim->t = te;
+      sim->tally.events++;
+      sim->events_total++;
+      edmd_event ev = q->event[i];
+      int rc = 0;
+      if (ev.partner >= 0)
+        {
+          if (sim->s.stamp[ev.partner] == ev.aux)
+            rc = collide_pair (sim, i, (size_t) ev.partner, status);
+          else
+            {
+              edmd_state_move (&sim->s, i, te);
+              predict (sim, i);
+            }
+        }
+      else
+        switch (ev.partner)
+          {
+          case EDMD_EV_CROSS:
+            cross (sim, i, (int) ev.aux);
+            break;
+          case EDMD_EV_WALL_DISK:
+            rc = collide_wall_disk (sim, i, ev.aux, status);
+            break;
+          case EDMD_EV_BACKSTOP:
+            rc = collide_backstop (sim, i, (int) ev.aux, status);
+            break;
+          default:   /* horizon */
+            edmd_state_move (&sim->s, i, te);
+            predict (sim, i);
+            break;
+          }
+      if (rc)
+        return rc;
+    }
+}
+
+/* ---- setting up ---------------------------------------------------- */
+
+edmd_sim *
+edmd_alloc (const couette_scene *scene, const double *x, const double *y,
+            const double *vx, const double *vy, const double *w, double t0,
+            couette_status *status)
+{
+  size_t n = scene->n;
+  edmd_sim *sim = calloc (1, sizeof *sim);
+  if (!sim)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory");
+      return NULL;
+    }
+  sim->rough = scene->model == SCENE_MODEL_WALTON;
+  sim->lx = scene->lx;
+  sim->ly = scene->ly;
+  sim->radius = scene->radius;
+  sim->sigma = 2 * scene->radius;
+  sim->sigma2 = sim->sigma * sim->sigma;
+  sim->mass = scene->mass;
+  sim->inertia = scene->inertia_q * scene->mass * scene->radius * scene->radius;
+  sim->collapse_dt = scene->collapse_dt;
+  sim->tc = scene->tc;
+  sim->rebase_every = scene->rebase_every > 0 ? scene->rebase_every : INFINITY;
+  sim->count_sequences = scene->wall_sequences;
+  sim->count_virial = scene->pressure;
+  double q = scene->inertia_q > 0 ? scene->inertia_q : 0.5;
+  edmd_contact_init (&sim->gas, scene->gas.e_n, scene->gas.e_t, scene->gas.mu,
+                     q, scene->radius, 1);
+  edmd_contact_init (&sim->wall, scene->wall.e_n, scene->wall.e_t,
+                     scene->wall.mu, q, scene->radius, 0);
+  edmd_contact_init (&sim->gas_elastic, 1, 1, 0, q, scene->radius, 1);
+  edmd_contact_init (&sim->wall_elastic, 1, 1, 0, q, scene->radius, 0);
+
+  int periodic_y = scene->periodic == SCENE_PERIODIC_XY;
+  edmd_walls *wl = &sim->walls;
+  wl->present = !periodic_y;
+  if (wl->present)
+    {
+      wl->disks = scene_wall_disks (scene);
+      wl->spacing = scene->lx / (double) wl->disks;
+      wl->lx = scene->lx;
+      wl->y[0] = -0.5 * scene->ly;
+      wl->y[1] = 0.5 * scene->ly;
+      wl->u[0] = scene_wall_speed (scene, 0);
+      wl->u[1] = scene_wall_speed (scene, 1);
+      /* The wall disks of both walls start at x = 0, d, 2d, ... */
+      wl->phase[0] = wl->phase[1] = 0;
+      wl->backstop = scene->has_backstop;
+      wl->backstop_y[0] = -0.5 * scene->ly + scene->radius;
+      wl->backstop_y[1] = 0.5 * scene->ly - scene->radius;
+      /* Search a few wall disks ahead per prediction: long enough that
+       * horizon events stay rare, short enough that each search is cheap. */
+      wl->reach = 2 * wl->spacing + 2 * sim->sigma;
+    }
+  if (edmd_state_init (&sim->s, n, sim->rough) || edmd_queue_init (&sim->q, n))
+    {
+      edmd_free (sim);
+      couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory for %zu disks", n);
+      return NULL;
+    }
+  int rc = edmd_cells_init (&sim->cells, scene->lx, scene->ly, periodic_y,
+                            sim->sigma, n);
+  if (rc)
+    {
+      edmd_free (sim);
+      if (rc == -2)
+        couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory for the cells");
+      else
+        couette_fail (status, COUETTE_EINVAL,
+                      "box %g x %g too small for the cell grid: each periodic "
+                      "side must hold at least 3 disk diameters (%g)",
+                      scene->lx, scene->ly, 3 * sim->sigma);
+      return NULL;
+    }
+  size_t m = n ? n : 1;
+  sim->fx = malloc (m * sizeof (double));
+  sim->fy = malloc (m * sizeof (double));
+  sim->fvx = malloc (m * sizeof (double));
+  sim->fvy = malloc (m * sizeof (double));
+  sim->fw = sim->rough ? malloc (m * sizeof (double)) : NULL;
+  sim->fix = malloc (m * sizeof (int32_t));
+  sim->fiy = malloc (m * sizeof (int32_t));
+  if (!sim->fx || !sim->fy || !sim->fvx || !sim->fvy || (sim->rough && !sim->fw)
+      || !sim->fix || !sim->fiy)
+    {
+      edmd_free (sim);
+      couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory for %zu disks", n);
+      return NULL;
+    }
+  for (size_t i = 0; i < n; i++)
+    {
+      sim->s.x[i] = x[i];
+      sim->s.y[i] = y[i];
+      sim->s.vx[i] = vx[i];
+      sim->s.vy[i] = vy[i];
+      if (sim->rough)
+        sim->s.w[i] = w ? w[i] : 0;
+    }
+  sim->origin = t0;
+  sim->t = 0;
+  edmd_rebuild (sim);
+  return sim;
+}
+
+void
+edmd_free (edmd_sim *sim)
+{
+  if (!sim)
+    return;
+  edmd_state_release (&sim->s);
+  edmd_cells_release (&sim->cells);
+  edmd_queue_release (&sim->q);
+  free (sim->fx);
+  free (sim->fy);
+  free (sim->fvx);
+  free (sim->fvy);
+  free (sim->fw);
+  free (sim->fix);
+  free (sim->fiy);
+  free (sim);
+}
+
+void
+edmd_frame (edmd_sim *sim, couette_frame *f)
+{
+  edmd_state *s = &sim->s;
+  edmd_sync (sim);
+  for (size_t i = 0; i < s->n; i++)
+    {
+      size_t k = (size_t) s->id[i];
+      /* wrap into the box the frame promises; images count the wraps */
+      double x = s->x[i], y = s->y[i];
+      int32_t ix = s->image_x[i], iy = s->image_y[i];
+      while (x >= sim->lx)
+        x -= sim->lx, ix++;
+      while (x < 0)
+        x += sim->lx, ix--;
+      if (sim->cells.periodic_y)
+        {
+          while (y >= 0.5 * sim->ly)
+            y -= sim->ly, iy++;
+          while (y < -0.5 * sim->ly)
+            y += sim->ly, iy--;
+        }
+      sim->fx[k] = x;
+      sim->fy[k] = y;
+      sim->fvx[k] = s->vx[i];
+      sim->fvy[k] = s->vy[i];
+      if (sim->rough)
+        sim->fw[k] = s->w[i];
+      sim->fix[k] = ix;
+      sim->fiy[k] = iy;
+    }
+  f->n = s->n;
+  f->t = edmd_time (sim);
+  f->lx = sim->lx;
+  f->ly = sim->ly;
+  f->x = sim->fx;
+  f->y = sim->fy;
+  f->vx = sim->fvx;
+  f->vy = sim->fvy;
+  f->omega = sim->rough ? sim->fw : NULL;
+  f->image_x = sim->fix;
+  f->image_y = sim->cells.periodic_y ? sim->fiy : NULL;
+  f->mass = sim->mass;
+  f->inertia = sim->inertia;
+  f->radius = sim->radius;
+}
+
+double
+edmd_kinetic_energy (edmd_sim *sim)
+{
+  edmd_state *s = &sim->s;
+  double e = 0;
+  for (size_t i = 0; i < s->n; i++)
+    {
+      e += 0.5 * sim->mass * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]);
+      if (sim->rough)
+        e += 0.5 * sim->inertia * s->w[i] * s->w[i];
+    }
+  return e;
+}
+
+double
+edmd_max_overlap (edmd_sim *sim, size_t *outside)
+{
+  edmd_state *s = &sim->s;
+  edmd_cells *c = &sim->cells;
+  edmd_sync (sim);
+  double worst = 0;
+  size_t out = 0;
+  for (size_t i = 0; i < s->n; i++)
+    {
+      for (size_t j = i + 1; j < s->n; j++)
+        {
+          double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i];
+          dx -= sim->lx * nearbyint (dx / sim->lx);
+          if (c->periodic_y)
+            dy -= sim->ly * nearbyint (dy / sim->ly);
+          double ov = sim->sigma - sqrt (dx * dx + dy * dy);
+          if (ov > worst)
+            worst = ov;
+        }
+      if (sim->walls.present)
+        {
+          const edmd_walls *wl = &sim->walls;
+          if (fabs (s->y[i]) >= 0.5 * sim->ly)
+            out++;
+          for (int w = 0; w < 2; w++)
+            for (size_t k = 0; k < wl->disks; k++)
+              {
+                double xk, yk;
+                edmd_walls_disk (wl, w, (int) k, sim->t, s->x[i], &xk, &yk);
+                double dx = xk - s->x[i], dy = yk - s->y[i];
+                double ov = sim->sigma - sqrt (dx * dx + dy * dy);
+                if (ov > worst)
+                  worst = ov;
+              }
+          if (wl->backstop)
+            {
+              double ov = s->y[i] - wl->backstop_y[1];
+              if (ov > worst)
+                worst = ov;
+              ov = wl->backstop_y[0] - s->y[i];
+              if (ov > worst)
+                worst = ov;
+            }
+        }
+    }
+  if (outside)
+    *outside = out;
+  return worst / sim->sigma;
+}

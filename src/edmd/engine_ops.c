@@ -1,0 +1,258 @@
+/* edmd: the engine table for the event-driven engine, and its /state
+ * group.
+ *
+ * /state holds, in the scene's numbering: t (attribute), x, y, vx, vy,
+ * omega (rough disks), image_x, image_y; and for an exact continuation
+ * the engine's own bookkeeping: last_collision, last_wall_disk, the wall
+ * phases, the event count and the tally.  Saving first rebuilds the
+ * engine (edmd_rebuild), and loading rebuilds it from the saved numbers,
+ * so the saving run and the resumed one go on with identical arithmetic. */
+#include <config.h>
+#include <stdlib.h>
+#include <string.h>
+#include "edmd/engine_ops.h"
+#include "edmd/edmd.h"
+#include "init.h"
+#include "io/h5.h"
+
+static int
+ops_advance (void *impl, double t_end, couette_status *status)
+{
+  return edmd_advance (impl, t_end, status);
+}
+
+static void
+ops_frame (void *impl, couette_frame *frame)
+{
+  edmd_frame (impl, frame);
+}
+
+static couette_tally *
+ops_tally (void *impl)
+{
+  return &((edmd_sim *) impl)->tally;
+}
+
+static double
+ops_time (void *impl)
+{
+  return edmd_time (impl);
+}
+
+/* The tally as a flat vector (counts are exact in a double up to 2^53). */
+#define TALLY_SIZE 22
+
+static void
+tally_pack (const couette_tally *t, double *v)
+{
+  double *p = v;
+  *p++ = (double) t->events;
+  *p++ = (double) t->collisions;
+  for (int w = 0; w < 2; w++)
+    {
+      *p++ = (double) t->wall_collisions[w];
+      *p++ = (double) t->backstop_collisions[w];
+      *p++ = (double) t->wall_sequences[w];
+      *p++ = t->wall_work[w];
+      *p++ = t->wall_impulse[w][0];
+      *p++ = t->wall_impulse[w][1];
+    }
+  *p++ = (double) t->overlaps_fixed;
+  *p++ = t->dissipated;
+  for (int k = 0; k < 4; k++)
+    *p++ = t->virial[k];
+}
+
+static void
+tally_unpack (couette_tally *t, const double *v)
+{
+  const double *p = v;
+  t->events = (uint64_t) *p++;
+  t->collisions = (uint64_t) *p++;
+  for (int w = 0; w < 2; w++)
+    {
+      t->wall_collisions[w] = (uint64_t) *p++;
+      t->backstop_collisions[w] = (uint64_t) *p++;
+      t->wall_sequences[w] = (uint64_t) *p++;
+      t->wall_work[w] = *p++;
+      t->wall_impulse[w][0] = *p++;
+      t->wall_impulse[w][1] = *p++;
+    }
+  t->overlaps_fixed = (uint64_t) *p++;
+  t->dissipated = *p++;
+  for (int k = 0; k < 4; k++)
+    t->virial[k] = *p++;
+}
+
+static int
+ops_save_state (void *impl, hid_t group, couette_status *status)
+{
+  edmd_sim *sim = impl;
+  size_t n = sim->s.n;
+  edmd_rebuild (sim);
+  /* After the rebuild the disks stand in the scene's numbering within
+   * each cell, sorted by cell; write them in the scene's numbering. */
+  double *d = malloc ((n ? n : 1) * 6 * sizeof (double));
+  int64_t *iv = malloc ((n ? n : 1) * 3 * sizeof (int64_t));
+  if (!d || !iv)
+    {
+      free (d);
+      free (iv);
+      return couette_fail (status, COUETTE_ENOMEM, "saving the state: out of memory");
+    }
+  double *x = d, *y = d + n, *vx = d + 2 * n, *vy = d + 3 * n, *w = d + 4 * n,
+         *last = d + 5 * n;
+  int64_t *ix = iv, *iy = iv + n, *lw = iv + 2 * n;
+  for (size_t i = 0; i < n; i++)
+    {
+      size_t k = (size_t) sim->s.id[i];
+      x[k] = sim->s.x[i];
+      y[k] = sim->s.y[i];
+      vx[k] = sim->s.vx[i];
+      vy[k] = sim->s.vy[i];
+      w[k] = sim->rough ? sim->s.w[i] : 0;
+      last[k] = sim->s.last_collision[i];
+      ix[k] = sim->s.image_x[i];
+      iy[k] = sim->s.image_y[i];
+      lw[k] = sim->s.last_wall_disk[i];
+    }
+  double tally[TALLY_SIZE];
+  tally_pack (&sim->tally, tally);
+  int rc = h5_write_attr_double (group, "t", edmd_time (sim), status)
+           || h5_write_attr_string (group, "engine", "edmd", status)
+           || h5_write_vector (group, "x", x, n, status)
+           || h5_write_vector (group, "y", y, n, status)
+           || h5_write_vector (group, "vx", vx, n, status)
+           || h5_write_vector (group, "vy", vy, n, status)
+           || (sim->rough && h5_write_vector (group, "omega", w, n, status))
+           || h5_write_ivector (group, "image_x", ix, n, status)
+           || h5_write_ivector (group, "image_y", iy, n, status)
+           || h5_write_vector (group, "last_collision", last, n, status)
+           || h5_write_ivector (group, "last_wall_disk", lw, n, status)
+           || h5_write_vector (group, "wall_phase", sim->walls.phase, 2, status)
+           || h5_write_attr_double (group, "events_total",
+                                    (double) sim->events_total, status)
+           || h5_write_vector (group, "tally", tally, TALLY_SIZE, status);
+  free (d);
+  free (iv);
+  return rc ? status->code : 0;
+}
+
+/* Read a dataset of exactly N values below GROUP into OUT. */
+static int
+read_exact (hid_t group, const char *name, size_t n, double *out,
+            couette_status *status)
+{
+  double *data = NULL;
+  size_t rows, cols;
+  if (h5_read_dataset (group, name, &data, &rows, &cols, status))
+    return status->code;
+  if (rows * cols != n)
+    {
+      free (data);
+      return couette_fail (status, COUETTE_EFORMAT,
+                           "/state/%s holds %zu values, expected %zu",
+                           name, rows * cols, n);
+    }
+  memcpy (out, data, n * sizeof (double));
+  free (data);
+  return 0;
+}
+
+static int
+ops_load_state (void *impl, hid_t group, couette_status *status)
+{
+  edmd_sim *sim = impl;
+  size_t n = sim->s.n;
+  double *d = malloc ((n ? n : 1) * 9 * sizeof (double));
+  if (!d)
+    return couette_fail (status, COUETTE_ENOMEM, "loading the state: out of memory");
+  double *x = d, *y = d + n, *vx = d + 2 * n, *vy = d + 3 * n, *w = d + 4 * n,
+         *last = d + 5 * n, *ix = d + 6 * n, *iy = d + 7 * n, *lw = d + 8 * n;
+  double tally[TALLY_SIZE], phase[2], t, events;
+  int rc = h5_read_attr_double (group, ".", "t", &t, status)
+           || h5_read_attr_double (group, ".", "events_total", &events, status)
+           || read_exact (group, "x", n, x, status)
+           || read_exact (group, "y", n, y, status)
+           || read_exact (group, "vx", n, vx, status)
+           || read_exact (group, "vy", n, vy, status)
+           || (sim->rough && read_exact (group, "omega", n, w, status))
+           || read_exact (group, "image_x", n, ix, status)
+           || read_exact (group, "image_y", n, iy, status)
+           || read_exact (group, "last_collision", n, last, status)
+           || read_exact (group, "last_wall_disk", n, lw, status)
+           || read_exact (group, "wall_phase", 2, phase, status)
+           || read_exact (group, "tally", TALLY_SIZE, tally, status);
+  if (rc)
+    {
+      free (d);
+      return couette_context (status, "loading the edmd state: ");
+    }
+  edmd_state *s = &sim->s;
+  for (size_t i = 0; i < n; i++)
+    {
+      s->id[i] = (int32_t) i;
+      s->x[i] = x[i];
+      s->y[i] = y[i];
+      s->vx[i] = vx[i];
+      s->vy[i] = vy[i];
+      if (sim->rough)
+        s->w[i] = w[i];
+      s->t[i] = 0;
+      s->last_collision[i] = last[i];
+      s->image_x[i] = (int32_t) ix[i];
+      s->image_y[i] = (int32_t) iy[i];
+      s->last_wall_disk[i] = (int32_t) lw[i];
+    }
+  free (d);
+  sim->walls.phase[0] = phase[0];
+  sim->walls.phase[1] = phase[1];
+  sim->origin = t;
+  sim->t = 0;
+  sim->events_total = (uint64_t) events;
+  tally_unpack (&sim->tally, tally);
+  edmd_rebuild (sim);
+  return 0;
+}
+
+static void
+ops_free (void *impl)
+{
+  edmd_free (impl);
+}
+
+static const couette_engine_ops edmd_ops = {
+  "edmd", ops_advance, ops_frame, ops_tally, ops_time,
+  ops_save_state, ops_load_state, ops_free
+};
+
+couette_engine *
+edmd_engine_alloc (const couette_scene *scene, gsl_rng *rng,
+                   couette_status *status)
+{
+  size_t n = scene->n, m = n ? n : 1;
+  int rough = scene->model == SCENE_MODEL_WALTON;
+  couette_engine *engine = malloc (sizeof *engine);
+  double *buf = malloc (5 * m * sizeof (double));
+  edmd_sim *sim = NULL;
+  if (!engine || !buf)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory for %zu disks", n);
+      goto fail;
+    }
+  double *x = buf, *y = buf + m, *vx = buf + 2 * m, *vy = buf + 3 * m,
+         *w = buf + 4 * m;
+  if (init_place (scene, rng, x, y, vx, vy, rough ? w : NULL, status))
+    goto fail;
+  sim = edmd_alloc (scene, x, y, vx, vy, rough ? w : NULL, 0, status);
+  if (!sim)
+    goto fail;
+  free (buf);
+  engine->ops = &edmd_ops;
+  engine->impl = sim;
+  return engine;
+fail:
+  free (buf);
+  free (engine);
+  return NULL;
+}
