@@ -1,7 +1,7 @@
 # Tests of the transport library and the observables (included from
 # tests/local.mk).
-check_PROGRAMS += tests/check_corr tests/check_fits
-TESTS += tests/check_corr tests/check_fits
+check_PROGRAMS += tests/check_corr tests/check_fits tests/check_observe
+TESTS += tests/check_corr tests/check_fits tests/check_observe
 
 tests_check_corr_SOURCES = tests/check_corr.c
 tests_check_corr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
@@ -10,3 +10,7 @@ tests_check_corr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_fits_SOURCES = tests/check_fits.c
 tests_check_fits_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_fits_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+tests_check_observe_SOURCES = tests/check_observe.c
+tests_check_observe_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_observe_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)

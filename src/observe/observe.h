@@ -23,8 +23,21 @@ couette_observers *observe_alloc (const couette_scene *scene, double t_measure,
 int observe_sample (couette_observers *obs, const couette_frame *frame,
                     const couette_tally *tally, couette_status *status);
 /* Time of the next wanted sample (the driver advances the engine to it);
- * +infinity when nothing more is wanted. */
+ * +infinity when nothing more is wanted.
+ * (observe author's note) The first observe_sample call of a measurement
+ * fixes its start t0; every schedule counts from there (samples at
+ * t0 + k sample_every up to t0 + T_MEASURE, time-series rows likewise,
+ * snapshots at t0 + k T_MEASURE / snapshots).  Before that first sample
+ * this returns -infinity: "sample now, at the start of measurement". */
 double observe_next_time (const couette_observers *obs);
+/* (observe author's note) End one member of a transport ensemble
+ * (observe.ensemble > 1) before the next member's measurement: its
+ * trajectories are folded into the MSD/VACF averages (no time origin
+ * spans two members), no power or pressure interval spans the gap, and
+ * the next observe_sample starts the next member's schedules.  Profiles,
+ * pressure and wall tallies keep accumulating over members; snapshots are
+ * of the first member only.  A single run need not call it. */
+int observe_next_member (couette_observers *obs, couette_status *status);
 /* Write every group that was asked for (/profiles, /timeseries,
  * /snapshots, /pressure, /walls, /transport) and the run's scalar results
  * (on /results as attributes) into OUT. */

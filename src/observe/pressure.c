@@ -1,0 +1,209 @@
+/* couette: pressure tensor, temperature and collision rate (see pressure.h). */
+#include <config.h>
+#include "observe/pressure.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include "io/h5.h"
+#include "observe/checkpoint.h"
+
+/* Sums per block: over samples (kinetic) and over the intervals between
+ * consecutive samples that end in the block (collisional). */
+enum { B_SAMPLES, B_K, B_KE = B_K + 4, B_DT, B_VIR, B_COLL = B_VIR + 4,
+       B_N };
+/* The previous sample's time and tally. */
+enum { P_HAVE, P_T, P_VIR, P_COLL = P_VIR + 4, P_N };
+
+struct pressure
+{
+  double area;
+  int want_z;
+  block_layout layout;
+  double n_disks;
+  double *blocks;   /* [block][B_N] */
+  double prev[P_N];
+};
+
+pressure *
+pressure_alloc (double area, int want_z, block_layout layout,
+                couette_status *status)
+{
+  pressure *p = calloc (1, sizeof *p);
+  if (p)
+    p->blocks = calloc (layout.n_blocks * B_N, sizeof *p->blocks);
+  if (!p || !p->blocks)
+    {
+      pressure_free (p);
+      couette_fail (status, COUETTE_ENOMEM, "pressure: out of memory");
+      return NULL;
+    }
+  p->area = area;
+  p->want_z = want_z;
+  p->layout = layout;
+  return p;
+}
+
+void
+pressure_sample (pressure *p, const couette_frame *f, const couette_tally *tally,
+                 size_t sample)
+{
+  double *b = p->blocks + blocks_of (&p->layout, sample) * B_N;
+  double vx = 0.0, vy = 0.0, k[4] = { 0 };
+  for (size_t i = 0; i < f->n; i++)
+    {
+      vx += f->vx[i];
+      vy += f->vy[i];
+    }
+  vx /= (double) f->n;
+  vy /= (double) f->n;
+  for (size_t i = 0; i < f->n; i++)
+    {
+      double cx = f->vx[i] - vx, cy = f->vy[i] - vy;
+      k[0] += cx * cx;
+      k[1] += cx * cy;
+      k[3] += cy * cy;
+    }
+  k[2] = k[1];
+  b[B_SAMPLES] += 1.0;
+  for (int a = 0; a < 4; a++)
+    b[B_K + a] += f->mass * k[a];
+  b[B_KE] += f->mass * (k[0] + k[3]);
+  p->n_disks = (double) f->n;
+
+  if (p->prev[P_HAVE])
+    {
+      b[B_DT] += f->t - p->prev[P_T];
+      for (int a = 0; a < 4; a++)
+        b[B_VIR + a] += tally->virial[a] - p->prev[P_VIR + a];
+      b[B_COLL] += (double) tally->collisions - p->prev[P_COLL];
+    }
+  p->prev[P_HAVE] = 1.0;
+  p->prev[P_T] = f->t;
+  for (int a = 0; a < 4; a++)
+    p->prev[P_VIR + a] = tally->virial[a];
+  p->prev[P_COLL] = (double) tally->collisions;
+}
+
+void
+pressure_restart (pressure *p)
+{
+  p->prev[P_HAVE] = 0.0;
+}
+
+/* The estimates of one set of sums S (a block, or the whole run). */
+enum { E_P, E_T, E_RATE, E_Z, E_TENSOR, E_KIN = E_TENSOR + 4,
+       E_COLL = E_KIN + 4, E_N = E_COLL + 4 };
+
+static void
+estimate (const pressure *p, const double *s, double *e)
+{
+  double n = s[B_SAMPLES], dt = s[B_DT];
+  for (int a = 0; a < 4; a++)
+    {
+      e[E_KIN + a] = n > 0 ? s[B_K + a] / (n * p->area) : NAN;
+      e[E_COLL + a] = dt > 0 ? s[B_VIR + a] / (dt * p->area) : NAN;
+      e[E_TENSOR + a] = e[E_KIN + a] + e[E_COLL + a];
+    }
+  e[E_P] = (e[E_TENSOR + 0] + e[E_TENSOR + 3]) / 2.0;
+  e[E_T] = n > 0 ? s[B_KE] / (2.0 * n * p->n_disks) : NAN;
+  e[E_RATE] = dt > 0 ? 2.0 * s[B_COLL] / (p->n_disks * dt) : NAN;
+  e[E_Z] = e[E_P] * p->area / (p->n_disks * e[E_T]);
+}
+
+/* Whole-run estimates and their block errors. */
+static void
+estimates (const pressure *p, double *value, double *err)
+{
+  size_t nb = p->layout.n_blocks;
+  double total[B_N] = { 0 };
+  double *per_block = malloc (nb * E_N * sizeof *per_block);
+  for (size_t b = 0; b < nb; b++)
+    for (int k = 0; k < B_N; k++)
+      total[k] += p->blocks[b * B_N + k];
+  estimate (p, total, value);
+  for (int k = 0; k < E_N; k++)
+    err[k] = NAN;
+  if (!per_block)
+    return;
+  for (size_t b = 0; b < nb; b++)
+    estimate (p, p->blocks + b * B_N, per_block + b * E_N);
+  for (int k = 0; k < E_N; k++)
+    err[k] = blocks_error (per_block + k, nb, E_N);
+  free (per_block);
+}
+
+int
+pressure_write (const pressure *p, hid_t group, couette_status *status)
+{
+  double v[E_N], e[E_N];
+  estimates (p, v, e);
+  int rc = h5_write_vector (group, "tensor", v + E_TENSOR, 4, status);
+  if (!rc)
+    rc = h5_write_vector (group, "tensor_err", e + E_TENSOR, 4, status);
+  if (!rc)
+    rc = h5_write_vector (group, "kinetic", v + E_KIN, 4, status);
+  if (!rc)
+    rc = h5_write_vector (group, "collisional", v + E_COLL, 4, status);
+  if (!rc)
+    rc = h5_write_attr_double (group, "area", p->area, status);
+  return rc;
+}
+
+int
+pressure_results (const pressure *p, hid_t results, couette_status *status)
+{
+  static const struct { const char *name, *err; int k; } out[] = {
+    { "pressure", "pressure_err", E_P },
+    { "P_xx", "P_xx_err", E_TENSOR + 0 },
+    { "P_xy", "P_xy_err", E_TENSOR + 1 },
+    { "P_yy", "P_yy_err", E_TENSOR + 3 },
+    { "temperature", "temperature_err", E_T },
+    { "collision_rate", "collision_rate_err", E_RATE },
+    { "Z", "Z_err", E_Z },
+  };
+  double v[E_N], e[E_N];
+  int rc = 0;
+  estimates (p, v, e);
+  for (size_t i = 0; i < sizeof out / sizeof *out && !rc; i++)
+    {
+      if (out[i].k == E_Z && !p->want_z)
+        continue;
+      rc = h5_write_scalar (results, out[i].name, v[out[i].k], status);
+      if (!rc)
+        rc = h5_write_scalar (results, out[i].err, e[out[i].k], status);
+    }
+  return rc;
+}
+
+int
+pressure_save (const pressure *p, hid_t group, couette_status *status)
+{
+  int rc = checkpoint_put (group, "pressure_blocks", p->blocks,
+                           p->layout.n_blocks * B_N, status);
+  if (!rc)
+    rc = checkpoint_put (group, "pressure_prev", p->prev, P_N, status);
+  if (!rc)
+    rc = checkpoint_put (group, "pressure_disks", &p->n_disks, 1, status);
+  return rc;
+}
+
+int
+pressure_load (pressure *p, hid_t group, couette_status *status)
+{
+  int rc = checkpoint_get (group, "pressure_blocks", p->blocks,
+                           p->layout.n_blocks * B_N, status);
+  if (!rc)
+    rc = checkpoint_get (group, "pressure_prev", p->prev, P_N, status);
+  if (!rc)
+    rc = checkpoint_get (group, "pressure_disks", &p->n_disks, 1, status);
+  return rc;
+}
+
+void
+pressure_free (pressure *p)
+{
+  if (!p)
+    return;
+  free (p->blocks);
+  free (p);
+}

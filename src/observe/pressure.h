@@ -1,0 +1,44 @@
+/* couette: pressure tensor, temperature and collision rate.
+ *
+ * P_ab = (1/A) < sum_i m c_ia c_ib >  +  (1/(A t)) sum_coll r_ij,a J_ij,b
+ * (a, b = x, y): the kinetic part from the sampled frames, with c = v - V
+ * the velocity relative to the system's mean velocity V at that instant,
+ * and the collisional part from the engine's virial tally (r_ij = r_i -
+ * r_j, J_ij the impulse on i) over the measured time t.  A is the area the
+ * area fraction refers to (scene.h).  In the Couette cell c still holds
+ * the shear flow u_x(y), so P_xx includes the streaming stress; P_yy (the
+ * normal stress on the walls) does not.
+ *   pressure        p = (P_xx + P_yy) / 2
+ *   temperature     T = < sum_i m |c_i|^2 > / (2 N)   (per direction)
+ *   collision_rate  2 (disk-disk collisions) / (N t): collisions per disk
+ *                   per unit time
+ *   Z               p A / (N T), the compressibility factor (periodic
+ *                   boxes, where T is the granular temperature)
+ * Each with a block-averaged standard error.  */
+#ifndef COUETTE_OBSERVE_PRESSURE_H
+#define COUETTE_OBSERVE_PRESSURE_H
+
+#include <stddef.h>
+#include <hdf5.h>
+#include "status.h"
+#include "observe/blocks.h"
+#include "observe/frame.h"
+
+typedef struct pressure pressure;
+
+/* AREA as above; WANT_Z: also report Z. */
+pressure *pressure_alloc (double area, int want_z, block_layout layout,
+                          couette_status *status);
+void pressure_sample (pressure *p, const couette_frame *frame,
+                      const couette_tally *tally, size_t sample);
+/* The next sample opens a new measurement: no interval across the gap. */
+void pressure_restart (pressure *p);
+/* Datasets tensor, tensor_err, kinetic, collisional (xx, xy, yx, yy)
+ * into GROUP. */
+int pressure_write (const pressure *p, hid_t group, couette_status *status);
+int pressure_results (const pressure *p, hid_t results, couette_status *status);
+int pressure_save (const pressure *p, hid_t group, couette_status *status);
+int pressure_load (pressure *p, hid_t group, couette_status *status);
+void pressure_free (pressure *p);
+
+#endif

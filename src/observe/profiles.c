@@ -1,0 +1,246 @@
+/* couette: profiles across the channel (see profiles.h). */
+#include <config.h>
+#include "observe/profiles.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "io/h5.h"
+#include "observe/checkpoint.h"
+
+/* The sums kept per block and stripe. */
+enum { S_COUNT, S_VX, S_VX2, S_VY, S_VY2, S_W, S_W2, S_N };
+
+struct profiles
+{
+  double lx, ly, width;
+  size_t n_stripes;
+  block_layout layout;
+  /* meta: [0] has spins, [1 + b] samples in block b */
+  double *meta;
+  double *sums;     /* [block][stripe][S_N] */
+  double radius, mass, inertia;
+};
+
+static size_t
+meta_len (const profiles *p)
+{
+  return 1 + p->layout.n_blocks;
+}
+
+static size_t
+sums_len (const profiles *p)
+{
+  return p->layout.n_blocks * p->n_stripes * S_N;
+}
+
+profiles *
+profiles_alloc (double lx, double ly, double width, block_layout layout,
+                couette_status *status)
+{
+  if (!(width > 0.0) || !(ly > 0.0))
+    {
+      couette_fail (status, COUETTE_EINVAL,
+                    "profiles: stripe width %g in a channel %g wide: need both > 0",
+                    width, ly);
+      return NULL;
+    }
+  profiles *p = calloc (1, sizeof *p);
+  if (!p)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
+      return NULL;
+    }
+  p->lx = lx;
+  p->ly = ly;
+  long n = lround (ly / width);
+  p->n_stripes = n < 1 ? 1 : (size_t) n;
+  p->width = ly / (double) p->n_stripes;
+  p->layout = layout;
+  p->meta = calloc (meta_len (p), sizeof *p->meta);
+  p->sums = calloc (sums_len (p), sizeof *p->sums);
+  if (!p->meta || !p->sums)
+    {
+      profiles_free (p);
+      couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
+      return NULL;
+    }
+  return p;
+}
+
+size_t
+profiles_stripes (const profiles *p)
+{
+  return p->n_stripes;
+}
+
+static size_t
+stripe_of (const profiles *p, double y)
+{
+  double s = floor ((y + p->ly / 2.0) / p->width);
+  if (s < 0.0)
+    return 0;
+  if (s >= (double) p->n_stripes)
+    return p->n_stripes - 1;
+  return (size_t) s;
+}
+
+void
+profiles_sample (profiles *p, const couette_frame *f, size_t sample)
+{
+  size_t b = blocks_of (&p->layout, sample);
+  double *block = p->sums + b * p->n_stripes * S_N;
+
+  p->meta[0] = f->omega != NULL;
+  p->meta[1 + b] += 1.0;
+  p->radius = f->radius;
+  p->mass = f->mass;
+  p->inertia = f->inertia;
+  for (size_t i = 0; i < f->n; i++)
+    {
+      double *s = block + stripe_of (p, f->y[i]) * S_N;
+      s[S_COUNT] += 1.0;
+      s[S_VX] += f->vx[i];
+      s[S_VX2] += f->vx[i] * f->vx[i];
+      s[S_VY] += f->vy[i];
+      s[S_VY2] += f->vy[i] * f->vy[i];
+      if (f->omega)
+        {
+          s[S_W] += f->omega[i];
+          s[S_W2] += f->omega[i] * f->omega[i];
+        }
+    }
+}
+
+enum { F_DENSITY, F_AREA, F_UX, F_TX, F_TY, F_TROT, F_N };
+static const char *const field_names[F_N] =
+  { "density", "area_fraction", "u_x", "T_x", "T_y", "T_rot" };
+
+/* The fields of one stripe from its sums over SAMPLES frames; NAN where
+ * the stripe held no disk. */
+static void
+fields_of (const profiles *p, const double *s, double samples, double *out)
+{
+  double n = s[S_COUNT];
+  out[F_DENSITY] = samples > 0 ? n / (samples * p->lx * p->width) : NAN;
+  out[F_AREA] = out[F_DENSITY] * M_PI * p->radius * p->radius;
+  if (n > 0)
+    {
+      double ux = s[S_VX] / n, uy = s[S_VY] / n, w = s[S_W] / n;
+      out[F_UX] = ux;
+      out[F_TX] = p->mass * (s[S_VX2] / n - ux * ux);
+      out[F_TY] = p->mass * (s[S_VY2] / n - uy * uy);
+      out[F_TROT] = p->inertia * (s[S_W2] / n - w * w);
+    }
+  else
+    out[F_UX] = out[F_TX] = out[F_TY] = out[F_TROT] = NAN;
+}
+
+int
+profiles_write (const profiles *p, hid_t group, couette_status *status)
+{
+  size_t ns = p->n_stripes, nb = p->layout.n_blocks;
+  double *y = malloc (ns * sizeof *y);
+  double *total = calloc (ns * F_N, sizeof *total);
+  double *err = malloc (ns * F_N * sizeof *err);
+  double *per_block = malloc (nb * F_N * sizeof *per_block);
+  double *column = malloc (ns * sizeof *column);
+  int rc = 0;
+
+  if (!y || !total || !err || !per_block || !column)
+    {
+      rc = couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
+      goto done;
+    }
+  double all_samples = 0.0;
+  for (size_t b = 0; b < nb; b++)
+    all_samples += p->meta[1 + b];
+  for (size_t i = 0; i < ns; i++)
+    {
+      double s[S_N] = { 0 };
+      y[i] = -p->ly / 2.0 + ((double) i + 0.5) * p->width;
+      for (size_t b = 0; b < nb; b++)
+        {
+          const double *sb = p->sums + (b * ns + i) * S_N;
+          for (int k = 0; k < S_N; k++)
+            s[k] += sb[k];
+          if (p->meta[1 + b] > 0)
+            fields_of (p, sb, p->meta[1 + b], per_block + b * F_N);
+          else
+            for (int k = 0; k < F_N; k++)
+              per_block[b * F_N + k] = NAN;
+        }
+      fields_of (p, s, all_samples, total + i * F_N);
+      for (int k = 0; k < F_N; k++)
+        err[i * F_N + k] = blocks_error (per_block + k, nb, F_N);
+    }
+
+  if ((rc = h5_write_vector (group, "y", y, ns, status)))
+    goto done;
+  int fields = p->meta[0] ? F_N : F_TROT;   /* no T_rot without spins */
+  for (int k = 0; k < fields && !rc; k++)
+    {
+      char name[32];
+      for (size_t i = 0; i < ns; i++)
+        column[i] = total[i * F_N + k];
+      rc = h5_write_vector (group, field_names[k], column, ns, status);
+      for (size_t i = 0; i < ns; i++)
+        column[i] = err[i * F_N + k];
+      snprintf (name, sizeof name, "%s_err", field_names[k]);
+      if (!rc)
+        rc = h5_write_vector (group, name, column, ns, status);
+    }
+  if (!rc)
+    rc = h5_write_attr_double (group, "stripe_width", p->width, status);
+  if (!rc)
+    rc = h5_write_attr_int (group, "blocks", (long long) nb, status);
+
+done:
+  free (y);
+  free (total);
+  free (err);
+  free (per_block);
+  free (column);
+  return rc;
+}
+
+int
+profiles_save (const profiles *p, hid_t group, couette_status *status)
+{
+  double frame[3] = { p->radius, p->mass, p->inertia };
+  int rc = checkpoint_put (group, "profiles_meta", p->meta, meta_len (p), status);
+  if (!rc)
+    rc = checkpoint_put (group, "profiles_sums", p->sums, sums_len (p), status);
+  if (!rc)
+    rc = checkpoint_put (group, "profiles_frame", frame, 3, status);
+  return rc;
+}
+
+int
+profiles_load (profiles *p, hid_t group, couette_status *status)
+{
+  double frame[3];
+  int rc = checkpoint_get (group, "profiles_meta", p->meta, meta_len (p), status);
+  if (!rc)
+    rc = checkpoint_get (group, "profiles_sums", p->sums, sums_len (p), status);
+  if (!rc)
+    rc = checkpoint_get (group, "profiles_frame", frame, 3, status);
+  if (!rc)
+    {
+      p->radius = frame[0];
+      p->mass = frame[1];
+      p->inertia = frame[2];
+    }
+  return rc;
+}
+
+void
+profiles_free (profiles *p)
+{
+  if (!p)
+    return;
+  free (p->meta);
+  free (p->sums);
+  free (p);
+}

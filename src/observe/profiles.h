@@ -1,0 +1,37 @@
+/* couette: profiles across the channel (Fig. 3 of the paper).
+ *
+ * The channel -Ly/2 < y < Ly/2 is cut into n = round(Ly / w) stripes of
+ * equal width Ly/n (w = observe.stripe_width; stripe 0 at the lower
+ * wall).  A disk belongs to the stripe holding its centre.  Over all
+ * samples, per stripe:
+ *   density        number density: disks / (samples Lx width)
+ *   area_fraction  density pi r^2
+ *   u_x            <v_x> over the disks in the stripe
+ *   T_x, T_y       m <(v_x - u_x)^2>, m <(v_y - u_y)^2>: the granular
+ *                  temperature per direction (energy units, k_B = 1)
+ *   T_rot          I <(omega - <omega>)^2> (only with spins)
+ * Each with a block-averaged standard error (blocks.h).  */
+#ifndef COUETTE_OBSERVE_PROFILES_H
+#define COUETTE_OBSERVE_PROFILES_H
+
+#include <stddef.h>
+#include <hdf5.h>
+#include "status.h"
+#include "observe/blocks.h"
+#include "observe/frame.h"
+
+typedef struct profiles profiles;
+
+profiles *profiles_alloc (double lx, double ly, double width,
+                          block_layout layout, couette_status *status);
+size_t profiles_stripes (const profiles *p);
+/* SAMPLE counts the samples of the whole measurement from 0. */
+void profiles_sample (profiles *p, const couette_frame *frame, size_t sample);
+/* The datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and their
+ * *_err into GROUP. */
+int profiles_write (const profiles *p, hid_t group, couette_status *status);
+int profiles_save (const profiles *p, hid_t group, couette_status *status);
+int profiles_load (profiles *p, hid_t group, couette_status *status);
+void profiles_free (profiles *p);
+
+#endif

@@ -1,0 +1,132 @@
+/* couette: snapshots (see snapshots.h). */
+#include <config.h>
+#include "observe/snapshots.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "observe/checkpoint.h"
+
+enum { F_X, F_Y, F_VX, F_VY, F_OMEGA, F_N };
+static const char *const field_names[F_N] = { "x", "y", "vx", "vy", "omega" };
+
+struct snapshots
+{
+  size_t count, n, taken;
+  double spins;     /* 1 when the frames carry spins */
+  double *t;        /* [count] */
+  double *data;     /* [snapshot][field][disk] */
+};
+
+snapshots *
+snapshots_alloc (size_t count, size_t n, couette_status *status)
+{
+  snapshots *s = calloc (1, sizeof *s);
+  if (s)
+    {
+      s->count = count;
+      s->n = n;
+      s->t = malloc ((count ? count : 1) * sizeof *s->t);
+      size_t len = count * F_N * n;
+      s->data = malloc ((len ? len : 1) * sizeof *s->data);
+    }
+  if (!s || !s->t || !s->data)
+    {
+      snapshots_free (s);
+      couette_fail (status, COUETTE_ENOMEM,
+                    "snapshots: no memory for %zu snapshots of %zu disks", count, n);
+      return NULL;
+    }
+  return s;
+}
+
+int
+snapshots_take (snapshots *s, const couette_frame *f, couette_status *status)
+{
+  if (s->taken >= s->count)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "snapshots: all %zu snapshots already taken", s->count);
+  if (f->n != s->n)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "snapshots: frame of %zu disks, expected %zu", f->n, s->n);
+  double *d = s->data + s->taken * F_N * s->n;
+  memcpy (d + F_X * s->n, f->x, s->n * sizeof *d);
+  memcpy (d + F_Y * s->n, f->y, s->n * sizeof *d);
+  memcpy (d + F_VX * s->n, f->vx, s->n * sizeof *d);
+  memcpy (d + F_VY * s->n, f->vy, s->n * sizeof *d);
+  if (f->omega)
+    memcpy (d + F_OMEGA * s->n, f->omega, s->n * sizeof *d);
+  else
+    memset (d + F_OMEGA * s->n, 0, s->n * sizeof *d);
+  s->spins = f->omega != NULL;
+  s->t[s->taken++] = f->t;
+  return 0;
+}
+
+size_t
+snapshots_taken (const snapshots *s)
+{
+  return s->taken;
+}
+
+int
+snapshots_write (const snapshots *s, h5out *out, couette_status *status)
+{
+  int rc = 0;
+  int fields = s->spins ? F_N : F_OMEGA;
+  for (size_t k = 0; k < s->taken && !rc; k++)
+    {
+      char path[32];
+      snprintf (path, sizeof path, "/snapshots/%06zu", k);
+      hid_t g = h5out_group (out, path, status);
+      if (g < 0)
+        return status ? status->code : COUETTE_EIO;
+      const double *d = s->data + k * F_N * s->n;
+      rc = h5_write_attr_double (g, "t", s->t[k], status);
+      for (int f = 0; f < fields && !rc; f++)
+        rc = h5_write_vector (g, field_names[f], d + f * s->n, s->n, status);
+      H5Gclose (g);
+    }
+  return rc;
+}
+
+int
+snapshots_save (const snapshots *s, hid_t group, couette_status *status)
+{
+  double meta[2] = { (double) s->taken, s->spins };
+  int rc = checkpoint_put (group, "snapshots_meta", meta, 2, status);
+  if (!rc)
+    rc = checkpoint_put (group, "snapshots_t", s->t, s->taken, status);
+  if (!rc)
+    rc = checkpoint_put (group, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+  return rc;
+}
+
+int
+snapshots_load (snapshots *s, hid_t group, couette_status *status)
+{
+  double meta[2];
+  int rc = checkpoint_get (group, "snapshots_meta", meta, 2, status);
+  if (rc)
+    return rc;
+  if (meta[0] > (double) s->count)
+    return couette_fail (status, COUETTE_EFORMAT,
+                         "checkpoint: %g snapshots, this scene allows %zu",
+                         meta[0], s->count);
+  s->taken = (size_t) meta[0];
+  s->spins = meta[1];
+  rc = checkpoint_get (group, "snapshots_t", s->t, s->taken, status);
+  if (!rc)
+    rc = checkpoint_get (group, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+  return rc;
+}
+
+void
+snapshots_free (snapshots *s)
+{
+  if (!s)
+    return;
+  free (s->t);
+  free (s->data);
+  free (s);
+}

@@ -1,0 +1,217 @@
+/* couette: time series of the whole system (see timeseries.h). */
+#include <config.h>
+#include "observe/timeseries.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "io/h5.h"
+#include "observe/blocks.h"
+#include "observe/checkpoint.h"
+
+enum { C_T, C_MEAN_Y, C_ASYM, C_DN, C_ETRANS, C_EROT, C_PIN, C_PDISS, C_N };
+static const char *const column_names[C_N] =
+  { "t", "mean_y", "asymmetry", "dn", "e_trans", "e_rot", "power_in",
+    "power_dissipated" };
+
+/* The tally values a power is a difference of. */
+enum { P_HAVE, P_T, P_WORK, P_DISS, P_N };
+
+struct timeseries
+{
+  double ly;
+  size_t expected;
+  size_t rows, capacity;
+  double *data;          /* [row][C_N] */
+  double prev[P_N];      /* the previous row's time and tally */
+};
+
+timeseries *
+timeseries_alloc (double ly, size_t expected_rows, couette_status *status)
+{
+  timeseries *ts = calloc (1, sizeof *ts);
+  if (!ts)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
+      return NULL;
+    }
+  ts->ly = ly;
+  ts->expected = expected_rows;
+  ts->capacity = expected_rows > 0 ? expected_rows : 1;
+  ts->data = malloc (ts->capacity * C_N * sizeof *ts->data);
+  if (!ts->data)
+    {
+      timeseries_free (ts);
+      couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
+      return NULL;
+    }
+  return ts;
+}
+
+static int
+grow (timeseries *ts, size_t rows, couette_status *status)
+{
+  if (rows <= ts->capacity)
+    return 0;
+  size_t cap = ts->capacity;
+  while (cap < rows)
+    cap *= 2;
+  double *d = realloc (ts->data, cap * C_N * sizeof *d);
+  if (!d)
+    return couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
+  ts->data = d;
+  ts->capacity = cap;
+  return 0;
+}
+
+int
+timeseries_sample (timeseries *ts, const couette_frame *f,
+                   const couette_tally *tally, couette_status *status)
+{
+  int rc = grow (ts, ts->rows + 1, status);
+  if (rc)
+    return rc;
+  double *row = ts->data + ts->rows * C_N;
+  double sum_y = 0.0, e_trans = 0.0, e_rot = 0.0;
+  long dn = 0;
+  for (size_t i = 0; i < f->n; i++)
+    {
+      sum_y += f->y[i];
+      dn += (f->y[i] > 0.0) - (f->y[i] < 0.0);
+      e_trans += f->vx[i] * f->vx[i] + f->vy[i] * f->vy[i];
+      if (f->omega)
+        e_rot += f->omega[i] * f->omega[i];
+    }
+  double work = tally->wall_work[TALLY_LOWER] + tally->wall_work[TALLY_UPPER];
+  row[C_T] = f->t;
+  row[C_MEAN_Y] = f->n ? sum_y / (double) f->n : NAN;
+  row[C_ASYM] = row[C_MEAN_Y] / (ts->ly / 2.0);
+  row[C_DN] = (double) dn;
+  row[C_ETRANS] = 0.5 * f->mass * e_trans;
+  row[C_EROT] = 0.5 * f->inertia * e_rot;
+  if (ts->prev[P_HAVE] && f->t > ts->prev[P_T])
+    {
+      double dt = f->t - ts->prev[P_T];
+      row[C_PIN] = (work - ts->prev[P_WORK]) / dt;
+      row[C_PDISS] = (tally->dissipated - ts->prev[P_DISS]) / dt;
+    }
+  else
+    row[C_PIN] = row[C_PDISS] = NAN;
+  ts->prev[P_HAVE] = 1.0;
+  ts->prev[P_T] = f->t;
+  ts->prev[P_WORK] = work;
+  ts->prev[P_DISS] = tally->dissipated;
+  ts->rows++;
+  return 0;
+}
+
+void
+timeseries_restart (timeseries *ts)
+{
+  ts->prev[P_HAVE] = 0.0;
+}
+
+size_t
+timeseries_rows (const timeseries *ts)
+{
+  return ts->rows;
+}
+
+int
+timeseries_write (const timeseries *ts, hid_t group, couette_status *status)
+{
+  double *column = malloc ((ts->rows ? ts->rows : 1) * sizeof *column);
+  int rc = 0;
+  if (!column)
+    return couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
+  for (int c = 0; c < C_N && !rc; c++)
+    {
+      for (size_t r = 0; r < ts->rows; r++)
+        column[r] = ts->data[r * C_N + c];
+      rc = h5_write_vector (group, column_names[c], column, ts->rows, status);
+    }
+  free (column);
+  return rc;
+}
+
+/* Mean of column C over the rows where it is finite, and its block error. */
+static void
+column_mean (const timeseries *ts, int c, double *mean, double *err)
+{
+  block_layout layout = blocks_layout (ts->expected > ts->rows ? ts->expected : ts->rows);
+  double sum[BLOCKS_COUNT] = { 0 }, count[BLOCKS_COUNT] = { 0 }, block[BLOCKS_COUNT];
+  double total = 0.0, n = 0.0;
+  for (size_t r = 0; r < ts->rows; r++)
+    {
+      double v = ts->data[r * C_N + c];
+      if (!isfinite (v))
+        continue;
+      size_t b = blocks_of (&layout, r);
+      sum[b] += v;
+      count[b] += 1.0;
+      total += v;
+      n += 1.0;
+    }
+  for (size_t b = 0; b < layout.n_blocks; b++)
+    block[b] = count[b] > 0 ? sum[b] / count[b] : NAN;
+  *mean = n > 0 ? total / n : NAN;
+  *err = blocks_error (block, layout.n_blocks, 1);
+}
+
+int
+timeseries_results (const timeseries *ts, hid_t results, couette_status *status)
+{
+  static const int wanted[] = { C_ASYM, C_PIN, C_PDISS, C_ETRANS };
+  int rc = 0;
+  for (size_t k = 0; k < sizeof wanted / sizeof *wanted && !rc; k++)
+    {
+      double mean, err;
+      char name[48];
+      column_mean (ts, wanted[k], &mean, &err);
+      rc = h5_write_scalar (results, column_names[wanted[k]], mean, status);
+      snprintf (name, sizeof name, "%s_err", column_names[wanted[k]]);
+      if (!rc)
+        rc = h5_write_scalar (results, name, err, status);
+    }
+  return rc;
+}
+
+int
+timeseries_save (const timeseries *ts, hid_t group, couette_status *status)
+{
+  int rc = checkpoint_put (group, "timeseries_rows", ts->data, ts->rows * C_N, status);
+  if (!rc)
+    rc = checkpoint_put (group, "timeseries_prev", ts->prev, P_N, status);
+  return rc;
+}
+
+int
+timeseries_load (timeseries *ts, hid_t group, couette_status *status)
+{
+  double *data;
+  size_t n;
+  int rc = checkpoint_get_alloc (group, "timeseries_rows", &data, &n, status);
+  if (rc)
+    return rc;
+  if (n % C_N || (rc = grow (ts, n / C_N, status)))
+    {
+      free (data);
+      return rc ? rc : couette_fail (status, COUETTE_EFORMAT,
+                                     "checkpoint: timeseries_rows has %zu values, "
+                                     "not a multiple of %d", n, C_N);
+    }
+  memcpy (ts->data, data, n * sizeof *data);
+  ts->rows = n / C_N;
+  free (data);
+  return checkpoint_get (group, "timeseries_prev", ts->prev, P_N, status);
+}
+
+void
+timeseries_free (timeseries *ts)
+{
+  if (!ts)
+    return;
+  free (ts->data);
+  free (ts);
+}

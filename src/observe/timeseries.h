@@ -1,0 +1,43 @@
+/* couette: time series of the whole system (Figs. 1, 2 of the paper).
+ *
+ * One row every observe.timeseries time units:
+ *   t                 simulated time
+ *   mean_y            <y> over the disks
+ *   asymmetry         A = <y> / (Ly/2): -1 all at the lower wall, +1 upper
+ *   dn                disks with y > 0 minus disks with y < 0
+ *   e_trans, e_rot    sum m v^2 / 2 and sum I omega^2 / 2
+ *   power_in          work of both walls on the gas since the previous row,
+ *                     per unit time (from the engine's tally)
+ *   power_dissipated  energy lost in collisions since the previous row, per
+ *                     unit time
+ * The powers are NaN on the first row of a measurement (no interval yet).
+ * Results: the means of asymmetry, power_in, power_dissipated and e_trans
+ * over the rows, each with a block-averaged standard error.  */
+#ifndef COUETTE_OBSERVE_TIMESERIES_H
+#define COUETTE_OBSERVE_TIMESERIES_H
+
+#include <stddef.h>
+#include <hdf5.h>
+#include "status.h"
+#include "observe/frame.h"
+
+typedef struct timeseries timeseries;
+
+timeseries *timeseries_alloc (double ly, size_t expected_rows,
+                              couette_status *status);
+int timeseries_sample (timeseries *ts, const couette_frame *frame,
+                       const couette_tally *tally, couette_status *status);
+/* The next row opens a new measurement (an ensemble member): no power
+ * is computed across the gap. */
+void timeseries_restart (timeseries *ts);
+size_t timeseries_rows (const timeseries *ts);
+/* Datasets t, mean_y, asymmetry, dn, e_trans, e_rot, power_in,
+ * power_dissipated into GROUP. */
+int timeseries_write (const timeseries *ts, hid_t group, couette_status *status);
+/* Scalar results as attributes of RESULTS. */
+int timeseries_results (const timeseries *ts, hid_t results, couette_status *status);
+int timeseries_save (const timeseries *ts, hid_t group, couette_status *status);
+int timeseries_load (timeseries *ts, hid_t group, couette_status *status);
+void timeseries_free (timeseries *ts);
+
+#endif

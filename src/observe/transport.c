@@ -1,0 +1,396 @@
+/* couette: MSD and VACF of the disks (see transport.h). */
+#include <config.h>
+#include "observe/transport.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_fit.h>
+#include "io/h5.h"
+#include "observe/checkpoint.h"
+#include "transport/corr.h"
+#include "transport/msd.h"
+
+/* Per disk and sample: unwrapped x, y, the velocity and the stripe. */
+enum { T_X, T_Y, T_VX, T_VY, T_STRIPE, T_N };
+
+/* Accumulated sums per lag. */
+enum { A_PAIRS, A_DX, A_DX2, A_DY2, A_CX, A_CY, A_N };
+/* Per stripe and lag. */
+enum { SA_PAIRS, SA_CX, SA_CY, SA_N };
+
+struct transport
+{
+  transport_config c;
+  size_t n_stripes;
+  double stripe_w;
+  size_t taken;        /* samples of the current member */
+  double members;      /* members folded in */
+  double *traj;        /* [sample][disk][T_N] */
+  double *acc;         /* [A_N][lag] */
+  double *stripe_acc;  /* [SA_N][stripe][lag] */
+  double *series, *out, *work; /* per-disk scratch, length samples */
+  /* per-stripe scratch */
+  double *s_count, *s_v0, *s_v, *s_pxx, *s_pyy;
+};
+
+transport *
+transport_alloc (const transport_config *c, couette_status *status)
+{
+  if (c->samples < 1 || c->lags < 1 || !(c->dt > 0.0))
+    {
+      couette_fail (status, COUETTE_EINVAL,
+                    "transport: %zu samples, %zu lags, sample interval %g: "
+                    "need >= 1, >= 1, > 0", c->samples, c->lags, c->dt);
+      return NULL;
+    }
+  transport *tr = calloc (1, sizeof *tr);
+  if (!tr)
+    goto nomem;
+  tr->c = *c;
+  if (tr->c.lags > tr->c.samples)
+    tr->c.lags = tr->c.samples;
+  if (c->vacf && c->stripe_width > 0.0)
+    {
+      long ns = lround (c->ly / c->stripe_width);
+      tr->n_stripes = ns < 1 ? 1 : (size_t) ns;
+      tr->stripe_w = c->ly / (double) tr->n_stripes;
+    }
+  size_t m = tr->c.samples, L = tr->c.lags, ns = tr->n_stripes;
+  tr->traj = malloc (m * c->n * T_N * sizeof *tr->traj);
+  tr->acc = calloc (A_N * L, sizeof *tr->acc);
+  tr->stripe_acc = calloc (SA_N * (ns ? ns : 1) * L, sizeof *tr->stripe_acc);
+  tr->series = malloc (m * sizeof *tr->series);
+  tr->out = malloc (m * sizeof *tr->out);
+  tr->work = malloc (m * sizeof *tr->work);
+  size_t nss = ns ? ns : 1;
+  tr->s_count = malloc (nss * sizeof (double));
+  tr->s_v0 = malloc (nss * sizeof (double));
+  tr->s_v = malloc (nss * sizeof (double));
+  tr->s_pxx = malloc (nss * sizeof (double));
+  tr->s_pyy = malloc (nss * sizeof (double));
+  if (!tr->traj || !tr->acc || !tr->stripe_acc || !tr->series || !tr->out
+      || !tr->work || !tr->s_count || !tr->s_v0 || !tr->s_v || !tr->s_pxx
+      || !tr->s_pyy)
+    goto nomem;
+  return tr;
+
+nomem:
+  transport_free (tr);
+  couette_fail (status, COUETTE_ENOMEM,
+                "transport: no memory for %zu samples of %zu disks",
+                c->samples, c->n);
+  return NULL;
+}
+
+int
+transport_sample (transport *tr, const couette_frame *f, couette_status *status)
+{
+  if (f->n != tr->c.n)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "transport: frame of %zu disks, expected %zu", f->n, tr->c.n);
+  if (tr->taken >= tr->c.samples)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "transport: more than the %zu samples of a member",
+                         tr->c.samples);
+  double *row = tr->traj + tr->taken * f->n * T_N;
+  for (size_t i = 0; i < f->n; i++)
+    {
+      double *d = row + i * T_N;
+      d[T_X] = f->x[i] + (f->image_x ? (double) f->image_x[i] * f->lx : 0.0);
+      d[T_Y] = f->y[i] + (f->image_y ? (double) f->image_y[i] * f->ly : 0.0);
+      d[T_VX] = f->vx[i];
+      d[T_VY] = f->vy[i];
+      double s = tr->n_stripes ? floor ((f->y[i] + f->ly / 2.0) / tr->stripe_w) : 0.0;
+      if (s < 0.0)
+        s = 0.0;
+      if (tr->n_stripes && s > (double) (tr->n_stripes - 1))
+        s = (double) (tr->n_stripes - 1);
+      d[T_STRIPE] = s;
+    }
+  tr->taken++;
+  return 0;
+}
+
+static double *
+acc (transport *tr, int k)
+{
+  return tr->acc + (size_t) k * tr->c.lags;
+}
+
+static double *
+stripe_acc (transport *tr, int k, size_t stripe)
+{
+  return tr->stripe_acc + ((size_t) k * tr->n_stripes + stripe) * tr->c.lags;
+}
+
+/* Gather field K of disk I over the member's samples into tr->series. */
+static void
+gather (transport *tr, size_t i, int k)
+{
+  for (size_t s = 0; s < tr->taken; s++)
+    tr->series[s] = tr->traj[(s * tr->c.n + i) * T_N + k];
+}
+
+/* The per-stripe VACF by direct sums over origins, lags and disks. */
+static void
+fold_stripes (transport *tr, size_t lags)
+{
+  size_t n = tr->c.n, ns = tr->n_stripes;
+  for (size_t k = 0; k < tr->taken; k++)
+    {
+      const double *origin = tr->traj + k * n * T_N;
+      memset (tr->s_count, 0, ns * sizeof *tr->s_count);
+      memset (tr->s_v0, 0, ns * sizeof *tr->s_v0);
+      for (size_t i = 0; i < n; i++)
+        {
+          size_t g = (size_t) origin[i * T_N + T_STRIPE];
+          tr->s_count[g] += 1.0;
+          tr->s_v0[g] += origin[i * T_N + T_VX];
+        }
+      for (size_t l = 0; l < lags && k + l < tr->taken; l++)
+        {
+          const double *now = tr->traj + (k + l) * n * T_N;
+          memset (tr->s_v, 0, ns * sizeof *tr->s_v);
+          memset (tr->s_pxx, 0, ns * sizeof *tr->s_pxx);
+          memset (tr->s_pyy, 0, ns * sizeof *tr->s_pyy);
+          for (size_t i = 0; i < n; i++)
+            {
+              size_t g = (size_t) origin[i * T_N + T_STRIPE];
+              tr->s_v[g] += now[i * T_N + T_VX];
+              tr->s_pxx[g] += now[i * T_N + T_VX] * origin[i * T_N + T_VX];
+              tr->s_pyy[g] += now[i * T_N + T_VY] * origin[i * T_N + T_VY];
+            }
+          /* sum_G (v(t) - vbar(t))(v(0) - vbar(0))
+           *   = sum_G v(t) v(0) - S(t) S(0) / n_G */
+          for (size_t g = 0; g < ns; g++)
+            if (tr->s_count[g] > 0)
+              {
+                stripe_acc (tr, SA_PAIRS, g)[l] += tr->s_count[g];
+                stripe_acc (tr, SA_CX, g)[l] += tr->s_pxx[g]
+                  - tr->s_v[g] * tr->s_v0[g] / tr->s_count[g];
+                stripe_acc (tr, SA_CY, g)[l] += tr->s_pyy[g];
+              }
+        }
+    }
+}
+
+int
+transport_restart (transport *tr, couette_status *status)
+{
+  size_t m = tr->taken, n = tr->c.n;
+  size_t lags = tr->c.lags < m ? tr->c.lags : m;
+  int rc = 0;
+  if (m == 0)
+    return 0;
+
+  msd_plan *mp = tr->c.msd ? msd_plan_alloc (m, status) : NULL;
+  corr_plan *cp = tr->c.vacf ? corr_plan_alloc (m, status) : NULL;
+  if ((tr->c.msd && !mp) || (tr->c.vacf && !cp))
+    {
+      rc = status ? status->code : COUETTE_ENOMEM;
+      goto done;
+    }
+
+  double mean_vx = 0.0;
+  for (size_t s = 0; s < m * n; s++)
+    mean_vx += tr->traj[s * T_N + T_VX];
+  mean_vx /= (double) (m * n);
+
+  for (size_t l = 0; l < lags; l++)
+    acc (tr, A_PAIRS)[l] += (double) n * (double) (m - l);
+  for (size_t i = 0; i < n; i++)
+    {
+      if (mp)
+        {
+          gather (tr, i, T_X);
+          msd_execute (mp, tr->series, tr->out);
+          msd_displacement (m, tr->series, tr->work);
+          for (size_t l = 0; l < lags; l++)
+            {
+              acc (tr, A_DX2)[l] += tr->out[l] * (double) (m - l);
+              acc (tr, A_DX)[l] += tr->work[l] * (double) (m - l);
+            }
+          gather (tr, i, T_Y);
+          msd_execute (mp, tr->series, tr->out);
+          for (size_t l = 0; l < lags; l++)
+            acc (tr, A_DY2)[l] += tr->out[l] * (double) (m - l);
+        }
+      if (cp)
+        {
+          gather (tr, i, T_VX);
+          for (size_t s = 0; s < m; s++)
+            tr->series[s] -= mean_vx;
+          corr_execute_sum (cp, tr->series, tr->out);
+          for (size_t l = 0; l < lags; l++)
+            acc (tr, A_CX)[l] += tr->out[l];
+          gather (tr, i, T_VY);
+          corr_execute_sum (cp, tr->series, tr->out);
+          for (size_t l = 0; l < lags; l++)
+            acc (tr, A_CY)[l] += tr->out[l];
+        }
+    }
+  if (tr->n_stripes)
+    fold_stripes (tr, lags);
+  tr->members += 1.0;
+  tr->taken = 0;
+
+done:
+  msd_plan_free (mp);
+  corr_plan_free (cp);
+  return rc;
+}
+
+int
+transport_write (transport *tr, hid_t group, couette_status *status)
+{
+  size_t L = tr->c.lags, ns = tr->n_stripes;
+  int rc = transport_restart (tr, status);
+  if (rc)
+    return rc;
+  /* lags no member reached (members shorter than corr_time) are left out */
+  size_t lags = 0;
+  while (lags < L && acc (tr, A_PAIRS)[lags] > 0)
+    lags++;
+
+  double *t = malloc ((L ? L : 1) * sizeof *t);
+  double *v = malloc ((L ? L : 1) * sizeof *v);
+  double *w = malloc ((L ? L : 1) * sizeof *w);
+  double *m = malloc ((ns ? ns : 1) * L * sizeof *m);
+  if (!t || !v || !w || !m)
+    {
+      rc = couette_fail (status, COUETTE_ENOMEM, "transport: out of memory");
+      goto done;
+    }
+  const double *pairs = acc (tr, A_PAIRS);
+  for (size_t l = 0; l < lags; l++)
+    t[l] = (double) l * tr->c.dt;
+  rc = h5_write_vector (group, "t", t, lags, status);
+  if (!rc)
+    rc = h5_write_vector (group, "pairs", pairs, lags, status);
+  if (!rc)
+    rc = h5_write_attr_double (group, "members", tr->members, status);
+
+  if (!rc && tr->c.msd)
+    {
+      double c0 = 0.0, drift = 0.0, c00, c01, c11 = NAN, sumsq;
+      for (size_t l = 0; l < lags; l++)
+        v[l] = acc (tr, A_DX)[l] / pairs[l];
+      if (lags >= 3)
+        gsl_fit_linear (t, 1, v, 1, lags, &c0, &drift, &c00, &c01, &c11, &sumsq);
+      rc = h5_write_vector (group, "mean_dx", v, lags, status);
+      for (size_t l = 0; l < lags; l++)
+        w[l] = acc (tr, A_DX2)[l] / pairs[l] - 2.0 * drift * t[l] * v[l]
+               + drift * drift * t[l] * t[l];
+      if (!rc)
+        rc = h5_write_vector (group, "msd_x", w, lags, status);
+      for (size_t l = 0; l < lags; l++)
+        w[l] = acc (tr, A_DY2)[l] / pairs[l];
+      if (!rc)
+        rc = h5_write_vector (group, "msd_y", w, lags, status);
+      if (!rc)
+        rc = h5_write_attr_double (group, "v_drift", drift, status);
+      if (!rc)
+        rc = h5_write_attr_double (group, "v_drift_err", sqrt (c11), status);
+    }
+  if (!rc && tr->c.vacf)
+    {
+      for (size_t l = 0; l < lags; l++)
+        v[l] = acc (tr, A_CX)[l] / pairs[l];
+      rc = h5_write_vector (group, "vacf_x", v, lags, status);
+      for (size_t l = 0; l < lags; l++)
+        v[l] = acc (tr, A_CY)[l] / pairs[l];
+      if (!rc)
+        rc = h5_write_vector (group, "vacf_y", v, lags, status);
+    }
+  if (!rc && ns)
+    {
+      static const struct { int k; const char *name; } out[] = {
+        { SA_CX, "vacf_x_stripe" }, { SA_CY, "vacf_y_stripe" },
+        { SA_PAIRS, "stripe_pairs" } };
+      for (size_t o = 0; o < 3 && !rc; o++)
+        {
+          for (size_t g = 0; g < ns; g++)
+            for (size_t l = 0; l < lags; l++)
+              {
+                double p = stripe_acc (tr, SA_PAIRS, g)[l];
+                double s = stripe_acc (tr, out[o].k, g)[l];
+                m[g * lags + l] = out[o].k == SA_PAIRS ? s : (p > 0 ? s / p : NAN);
+              }
+          rc = h5_write_matrix (group, out[o].name, m, ns, lags, status);
+        }
+      if (!rc)
+        {
+          for (size_t g = 0; g < ns; g++)
+            m[g] = -tr->c.ly / 2.0 + ((double) g + 0.5) * tr->stripe_w;
+          rc = h5_write_vector (group, "stripe_y", m, ns, status);
+        }
+    }
+
+done:
+  free (t);
+  free (v);
+  free (w);
+  free (m);
+  return rc;
+}
+
+int
+transport_save (const transport *tr, hid_t group, couette_status *status)
+{
+  double meta[2] = { (double) tr->taken, tr->members };
+  size_t ns = tr->n_stripes ? tr->n_stripes : 1;
+  int rc = checkpoint_put (group, "transport_meta", meta, 2, status);
+  if (!rc)
+    rc = checkpoint_put (group, "transport_traj", tr->traj,
+                         tr->taken * tr->c.n * T_N, status);
+  if (!rc)
+    rc = checkpoint_put (group, "transport_acc", tr->acc, A_N * tr->c.lags, status);
+  if (!rc)
+    rc = checkpoint_put (group, "transport_stripe_acc", tr->stripe_acc,
+                         SA_N * ns * tr->c.lags, status);
+  return rc;
+}
+
+int
+transport_load (transport *tr, hid_t group, couette_status *status)
+{
+  double meta[2];
+  size_t ns = tr->n_stripes ? tr->n_stripes : 1;
+  int rc = checkpoint_get (group, "transport_meta", meta, 2, status);
+  if (rc)
+    return rc;
+  if (meta[0] > (double) tr->c.samples)
+    return couette_fail (status, COUETTE_EFORMAT,
+                         "checkpoint: %g transport samples, a member has %zu",
+                         meta[0], tr->c.samples);
+  tr->taken = (size_t) meta[0];
+  tr->members = meta[1];
+  rc = checkpoint_get (group, "transport_traj", tr->traj,
+                       tr->taken * tr->c.n * T_N, status);
+  if (!rc)
+    rc = checkpoint_get (group, "transport_acc", tr->acc, A_N * tr->c.lags, status);
+  if (!rc)
+    rc = checkpoint_get (group, "transport_stripe_acc", tr->stripe_acc,
+                         SA_N * ns * tr->c.lags, status);
+  return rc;
+}
+
+void
+transport_free (transport *tr)
+{
+  if (!tr)
+    return;
+  free (tr->traj);
+  free (tr->acc);
+  free (tr->stripe_acc);
+  free (tr->series);
+  free (tr->out);
+  free (tr->work);
+  free (tr->s_count);
+  free (tr->s_v0);
+  free (tr->s_v);
+  free (tr->s_pxx);
+  free (tr->s_pyy);
+  free (tr);
+}

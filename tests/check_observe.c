@@ -1,0 +1,607 @@
+/* couette: the observables (src/observe/) on synthetic frames whose
+ * answers are known: block errors of white and correlated noise, profiles
+ * of a uniform gas with a linear velocity profile, the time series,
+ * pressure and wall tallies of prescribed frames and tallies, MSD and
+ * VACF of ballistic disks and the per-stripe VACF against its definition,
+ * and a checkpointed run that must resume to the same bits.
+ * Random numbers: gsl_rng_mt19937 with fixed seeds.  */
+#include <config.h>
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include "io/h5.h"
+#include "observe/blocks.h"
+#include "observe/observe.h"
+#include "observe/profiles.h"
+#include "observe/transport.h"
+#include "scene.h"
+#include "status.h"
+
+/* A frame that owns its arrays. */
+typedef struct
+{
+  couette_frame f;
+  double *x, *y, *vx, *vy, *omega;
+  int32_t *image_x;
+} test_frame;
+
+static test_frame *
+frame_new (size_t n, double lx, double ly)
+{
+  test_frame *t = calloc (1, sizeof *t);
+  t->x = calloc (n, sizeof (double));
+  t->y = calloc (n, sizeof (double));
+  t->vx = calloc (n, sizeof (double));
+  t->vy = calloc (n, sizeof (double));
+  t->omega = calloc (n, sizeof (double));
+  t->image_x = calloc (n, sizeof (int32_t));
+  t->f = (couette_frame) { .n = n, .lx = lx, .ly = ly, .x = t->x, .y = t->y,
+                           .vx = t->vx, .vy = t->vy, .omega = t->omega,
+                           .image_x = t->image_x, .mass = 1.0,
+                           .inertia = 0.4, .radius = 1.0 };
+  return t;
+}
+
+static void
+frame_free (test_frame *t)
+{
+  free (t->x); free (t->y); free (t->vx); free (t->vy); free (t->omega);
+  free (t->image_x); free (t);
+}
+
+static gsl_rng *
+seeded (unsigned long seed)
+{
+  gsl_rng *r = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (r, seed);
+  return r;
+}
+
+/* --- blocks ----------------------------------------------------------- */
+
+/* Mean and block error of a series fed through the block layout. */
+static void
+block_estimate (const double *x, size_t n, double *mean, double *err)
+{
+  block_layout l = blocks_layout (n);
+  double sum[BLOCKS_COUNT] = { 0 }, cnt[BLOCKS_COUNT] = { 0 }, total = 0.0;
+  for (size_t i = 0; i < n; i++)
+    {
+      size_t b = blocks_of (&l, i);
+      sum[b] += x[i];
+      cnt[b] += 1.0;
+      total += x[i];
+    }
+  for (size_t b = 0; b < l.n_blocks; b++)
+    sum[b] /= cnt[b];
+  *mean = total / (double) n;
+  *err = blocks_error (sum, l.n_blocks, 1);
+}
+
+/* 32 blocks estimate an error to 1/sqrt(2 * 31) = 13 %; the bounds allow
+ * 3 of those (40 %). */
+START_TEST (block_error_of_white_noise)
+{
+  size_t n = 32000;
+  double *x = malloc (n * sizeof *x), mean, err, sigma = 2.5;
+  gsl_rng *r = seeded (21);
+  for (size_t i = 0; i < n; i++)
+    x[i] = 1.0 + gsl_ran_gaussian (r, sigma);
+  block_estimate (x, n, &mean, &err);
+  double want = sigma / sqrt ((double) n);
+  ck_assert_msg (fabs (err / want - 1.0) < 0.4, "err %g, sigma/sqrt(n) %g", err, want);
+  ck_assert (fabs (mean - 1.0) < 4.0 * want);
+  free (x);
+  gsl_rng_free (r);
+}
+END_TEST
+
+/* AR(1) noise x_i = phi x_{i-1} + e_i: the error of the mean is
+ * sqrt((1 + phi)/(1 - phi)) = 4.4 times sigma_x/sqrt(n) for phi = 0.9.
+ * Blocks of 1000 samples >> the correlation length 10 recover it (40 %),
+ * where the naive estimate would be 4.4 times too small. */
+START_TEST (block_error_of_correlated_noise)
+{
+  size_t n = 32000;
+  double phi = 0.9, sigma_e = 1.0, *x = malloc (n * sizeof *x), mean, err;
+  gsl_rng *r = seeded (22);
+  x[0] = 0.0;
+  for (size_t i = 1; i < n; i++)
+    x[i] = phi * x[i - 1] + gsl_ran_gaussian (r, sigma_e);
+  block_estimate (x, n, &mean, &err);
+  double sigma_x = sigma_e / sqrt (1.0 - phi * phi);
+  double want = sigma_x / sqrt ((double) n) * sqrt ((1.0 + phi) / (1.0 - phi));
+  ck_assert_msg (fabs (err / want - 1.0) < 0.4, "err %g, want %g", err, want);
+  free (x);
+  gsl_rng_free (r);
+}
+END_TEST
+
+START_TEST (block_error_needs_two_blocks)
+{
+  double one = 3.0, two[2] = { NAN, 1.0 };
+  ck_assert (isnan (blocks_error (&one, 1, 1)));
+  ck_assert (isnan (blocks_error (two, 2, 1)));
+  block_layout l = blocks_layout (10);
+  ck_assert_uint_eq (l.n_blocks, 10);
+  ck_assert_uint_eq (blocks_of (&l, 25), 9);
+}
+END_TEST
+
+/* --- profiles --------------------------------------------------------- */
+
+/* A uniform gas, N disks in Lx x Ly, v_x = gamma y + Gaussian(T/m),
+ * v_y Gaussian(T/m), omega Gaussian(T/I); every sample independent.
+ * Per stripe of width w the expectations are: density N/(Lx Ly),
+ * u_x = gamma y_c, T_x = T + m gamma^2 w^2 / 12 (the shear across the
+ * stripe), T_y = T, T_rot = T.  The pulls (estimate - expectation)/error
+ * over all stripes and fields must have an rms near 1 (60 pulls: the rms
+ * is uncertain by ~ 0.1; the bound 0.6 .. 1.4 is 4 of those), and none
+ * may exceed 4.5. */
+START_TEST (profiles_of_a_sheared_uniform_gas)
+{
+  size_t n = 2000, samples = 320;
+  double lx = 40, ly = 40, width = 4, gamma = 0.25, T = 2.0;
+  test_frame *t = frame_new (n, lx, ly);
+  gsl_rng *r = seeded (31);
+  couette_status st;
+  profiles *p = profiles_alloc (lx, ly, width, blocks_layout (samples), &st);
+  ck_assert_ptr_nonnull (p);
+  ck_assert_uint_eq (profiles_stripes (p), 10);
+  for (size_t s = 0; s < samples; s++)
+    {
+      for (size_t i = 0; i < n; i++)
+        {
+          t->x[i] = gsl_rng_uniform (r) * lx;
+          t->y[i] = (gsl_rng_uniform (r) - 0.5) * ly;
+          t->vx[i] = gamma * t->y[i] + gsl_ran_gaussian (r, sqrt (T / t->f.mass));
+          t->vy[i] = gsl_ran_gaussian (r, sqrt (T / t->f.mass));
+          t->omega[i] = gsl_ran_gaussian (r, sqrt (T / t->f.inertia));
+        }
+      profiles_sample (p, &t->f, s);
+    }
+
+  char path[] = "/tmp/check_observe.XXXXXX";
+  int fd = mkstemp (path);
+  close (fd);
+  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert_int_eq (profiles_write (p, file, &st), 0);
+  const char *fields[] = { "density", "u_x", "T_x", "T_y", "T_rot" };
+  double *y, *v, *e, sum2 = 0.0, worst = 0.0;
+  size_t rows, cols, pulls = 0;
+  ck_assert_int_eq (h5_read_dataset (file, "y", &y, &rows, &cols, &st), 0);
+  ck_assert_uint_eq (rows, 10);
+  for (int k = 0; k < 5; k++)
+    {
+      char name[32];
+      snprintf (name, sizeof name, "%s_err", fields[k]);
+      ck_assert_int_eq (h5_read_dataset (file, fields[k], &v, &rows, &cols, &st), 0);
+      ck_assert_int_eq (h5_read_dataset (file, name, &e, &rows, &cols, &st), 0);
+      for (size_t i = 0; i < rows; i++)
+        {
+          double want[] = { n / (lx * ly), gamma * y[i],
+                            T + t->f.mass * gamma * gamma * width * width / 12.0,
+                            T, T };
+          double pull = (v[i] - want[k]) / e[i];
+          sum2 += pull * pull;
+          pulls++;
+          worst = fmax (worst, fabs (pull));
+        }
+      free (v);
+      free (e);
+    }
+  double rms = sqrt (sum2 / (double) pulls);
+  ck_assert_msg (rms > 0.6 && rms < 1.4, "rms pull %g", rms);
+  ck_assert_msg (worst < 4.5, "worst pull %g", worst);
+  free (y);
+  H5Fclose (file);
+  unlink (path);
+  profiles_free (p);
+  frame_free (t);
+  gsl_rng_free (r);
+}
+END_TEST
+
+/* Smooth disks (omega NULL) get no T_rot. */
+START_TEST (profiles_without_spins_omit_T_rot)
+{
+  test_frame *t = frame_new (4, 10, 10);
+  t->f.omega = NULL;
+  for (int i = 0; i < 4; i++)
+    t->y[i] = -4.0 + 2.5 * i;
+  profiles *p = profiles_alloc (10, 10, 5, blocks_layout (2), NULL);
+  profiles_sample (p, &t->f, 0);
+  profiles_sample (p, &t->f, 1);
+  char path[] = "/tmp/check_observe.XXXXXX";
+  close (mkstemp (path));
+  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert_int_eq (profiles_write (p, file, NULL), 0);
+  ck_assert (h5_has (file, "/T_y"));
+  ck_assert (!h5_has (file, "/T_rot"));
+  H5Fclose (file);
+  unlink (path);
+  profiles_free (p);
+  frame_free (t);
+}
+END_TEST
+
+/* --- transport -------------------------------------------------------- */
+
+/* Ballistic disks x_i(t) = x0_i + (V + a_i) t, wrapped into the box with
+ * image counts, y fixed: after the drift fit r_x^2 = var(a) t^2 exactly,
+ * c_x = var(a) at every lag (the velocities never change), r_y^2 = 0.
+ * All to round-off: the FFT and the drift algebra are exact identities. */
+START_TEST (transport_of_ballistic_disks)
+{
+  size_t n = 50, m = 200;
+  double lx = 20, ly = 20, dt = 0.5, V = 3.0;
+  test_frame *t = frame_new (n, lx, ly);
+  double *x0 = malloc (n * sizeof *x0), *a = malloc (n * sizeof *a);
+  gsl_rng *r = seeded (41);
+  double abar = 0.0, var = 0.0;
+  for (size_t i = 0; i < n; i++)
+    {
+      x0[i] = gsl_rng_uniform (r) * lx;
+      a[i] = gsl_ran_gaussian (r, 0.7);
+      t->y[i] = (gsl_rng_uniform (r) - 0.5) * ly;
+      abar += a[i] / (double) n;
+    }
+  for (size_t i = 0; i < n; i++)
+    var += (a[i] - abar) * (a[i] - abar) / (double) n;
+  transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = dt, .samples = m,
+                         .lags = 41, .msd = 1, .vacf = 1, .stripe_width = 0 };
+  couette_status st;
+  transport *tr = transport_alloc (&c, &st);
+  ck_assert_ptr_nonnull (tr);
+  for (size_t s = 0; s < m; s++)
+    {
+      t->f.t = dt * (double) s;
+      for (size_t i = 0; i < n; i++)
+        {
+          double x = x0[i] + (V + a[i]) * t->f.t;
+          double img = floor (x / lx);
+          t->x[i] = x - img * lx;
+          t->image_x[i] = (int32_t) img;
+          t->vx[i] = V + a[i];
+        }
+      ck_assert_int_eq (transport_sample (tr, &t->f, &st), 0);
+    }
+  char path[] = "/tmp/check_observe.XXXXXX";
+  close (mkstemp (path));
+  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert_int_eq (transport_write (tr, file, &st), 0);
+  double *time, *msdx, *msdy, *cx, drift;
+  size_t rows, cols;
+  ck_assert_int_eq (h5_read_dataset (file, "t", &time, &rows, &cols, &st), 0);
+  ck_assert_uint_eq (rows, 41);
+  ck_assert_int_eq (h5_read_dataset (file, "msd_x", &msdx, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (file, "msd_y", &msdy, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (file, "vacf_x", &cx, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_attr_double (file, "/", "v_drift", &drift, &st), 0);
+  ck_assert_double_eq_tol (drift, V + abar, 1e-10);
+  for (size_t l = 0; l < rows; l++)
+    {
+      double want = var * time[l] * time[l];
+      /* positions up to ~ 100: round-off of the detrended FFT ~ 1e-12 */
+      ck_assert_double_eq_tol (msdx[l], want, 1e-9 * (1.0 + want));
+      ck_assert_double_eq_tol (msdy[l], 0.0, 1e-9);
+      ck_assert_double_eq_tol (cx[l], var, 1e-12 * (1.0 + var));
+    }
+  free (time); free (msdx); free (msdy); free (cx);
+  H5Fclose (file);
+  unlink (path);
+  transport_free (tr);
+  frame_free (t);
+  free (x0); free (a);
+  gsl_rng_free (r);
+}
+END_TEST
+
+/* Per-stripe VACF against its definition, computed here origin by origin:
+ * random positions and velocities each sample, so the groups change with
+ * the origin.  Equal to round-off (1e-12 relative). */
+START_TEST (transport_stripes_match_definition)
+{
+  size_t n = 30, m = 40, lags = 8, ns = 4;
+  double lx = 10, ly = 8;
+  gsl_rng *r = seeded (42);
+  double *Y = malloc (m * n * sizeof *Y), *VX = malloc (m * n * sizeof *VX),
+         *VY = malloc (m * n * sizeof *VY);
+  test_frame *t = frame_new (n, lx, ly);
+  transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = 1.0, .samples = m,
+                         .lags = lags, .msd = 0, .vacf = 1, .stripe_width = 2.0 };
+  transport *tr = transport_alloc (&c, NULL);
+  for (size_t s = 0; s < m; s++)
+    {
+      for (size_t i = 0; i < n; i++)
+        {
+          t->y[i] = Y[s * n + i] = (gsl_rng_uniform (r) - 0.5) * ly;
+          t->vx[i] = VX[s * n + i] = 1.0 + gsl_ran_gaussian (r, 1.0);
+          t->vy[i] = VY[s * n + i] = gsl_ran_gaussian (r, 1.0);
+        }
+      transport_sample (tr, &t->f, NULL);
+    }
+  char path[] = "/tmp/check_observe.XXXXXX";
+  close (mkstemp (path));
+  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert_int_eq (transport_write (tr, file, NULL), 0);
+  double *cx, *cy;
+  size_t rows, cols;
+  ck_assert_int_eq (h5_read_dataset (file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_dataset (file, "vacf_y_stripe", &cy, &rows, &cols, NULL), 0);
+  ck_assert_uint_eq (rows, ns);
+  ck_assert_uint_eq (cols, lags);
+  for (size_t g = 0; g < ns; g++)
+    for (size_t l = 0; l < lags; l++)
+      {
+        double sx = 0.0, sy = 0.0, pairs = 0.0;
+        for (size_t k = 0; k + l < m; k++)
+          {
+            double n_g = 0, v0 = 0, vt = 0;
+            for (size_t i = 0; i < n; i++)
+              if ((size_t) floor ((Y[k * n + i] + ly / 2) / 2.0) == g)
+                {
+                  n_g++;
+                  v0 += VX[k * n + i];
+                  vt += VX[(k + l) * n + i];
+                }
+            if (n_g == 0)
+              continue;
+            v0 /= n_g;
+            vt /= n_g;
+            for (size_t i = 0; i < n; i++)
+              if ((size_t) floor ((Y[k * n + i] + ly / 2) / 2.0) == g)
+                {
+                  sx += (VX[(k + l) * n + i] - vt) * (VX[k * n + i] - v0);
+                  sy += VY[(k + l) * n + i] * VY[k * n + i];
+                }
+            pairs += n_g;
+          }
+        ck_assert_double_eq_tol (cx[g * lags + l], sx / pairs, 1e-12);
+        ck_assert_double_eq_tol (cy[g * lags + l], sy / pairs, 1e-12);
+      }
+  free (cx); free (cy);
+  H5Fclose (file);
+  unlink (path);
+  transport_free (tr);
+  frame_free (t);
+  free (Y); free (VX); free (VY);
+  gsl_rng_free (r);
+}
+END_TEST
+
+/* --- the whole observer set, through observe.h ------------------------ */
+
+static couette_scene *
+test_scene (void)
+{
+  couette_status st;
+  couette_scene *s = scene_default (&st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  s->n = 40;
+  s->lx = 20;
+  s->ly = 20;
+  s->profiles = 1;
+  s->stripe_width_obs = 5;
+  s->sample_every = 0.5;
+  s->snapshots = 4;
+  s->timeseries = 1.0;
+  s->pressure = 1;
+  s->wall_sequences = 1;
+  s->msd = 1;
+  s->vacf = 1;
+  s->corr_time = 5.0;
+  s->transport_stripe = 5.0;
+  s->ensemble = 1;
+  return s;
+}
+
+/* Frames and tallies of a made-up run: every disk at y = +Ly/4 (so the
+ * asymmetry is 1/2), velocities from the rng, the walls doing work at
+ * rate 3, collisions dissipating at rate 2, a virial growing at rate
+ * 5 per unit time in xx and yy and 40 collisions per unit time. */
+static void
+fake_state (test_frame *t, couette_tally *tally, gsl_rng *r, double time)
+{
+  t->f.t = time;
+  for (size_t i = 0; i < t->f.n; i++)
+    {
+      t->x[i] = fmod (0.37 * i + time, t->f.lx);
+      t->y[i] = t->f.ly / 4.0;
+      t->vx[i] = gsl_ran_gaussian (r, 1.0);
+      t->vy[i] = gsl_ran_gaussian (r, 1.0);
+      t->omega[i] = gsl_ran_gaussian (r, 1.0);
+    }
+  memset (tally, 0, sizeof *tally);
+  tally->collisions = (uint64_t) llround (40.0 * time);
+  tally->wall_collisions[0] = (uint64_t) llround (7.0 * time);
+  tally->wall_sequences[1] = (uint64_t) llround (2.0 * time);
+  tally->wall_work[0] = tally->wall_work[1] = 1.5 * time;
+  tally->dissipated = 2.0 * time;
+  tally->virial[0] = tally->virial[3] = 5.0 * time;
+}
+
+/* Run the observers from T0 over T_MEASURE; with SPLIT > 0 save them at
+ * time T0 + SPLIT, load them into a fresh set and go on. */
+static void
+run_observers (const couette_scene *s, double t0, double t_measure, double split,
+               const char *target)
+{
+  couette_status st;
+  couette_observers *obs = observe_alloc (s, t_measure, &st);
+  ck_assert_msg (obs != NULL, "%s", st.msg);
+  test_frame *t = frame_new (s->n, s->lx, s->ly);
+  couette_tally tally;
+  gsl_rng *r = seeded (51);
+  int split_done = split <= 0;
+  ck_assert (isinf (observe_next_time (obs)) && observe_next_time (obs) < 0);
+  double time = t0;
+  while (isfinite (time))
+    {
+      if (!split_done && time > t0 + split)
+        {
+          char ck[] = "/tmp/check_observe_ck.XXXXXX";
+          close (mkstemp (ck));
+          hid_t f = H5Fcreate (ck, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+          ck_assert_int_eq (observe_save (obs, f, &st), 0);
+          H5Fclose (f);
+          observe_free (obs);
+          obs = observe_alloc (s, t_measure, &st);
+          f = H5Fopen (ck, H5F_ACC_RDONLY, H5P_DEFAULT);
+          ck_assert_msg (observe_load (obs, f, &st) == 0, "%s", st.msg);
+          H5Fclose (f);
+          unlink (ck);
+          split_done = 1;
+        }
+      fake_state (t, &tally, r, time);
+      ck_assert_msg (observe_sample (obs, &t->f, &tally, &st) == 0, "%s", st.msg);
+      double next = observe_next_time (obs);
+      ck_assert (next > time);
+      time = next;
+    }
+  char *argv[] = { "check_observe", NULL };
+  h5_provenance prov = { 1, argv, 1, NULL, NULL };
+  h5out *out = h5out_create (target, &prov, &st);
+  ck_assert_ptr_nonnull (out);
+  ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
+  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  observe_free (obs);
+  frame_free (t);
+  gsl_rng_free (r);
+}
+
+static double
+result (hid_t file, const char *name)
+{
+  double v = NAN;
+  couette_status st;
+  ck_assert_msg (h5_read_attr_double (file, "/results", name, &v, &st) == 0,
+                 "%s", st.msg);
+  return v;
+}
+
+START_TEST (observers_write_what_they_measured)
+{
+  couette_scene *s = test_scene ();
+  char path[] = "/tmp/check_observe_run.XXXXXX";
+  close (mkstemp (path));
+  run_observers (s, 100.0, 20.0, 0, path);
+  couette_status st;
+  hid_t f = h5in_open (path, &st);
+  ck_assert_msg (f >= 0, "%s", st.msg);
+  /* exact values: every disk sits at y = Ly/4 */
+  ck_assert_double_eq_tol (result (f, "asymmetry"), 0.5, 1e-15);
+  ck_assert_double_eq_tol (result (f, "asymmetry_err"), 0.0, 1e-15);
+  /* tally rates, differenced over equal intervals: exact to round-off */
+  ck_assert_double_eq_tol (result (f, "power_in"), 3.0, 1e-12);
+  ck_assert_double_eq_tol (result (f, "power_dissipated"), 2.0, 1e-12);
+  ck_assert_double_eq_tol (result (f, "collision_rate"), 2.0 * 40.0 / 40.0, 1e-12);
+  /* pressure: the kinetic part (P_xx + P_yy)/2 = N T / A by the
+   * definitions of both (the same sums, so to round-off), plus the
+   * collisional part (5 + 5)/2 / A; temperature ~ 1 */
+  double area = scene_free_area (s), p = result (f, "pressure");
+  double T = result (f, "temperature");
+  ck_assert_double_eq_tol (p, (40.0 * T + 5.0) / area, 1e-12 * p);
+  ck_assert (fabs (T - 1.0) < 0.1);   /* 41 samples x 40 disks x 2: +-2.5 % */
+  double rows = 0, *col;
+  size_t n, c;
+  ck_assert_int_eq (h5_read_dataset (f, "/timeseries/t", &col, &n, &c, &st), 0);
+  rows = n;
+  ck_assert_double_eq (col[0], 100.0);
+  ck_assert_double_eq (col[n - 1], 120.0);
+  free (col);
+  ck_assert_double_eq (rows, 21);
+  ck_assert (h5_has (f, "/snapshots/000003/x"));
+  ck_assert (!h5_has (f, "/snapshots/000004"));
+  double snap_t;
+  ck_assert_int_eq (h5_read_attr_double (f, "/snapshots/000002", "t", &snap_t, &st), 0);
+  ck_assert_double_eq_tol (snap_t, 110.0, 1e-12);
+  ck_assert_int_eq (h5_read_dataset (f, "/walls/sequences", &col, &n, &c, &st), 0);
+  ck_assert_double_eq (col[0], 0.0);
+  ck_assert_double_eq (col[1], 40.0);   /* 2 per unit time over 20 */
+  free (col);
+  ck_assert (h5_has (f, "/profiles/T_rot"));
+  ck_assert (h5_has (f, "/transport/vacf_x_stripe"));
+  ck_assert_int_eq (h5_read_dataset (f, "/transport/t", &col, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 11);            /* corr_time 5 / 0.5 + 1 lags */
+  free (col);
+  h5in_close (f);
+  unlink (path);
+  scene_free (s);
+}
+END_TEST
+
+/* Every dataset and result of a run saved and loaded half way equals the
+ * uninterrupted run's, bit for bit. */
+START_TEST (observers_resume_exactly)
+{
+  couette_scene *s = test_scene ();
+  char a[] = "/tmp/check_observe_a.XXXXXX", b[] = "/tmp/check_observe_b.XXXXXX";
+  close (mkstemp (a));
+  close (mkstemp (b));
+  run_observers (s, 3.0, 20.0, 0, a);
+  run_observers (s, 3.0, 20.0, 9.7, b);
+  couette_status st;
+  hid_t fa = h5in_open (a, &st), fb = h5in_open (b, &st);
+  const char *sets[] = { "/profiles/u_x", "/profiles/T_x_err", "/profiles/density",
+                         "/timeseries/power_in", "/timeseries/asymmetry",
+                         "/pressure/tensor", "/pressure/tensor_err",
+                         "/walls/collisions", "/transport/msd_x",
+                         "/transport/vacf_x", "/transport/vacf_y_stripe",
+                         "/snapshots/000003/vx" };
+  for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
+    {
+      double *da, *db;
+      size_t ra, ca, rb, cb;
+      ck_assert_msg (h5_read_dataset (fa, sets[k], &da, &ra, &ca, &st) == 0, "%s", st.msg);
+      ck_assert_int_eq (h5_read_dataset (fb, sets[k], &db, &rb, &cb, &st), 0);
+      ck_assert_uint_eq (ra * ca, rb * cb);
+      ck_assert_msg (memcmp (da, db, ra * ca * sizeof *da) == 0, "%s differs", sets[k]);
+      free (da);
+      free (db);
+    }
+  const char *results[] = { "pressure", "temperature_err", "power_in_err", "collision_rate" };
+  for (size_t k = 0; k < 4; k++)
+    {
+      double va = result (fa, results[k]), vb = result (fb, results[k]);
+      ck_assert_msg (memcmp (&va, &vb, sizeof va) == 0, "%s: %.17g vs %.17g",
+                     results[k], va, vb);
+    }
+  h5in_close (fa);
+  h5in_close (fb);
+  unlink (a);
+  unlink (b);
+  scene_free (s);
+}
+END_TEST
+
+int
+main (void)
+{
+  couette_gsl_quiet ();
+  h5_quiet ();
+  Suite *s = suite_create ("observe");
+  TCase *tc = tcase_create ("observe");
+  tcase_set_timeout (tc, 30);
+  tcase_add_test (tc, block_error_of_white_noise);
+  tcase_add_test (tc, block_error_of_correlated_noise);
+  tcase_add_test (tc, block_error_needs_two_blocks);
+  tcase_add_test (tc, profiles_of_a_sheared_uniform_gas);
+  tcase_add_test (tc, profiles_without_spins_omit_T_rot);
+  tcase_add_test (tc, transport_of_ballistic_disks);
+  tcase_add_test (tc, transport_stripes_match_definition);
+  tcase_add_test (tc, observers_write_what_they_measured);
+  tcase_add_test (tc, observers_resume_exactly);
+  suite_add_tcase (s, tc);
+  SRunner *r = srunner_create (s);
+  srunner_run_all (r, CK_NORMAL);
+  int failed = srunner_ntests_failed (r);
+  srunner_free (r);
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
