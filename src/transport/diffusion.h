@@ -1,0 +1,41 @@
+/* couette: the diffusion coefficient of Sec. IV from a measured MSD and
+ * VACF, each fitted over a window of lag times.
+ *
+ *   from the MSD:  r^2(t) = 2 D t^b on [from, to] (default: the second half
+ *                  of the measured lags, the "long times" of the paper);
+ *                  D refitted with b = 1 when |b - 1| <= 0.02 (fits.h)
+ *   from the VACF: c(t) = A exp(-t/tau) on [from, to] (default: all
+ *                  lags), D = A tau
+ * Points are equally weighted and the errors scaled by chi^2/dof.  The
+ * points of an MSD or VACF are correlated with each other, so these
+ * errors understate the true uncertainty; the spread over independent
+ * runs (observe.ensemble, or several seeds) is the honest one.  */
+#ifndef COUETTE_TRANSPORT_DIFFUSION_H
+#define COUETTE_TRANSPORT_DIFFUSION_H
+
+#include <stddef.h>
+#include "status.h"
+#include "transport/fits.h"
+
+/* A window of lag times; NAN ends take the defaults above. */
+typedef struct
+{
+  double from, to;
+} diffusion_window;
+
+typedef struct
+{
+  int have_msd, have_vacf;
+  diffusion_window msd_window, vacf_window;   /* as used */
+  size_t msd_points, vacf_points;
+  fit_power_result msd;
+  fit_exp_result vacf;
+} diffusion_estimate;
+
+/* T (length N, increasing) with MSD and/or VACF (either may be NULL). */
+int diffusion_fit (const double *t, size_t n, const double *msd,
+                   const double *vacf, diffusion_window msd_window,
+                   diffusion_window vacf_window, diffusion_estimate *out,
+                   couette_status *status);
+
+#endif
