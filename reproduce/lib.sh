@@ -42,3 +42,136 @@ finish () {
     exit 1
   fi
 }
+
+# ---- helpers for the simulation figures (fig01-03, asymmetry) ----------
+
+# scene_set IN OUT SECTION.KEY=VALUE...: copy the scene IN to OUT with the
+# given keys set (replaced where IN has them, added to their section, or
+# in a new section at the end, otherwise).
+scene_set () {
+  in=$1; out=$2; shift 2
+  printf '%s\n' "$@" | awk -v scene="$in" '
+    { i = index($0, "="); k = substr($0, 1, i - 1); want[k] = substr($0, i + 1)
+      order[++n] = k }
+    END {
+      sec = ""
+      while ((getline line < scene) > 0) {
+        if (match(line, /^[ \t]*\[[^]]*\]/)) {
+          flush(sec); s = line; sub(/^[ \t]*\[/, "", s); sub(/\].*$/, "", s)
+          sec = s; print line; continue }
+        if (match(line, /^[ \t]*[A-Za-z_0-9]+[ \t]*=/)) {
+          k = line; sub(/^[ \t]*/, "", k); sub(/[ \t]*=.*$/, "", k)
+          if ((sec "." k) in want) { print k " = " want[sec "." k]; done[sec "." k] = 1; continue }
+        }
+        print line
+      }
+      flush(sec)
+      for (j = 1; j <= n; j++) if (!(order[j] in done)) {
+        split(order[j], p, "."); print "[" p[1] "]"; flush(p[1]) }
+    }
+    function flush(s,   j, p) {
+      if (s == "") return
+      for (j = 1; j <= n; j++) {
+        split(order[j], p, ".")
+        if (p[1] == s && !(order[j] in done)) {
+          print p[2] " = " want[order[j]]; done[order[j]] = 1 }
+      }
+    }' > "$out"
+}
+
+# simulate_all LIST: run `couette simulate SCENE -o OUT` for every
+# "SCENE OUT" line of the file LIST, REPRODUCE_JOBS (default 2) at a time.
+# Each run's stderr goes to OUT.log and its exit status to OUT.rc; a run
+# that ends in inelastic collapse (exit 3) is kept as data, any other
+# failure stops the script.
+REPRODUCE_JOBS=${REPRODUCE_JOBS:-2}
+simulate_all () {
+  # shellcheck disable=SC2016
+  xargs -P "$REPRODUCE_JOBS" -L 1 sh -c \
+    '"$0" simulate "$1" -o "$2" >"$2.log" 2>&1; echo $? >"$2.rc"' \
+    "$COUETTE" < "$1"
+  bad=0
+  while read -r s o; do
+    rc=$(cat "$o.rc" 2>/dev/null || echo 99)
+    case $rc in
+      0) ;;
+      3) echo "note: $o: inelastic collapse (exit 3): $(tail -n 1 "$o.log")" ;;
+      *) echo "simulate $s failed (exit $rc): $(tail -n 3 "$o.log")"; bad=1 ;;
+    esac
+  done < "$1"
+  [ "$bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
+}
+
+# cost FILE...: total CPU seconds and collisions of the runs (from
+# `couette info`), as "cpu_s=X collisions=Y runs=Z".
+cost () {
+  tc=0; tn=0; nr=0
+  for f in "$@"; do
+    [ -f "$f" ] || continue
+    c=$(value "$f" cpu_s 2>/dev/null || echo 0)
+    n=$(value "$f" collisions 2>/dev/null || echo 0)
+    tc=$(awk -v a="$tc" -v b="$c" 'BEGIN { printf "%.2f", a + b }')
+    tn=$(awk -v a="$tn" -v b="$n" 'BEGIN { printf "%.0f", a + b }')
+    nr=$((nr + 1))
+  done
+  echo "cpu_s=$tc collisions=$tn runs=$nr"
+}
+
+# meanerr: the mean of the numbers on stdin (one a line), its standard
+# error from their scatter, and their count: "MEAN ERR N".
+meanerr () {
+  awk '{ s += $1; ss += $1 * $1; n++ }
+       END { if (n == 0) { print "nan nan 0"; exit }
+             m = s / n; v = n > 1 ? (ss - n * m * m) / (n - 1) : 0
+             if (v < 0) v = 0
+             printf "%.6g %.6g %d\n", m, sqrt(v / n), n }'
+}
+
+# plot_with SCRIPT OUTBASE NAME=VALUE...: like `plot`, and also hands the
+# script couette='$COUETTE' and each NAME as a gnuplot variable (a number
+# when VALUE is one, else a string)
+# (run files, lists), so that the script reads them through
+# `couette export`.
+plot_with () {
+  if [ -z "$GNUPLOT" ]; then
+    echo "gnuplot not configured: $2.pdf not drawn (data and checks still made)"
+    return 0
+  fi
+  s=$1; b=$2; shift 2
+  gp="outbase='$b'; outdir='$REPRODUCE_OUT'; couette='$COUETTE'"
+  for a in "$@"; do
+    v=${a#*=}
+    if printf '%s\n' "$v" | grep -Eq '^[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$'
+    then gp="$gp; ${a%%=*}=$v"        # a number stays a number
+    else gp="$gp; ${a%%=*}='$v'"; fi
+  done
+  "$GNUPLOT" -e "$gp" "$s"
+}
+
+# asym_stats FILE TSKIP: statistics of a run's asymmetry time series A(t)
+# on its plateau t >= TSKIP (reproduce/asymmetry/series.awk): one line of
+# name=value words (A, A_err, dn, tau_c, tau_rise, slope, switches, ...).
+asym_stats () {
+  "$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry /timeseries/dn |
+    awk -v tskip="$2" -f "$srcdir/reproduce/asymmetry/series.awk"
+}
+
+# ensemble_stats: statistics over the runs whose "SIGN name=value..."
+# lines (SIGN = sign(v_d), then asym_stats' words) come on stdin
+# (reproduce/asymmetry/ensemble.awk).
+ensemble_stats () {
+  awk -f "$srcdir/reproduce/asymmetry/ensemble.awk"
+}
+
+# kv NAME WORDS...: the value of NAME in name=value words.
+kv () {
+  k=$1; shift
+  printf '%s\n' "$@" | tr ' ' '\n' | sed -n "s/^$k=//p" | head -n 1
+}
+
+# claim NAME VERDICT TEXT: one line saying what the data say about one of
+# the paper's claims (supported, contradicted, undecided).  Not a check:
+# a claim the data contradict is a result, not a failure.
+claim () {
+  echo "claim $1: $2 ($3)"
+}

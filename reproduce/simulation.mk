@@ -1,1 +1,23 @@
-# reproduce targets for the simulation figures (added by their author)
+# reproduce targets for the simulation figures (added by their author):
+# Figs. 1-3 of the paper and the simulation's bifurcation diagram
+# (reproduce/asymmetry), each with its measured claims.
+REPRODUCE_FIGS += reproduce-fig01 reproduce-fig02 reproduce-fig03 \
+  reproduce-asymmetry
+reproduce-fig01: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig01/run
+reproduce-fig02: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig02/run
+reproduce-fig03: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig03/run
+reproduce-asymmetry: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/asymmetry/run
+EXTRA_DIST += reproduce/fig01/run reproduce/fig01/fig01.gp \
+  reproduce/fig01/snapshot.gp reproduce/fig01/en070.ini \
+  reproduce/fig01/en080.ini reproduce/fig01/en090.ini \
+  reproduce/fig02/run reproduce/fig02/fig02.gp reproduce/fig02/vdneg.ini \
+  reproduce/fig02/vdpos.ini \
+  reproduce/fig03/run reproduce/fig03/fig03.gp reproduce/fig03/en090.ini \
+  reproduce/asymmetry/run reproduce/asymmetry/asymmetry.gp \
+  reproduce/asymmetry/series.awk reproduce/asymmetry/ensemble.awk \
+  reproduce/asymmetry/base.ini reproduce/asymmetry/spacing4.ini \
+  reproduce/asymmetry/smooth.ini reproduce/asymmetry/elastic-walls.ini

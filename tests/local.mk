@@ -34,3 +34,4 @@ include tests/kinetic.mk
 include tests/edmd.mk
 include tests/observe.mk
 include tests/dem.mk
+include tests/simulation.mk

@@ -1,0 +1,80 @@
+# Statistics of one run's asymmetry time series, for the simulation checks.
+# Input: lines "t A dn" (couette export FILE /timeseries/t
+# /timeseries/asymmetry /timeseries/dn), rows evenly spaced in t.
+# Variable: tskip (the plateau is t >= tskip).
+# Output, one line of name=value words:
+#   A, A_err      plateau mean of A and its standard error from NB
+#                 contiguous blocks (independent when a block is much
+#                 longer than tau_c, which the script prints to check)
+#   dn, dn_err    the same for the half-number difference N(y>0) - N(y<0)
+#   tau_c         integrated autocorrelation time of A on the plateau
+#                 (sum of the normalised autocorrelation up to its first
+#                 zero), in time units
+#   tau_rise      first time the running mean of A (window +-W/2) has
+#                 covered 1 - 1/e of the way from A(0) to the plateau; nan
+#                 when the plateau is not resolved (|A| < 3 A_err)
+#   slope, slope_err  least-squares slope of the block means against time
+#                 (a decaying asymmetry has slope * sign(A) < 0)
+#   switches      changes of sign of the running mean of A between the
+#                 bands A > h and A < -h, h = |A|/2, on the plateau
+#   reversed      fraction of plateau rows with A sign(A_plateau) < 0
+#   t_plateau     length of the plateau
+BEGIN { NB = 20; W = 20 }
+{ t[n] = $1; a[n] = $2; d[n] = $3; n++ }
+END {
+  if (n < 2) { print "A=nan A_err=nan"; exit 1 }
+  dt = t[1] - t[0]
+  i0 = 0; while (i0 < n && t[i0] < tskip) i0++
+  m = n - i0
+  if (m < 2 * NB) { printf "A=nan A_err=nan note=plateau_too_short\n"; exit 0 }
+  # plateau means and block errors
+  for (b = 0; b < NB; b++) { sa[b] = sd[b] = st[b] = c[b] = 0 }
+  for (i = i0; i < n; i++) {
+    b = int((i - i0) * NB / m); sa[b] += a[i]; sd[b] += d[i]; st[b] += t[i]; c[b]++
+    ma += a[i]; md += d[i]
+  }
+  ma /= m; md /= m
+  for (b = 0; b < NB; b++) { sa[b] /= c[b]; sd[b] /= c[b]; st[b] /= c[b] }
+  va = vd = 0
+  for (b = 0; b < NB; b++) { va += (sa[b] - ma)^2; vd += (sd[b] - md)^2 }
+  ea = sqrt(va / (NB - 1) / NB); ed = sqrt(vd / (NB - 1) / NB)
+  # slope of the block means
+  tm = 0; for (b = 0; b < NB; b++) tm += st[b]; tm /= NB
+  sxx = sxy = 0
+  for (b = 0; b < NB; b++) { sxx += (st[b] - tm)^2; sxy += (st[b] - tm) * (sa[b] - ma) }
+  slope = sxy / sxx; rss = 0
+  for (b = 0; b < NB; b++) rss += (sa[b] - ma - slope * (st[b] - tm))^2
+  slope_err = sqrt(rss / (NB - 2) / sxx)
+  # integrated autocorrelation time on the plateau
+  c0 = 0; for (i = i0; i < n; i++) c0 += (a[i] - ma)^2; c0 /= m
+  tau = 0.5
+  kmax = int(m / 4)
+  for (k = 1; k < kmax; k++) {
+    ck = 0; for (i = i0; i + k < n; i++) ck += (a[i] - ma) * (a[i + k] - ma)
+    ck /= (m - k)
+    if (c0 <= 0 || ck <= 0) break
+    tau += ck / c0
+  }
+  tau_c = tau * dt
+  # running mean (window W rows) for the rise time and the switches
+  w = int(W / 2); s = 0; cnt = 0
+  for (i = 0; i < n; i++) {
+    lo = i - w; hi = i + w; if (lo < 0) lo = 0; if (hi > n - 1) hi = n - 1
+    s = 0; for (j = lo; j <= hi; j++) s += a[j]; r[i] = s / (hi - lo + 1)
+  }
+  sg = ma >= 0 ? 1 : -1
+  rise = "nan"
+  if (ma * sg > 3 * ea) {
+    target = r[0] + (1 - exp(-1)) * (ma - r[0])
+    for (i = 0; i < n; i++) if ((r[i] - target) * sg >= 0) { rise = t[i] - t[0]; break }
+  }
+  h = ma * sg / 2; state = 0; sw = 0; rev = 0
+  for (i = i0; i < n; i++) {
+    if (a[i] * sg < 0) rev++
+    if (r[i] > h) st2 = 1; else if (r[i] < -h) st2 = -1; else st2 = state
+    if (state != 0 && st2 != state) sw++
+    state = st2
+  }
+  printf "A=%.6g A_err=%.3g dn=%.5g dn_err=%.3g tau_c=%.4g tau_rise=%s slope=%.4g slope_err=%.3g switches=%d reversed=%.4f t_plateau=%g\n", \
+    ma, ea, md, ed, tau_c, rise, slope, slope_err, sw, rev / m, t[n - 1] - t[i0]
+}
