@@ -26,8 +26,9 @@ edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
   c->head = malloc (ncell * sizeof (int32_t));
   c->next = malloc (m * sizeof (int32_t));
   c->prev = malloc (m * sizeof (int32_t));
-  c->cell = malloc (m * sizeof (int32_t));
-  if (!c->head || !c->next || !c->prev || !c->cell)
+  c->cx = malloc (m * sizeof (int32_t));
+  c->cy = malloc (m * sizeof (int32_t));
+  if (!c->head || !c->next || !c->prev || !c->cx || !c->cy)
     {
       edmd_cells_release (c);
       return -2;
@@ -42,7 +43,8 @@ edmd_cells_release (edmd_cells *c)
   free (c->head);
   free (c->next);
   free (c->prev);
-  free (c->cell);
+  free (c->cx);
+  free (c->cy);
   memset (c, 0, sizeof *c);
 }
 
@@ -54,18 +56,12 @@ edmd_cells_clear (edmd_cells *c)
     c->head[k] = -1;
 }
 
-int32_t
-edmd_cells_locate (const edmd_cells *c, double x, double y)
+void
+edmd_cells_locate (const edmd_cells *c, double x, double y, int32_t *cx,
+                   int32_t *cy)
 {
-  int cx = (int) floor (x * c->inv_width);
-  int cy = (int) floor ((y - c->y0) * c->inv_height);
-  if (cx < 0)
-    cx = 0;
-  if (cx >= c->ncx)
-    cx = c->ncx - 1;
-  if (cy < 0)
-    cy = 0;
-  if (cy >= c->ncy)
-    cy = c->ncy - 1;
-  return cy * c->ncx + cx;
+  int a = (int) floor (x * c->inv_width);
+  int b = (int) floor ((y - c->y0) * c->inv_height);
+  *cx = a < 0 ? 0 : a >= c->ncx ? c->ncx - 1 : a;
+  *cy = b < 0 ? 0 : b >= c->ncy ? c->ncy - 1 : b;
 }

@@ -24,7 +24,7 @@ typedef struct
   double y0;                 /* lower edge of the grid: -Ly/2 */
   int32_t *head;             /* first disk of each cell, -1 if empty */
   int32_t *next, *prev;      /* per disk */
-  int32_t *cell;             /* per disk */
+  int32_t *cx, *cy;          /* per disk: its cell's column and row */
 } edmd_cells;
 
 /* Directions of a crossing. */
@@ -39,15 +39,18 @@ int edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
 void edmd_cells_release (edmd_cells *c);
 
 /* The cell containing (x, y), clamped into the grid. */
-int32_t edmd_cells_locate (const edmd_cells *c, double x, double y);
+void edmd_cells_locate (const edmd_cells *c, double x, double y,
+                        int32_t *cx, int32_t *cy);
 
 void edmd_cells_clear (edmd_cells *c);
 
 static inline void
-edmd_cells_insert (edmd_cells *c, int32_t i, int32_t cell)
+edmd_cells_insert (edmd_cells *c, int32_t i, int32_t cx, int32_t cy)
 {
+  int32_t cell = cy * c->ncx + cx;
   int32_t h = c->head[cell];
-  c->cell[i] = cell;
+  c->cx[i] = cx;
+  c->cy[i] = cy;
   c->prev[i] = -1;
   c->next[i] = h;
   if (h >= 0)
@@ -62,19 +65,19 @@ edmd_cells_remove (edmd_cells *c, int32_t i)
   if (p >= 0)
     c->next[p] = nx;
   else
-    c->head[c->cell[i]] = nx;
+    c->head[c->cy[i] * c->ncx + c->cx[i]] = nx;
   if (nx >= 0)
     c->prev[nx] = p;
 }
 
-/* Time until a disk at (X, Y) with velocity (VX, VY) leaves CELL, and the
- * direction.  A disk found outside its cell by round-off leaves at once.
- * Walls: no crossing through the outer edges of the first and last rows. */
+/* Time until a disk at (X, Y) with velocity (VX, VY) leaves cell (CX, CY),
+ * and the direction.  A disk found outside its cell by round-off leaves at
+ * once.  Walls: no crossing through the outer edges of the first and last
+ * rows. */
 static inline double
-edmd_cells_crossing (const edmd_cells *c, int32_t cell, double x, double y,
+edmd_cells_crossing (const edmd_cells *c, int cx, int cy, double x, double y,
                      double vx, double vy, int *dir)
 {
-  int cx = cell % c->ncx, cy = cell / c->ncx;
   double tx = __builtin_inf (), ty = __builtin_inf ();
   int dx = 0, dy = 0;
   if (vx > 0)

@@ -12,122 +12,225 @@
 
 /* ---- prediction ---------------------------------------------------- */
 
-/* Predict disk I's next event from the present and enter it in the
- * calendar.  I must stand at the present. */
+/* The best event found so far in a prediction. */
+typedef struct
+{
+  double t;
+  int32_t partner;
+  uint32_t aux;
+} best_event;
+
+/* Test disk I (at the present, with velocity VXI, VYI) against the disks
+ * of one cell list starting at J; (OX, OY) is the shift that turns their
+ * positions into displacements from I. */
+static inline __attribute__ ((always_inline)) void
+scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
+           double vxi, double vyi, best_event *best)
+{
+  const edmd_state *s = &sim->s;
+  const int32_t *next = sim->cells.next;
+  const double t = sim->t, sigma2 = sim->sigma2;
+  for (; j >= 0; j = next[j])
+    {
+      if ((size_t) j == i)
+        continue;
+      double dtj = t - s->t[j];
+      double dvx = s->vx[j] - vxi, dvy = s->vy[j] - vyi;
+      double dx = s->x[j] + s->vx[j] * dtj + ox;
+      double dy = s->y[j] + s->vy[j] * dtj + oy;
+      double tj = edmd_predict_pair (dx, dy, dvx, dvy, sigma2);
+      if (tj < best->t)
+        {
+          best->t = tj;
+          best->partner = j;
+          best->aux = s->stamp[j];
+        }
+    }
+}
+
+/* The same for cell (CX, CY) given by its indices, which may lie one cell
+ * beyond the grid in a periodic direction (its disks are then shifted by
+ * one box length). */
+static inline __attribute__ ((always_inline)) void
+scan_cell (const edmd_sim *sim, size_t i, int cx, int cy, double xi,
+           double yi, double vxi, double vyi, best_event *best)
+{
+  const edmd_cells *c = &sim->cells;
+  double ox = -xi, oy = -yi;
+  if (cy < 0 || cy >= c->ncy)
+    {
+      if (!c->periodic_y)
+        return;
+      oy += cy < 0 ? -c->ly : c->ly;
+      cy += cy < 0 ? c->ncy : -c->ncy;
+    }
+  if (cx < 0)
+    {
+      cx += c->ncx;
+      ox -= c->lx;
+    }
+  else if (cx >= c->ncx)
+    {
+      cx -= c->ncx;
+      ox += c->lx;
+    }
+  scan_list (sim, i, c->head[cy * c->ncx + cx], ox, oy, vxi, vyi, best);
+}
+
+/* Wall disks within the search horizon (at most T_CROSS ahead), and the
+ * backstop, for a disk in the first or last row. */
 static void
+scan_walls (const edmd_sim *sim, int cy, double t_cross, double xi, double yi,
+            double vxi, double vyi, best_event *best)
+{
+  const edmd_walls *wl = &sim->walls;
+  for (int w = 0; w < 2; w++)
+    {
+      if ((w == 0 && cy != 0) || (w == 1 && cy != sim->cells.ncy - 1))
+        continue;
+      double rel = fabs (vxi - wl->u[w]);
+      double h = t_cross;
+      int horizon = 0;
+      if (rel * h > wl->reach)
+        {
+          h = wl->reach / rel;
+          horizon = 1;
+        }
+      int k;
+      double tw = edmd_walls_predict (wl, w, sim->t, xi, yi, vxi, vyi, h,
+                                      sim->sigma2, &k);
+      if (tw < best->t)
+        {
+          best->t = tw;
+          best->partner = EDMD_EV_WALL_DISK;
+          best->aux = (uint32_t) (w * (int) wl->disks + k);
+        }
+      else if (horizon && h < best->t)
+        {
+          best->t = h;
+          best->partner = EDMD_EV_HORIZON;
+          best->aux = 0;
+        }
+      if (wl->backstop)
+        {
+          double vy_out = w ? vyi : -vyi;
+          if (vy_out > 0)
+            {
+              double gap = w ? wl->backstop_y[1] - yi : yi - wl->backstop_y[0];
+              double tb = gap > 0 ? gap / vy_out : 0;
+              if (tb < best->t)
+                {
+                  best->t = tb;
+                  best->partner = EDMD_EV_BACKSTOP;
+                  best->aux = (uint32_t) w;
+                }
+            }
+        }
+    }
+}
+
+/* The event of disk I is the earlier of its best collision (kept as the
+ * disk's candidate, so that a crossing need not search the cells it knew)
+ * and its next cell crossing.  Returns the event's time. */
+static inline double
+settle (edmd_sim *sim, size_t i, const best_event *cand, double t_cross, int dir)
+{
+  sim->cand_t[i] = sim->t + cand->t;
+  sim->cand[i].partner = cand->partner;
+  sim->cand[i].aux = cand->aux;
+  edmd_event *ev = &sim->q.event[i];
+  if (t_cross <= cand->t)
+    {
+      ev->partner = EDMD_EV_CROSS;
+      ev->aux = (uint32_t) dir;
+      return sim->t + t_cross;
+    }
+  ev->partner = cand->partner;
+  ev->aux = cand->aux;
+  return sim->t + cand->t;
+}
+
+/* Predict disk I's next event from the present, searching all nine cells
+ * around it.  I must stand at the present.  Returns the event's time. */
+static double
+predict_full (edmd_sim *sim, size_t i)
+{
+  const edmd_state *s = &sim->s;
+  const edmd_cells *c = &sim->cells;
+  const double xi = s->x[i], yi = s->y[i], vxi = s->vx[i], vyi = s->vy[i];
+  const int cx = c->cx[i], cy = c->cy[i];
+  int dir;
+  double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &dir);
+  best_event best = { INFINITY, EDMD_EV_NONE, 0 };
+  if (cx > 0 && cx < c->ncx - 1 && cy > 0 && cy < c->ncy - 1)
+    /* inside the grid: no images, cells side by side in memory */
+    for (int dcy = -1; dcy <= 1; dcy++)
+      {
+        int32_t row = (cy + dcy) * c->ncx + cx;
+        for (int32_t cell = row - 1; cell <= row + 1; cell++)
+          scan_list (sim, i, c->head[cell], -xi, -yi, vxi, vyi, &best);
+      }
+  else
+    for (int dcy = -1; dcy <= 1; dcy++)
+      for (int dcx = -1; dcx <= 1; dcx++)
+        scan_cell (sim, i, cx + dcx, cy + dcy, xi, yi, vxi, vyi, &best);
+  if (sim->walls.present && (cy == 0 || cy == c->ncy - 1))
+    scan_walls (sim, cy, t_cross, xi, yi, vxi, vyi, &best);
+  return settle (sim, i, &best, t_cross, dir);
+}
+
+static inline void
 predict (edmd_sim *sim, size_t i)
 {
-  edmd_state *s = &sim->s;
+  edmd_queue_set (&sim->q, i, predict_full (sim, i));
+}
+
+/* After disk I crossed into a new cell in direction DIR: its candidate
+ * still holds the best collision with the disks it knew, if that partner
+ * has not changed course since, and every disk of those cells that did
+ * change course has predicted against I itself.  So only the three cells
+ * that have just come into reach are searched (and the walls, whose
+ * search horizon was the crossing). */
+static void
+predict_after_cross (edmd_sim *sim, size_t i, int dir)
+{
+  const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
-  const double t = sim->t;
+  int32_t p = sim->cand[i].partner;
+  int valid = p == EDMD_EV_NONE
+              || (p >= 0 && s->stamp[p] == sim->cand[i].aux);
+  if (!valid)
+    {
+      predict (sim, i);
+      return;
+    }
   const double xi = s->x[i], yi = s->y[i], vxi = s->vx[i], vyi = s->vy[i];
-  const double sigma2 = sim->sigma2;
-  const int32_t cell = c->cell[i];
-  const int cx = cell % c->ncx, cy = cell / c->ncx;
-  int dir;
-  double t_cross = edmd_cells_crossing (c, cell, xi, yi, vxi, vyi, &dir);
-  double best = t_cross;
-  int32_t partner = EDMD_EV_CROSS;
-  uint32_t aux = (uint32_t) dir;
-
-  for (int dcy = -1; dcy <= 1; dcy++)
+  const int cx = c->cx[i], cy = c->cy[i];
+  int next_dir;
+  double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &next_dir);
+  best_event best = { sim->cand_t[i] - sim->t, p, sim->cand[i].aux };
+  switch (dir)
     {
-      int cy2 = cy + dcy;
-      double shift_y = 0;
-      if (cy2 < 0 || cy2 >= c->ncy)
-        {
-          if (!c->periodic_y)
-            continue;
-          shift_y = cy2 < 0 ? -c->ly : c->ly;
-          cy2 = cy2 < 0 ? cy2 + c->ncy : cy2 - c->ncy;
-        }
-      for (int dcx = -1; dcx <= 1; dcx++)
-        {
-          int cx2 = cx + dcx;
-          double shift_x = 0;
-          if (cx2 < 0)
-            {
-              cx2 += c->ncx;
-              shift_x = -c->lx;
-            }
-          else if (cx2 >= c->ncx)
-            {
-              cx2 -= c->ncx;
-              shift_x = c->lx;
-            }
-          double ox = shift_x - xi, oy = shift_y - yi;
-          for (int32_t j = c->head[cy2 * c->ncx + cx2]; j >= 0; j = c->next[j])
-            {
-              if ((size_t) j == i)
-                continue;
-              double dtj = t - s->t[j];
-              double dvx = s->vx[j] - vxi, dvy = s->vy[j] - vyi;
-              double dx = s->x[j] + s->vx[j] * dtj + ox;
-              double dy = s->y[j] + s->vy[j] * dtj + oy;
-              double tj = edmd_predict_pair (dx, dy, dvx, dvy, sigma2);
-              if (tj < best)
-                {
-                  best = tj;
-                  partner = j;
-                  aux = s->stamp[j];
-                }
-            }
-        }
+    case EDMD_CROSS_RIGHT:
+      for (int d = -1; d <= 1; d++)
+        scan_cell (sim, i, cx + 1, cy + d, xi, yi, vxi, vyi, &best);
+      break;
+    case EDMD_CROSS_LEFT:
+      for (int d = -1; d <= 1; d++)
+        scan_cell (sim, i, cx - 1, cy + d, xi, yi, vxi, vyi, &best);
+      break;
+    case EDMD_CROSS_UP:
+      for (int d = -1; d <= 1; d++)
+        scan_cell (sim, i, cx + d, cy + 1, xi, yi, vxi, vyi, &best);
+      break;
+    default:
+      for (int d = -1; d <= 1; d++)
+        scan_cell (sim, i, cx + d, cy - 1, xi, yi, vxi, vyi, &best);
+      break;
     }
-
   if (sim->walls.present && (cy == 0 || cy == c->ncy - 1))
-    {
-      const edmd_walls *wl = &sim->walls;
-      for (int w = 0; w < 2; w++)
-        {
-          if ((w == 0 && cy != 0) || (w == 1 && cy != c->ncy - 1))
-            continue;
-          double rel = fabs (vxi - wl->u[w]);
-          double h = t_cross;
-          int horizon = 0;
-          if (rel * h > wl->reach)
-            {
-              h = wl->reach / rel;
-              horizon = 1;
-            }
-          int k;
-          double tw = edmd_walls_predict (wl, w, t, xi, yi, vxi, vyi, h,
-                                          sigma2, &k);
-          if (tw < best)
-            {
-              best = tw;
-              partner = EDMD_EV_WALL_DISK;
-              aux = (uint32_t) (w * (int) wl->disks + k);
-            }
-          else if (horizon && h < best)
-            {
-              best = h;
-              partner = EDMD_EV_HORIZON;
-              aux = 0;
-            }
-          if (wl->backstop)
-            {
-              double gap = wl->backstop_y[w] - yi;
-              double vy_out = w ? vyi : -vyi;
-              if (vy_out > 0)
-                {
-                  double tb = (w ? gap : -gap) / vy_out;
-                  if (tb < 0)
-                    tb = 0;
-                  if (tb < best)
-                    {
-                      best = tb;
-                      partner = EDMD_EV_BACKSTOP;
-                      aux = (uint32_t) w;
-                    }
-                }
-            }
-        }
-    }
-
-  sim->q.event[i].partner = partner;
-  sim->q.event[i].aux = aux;
-  edmd_queue_set (&sim->q, i, t + best);
+    scan_walls (sim, cy, t_cross, xi, yi, vxi, vyi, &best);
+  edmd_queue_set (&sim->q, i, settle (sim, i, &best, t_cross, next_dir));
 }
 
 /* ---- collisions ---------------------------------------------------- */
@@ -287,8 +390,7 @@ cross (edmd_sim *sim, size_t i, int dir)
   edmd_state *s = &sim->s;
   edmd_cells *c = &sim->cells;
   edmd_state_move (s, i, sim->t);
-  int32_t cell = c->cell[i];
-  int cx = cell % c->ncx, cy = cell / c->ncx;
+  int cx = c->cx[i], cy = c->cy[i];
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
@@ -325,8 +427,8 @@ cross (edmd_sim *sim, size_t i, int dir)
       break;
     }
   edmd_cells_remove (c, (int32_t) i);
-  edmd_cells_insert (c, (int32_t) i, cy * c->ncx + cx);
-  predict (sim, i);
+  edmd_cells_insert (c, (int32_t) i, cx, cy);
+  predict_after_cross (sim, i, dir);
 }
 
 /* ---- rebuilding ---------------------------------------------------- */
@@ -345,8 +447,11 @@ fill_cells (edmd_sim *sim)
   edmd_cells *c = &sim->cells;
   edmd_cells_clear (c);
   for (size_t i = sim->s.n; i-- > 0;)
-    edmd_cells_insert (c, (int32_t) i,
-                       edmd_cells_locate (c, sim->s.x[i], sim->s.y[i]));
+    {
+      int32_t cx, cy;
+      edmd_cells_locate (c, sim->s.x[i], sim->s.y[i], &cx, &cy);
+      edmd_cells_insert (c, (int32_t) i, cx, cy);
+    }
 }
 
 /* Renumber the disks in cell order (a counting sort by cell). */
@@ -433,7 +538,8 @@ edmd_rebuild (edmd_sim *sim)
   sort_by_cell (sim);
   fill_cells (sim);
   for (size_t i = 0; i < s->n; i++)
-    predict (sim, i);
+    sim->q.tree[sim->q.leaves + i].t = predict_full (sim, i);
+  edmd_queue_build (&sim->q);
   double k = floor (sim->origin / sim->rebase_every);
   sim->next_rebase = (k + 1) * sim->rebase_every;
   sim->next_sort = sim->events_total + (uint64_t) EDMD_SORT_EVENTS * (s->n + 1);
@@ -452,7 +558,7 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       if (sim->events_total >= sim->next_sort)
         edmd_rebuild (sim);
       size_t i = edmd_queue_next (q);
-      double te = q->time[i];
+      double te = edmd_queue_next_time (q);
       if (te > end || te > rebase_at)
         {
           if (end <= rebase_at)
@@ -579,6 +685,8 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
       return NULL;
     }
   size_t m = n ? n : 1;
+  sim->cand_t = malloc (m * sizeof (double));
+  sim->cand = malloc (m * sizeof (edmd_event));
   sim->fx = malloc (m * sizeof (double));
   sim->fy = malloc (m * sizeof (double));
   sim->fvx = malloc (m * sizeof (double));
@@ -586,7 +694,7 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
   sim->fw = sim->rough ? malloc (m * sizeof (double)) : NULL;
   sim->fix = malloc (m * sizeof (int32_t));
   sim->fiy = malloc (m * sizeof (int32_t));
-  if (!sim->fx || !sim->fy || !sim->fvx || !sim->fvy || (sim->rough && !sim->fw)
+  if (!sim->cand_t || !sim->cand || !sim->fx || !sim->fy || !sim->fvx || !sim->fvy || (sim->rough && !sim->fw)
       || !sim->fix || !sim->fiy)
     {
       edmd_free (sim);
@@ -616,6 +724,8 @@ edmd_free (edmd_sim *sim)
   edmd_state_release (&sim->s);
   edmd_cells_release (&sim->cells);
   edmd_queue_release (&sim->q);
+  free (sim->cand_t);
+  free (sim->cand);
   free (sim->fx);
   free (sim->fy);
   free (sim->fvx);

@@ -50,6 +50,10 @@ typedef struct
   double collapse_dt, tc;
   int count_sequences, count_virial;
   couette_tally tally;
+  /* each disk's best collision (engine time), kept apart from the
+   * crossing that may come first (see predict_after_cross) */
+  double *cand_t;
+  edmd_event *cand;
   /* frame buffers, in the scene's numbering */
   double *fx, *fy, *fvx, *fvy, *fw;
   int32_t *fix, *fiy;

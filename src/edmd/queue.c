@@ -9,21 +9,23 @@ edmd_queue_init (edmd_queue *q, size_t n)
 {
   memset (q, 0, sizeof *q);
   q->n = n;
-  q->leaves = 1;
+  q->leaves = 2;
   while (q->leaves < n)
     q->leaves *= 2;
-  if (q->leaves < 2)
-    q->leaves = 2;
-  q->time = malloc ((n + 1) * sizeof (double));
-  q->tree = malloc (2 * q->leaves * sizeof (int32_t));
+  /* aligned so that the two children of a node share a cache line */
+  q->tree = aligned_alloc (64, 2 * q->leaves * sizeof (edmd_node));
   q->event = calloc (n ? n : 1, sizeof (edmd_event));
-  if (!q->time || !q->tree || !q->event)
+  if (!q->tree || !q->event)
     {
       edmd_queue_release (q);
       return -1;
     }
-  for (size_t i = 0; i <= n; i++)
-    q->time[i] = INFINITY;
+  for (size_t k = 0; k < q->leaves; k++)
+    {
+      q->tree[q->leaves + k].t = INFINITY;
+      q->tree[q->leaves + k].disk = (int32_t) (k < n ? k : 0);
+      q->tree[q->leaves + k].unused = 0;
+    }
   for (size_t i = 0; i < n; i++)
     q->event[i].partner = EDMD_EV_NONE;
   edmd_queue_build (q);
@@ -33,7 +35,6 @@ edmd_queue_init (edmd_queue *q, size_t n)
 void
 edmd_queue_release (edmd_queue *q)
 {
-  free (q->time);
   free (q->tree);
   free (q->event);
   memset (q, 0, sizeof *q);
@@ -42,11 +43,9 @@ edmd_queue_release (edmd_queue *q)
 void
 edmd_queue_build (edmd_queue *q)
 {
-  for (size_t k = 0; k < q->leaves; k++)
-    q->tree[q->leaves + k] = (int32_t) (k < q->n ? k : q->n);
   for (size_t node = q->leaves - 1; node >= 1; node--)
     {
-      int32_t a = q->tree[2 * node], b = q->tree[2 * node + 1];
-      q->tree[node] = q->time[b] < q->time[a] ? b : a;
+      const edmd_node *a = &q->tree[2 * node], *b = a + 1;
+      q->tree[node] = b->t < a->t ? *b : *a;
     }
 }

@@ -1,10 +1,10 @@
 /* edmd: the event calendar -- one pending event per disk in a complete
  * binary tournament tree.
  *
- * Leaf i holds disk i's event time; every inner node holds the disk with
- * the earliest time below it, so the root names the next event.  Changing
- * one disk's event walks one path to the root: log2(N) comparisons, with
- * no branches that depend on the data beyond the comparisons themselves.
+ * Leaf i holds disk i's event time; every inner node holds the time and
+ * the disk of the earliest event below it, so the root names the next
+ * event.  Changing one disk's event walks its path to the root: log2(N)
+ * steps, each reading the two children side by side in one cache line.
  * An event names its partner and the partner's stamp at prediction time;
  * it is stale, and skipped, when the partner's stamp has changed since.  */
 #ifndef COUETTE_EDMD_QUEUE_H
@@ -32,36 +32,49 @@ typedef struct
 
 typedef struct
 {
+  double t;
+  int32_t disk;
+  int32_t unused;
+} edmd_node;
+
+typedef struct
+{
   size_t n, leaves;        /* leaves: power of two >= n */
-  double *time;            /* n + 1 entries; time[n] = +inf pads the tree */
-  int32_t *tree;           /* 2 * leaves entries, node 1 is the root */
-  edmd_event *event;       /* n entries */
+  edmd_node *tree;         /* 2 * leaves nodes, node 1 is the root */
+  edmd_event *event;       /* n entries: the pending event of each disk */
 } edmd_queue;
 
 int edmd_queue_init (edmd_queue *q, size_t n);
 void edmd_queue_release (edmd_queue *q);
 
-/* Rebuild every inner node from the leaf times. */
+/* Rebuild every inner node from the leaves. */
 void edmd_queue_build (edmd_queue *q);
 
 static inline size_t
 edmd_queue_next (const edmd_queue *q)
 {
-  return (size_t) q->tree[1];
+  return (size_t) q->tree[1].disk;
+}
+
+static inline double
+edmd_queue_next_time (const edmd_queue *q)
+{
+  return q->tree[1].t;
 }
 
 /* Set disk I's event time to T and restore the tree above it. */
 static inline void
 edmd_queue_set (edmd_queue *q, size_t i, double t)
 {
-  const double *time = q->time;
-  int32_t *tree = q->tree;
-  size_t node = (q->leaves + i) >> 1;
-  q->time[i] = t;
+  edmd_node *tree = q->tree;
+  size_t node = q->leaves + i;
+  tree[node].t = t;
+  node >>= 1;
   while (node)
     {
-      int32_t a = tree[2 * node], b = tree[2 * node + 1];
-      tree[node] = time[b] < time[a] ? b : a;
+      size_t left = 2 * node;
+      /* branch-free: the comparison picks the child's index */
+      tree[node] = tree[left + (tree[left + 1].t < tree[left].t)];
       node >>= 1;
     }
 }
