@@ -376,6 +376,89 @@ START_TEST (transport_stripes_match_definition)
 }
 END_TEST
 
+/* Errors from the spread between ensemble members, against the same
+ * computed here from each member's own r_x^2 (with the pooled drift) and
+ * c_x: equal to round-off, which checks the variance algebra, the
+ * covariance term of r_x^2 included. */
+START_TEST (transport_member_errors)
+{
+  enum { MEMBERS = 6, N = 4, M = 30, LAGS = 6 };
+  double lx = 10, ly = 10;
+  static double X[MEMBERS][M][N], VX[MEMBERS][M][N];
+  gsl_rng *r = seeded (43);
+  test_frame *t = frame_new (N, lx, ly);
+  t->f.image_x = NULL;
+  transport_config c = { .n = N, .lx = lx, .ly = ly, .dt = 1.0, .samples = M,
+                         .lags = LAGS, .msd = 1, .vacf = 1 };
+  transport *tr = transport_alloc (&c, NULL);
+  for (int e = 0; e < MEMBERS; e++)
+    {
+      for (int s = 0; s < M; s++)
+        for (int i = 0; i < N; i++)
+          {
+            X[e][s][i] = (s ? X[e][s - 1][i] : 0.0) + 0.8 + gsl_ran_gaussian (r, 1.0);
+            VX[e][s][i] = 0.8 + gsl_ran_gaussian (r, 1.0);
+          }
+      for (int s = 0; s < M; s++)
+        {
+          for (int i = 0; i < N; i++)
+            {
+              t->x[i] = X[e][s][i];   /* unwrapped: image_x is NULL */
+              t->vx[i] = VX[e][s][i];
+            }
+          transport_sample (tr, &t->f, NULL);
+        }
+      transport_restart (tr, NULL);
+    }
+  char path[] = "/tmp/check_observe.XXXXXX";
+  close (mkstemp (path));
+  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert_int_eq (transport_write (tr, file, NULL), 0);
+  double *msd_err, *vacf_err, v;
+  size_t rows, cols;
+  ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_dataset (file, "vacf_x_err", &vacf_err, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_attr_double (file, "/", "v_drift", &v, NULL), 0);
+  for (int l = 0; l < LAGS; l++)
+    {
+      double f[MEMBERS], g[MEMBERS], fs = 0, gs = 0, fv = 0, gv = 0;
+      for (int e = 0; e < MEMBERS; e++)
+        {
+          double mean_v = 0.0, sx = 0.0, sc = 0.0;
+          for (int s = 0; s < M; s++)
+            for (int i = 0; i < N; i++)
+              mean_v += VX[e][s][i] / (N * M);
+          for (int k = 0; k + l < M; k++)
+            for (int i = 0; i < N; i++)
+              {
+                double d = X[e][k + l][i] - X[e][k][i] - v * l;
+                sx += d * d;
+                sc += (VX[e][k + l][i] - mean_v) * (VX[e][k][i] - mean_v);
+              }
+          f[e] = sx / (N * (M - l));
+          g[e] = sc / (N * (M - l));
+          fs += f[e] / MEMBERS;
+          gs += g[e] / MEMBERS;
+        }
+      for (int e = 0; e < MEMBERS; e++)
+        {
+          fv += (f[e] - fs) * (f[e] - fs) / (MEMBERS - 1);
+          gv += (g[e] - gs) * (g[e] - gs) / (MEMBERS - 1);
+        }
+      ck_assert_double_eq_tol (msd_err[l], sqrt (fv / MEMBERS), 1e-9 * (1 + msd_err[l]));
+      ck_assert_double_eq_tol (vacf_err[l], sqrt (gv / MEMBERS), 1e-9 * (1 + vacf_err[l]));
+    }
+  ck_assert (msd_err[LAGS - 1] > 0.0);
+  free (msd_err);
+  free (vacf_err);
+  H5Fclose (file);
+  unlink (path);
+  transport_free (tr);
+  frame_free (t);
+  gsl_rng_free (r);
+}
+END_TEST
+
 /* --- the whole observer set, through observe.h ------------------------ */
 
 static couette_scene *
@@ -596,6 +679,7 @@ main (void)
   tcase_add_test (tc, profiles_without_spins_omit_T_rot);
   tcase_add_test (tc, transport_of_ballistic_disks);
   tcase_add_test (tc, transport_stripes_match_definition);
+  tcase_add_test (tc, transport_member_errors);
   tcase_add_test (tc, observers_write_what_they_measured);
   tcase_add_test (tc, observers_resume_exactly);
   suite_add_tcase (s, tc);

@@ -24,11 +24,16 @@ expect_status 0 "$COUETTE" diffusion --print "$run" \
 cmp -s "$run" "$work/before.h5" && pass "--print leaves the file alone" \
   || fail "--print changed the file"
 
-# y: MSD ~ t^0.5 is not diffusive, and b is reported as fitted
+# y: MSD ~ t^0.5 is not diffusive, and b is reported as fitted; y has
+# per-lag errors, so these fits are weighted (x's are not)
 expect_status 0 "$COUETTE" diffusion --print --direction=y "$run" \
   && near "$(value b)" 0.5 0.01 && [ "$(value diffusive)" = 0 ] \
-  && near "$(value D_msd)" 0.3 0.006 && pass "--direction=y, subdiffusive" \
+  && near "$(value D_msd)" 0.3 0.006 && near "$(value tau)" 1 0.01 \
+  && [ "$(value msd_weighted)" = 1 ] && [ "$(value vacf_weighted)" = 1 ] \
+  && pass "--direction=y, subdiffusive, weighted" \
   || fail "direction y: $(cat "$work/out")"
+expect_status 0 "$COUETTE" diffusion --print "$run" && [ "$(value msd_weighted)" = 0 ] \
+  && pass "x without errors: unweighted" || fail "x weighting: $(cat "$work/out")"
 
 # a fit window: only the lags in it are used
 expect_status 0 "$COUETTE" diffusion --print --fit-from=10 --fit-to=20 "$run" \

@@ -4,6 +4,8 @@
  *   msd_y = 2 D_y t^0.5 (1 + 0.01 s(t)), D_y = 0.3 (not diffusive)
  *   vacf_x = A exp(-t/tau) + 0.002 s(t), A = 2, tau = 4 (D = 8)
  *   vacf_y = the same with tau = 1
+ * and errors for y only (msd_y_err = 1 % of msd_y, vacf_y_err = 0.002),
+ * as a run with an ensemble has them, so both fit paths are exercised.
  * with s(t) = sin(7.3 t) a fixed, zero-mean wiggle so that the fits have
  * nonzero residuals (and errors) and the run is reproducible.  */
 #include <config.h>
@@ -18,7 +20,7 @@ main (int argc, char **argv)
 {
   couette_status st;
   h5_provenance prov = { argc, argv, 1, NULL, NULL };
-  double t[N], mx[N], my[N], cx[N], cy[N];
+  double t[N], mx[N], my[N], cx[N], cy[N], my_err[N], cy_err[N];
 
   if (argc != 2)
     return 2;
@@ -30,6 +32,8 @@ main (int argc, char **argv)
       my[i] = 2.0 * 0.3 * sqrt (t[i]) * (1.0 + 0.01 * s);
       cx[i] = 2.0 * exp (-t[i] / 4.0) + 0.002 * s;
       cy[i] = 2.0 * exp (-t[i]) + 0.002 * s;
+      my_err[i] = 0.01 * 2.0 * 0.3 * sqrt (t[i]);
+      cy_err[i] = 0.002;
     }
   h5out *out = h5out_create (argv[1], &prov, &st);
   if (!out)
@@ -42,7 +46,9 @@ main (int argc, char **argv)
       || h5_write_vector (g, "msd_x", mx, N, &st)
       || h5_write_vector (g, "msd_y", my, N, &st)
       || h5_write_vector (g, "vacf_x", cx, N, &st)
-      || h5_write_vector (g, "vacf_y", cy, N, &st))
+      || h5_write_vector (g, "vacf_y", cy, N, &st)
+      || h5_write_vector (g, "msd_y_err", my_err, N, &st)
+      || h5_write_vector (g, "vacf_y_err", cy_err, N, &st))
     {
       fprintf (stderr, "%s\n", st.msg);
       h5out_abort (out);

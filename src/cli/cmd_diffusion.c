@@ -25,9 +25,12 @@ diffusion_usage (FILE *out)
            "  r^2(t) = 2 D t^b         D_msd, b (refitted with b = 1 when\n"
            "                           |b - 1| <= 0.02: then diffusive = 1)\n"
            "  c(t)   = A exp(-t/tau)   A, tau and D_vacf = A tau\n"
-           "as `name = value` lines, each with its standard error (*_err;\n"
-           "from the fit's covariance scaled by chi^2/dof: the MSD and VACF\n"
-           "points are correlated, so these understate the uncertainty).\n"
+           "as `name = value` lines, each with its standard error (*_err).\n"
+           "Points are weighted by the errors between ensemble members\n"
+           "(msd_x_err, vacf_x_err) where the run has them (*_weighted = 1);\n"
+           "otherwise equally, with errors scaled by chi^2/dof.  The MSD and\n"
+           "VACF points are correlated, so fit errors understate the\n"
+           "uncertainty; the spread over independent runs is the honest one.\n"
            "The results are stored as attributes of a group /fits, with the\n"
            "fitted curves msd_model and vacf_model over /transport/t.\n"
            "\n"
@@ -68,7 +71,7 @@ parse_time (const char *arg, const char *option, double *value)
 
 typedef struct
 {
-  double *t, *msd, *vacf;
+  double *t, *msd, *msd_err, *vacf, *vacf_err;
   size_t n;
 } transport_data;
 
@@ -77,40 +80,52 @@ data_free (transport_data *d)
 {
   free (d->t);
   free (d->msd);
+  free (d->msd_err);
   free (d->vacf);
+  free (d->vacf_err);
 }
 
-/* /transport/t and, where measured, msd_D and vacf_D of FILE. */
+/* Dataset PATH of FILE into *DATA if it exists, checked to have N values. */
+static int
+read_optional (hid_t file, const char *path, size_t n, double **data,
+               couette_status *status)
+{
+  size_t rows, cols;
+  int rc;
+  if (!h5_has (file, path))
+    return 0;
+  if ((rc = h5_read_dataset (file, path, data, &rows, &cols, status)))
+    return rc;
+  if (rows * cols != n)
+    return couette_fail (status, COUETTE_EFORMAT, "%s has %zu values, /transport/t has %zu",
+                         path, rows * cols, n);
+  return 0;
+}
+
+/* /transport/t and, where measured, msd_D, vacf_D and their errors. */
 static int
 read_transport (hid_t file, const char *path, char direction, transport_data *d,
                 couette_status *status)
 {
-  char msd_path[64], vacf_path[64];
-  size_t rows, cols;
+  char name[4][64];
+  size_t cols;
   int rc;
 
   memset (d, 0, sizeof *d);
-  snprintf (msd_path, sizeof msd_path, "/transport/msd_%c", direction);
-  snprintf (vacf_path, sizeof vacf_path, "/transport/vacf_%c", direction);
-  if (!h5_has (file, "/transport/t")
-      || (!h5_has (file, msd_path) && !h5_has (file, vacf_path)))
+  snprintf (name[0], sizeof name[0], "/transport/msd_%c", direction);
+  snprintf (name[1], sizeof name[1], "/transport/msd_%c_err", direction);
+  snprintf (name[2], sizeof name[2], "/transport/vacf_%c", direction);
+  snprintf (name[3], sizeof name[3], "/transport/vacf_%c_err", direction);
+  if (!h5_has (file, "/transport/t") || (!h5_has (file, name[0]) && !h5_has (file, name[2])))
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: no %s or %s: run the scene with observe.msd = yes "
-                         "and/or observe.vacf = yes", path, msd_path, vacf_path);
+                         "and/or observe.vacf = yes", path, name[0], name[2]);
   if ((rc = h5_read_dataset (file, "/transport/t", &d->t, &d->n, &cols, status)))
     return rc;
-  if (h5_has (file, msd_path)
-      && (rc = h5_read_dataset (file, msd_path, &d->msd, &rows, &cols, status)))
-    return rc;
-  if (d->msd && rows != d->n)
-    return couette_fail (status, COUETTE_EFORMAT, "%s: %s has %zu values, t has %zu",
-                         path, msd_path, rows, d->n);
-  if (h5_has (file, vacf_path)
-      && (rc = h5_read_dataset (file, vacf_path, &d->vacf, &rows, &cols, status)))
-    return rc;
-  if (d->vacf && rows != d->n)
-    return couette_fail (status, COUETTE_EFORMAT, "%s: %s has %zu values, t has %zu",
-                         path, vacf_path, rows, d->n);
+  double **into[4] = { &d->msd, &d->msd_err, &d->vacf, &d->vacf_err };
+  for (int k = 0; k < 4; k++)
+    if ((rc = read_optional (file, name[k], d->n, into[k], status)))
+      return couette_context (status, "%s: ", path);
   return 0;
 }
 
@@ -132,6 +147,7 @@ collect (const diffusion_estimate *e, named_value *v)
       v[k++] = (named_value) { "b", e->msd.b };
       v[k++] = (named_value) { "b_err", e->msd.b_err };
       v[k++] = (named_value) { "diffusive", e->msd.diffusive };
+      v[k++] = (named_value) { "msd_weighted", e->msd_weighted };
       v[k++] = (named_value) { "msd_fit_from", e->msd_window.from };
       v[k++] = (named_value) { "msd_fit_to", e->msd_window.to };
       v[k++] = (named_value) { "msd_fit_points", (double) e->msd_points };
@@ -144,6 +160,7 @@ collect (const diffusion_estimate *e, named_value *v)
       v[k++] = (named_value) { "tau_err", e->vacf.tau_err };
       v[k++] = (named_value) { "D_vacf", e->vacf.D };
       v[k++] = (named_value) { "D_vacf_err", e->vacf.D_err };
+      v[k++] = (named_value) { "vacf_weighted", e->vacf_weighted };
       v[k++] = (named_value) { "vacf_fit_from", e->vacf_window.from };
       v[k++] = (named_value) { "vacf_fit_to", e->vacf_window.to };
       v[k++] = (named_value) { "vacf_fit_points", (double) e->vacf_points };
@@ -373,7 +390,8 @@ cmd_diffusion (int argc, char **argv)
   h5in_close (file);
   diffusion_estimate e;
   if (!rc)
-    rc = diffusion_fit (d.t, d.n, d.msd, d.vacf, mw, vw, &e, &status);
+    rc = diffusion_fit (d.t, d.n, d.msd, d.msd_err, d.vacf, d.vacf_err, mw, vw, &e,
+                        &status);
   if (!rc)
     {
       named_value v[32];

@@ -18,6 +18,11 @@ enum { T_X, T_Y, T_VX, T_VY, T_STRIPE, T_N };
 enum { A_PAIRS, A_DX, A_DX2, A_DY2, A_CX, A_CY, A_N };
 /* Per stripe and lag. */
 enum { SA_PAIRS, SA_CX, SA_CY, SA_N };
+/* Over members, per lag: the number of members that reached the lag and
+ * sums of their own means f_m (and squares, and one cross term), for
+ * errors from the spread between independent members. */
+enum { X_COUNT, X_DX2, X_DX2_SQ, X_DX, X_DX_SQ, X_DX2_DX, X_DY2, X_DY2_SQ,
+       X_CX, X_CX_SQ, X_CY, X_CY_SQ, X_N };
 
 struct transport
 {
@@ -28,6 +33,8 @@ struct transport
   double members;      /* members folded in */
   double *traj;        /* [sample][disk][T_N] */
   double *acc;         /* [A_N][lag] */
+  double *member;      /* [A_N][lag]: the current member's part of acc */
+  double *spread;      /* [X_N][lag] */
   double *stripe_acc;  /* [SA_N][stripe][lag] */
   double *series, *out, *work; /* per-disk scratch, length samples */
   /* per-stripe scratch */
@@ -59,6 +66,8 @@ transport_alloc (const transport_config *c, couette_status *status)
   size_t m = tr->c.samples, L = tr->c.lags, ns = tr->n_stripes;
   tr->traj = malloc (m * c->n * T_N * sizeof *tr->traj);
   tr->acc = calloc (A_N * L, sizeof *tr->acc);
+  tr->member = calloc (A_N * L, sizeof *tr->member);
+  tr->spread = calloc (X_N * L, sizeof *tr->spread);
   tr->stripe_acc = calloc (SA_N * (ns ? ns : 1) * L, sizeof *tr->stripe_acc);
   tr->series = malloc (m * sizeof *tr->series);
   tr->out = malloc (m * sizeof *tr->out);
@@ -69,7 +78,7 @@ transport_alloc (const transport_config *c, couette_status *status)
   tr->s_v = malloc (nss * sizeof (double));
   tr->s_pxx = malloc (nss * sizeof (double));
   tr->s_pyy = malloc (nss * sizeof (double));
-  if (!tr->traj || !tr->acc || !tr->stripe_acc || !tr->series || !tr->out
+  if (!tr->traj || !tr->acc || !tr->member || !tr->spread || !tr->stripe_acc || !tr->series || !tr->out
       || !tr->work || !tr->s_count || !tr->s_v0 || !tr->s_v || !tr->s_pxx
       || !tr->s_pyy)
     goto nomem;
@@ -116,6 +125,64 @@ static double *
 acc (transport *tr, int k)
 {
   return tr->acc + (size_t) k * tr->c.lags;
+}
+
+static double *
+member (transport *tr, int k)
+{
+  return tr->member + (size_t) k * tr->c.lags;
+}
+
+static double *
+spread (transport *tr, int k)
+{
+  return tr->spread + (size_t) k * tr->c.lags;
+}
+
+/* Add the member's sums to the totals and its means to the spread sums. */
+static void
+fold_member (transport *tr, size_t lags)
+{
+  static const struct { int a, sum, sq; } f[] = {
+    { A_DX2, X_DX2, X_DX2_SQ }, { A_DX, X_DX, X_DX_SQ }, { A_DY2, X_DY2, X_DY2_SQ },
+    { A_CX, X_CX, X_CX_SQ }, { A_CY, X_CY, X_CY_SQ } };
+  for (size_t l = 0; l < lags; l++)
+    {
+      double pairs = member (tr, A_PAIRS)[l];
+      for (int k = 0; k < A_N; k++)
+        acc (tr, k)[l] += member (tr, k)[l];
+      spread (tr, X_COUNT)[l] += 1.0;
+      for (size_t i = 0; i < sizeof f / sizeof *f; i++)
+        {
+          double mean = member (tr, f[i].a)[l] / pairs;
+          spread (tr, f[i].sum)[l] += mean;
+          spread (tr, f[i].sq)[l] += mean * mean;
+        }
+      spread (tr, X_DX2_DX)[l] += member (tr, A_DX2)[l] / pairs
+                                  * (member (tr, A_DX)[l] / pairs);
+    }
+}
+
+/* Standard error of the mean over members of a + b F + c G at lag L,
+ * F, G two of the member means (G may be F with c = 0), from the sums of
+ * the spread: var(bF + cG) = b^2 var F + 2 b c cov(F, G) + c^2 var G. */
+static double
+member_error (transport *tr, size_t l, int f, int f_sq, double b, int g,
+              int g_sq, int fg, double c)
+{
+  double m = spread (tr, X_COUNT)[l];
+  if (m < 2)
+    return NAN;
+  double mf = spread (tr, f)[l] / m;
+  double var = b * b * (spread (tr, f_sq)[l] / m - mf * mf);
+  if (c != 0.0)
+    {
+      double mg = spread (tr, g)[l] / m;
+      var += c * c * (spread (tr, g_sq)[l] / m - mg * mg)
+             + 2.0 * b * c * (spread (tr, fg)[l] / m - mf * mg);
+    }
+  var *= m / (m - 1.0);
+  return sqrt (var > 0.0 ? var / m : 0.0);
 }
 
 static double *
@@ -197,8 +264,9 @@ transport_restart (transport *tr, couette_status *status)
     mean_vx += tr->traj[s * T_N + T_VX];
   mean_vx /= (double) (m * n);
 
+  memset (tr->member, 0, A_N * tr->c.lags * sizeof *tr->member);
   for (size_t l = 0; l < lags; l++)
-    acc (tr, A_PAIRS)[l] += (double) n * (double) (m - l);
+    member (tr, A_PAIRS)[l] = (double) n * (double) (m - l);
   for (size_t i = 0; i < n; i++)
     {
       if (mp)
@@ -208,13 +276,13 @@ transport_restart (transport *tr, couette_status *status)
           msd_displacement (m, tr->series, tr->work);
           for (size_t l = 0; l < lags; l++)
             {
-              acc (tr, A_DX2)[l] += tr->out[l] * (double) (m - l);
-              acc (tr, A_DX)[l] += tr->work[l] * (double) (m - l);
+              member (tr, A_DX2)[l] += tr->out[l] * (double) (m - l);
+              member (tr, A_DX)[l] += tr->work[l] * (double) (m - l);
             }
           gather (tr, i, T_Y);
           msd_execute (mp, tr->series, tr->out);
           for (size_t l = 0; l < lags; l++)
-            acc (tr, A_DY2)[l] += tr->out[l] * (double) (m - l);
+            member (tr, A_DY2)[l] += tr->out[l] * (double) (m - l);
         }
       if (cp)
         {
@@ -223,13 +291,14 @@ transport_restart (transport *tr, couette_status *status)
             tr->series[s] -= mean_vx;
           corr_execute_sum (cp, tr->series, tr->out);
           for (size_t l = 0; l < lags; l++)
-            acc (tr, A_CX)[l] += tr->out[l];
+            member (tr, A_CX)[l] += tr->out[l];
           gather (tr, i, T_VY);
           corr_execute_sum (cp, tr->series, tr->out);
           for (size_t l = 0; l < lags; l++)
-            acc (tr, A_CY)[l] += tr->out[l];
+            member (tr, A_CY)[l] += tr->out[l];
         }
     }
+  fold_member (tr, lags);
   if (tr->n_stripes)
     fold_stripes (tr, lags);
   tr->members += 1.0;
@@ -285,9 +354,18 @@ transport_write (transport *tr, hid_t group, couette_status *status)
       if (!rc)
         rc = h5_write_vector (group, "msd_x", w, lags, status);
       for (size_t l = 0; l < lags; l++)
+        w[l] = member_error (tr, l, X_DX2, X_DX2_SQ, 1.0, X_DX, X_DX_SQ, X_DX2_DX,
+                             -2.0 * drift * t[l]);
+      if (!rc && tr->members >= 2)
+        rc = h5_write_vector (group, "msd_x_err", w, lags, status);
+      for (size_t l = 0; l < lags; l++)
         w[l] = acc (tr, A_DY2)[l] / pairs[l];
       if (!rc)
         rc = h5_write_vector (group, "msd_y", w, lags, status);
+      for (size_t l = 0; l < lags; l++)
+        w[l] = member_error (tr, l, X_DY2, X_DY2_SQ, 1.0, 0, 0, 0, 0.0);
+      if (!rc && tr->members >= 2)
+        rc = h5_write_vector (group, "msd_y_err", w, lags, status);
       if (!rc)
         rc = h5_write_attr_double (group, "v_drift", drift, status);
       if (!rc)
@@ -302,6 +380,14 @@ transport_write (transport *tr, hid_t group, couette_status *status)
         v[l] = acc (tr, A_CY)[l] / pairs[l];
       if (!rc)
         rc = h5_write_vector (group, "vacf_y", v, lags, status);
+      for (size_t l = 0; l < lags; l++)
+        v[l] = member_error (tr, l, X_CX, X_CX_SQ, 1.0, 0, 0, 0, 0.0);
+      if (!rc && tr->members >= 2)
+        rc = h5_write_vector (group, "vacf_x_err", v, lags, status);
+      for (size_t l = 0; l < lags; l++)
+        v[l] = member_error (tr, l, X_CY, X_CY_SQ, 1.0, 0, 0, 0, 0.0);
+      if (!rc && tr->members >= 2)
+        rc = h5_write_vector (group, "vacf_y_err", v, lags, status);
     }
   if (!rc && ns)
     {
@@ -347,6 +433,8 @@ transport_save (const transport *tr, hid_t group, couette_status *status)
   if (!rc)
     rc = checkpoint_put (group, "transport_acc", tr->acc, A_N * tr->c.lags, status);
   if (!rc)
+    rc = checkpoint_put (group, "transport_spread", tr->spread, X_N * tr->c.lags, status);
+  if (!rc)
     rc = checkpoint_put (group, "transport_stripe_acc", tr->stripe_acc,
                          SA_N * ns * tr->c.lags, status);
   return rc;
@@ -371,6 +459,8 @@ transport_load (transport *tr, hid_t group, couette_status *status)
   if (!rc)
     rc = checkpoint_get (group, "transport_acc", tr->acc, A_N * tr->c.lags, status);
   if (!rc)
+    rc = checkpoint_get (group, "transport_spread", tr->spread, X_N * tr->c.lags, status);
+  if (!rc)
     rc = checkpoint_get (group, "transport_stripe_acc", tr->stripe_acc,
                          SA_N * ns * tr->c.lags, status);
   return rc;
@@ -383,6 +473,8 @@ transport_free (transport *tr)
     return;
   free (tr->traj);
   free (tr->acc);
+  free (tr->member);
+  free (tr->spread);
   free (tr->stripe_acc);
   free (tr->series);
   free (tr->out);

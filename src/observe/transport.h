@@ -20,7 +20,10 @@
  * (transport_restart or transport_write); then the system-wide functions
  * come from the FFT (transport/msd.h, transport/corr.h) and the per-stripe
  * ones, whose groups change with the origin, from direct sums.  Averages
- * are over all (disk, origin) pairs of all members.  */
+ * are over all (disk, origin) pairs of all members.  With two or more
+ * members msd_x_err, msd_y_err, vacf_x_err and vacf_y_err give the
+ * standard error from the spread between the members' own averages
+ * (independent runs, so an honest error bar for each lag).  */
 #ifndef COUETTE_OBSERVE_TRANSPORT_H
 #define COUETTE_OBSERVE_TRANSPORT_H
 

@@ -31,8 +31,8 @@ select_window (const double *t, size_t n, diffusion_window *w, size_t *first,
 }
 
 int
-diffusion_fit (const double *t, size_t n, const double *msd, const double *vacf,
-               diffusion_window mw, diffusion_window vw, diffusion_estimate *out,
+diffusion_fit (const double *t, size_t n, const double *msd, const double *msd_err,
+               const double *vacf, const double *vacf_err, diffusion_window mw, diffusion_window vw, diffusion_estimate *out,
                couette_status *status)
 {
   double t_max = n ? t[n - 1] : 0.0;
@@ -47,9 +47,11 @@ diffusion_fit (const double *t, size_t n, const double *msd, const double *vacf,
       if (isnan (mw.to))
         mw.to = t_max;
       if ((rc = select_window (t, n, &mw, &first, &count, "MSD", status))
-          || (rc = fit_power (t + first, msd + first, NULL, count, &out->msd, status)))
+          || (rc = fit_power (t + first, msd + first, msd_err ? msd_err + first : NULL,
+                                 count, &out->msd, status)))
         return rc;
       out->have_msd = 1;
+      out->msd_weighted = msd_err != NULL;
       out->msd_window = mw;
       out->msd_points = count;
     }
@@ -60,9 +62,11 @@ diffusion_fit (const double *t, size_t n, const double *msd, const double *vacf,
       if (isnan (vw.to))
         vw.to = t_max;
       if ((rc = select_window (t, n, &vw, &first, &count, "VACF", status))
-          || (rc = fit_exp (t + first, vacf + first, NULL, count, &out->vacf, status)))
+          || (rc = fit_exp (t + first, vacf + first, vacf_err ? vacf_err + first : NULL,
+                               count, &out->vacf, status)))
         return rc;
       out->have_vacf = 1;
+      out->vacf_weighted = vacf_err != NULL;
       out->vacf_window = vw;
       out->vacf_points = count;
     }

@@ -6,10 +6,12 @@
  *                  D refitted with b = 1 when |b - 1| <= 0.02 (fits.h)
  *   from the VACF: c(t) = A exp(-t/tau) on [from, to] (default: all
  *                  lags), D = A tau
- * Points are equally weighted and the errors scaled by chi^2/dof.  The
- * points of an MSD or VACF are correlated with each other, so these
- * errors understate the true uncertainty; the spread over independent
- * runs (observe.ensemble, or several seeds) is the honest one.  */
+ * With per-lag errors (from the spread between ensemble members) the
+ * points are weighted by 1/err^2; without, they are equally weighted and
+ * the parameter errors scaled by chi^2/dof.  Either way the points of an
+ * MSD or VACF are correlated with each other, which the fit ignores, so
+ * its errors understate the true uncertainty; the spread of D over
+ * independent runs is the honest one.  */
 #ifndef COUETTE_TRANSPORT_DIFFUSION_H
 #define COUETTE_TRANSPORT_DIFFUSION_H
 
@@ -26,15 +28,18 @@ typedef struct
 typedef struct
 {
   int have_msd, have_vacf;
+  int msd_weighted, vacf_weighted;
   diffusion_window msd_window, vacf_window;   /* as used */
   size_t msd_points, vacf_points;
   fit_power_result msd;
   fit_exp_result vacf;
 } diffusion_estimate;
 
-/* T (length N, increasing) with MSD and/or VACF (either may be NULL). */
+/* T (length N, increasing) with MSD and/or VACF (either may be NULL),
+ * and their errors MSD_ERR, VACF_ERR (NULL: none). */
 int diffusion_fit (const double *t, size_t n, const double *msd,
-                   const double *vacf, diffusion_window msd_window,
+                   const double *msd_err, const double *vacf,
+                   const double *vacf_err, diffusion_window msd_window,
                    diffusion_window vacf_window, diffusion_estimate *out,
                    couette_status *status);
 
