@@ -1,11 +1,12 @@
 # Tests of the kinetic module: the JR state, the stability matrix, and the
 # quick checks of the paper's Figs 4-9.
 check_PROGRAMS += tests/check_jr tests/check_stability
-TESTS += tests/check_jr tests/check_stability tests/reproduce-kinetic.sh
+TESTS += tests/check_jr tests/check_stability tests/reproduce-kinetic.sh \
+  tests/kinetic-cli.sh
 tests_check_jr_SOURCES = tests/check_jr.c
 tests_check_jr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_jr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_stability_SOURCES = tests/check_stability.c
 tests_check_stability_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_stability_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-EXTRA_DIST += tests/reproduce-kinetic.sh
+EXTRA_DIST += tests/reproduce-kinetic.sh tests/kinetic-cli.sh
