@@ -90,8 +90,9 @@ END_TEST
 
 START_TEST (uncorrected_appendix_differs)
 {
-  /* The corrections matter: A24 as printed (d2u/dy2 in its bracket) is
-     off by far more than round-off away from the centre. */
+  /* The corrections matter: A24 as printed (d2u/dy2 in its bracket) and
+     A21 as printed are off by far more than round-off away from the
+     centre. */
   scan_base b = base_at (0.9, 12.0);
   double complex num[16];
   double c = b.model.sigma / sqrt (M_PI), T = b.base.T, sT = sqrt (T),
@@ -102,8 +103,19 @@ START_TEST (uncorrected_appendix_differs)
                                         - b.base.dT / (2 * T) + I * ky),
                  printed = 2 * G * I * kx - c * G * b.base.d2u / (2 * sT)
                            - c * b.base.d2u / (2 * sT) * bracket;
+  double complex a21_printed, a21_fixed, app[16];
+  double dG = creal (hydro_dG (b.base.nu)), vt = hydro_nu_per_rho (&b.model);
   stability_matrix (&b.model, &b.base, kx, ky, num);
   ck_assert_double_gt (cabs (num[7] - printed), 1e-3 * cabs (num[7]));
+  /* A21's first term as printed, 2 T phi i k_x with phi = d(nu g0)/d nu,
+     lacks vartheta: swapping it into the corrected matrix breaks the
+     agreement by far more than round-off */
+  stability_matrix_appendix (&b.model, &b.base, kx, ky, app);
+  a21_fixed = 2 * T * dG * vt * I * kx;
+  a21_printed = 2 * T * dG * I * kx;
+  ck_assert_double_le (cabs (num[4] - app[4]), 1e-10 * cabs (num[4]));
+  ck_assert_double_gt (cabs (num[4] - (app[4] - a21_fixed + a21_printed)),
+                       1e-3 * cabs (num[4]));
 }
 END_TEST
 
