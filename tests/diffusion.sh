@@ -20,6 +20,7 @@ expect_status 0 "$COUETTE" diffusion --print "$run" \
   && [ "$(value diffusive)" = 1 ] && near "$(value A)" 2 0.02 \
   && near "$(value tau)" 4 0.04 && near "$(value D_vacf)" 8 0.08 \
   && [ -n "$(value D_msd_err)" ] && [ -n "$(value tau_err)" ] \
+  && near "$(value D_slope)" 1.7 0.017 \
   && pass "fits recover D, b, A, tau" || fail "fit values: $(cat "$work/out")"
 cmp -s "$run" "$work/before.h5" && pass "--print leaves the file alone" \
   || fail "--print changed the file"

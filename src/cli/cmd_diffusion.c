@@ -25,6 +25,9 @@ diffusion_usage (FILE *out)
            "  r^2(t) = 2 D t^b         D_msd, b (refitted with b = 1 when\n"
            "                           |b - 1| <= 0.02: then diffusive = 1)\n"
            "  c(t)   = A exp(-t/tau)   A, tau and D_vacf = A tau\n"
+           "and, from the MSD window, D_slope: half the slope of a straight\n"
+           "line a + 2 D t (a diffusive MSD offset by the ballistic start,\n"
+           "2 D (t - t_c), makes b > 1 unless the window is far beyond t_c)\n"
            "as `name = value` lines, each with its standard error (*_err).\n"
            "Points are weighted by the errors between ensemble members\n"
            "(msd_x_err, vacf_x_err) where the run has them (*_weighted = 1);\n"
@@ -147,6 +150,8 @@ collect (const diffusion_estimate *e, named_value *v)
       v[k++] = (named_value) { "b", e->msd.b };
       v[k++] = (named_value) { "b_err", e->msd.b_err };
       v[k++] = (named_value) { "diffusive", e->msd.diffusive };
+      v[k++] = (named_value) { "D_slope", e->D_slope };
+      v[k++] = (named_value) { "D_slope_err", e->D_slope_err };
       v[k++] = (named_value) { "msd_weighted", e->msd_weighted };
       v[k++] = (named_value) { "msd_fit_from", e->msd_window.from };
       v[k++] = (named_value) { "msd_fit_to", e->msd_window.to };

@@ -4,6 +4,10 @@
  *   from the MSD:  r^2(t) = 2 D t^b on [from, to] (default: the second half
  *                  of the measured lags, the "long times" of the paper);
  *                  D refitted with b = 1 when |b - 1| <= 0.02 (fits.h)
+ *                  and, as a check that needs no power law, D_slope: half
+ *                  the slope of a straight line a + 2 D t on the same window
+ *                  (an MSD that is diffusive but offset, 2 D (t - t_c),
+ *                  gives b > 1 on a window not far beyond t_c)
  *   from the VACF: c(t) = A exp(-t/tau) on [from, to] (default: all
  *                  lags), D = A tau
  * With per-lag errors (from the spread between ensemble members) the
@@ -32,6 +36,7 @@ typedef struct
   diffusion_window msd_window, vacf_window;   /* as used */
   size_t msd_points, vacf_points;
   fit_power_result msd;
+  double D_slope, D_slope_err;
   fit_exp_result vacf;
 } diffusion_estimate;
 
