@@ -44,13 +44,14 @@ finish () {
 }
 
 # ---- helpers for the simulation figures (fig01-03, asymmetry) ----------
+# (their variables carry a _xx_ prefix: sh functions share the caller's)
 
 # scene_set IN OUT SECTION.KEY=VALUE...: copy the scene IN to OUT with the
 # given keys set (replaced where IN has them, added to their section, or
 # in a new section at the end, otherwise).
 scene_set () {
-  in=$1; out=$2; shift 2
-  printf '%s\n' "$@" | awk -v scene="$in" '
+  _ss_in=$1; _ss_out=$2; shift 2
+  printf '%s\n' "$@" | awk -v scene="$_ss_in" '
     { i = index($0, "="); k = substr($0, 1, i - 1); want[k] = substr($0, i + 1)
       order[++n] = k }
     END {
@@ -76,7 +77,7 @@ scene_set () {
         if (p[1] == s && !(order[j] in done)) {
           print p[2] " = " want[order[j]]; done[order[j]] = 1 }
       }
-    }' > "$out"
+    }' > "$_ss_out"
 }
 
 # simulate_all LIST: run `couette simulate SCENE -o OUT` for every
@@ -90,31 +91,31 @@ simulate_all () {
   xargs -P "$REPRODUCE_JOBS" -L 1 sh -c \
     '"$0" simulate "$1" -o "$2" >"$2.log" 2>&1; echo $? >"$2.rc"' \
     "$COUETTE" < "$1"
-  bad=0
-  while read -r s o; do
-    rc=$(cat "$o.rc" 2>/dev/null || echo 99)
-    case $rc in
+  _sa_bad=0
+  while read -r _sa_s _sa_o; do
+    _sa_rc=$(cat "$_sa_o.rc" 2>/dev/null || echo 99)
+    case $_sa_rc in
       0) ;;
-      3) echo "note: $o: inelastic collapse (exit 3): $(tail -n 1 "$o.log")" ;;
-      *) echo "simulate $s failed (exit $rc): $(tail -n 3 "$o.log")"; bad=1 ;;
+      3) echo "note: $_sa_o: inelastic collapse (exit 3): $(tail -n 1 "$_sa_o.log")" ;;
+      *) echo "simulate $_sa_s failed (exit $_sa_rc): $(tail -n 3 "$_sa_o.log")"; _sa_bad=1 ;;
     esac
   done < "$1"
-  [ "$bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
+  [ "$_sa_bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
 }
 
 # cost FILE...: total CPU seconds and collisions of the runs (from
 # `couette info`), as "cpu_s=X collisions=Y runs=Z".
 cost () {
-  tc=0; tn=0; nr=0
-  for f in "$@"; do
-    [ -f "$f" ] || continue
-    c=$(value "$f" cpu_s 2>/dev/null || echo 0)
-    n=$(value "$f" collisions 2>/dev/null || echo 0)
-    tc=$(awk -v a="$tc" -v b="$c" 'BEGIN { printf "%.2f", a + b }')
-    tn=$(awk -v a="$tn" -v b="$n" 'BEGIN { printf "%.0f", a + b }')
-    nr=$((nr + 1))
+  _co_t=0; _co_n=0; _co_r=0
+  for _co_f in "$@"; do
+    [ -f "$_co_f" ] || continue
+    _co_c=$(value "$_co_f" cpu_s 2>/dev/null || echo 0)
+    _co_k=$(value "$_co_f" collisions 2>/dev/null || echo 0)
+    _co_t=$(awk -v a="$_co_t" -v b="$_co_c" 'BEGIN { printf "%.2f", a + b }')
+    _co_n=$(awk -v a="$_co_n" -v b="$_co_k" 'BEGIN { printf "%.0f", a + b }')
+    _co_r=$((_co_r + 1))
   done
-  echo "cpu_s=$tc collisions=$tn runs=$nr"
+  echo "cpu_s=$_co_t collisions=$_co_n runs=$_co_r"
 }
 
 # meanerr: the mean of the numbers on stdin (one a line), its standard
@@ -129,23 +130,22 @@ meanerr () {
 
 # plot_with SCRIPT OUTBASE NAME=VALUE...: like `plot`, and also hands the
 # script couette='$COUETTE' and each NAME as a gnuplot variable (a number
-# when VALUE is one, else a string)
-# (run files, lists), so that the script reads them through
-# `couette export`.
+# when VALUE is one, else a string: run files, lists), so that the script
+# reads its data through `couette export`.
 plot_with () {
   if [ -z "$GNUPLOT" ]; then
     echo "gnuplot not configured: $2.pdf not drawn (data and checks still made)"
     return 0
   fi
-  s=$1; b=$2; shift 2
-  gp="outbase='$b'; outdir='$REPRODUCE_OUT'; couette='$COUETTE'"
-  for a in "$@"; do
-    v=${a#*=}
-    if printf '%s\n' "$v" | grep -Eq '^[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$'
-    then gp="$gp; ${a%%=*}=$v"        # a number stays a number
-    else gp="$gp; ${a%%=*}='$v'"; fi
+  _pw_s=$1; _pw_b=$2; shift 2
+  _pw_gp="outbase='$_pw_b'; outdir='$REPRODUCE_OUT'; couette='$COUETTE'"
+  for _pw_a in "$@"; do
+    _pw_v=${_pw_a#*=}
+    if printf '%s\n' "$_pw_v" | grep -Eq '^[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$'
+    then _pw_gp="$_pw_gp; ${_pw_a%%=*}=$_pw_v"        # a number stays a number
+    else _pw_gp="$_pw_gp; ${_pw_a%%=*}='$_pw_v'"; fi
   done
-  "$GNUPLOT" -e "$gp" "$s"
+  "$GNUPLOT" -e "$_pw_gp" "$_pw_s"
 }
 
 # asym_stats FILE TSKIP: statistics of a run's asymmetry time series A(t)
@@ -165,8 +165,8 @@ ensemble_stats () {
 
 # kv NAME WORDS...: the value of NAME in name=value words.
 kv () {
-  k=$1; shift
-  printf '%s\n' "$@" | tr ' ' '\n' | sed -n "s/^$k=//p" | head -n 1
+  _kv_k=$1; shift
+  printf '%s\n' "$@" | tr ' ' '\n' | sed -n "s/^$_kv_k=//p" | head -n 1
 }
 
 # claim NAME VERDICT TEXT: one line saying what the data say about one of

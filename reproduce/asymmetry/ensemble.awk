@@ -22,7 +22,10 @@
 #   tau_c         mean integrated autocorrelation time of A
 #   slope, slope_err  mean of slope sign(A) over the runs (negative: A
 #                 decays towards 0) and its standard error
-#   switches, t_obs  switches seen in the decided runs, and the plateau
+#   resolved      decided runs whose two states are told apart by the
+#                 running mean of A (h_noise > 3: a false switch needs a
+#                 3 sigma excursion of a mean over 10 tau_c)
+#   switches, t_obs  switches seen in the resolved runs, and the plateau
 #                 time they were looked for in
 #   reversed      mean fraction of plateau time spent on the other side
 #   dn, dn_err    mean of dn sign(A) (the particle-number difference
@@ -39,7 +42,7 @@ function get(k,   i, p) { for (i = 2; i <= NF; i++) { split($i, p, "="); if (p[1
   r = get("tau_rise"); if (r != "nan") { nr++; sr += r; srr += r * r }
   tc += get("tau_c")
   sl = get("slope") * s; ssl += sl; ssl2 += sl * sl
-  if ((A < 0 ? -A : A) > 3 * E) { sw += get("switches"); tob += get("t_plateau") }
+  if ((A < 0 ? -A : A) > 3 * E && get("h_noise") > 3) { res++; sw += get("switches"); tob += get("t_plateau") }
   rev += get("reversed")
   d = get("dn") * s; sdn += d; sdn2 += d * d
 }
@@ -62,10 +65,10 @@ END {
   if (n == 0) { print "runs=0"; exit }
   nu = 19; ref = nu / (nu - 2); var = 3 * nu * nu / ((nu - 2) * (nu - 4)) - ref * ref
   f = dec > 0 ? fol / dec : "nan"
-  printf "runs=%d absA=%.4g absA_err=%.3g alA=%.4g alA_err=%.3g decided=%d followed=%d follow=%s follow_err=%s follow_lo95=%.3g chi2=%.4g chi2_ref=%.4g chi2_sd=%.3g tau_rise=%s tau_rise_err=%s tau_c=%.4g slope=%.4g slope_err=%s switches=%d t_obs=%g reversed=%.4f dn=%.4g dn_err=%s\n", \
+  printf "runs=%d absA=%.4g absA_err=%.3g alA=%.4g alA_err=%.3g decided=%d followed=%d follow=%s follow_err=%s follow_lo95=%.3g chi2=%.4g chi2_ref=%.4g chi2_sd=%.3g tau_rise=%s tau_rise_err=%s tau_c=%.4g slope=%.4g slope_err=%s resolved=%d switches=%d t_obs=%g reversed=%.4f dn=%.4g dn_err=%s\n", \
     n, sa / n, se(sa, saa, n), sal / n, se(sal, sal2, n), dec, fol, \
     (dec > 0 ? sprintf("%.4g", f) : "nan"), (dec > 0 ? sprintf("%.3g", sqrt(f * (1 - f) / dec)) : "nan"), \
     (dec > 0 ? betainc_lo(fol, dec) : 0), chi / n, ref, sqrt(var / n), \
     (nr > 0 ? sprintf("%.4g", sr / nr) : "nan"), (nr > 1 ? sprintf("%.3g", se(sr, srr, nr)) : "nan"), \
-    tc / n, ssl / n, se(ssl, ssl2, n), sw, tob, rev / n, sdn / n, se(sdn, sdn2, n)
+    tc / n, ssl / n, se(ssl, ssl2, n), res + 0, sw, tob, rev / n, sdn / n, se(sdn, sdn2, n)
 }

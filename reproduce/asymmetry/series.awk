@@ -10,16 +10,19 @@
 #   tau_c         integrated autocorrelation time of A on the plateau
 #                 (sum of the normalised autocorrelation up to its first
 #                 zero), in time units
-#   tau_rise      first time the running mean of A (window +-W/2) has
+#   tau_rise      first time the running mean of A (window +-10 rows) has
 #                 covered 1 - 1/e of the way from A(0) to the plateau; nan
 #                 when the plateau is not resolved (|A| < 3 A_err)
 #   slope, slope_err  least-squares slope of the block means against time
 #                 (a decaying asymmetry has slope * sign(A) < 0)
-#   switches      changes of sign of the running mean of A between the
-#                 bands A > h and A < -h, h = |A|/2, on the plateau
+#   switches      changes of sign of the running mean of A (window 10
+#                 tau_c) between the bands A > h and A < -h, h = |A|/2, on
+#                 the plateau
+#   h_noise       h over the noise of that running mean: a switch means a
+#                 change of state only when this is well above 1
 #   reversed      fraction of plateau rows with A sign(A_plateau) < 0
 #   t_plateau     length of the plateau
-BEGIN { NB = 20; W = 20 }
+BEGIN { NB = 20 }
 { t[n] = $1; a[n] = $2; d[n] = $3; n++ }
 END {
   if (n < 2) { print "A=nan A_err=nan"; exit 1 }
@@ -56,17 +59,27 @@ END {
     tau += ck / c0
   }
   tau_c = tau * dt
-  # running mean (window W rows) for the rise time and the switches
-  w = int(W / 2); s = 0; cnt = 0
+  # running mean over a window of W rows, W = 10 tau_c (at least 20
+  # rows): a state is its running mean, whose noise is then about
+  # sqrt(2 tau_c / (W dt)) = 0.45 of the standard deviation of A
+  W = int(10 * tau_c / dt); if (W < 20) W = 20
+  w = int(W / 2); cs[0] = 0
+  for (i = 0; i < n; i++) cs[i + 1] = cs[i] + a[i]
   for (i = 0; i < n; i++) {
     lo = i - w; hi = i + w; if (lo < 0) lo = 0; if (hi > n - 1) hi = n - 1
-    s = 0; for (j = lo; j <= hi; j++) s += a[j]; r[i] = s / (hi - lo + 1)
+    r[i] = (cs[hi + 1] - cs[lo]) / (hi - lo + 1)
+  }
+  rnoise = sqrt(c0 * 2 * tau_c / (W * dt))
+  # the rise time from a short running mean (+-10 rows): its resolution
+  for (i = 0; i < n; i++) {
+    lo = i - 10; hi = i + 10; if (lo < 0) lo = 0; if (hi > n - 1) hi = n - 1
+    q[i] = (cs[hi + 1] - cs[lo]) / (hi - lo + 1)
   }
   sg = ma >= 0 ? 1 : -1
   rise = "nan"
   if (ma * sg > 3 * ea) {
-    target = r[0] + (1 - exp(-1)) * (ma - r[0])
-    for (i = 0; i < n; i++) if ((r[i] - target) * sg >= 0) { rise = t[i] - t[0]; break }
+    target = q[0] + (1 - exp(-1)) * (ma - q[0])
+    for (i = 0; i < n; i++) if ((q[i] - target) * sg >= 0) { rise = t[i] - t[0]; break }
   }
   h = ma * sg / 2; state = 0; sw = 0; rev = 0
   for (i = i0; i < n; i++) {
@@ -75,6 +88,6 @@ END {
     if (state != 0 && st2 != state) sw++
     state = st2
   }
-  printf "A=%.6g A_err=%.3g dn=%.5g dn_err=%.3g tau_c=%.4g tau_rise=%s slope=%.4g slope_err=%.3g switches=%d reversed=%.4f t_plateau=%g\n", \
-    ma, ea, md, ed, tau_c, rise, slope, slope_err, sw, rev / m, t[n - 1] - t[i0]
+  printf "A=%.6g A_err=%.3g dn=%.5g dn_err=%.3g tau_c=%.4g tau_rise=%s slope=%.4g slope_err=%.3g switches=%d h_noise=%.3g reversed=%.4f t_plateau=%g\n", \
+    ma, ea, md, ed, tau_c, rise, slope, slope_err, sw, (rnoise > 0 ? h / rnoise : 0), rev / m, t[n - 1] - t[i0]
 }
