@@ -88,6 +88,60 @@ START_TEST (appendix_agrees)
 }
 END_TEST
 
+START_TEST (complex_step_matches_differences)
+{
+  /* The complex-step machinery against plain central differences of the
+     real right-hand side, column by column: Re A = -J d_re,
+     Im A = -J d_im.  Central differences with a step of 1e-5 of each
+     field's size carry O(h^2) truncation and O(eps/h) round-off, ~1e-9
+     relative; 1e-6 of the column's size is a safe bound. */
+  scan_base b = base_at (0.95, 7.0);
+  const double kx = 0.3, ky = -0.2;
+  double complex a[16], fp[4], fm[4];
+  hydro_jet base, jet;
+  int col, row, part;
+  stability_matrix (&b.model, &b.base, kx, ky, a);
+  stability_base_jet (&b.base, &base);
+  for (col = 0; col < 4; col++)
+    {
+      double size = fmax (cabs (base.q[col]), 1.0), h = 1e-5 * size,
+             colmax = 0;
+      for (row = 0; row < 4; row++)
+        colmax = fmax (colmax, cabs (a[row * 4 + col]));
+      for (part = 0; part < 2; part++)
+        {
+          int sgn;
+          for (sgn = -1; sgn <= 1; sgn += 2)
+            {
+              jet = base;
+              if (part == 0)
+                {
+                  jet.q[col] += sgn * h;
+                  jet.qxx[col] += sgn * h * (-kx * kx);
+                  jet.qxy[col] += sgn * h * (-kx * ky);
+                  jet.qyy[col] += sgn * h * (-ky * ky);
+                }
+              else
+                {
+                  jet.qx[col] += sgn * h * kx;
+                  jet.qy[col] += sgn * h * ky;
+                }
+              hydro_rhs (&b.model, &jet, sgn > 0 ? fp : fm);
+            }
+          for (row = 0; row < 4; row++)
+            {
+              double fd = -creal (fp[row] - fm[row]) / (2 * h),
+                     cs = part == 0 ? creal (a[row * 4 + col])
+                                    : cimag (a[row * 4 + col]);
+              ck_assert_msg (fabs (fd - cs) <= 1e-6 * colmax,
+                             "A%d%d part %d: differences %.12g, complex "
+                             "step %.12g", row + 1, col + 1, part, fd, cs);
+            }
+        }
+    }
+}
+END_TEST
+
 START_TEST (uncorrected_appendix_differs)
 {
   /* The corrections matter: A24 as printed (d2u/dy2 in its bracket) and
@@ -249,6 +303,7 @@ main (void)
   couette_gsl_quiet ();
   tcase_add_loop_test (tc, base_is_steady, 0, 16);
   tcase_add_loop_test (tc, appendix_agrees, 0, 16);
+  tcase_add_test (tc, complex_step_matches_differences);
   tcase_add_test (tc, uncorrected_appendix_differs);
   tcase_add_test (tc, eigen_order_and_trace);
   tcase_add_test (tc, eigen_known);
