@@ -94,14 +94,14 @@ walls_save (const walls *w, hid_t group, couette_status *status)
       all[1 + Q_N + k] = w->last[k];
       all[1 + 2 * Q_N + k] = w->done[k];
     }
-  return checkpoint_put (group, "walls", all, 1 + 3 * Q_N, status);
+  return checkpoint_put (group, "walls_tally", all, 1 + 3 * Q_N, status);
 }
 
 int
 walls_load (walls *w, hid_t group, couette_status *status)
 {
   double all[1 + 3 * Q_N];
-  int rc = checkpoint_get (group, "walls", all, 1 + 3 * Q_N, status);
+  int rc = checkpoint_get (group, "walls_tally", all, 1 + 3 * Q_N, status);
   if (rc)
     return rc;
   w->have = all[0];
