@@ -238,6 +238,11 @@ START_TEST (invalid_inputs)
   p = paper (0.9, 0.486);
   p.wall_u = 0;
   ck_assert_int_eq (jr_solve (w, &p, &s, &st), COUETTE_EINVAL);
+  /* a huge L/sigma: lambda ~ 660, cosh(lambda/2)^2 would overflow */
+  p = paper (0.99, 0.1);
+  p.width = 1e5;
+  ck_assert_int_eq (jr_solve (w, &p, &s, &st), COUETTE_ENUMERIC);
+  ck_assert_ptr_nonnull (strstr (st.msg, "overflows"));
   jr_free (w);
 }
 END_TEST

@@ -11,6 +11,8 @@
 #include <gsl/gsl_roots.h>
 
 #define JR_MAX_ITER 200
+/* cosh(x)^2 stays finite for x <= 300 */
+#define JR_MAX_HALF_LAMBDA 300.0
 
 struct jr_workspace
 {
@@ -307,81 +309,74 @@ lambda_eq (double xs, void *p)
   return xs * xs * tanhc (l->sq * xs) - l->r1;
 }
 
-int
-jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
-          couette_status *status)
+/* lambda, scaled by sqrt(1 - e_n) so that e_n -> 1 loses no digits, and
+ * S/N from the exact bulk balance */
+static int
+solve_lambda (jr_workspace *w, const jr_params *par, jr_solution *sol,
+              couette_status *status)
 {
-  double q, sq, k, r1, xs, x, lam, sn_scaled, sn, s, bracket, a, b, v, up,
-         amp, c0, c1, c, nu_w, rho_w, g_w, t_w, chi, mp, du_w, kappa_w,
-         dt_w, mx, d_energy, nstress;
-  lambda_ctx lc;
-  gsl_function f;
-  mean_ctx mc;
-  mean_root mr;
+  double q = 1.0 - par->e_n, k = jr_geometry_factor (par->theta), xs, e2,
+         hi;
+  lambda_ctx lc = { sqrt (q), par->width * k / (2.0 * M_SQRT2 * par->sigma) };
+  gsl_function f = { lambda_eq, &lc };
   int rc;
 
-  if ((rc = jr_params_check (par, status)))
+  hi = sqrt (lc.r1) + 1.0;
+  while (lambda_eq (hi, &lc) < 0)
+    hi *= 2;
+  if ((rc = brent (w->outer, &f, 0.0, hi, &xs, "lambda", status)))
     return rc;
-  sol->par = *par;
-  q = 1.0 - par->e_n;
-  sq = sqrt (q);
-  s = sin (par->theta);
-  bracket = jr_wall_bracket (par->theta);
-  k = jr_geometry_factor (par->theta);
-
-  /* lambda, scaled by sqrt(1 - e_n) so that e_n -> 1 loses no digits */
-  r1 = par->width * k / (2.0 * M_SQRT2 * par->sigma);
-  lc.sq = sq;
-  lc.r1 = r1;
-  f.function = lambda_eq;
-  f.params = &lc;
-  {
-    double hi = sqrt (r1) + 1.0;
-    while (lambda_eq (hi, &lc) < 0)
-      hi *= 2;
-    if ((rc = brent (w->outer, &f, 0.0, hi, &xs, "lambda", status)))
-      return rc;
-  }
-  x = sq * xs;              /* lambda / 2 */
-  lam = 2.0 * x;
-  sol->lambda = lam;
   sol->lambda_scaled = 2.0 * xs;
+  sol->lambda = 2.0 * lc.sq * xs;
+  if (0.5 * sol->lambda > JR_MAX_HALF_LAMBDA)
+    return couette_fail (status, COUETTE_ENUMERIC,
+                         "jr: lambda = %g: the wall layers are thinner than "
+                         "1/%g of L and cosh(lambda/2) overflows; allowed "
+                         "lambda <= %g (reduce L/sigma or 1 - e_n)",
+                         sol->lambda, sol->lambda, 2 * JR_MAX_HALF_LAMBDA);
+  e2 = gsl_pow_2 (2.0 * xs * par->sigma / par->width);
+  if (!(2.0 - e2 > 0))
+    return couette_fail (status, COUETTE_ENUMERIC,
+                         "jr: lambda sigma / L = %g exceeds "
+                         "sqrt(2 (1 - e_n)) = %g: the leading-order "
+                         "lambda equation leaves no shear stress (the wall "
+                         "factor K(theta = %g) = %g needs K < sqrt2 L/sigma "
+                         "= %g near e_n = 1, and (1 - e_n) K^2 < 4 for "
+                         "large lambda)",
+                         sol->lambda * par->sigma / par->width, sqrt (2 * q),
+                         par->theta, k, M_SQRT2 * par->width / par->sigma);
+  sol->s_over_n = lc.sq * sqrt ((2.0 - e2) / M_PI);
+  return 0;
+}
 
-  /* S/N from the bulk energy balance, scaled by sqrt(q) */
-  {
-    double e2 = gsl_pow_2 (2.0 * xs * par->sigma / par->width);
-    if (!(2.0 - e2 > 0))
-      return couette_fail (status, COUETTE_ENUMERIC,
-                           "jr: lambda sigma / L = %g exceeds "
-                           "sqrt(2 (1 - e_n)) = %g: the leading-order "
-                           "lambda equation leaves no shear stress (the wall "
-                           "factor K(theta = %g) = %g needs K < sqrt2 L/sigma "
-                           "= %g near e_n = 1, and (1 - e_n) K^2 < 4 for "
-                           "large lambda)",
-                           lam * par->sigma / par->width, sqrt (2 * q),
-                           par->theta, k, M_SQRT2 * par->width / par->sigma);
-    sn_scaled = sqrt ((2.0 - e2) / M_PI);
-  }
-  sn = sq * sn_scaled;
-  sol->s_over_n = sn;
-
-  /* slip: v = a w_wall (tangential BC), w_wall = b (U - v) (bulk) */
-  a = sn * (1.0 - (4.0 * M_SQRT2 / 3.0) * s * s) / (M_SQRT2 / M_SQRTPI
-                                                    * bracket);
+/* slip and amplitude: v = a w_wall (tangential condition), w_wall =
+ * b (U - v) (bulk profile) */
+static void
+solve_slip (const jr_params *par, jr_solution *sol)
+{
+  double s = sin (par->theta), sn = sol->s_over_n, x = 0.5 * sol->lambda,
+         a, b, up;
+  a = sn * (1.0 - (4.0 * M_SQRT2 / 3.0) * s * s)
+      / (M_SQRT2 / M_SQRTPI * jr_wall_bracket (par->theta));
   /* b = sigma x coth(x) / (sqrt(pi) (S/N) L), x coth x = 1 / tanhc(x) */
   b = par->sigma / (M_SQRTPI * sn * par->width * tanhc (x));
-  v = a * b * par->wall_u / (1.0 + a * b);
-  up = par->wall_u - v;
-  sol->slip = v;
+  sol->slip = a * b * par->wall_u / (1.0 + a * b);
+  up = par->wall_u - sol->slip;
   /* A = sigma U' (x / sinh x) / (sqrt(pi) (S/N) L) */
-  amp = par->sigma * up * xcsch (x) / (M_SQRTPI * sn * par->width);
-  sol->amplitude = amp;
+  sol->amplitude = par->sigma * up * xcsch (x) / (M_SQRTPI * sn * par->width);
+}
 
-  /* normal stress: C in nu G = C / cosh^2 so that the mean is the target */
-  mc.w = w;
-  mc.x = x;
-  mc.failed = 0;
-  mc.status = status;
+/* the density: C in nu G = C / cosh^2 such that the mean is the target */
+static int
+solve_density (jr_workspace *w, const jr_params *par, jr_solution *sol,
+               couette_status *status)
+{
+  double x = 0.5 * sol->lambda, c0, c1, c;
+  mean_ctx mc = { w, x, 0, 0, status };
+  mean_root mr = { &mc, par->area_fraction };
+  gsl_function f = { mean_minus_target, &mr };
+  int rc;
+
   c0 = gsl_pow_2 (par->area_fraction) * jr_g0 (par->area_fraction);
   c1 = c0 * gsl_pow_2 (cosh (x));
   sol->iterations = 0;
@@ -390,12 +385,8 @@ jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
   else
     {
       int it;
-      double lo = log (c0), hi = log (c1);
-      mr.m = &mc;
-      mr.target = par->area_fraction;
-      f.function = mean_minus_target;
-      f.params = &mr;
-      if (gsl_root_fsolver_set (w->outer, &f, lo, hi) != GSL_SUCCESS)
+      if (gsl_root_fsolver_set (w->outer, &f, log (c0), log (c1))
+          != GSL_SUCCESS)
         return couette_fail (status, COUETTE_ENUMERIC,
                              "jr: normal stress: no bracket");
       rc = GSL_CONTINUE;
@@ -424,41 +415,63 @@ jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
   sol->mean_nu = mean_nu (&mc, c);
   if (mc.failed)
     return status->code;
-  if ((rc = jr_nu_from_pressure (w, c, &sol->nu_center, status)))
+  if ((rc = jr_nu_from_pressure (w, c, &sol->nu_center, status))
+      || (rc = jr_nu_from_pressure (w, c / gsl_pow_2 (cosh (x)),
+                                    &sol->nu_wall, status)))
     return rc;
-  if ((rc = jr_nu_from_pressure (w, c / gsl_pow_2 (cosh (x)), &nu_w,
-                                 status)))
-    return rc;
-  sol->nu_wall = nu_w;
   if (sol->nu_center >= JR_CLOSE_PACKING)
     return couette_fail (status, COUETTE_EINVAL,
                          "jr: area_fraction = %g: the centre of the JR "
                          "profile would hold nu = %g, beyond close packing "
                          "%.4f", par->area_fraction, sol->nu_center,
                          JR_CLOSE_PACKING);
-  nstress = 8.0 * par->mass * c * amp * amp / (M_PI * par->sigma
-                                                 * par->sigma);
-  sol->normal_stress = nstress;
-  sol->shear_stress = sn * nstress;
+  /* N = 2 rho G T = (8 m / (pi sigma^2)) C A^2 */
+  sol->normal_stress = 8.0 * par->mass * c * gsl_pow_2 (sol->amplitude)
+                       / (M_PI * par->sigma * par->sigma);
+  sol->shear_stress = sol->s_over_n * sol->normal_stress;
+  return 0;
+}
 
-  /* boundary-condition residuals at the upper wall, n = (0, -1) into the
-     gas; chi = 2 nu g0 at the wall */
+/* residuals of the printed wall conditions (with the errata) at the upper
+ * wall, n = (0, -1) pointing into the gas, chi = 2 nu g0 at the wall */
+static void
+wall_residuals (const jr_params *par, jr_solution *sol)
+{
+  double x = 0.5 * sol->lambda, s = sin (par->theta), amp = sol->amplitude,
+         v = sol->slip, nu_w = sol->nu_wall, rho_w, g_w, t_w, chi, mp, du_w,
+         kappa_w, dt_w, mx, d_energy;
   rho_w = 4.0 * par->mass * nu_w / (M_PI * par->sigma * par->sigma);
   g_w = nu_w * jr_g0 (nu_w);
   t_w = gsl_pow_2 (amp * cosh (x));
   chi = 2.0 * g_w;
   mp = 0.5 * rho_w * chi * (1.0 + par->e_n) * t_w;
-  du_w = up * 2.0 / (par->width * tanhc (x));         /* U' (2x/L) coth x */
+  du_w = (par->wall_u - v) * 2.0 / (par->width * tanhc (x));  /* U' (2x/L) coth x */
   kappa_w = 2.0 * rho_w * par->sigma * g_w * sqrt (t_w) / M_SQRTPI;
   dt_w = 2.0 * amp * amp * cosh (x) * sinh (x) * 2.0 * x / par->width;
-  mx = mp * sqrt (2.0 / M_PI) * (v / sqrt (t_w) * bracket
+  mx = mp * sqrt (2.0 / M_PI) * (v / sqrt (t_w) * jr_wall_bracket (par->theta)
                                   + par->sigma / sqrt (t_w)
                                     * (2.0 / 3.0) * s * s * du_w);
-  d_energy = sqrt (2.0 / M_PI) * rho_w * chi * q * pow (t_w, 1.5)
-             * par->theta / s;
-  sol->resid_normal = (mp - nstress) / nstress;
+  d_energy = sqrt (2.0 / M_PI) * rho_w * chi * (1.0 - par->e_n)
+             * pow (t_w, 1.5) * par->theta / s;
+  sol->resid_normal = (mp - sol->normal_stress) / sol->normal_stress;
   sol->resid_tangential = (mx - 0.5 * kappa_w * du_w) / (0.5 * kappa_w * du_w);
   sol->resid_energy = (mx * v - d_energy - kappa_w * dt_w) / (mx * v);
+}
+
+int
+jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
+          couette_status *status)
+{
+  int rc;
+  if ((rc = jr_params_check (par, status)))
+    return rc;
+  sol->par = *par;
+  if ((rc = solve_lambda (w, par, sol, status)))
+    return rc;
+  solve_slip (par, sol);
+  if ((rc = solve_density (w, par, sol, status)))
+    return rc;
+  wall_residuals (par, sol);
   return 0;
 }
 
