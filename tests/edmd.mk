@@ -1,1 +1,13 @@
-# tests of the edmd module (added by its author)
+# Tests of the event-driven engine (src/edmd), its initial conditions and
+# `couette simulate`.
+check_PROGRAMS += tests/check_collide tests/check_edmd
+TESTS += tests/check_collide tests/check_edmd
+EXTRA_DIST += tests/edmd_testlib.h
+
+tests_check_collide_SOURCES = tests/check_collide.c
+tests_check_collide_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_collide_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+tests_check_edmd_SOURCES = tests/check_edmd.c tests/edmd_testlib.h
+tests_check_edmd_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_edmd_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)

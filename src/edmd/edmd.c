@@ -242,18 +242,35 @@ collapse (edmd_sim *sim, size_t i, double interval, const char *what,
   edmd_state *s = &sim->s;
   return couette_fail (status, COUETTE_ECOLLAPSE,
                        "inelastic collapse at t = %.17g: disk %d at "
-                       "(%.6g, %.6g) collided again (%s) after %.3g, below "
-                       "collisions.collapse_dt = %.3g",
+                       "(%.6g, %.6g) collided again (%s) after %.3g: %d "
+                       "intervals in a row below collisions.collapse_dt = %.3g",
                        edmd_time (sim), (int) s->id[i], s->x[i], s->y[i],
-                       what, interval, sim->collapse_dt);
+                       what, interval, EDMD_COLLAPSE_RUN, sim->collapse_dt);
 }
 
-/* Interval since disk I's last collision; and whether the TC model makes
- * this collision elastic. */
+/* Interval since disk I's last collision. */
 static inline double
 since_last (const edmd_sim *sim, size_t i)
 {
   return sim->t - sim->s.last_collision[i];
+}
+
+/* Book disk I's collision after an interval DT since its last one.
+ * Inelastic collapse shows as a run of ever shorter intervals; a single
+ * short one is also what a simultaneous collision in a symmetric or
+ * touching arrangement gives, so only EDMD_COLLAPSE_RUN short intervals
+ * in a row count.  Returns 1 at collapse. */
+static inline int
+book_interval (edmd_sim *sim, size_t i, double dt)
+{
+  int32_t *run = &sim->s.short_intervals[i];
+  sim->s.last_collision[i] = sim->t;
+  if (dt >= sim->collapse_dt)
+    {
+      *run = 0;
+      return 0;
+    }
+  return ++*run >= EDMD_COLLAPSE_RUN;
 }
 
 static int
@@ -297,15 +314,14 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
     }
   s->stamp[i]++;
   s->stamp[j]++;
-  s->last_collision[i] = t;
-  s->last_collision[j] = t;
   s->last_wall_disk[i] = -1;
   s->last_wall_disk[j] = -1;
   predict (sim, i);
   predict (sim, j);
-  double shortest = di < dj ? di : dj;
-  if (shortest < sim->collapse_dt)
-    return collapse (sim, di < dj ? i : j, shortest, "with a disk", status);
+  if (book_interval (sim, i, di))
+    return collapse (sim, i, di, "with a disk", status);
+  if (book_interval (sim, j, dj))
+    return collapse (sim, j, dj, "with a disk", status);
   return 0;
 }
 
@@ -317,7 +333,6 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
                   int32_t code, couette_status *status)
 {
   edmd_state *s = &sim->s;
-  const double t = sim->t;
   double di = since_last (sim, i);
   const edmd_contact *c = &sim->wall;
   if (sim->tc > 0 && di < sim->tc)
@@ -351,9 +366,8 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
   ty->wall_impulse[w][0] += jx;
   ty->wall_impulse[w][1] += jy;
   s->stamp[i]++;
-  s->last_collision[i] = t;
   predict (sim, i);
-  if (di < sim->collapse_dt)
+  if (book_interval (sim, i, di))
     return collapse (sim, i, di, code >= 0 ? "with a wall disk" : "with the backstop",
                      status);
   return 0;

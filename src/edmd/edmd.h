@@ -10,8 +10,10 @@
  *     round-off of a long run;
  *   - cell-order sorting every EDMD_SORT_EVENTS * N events, to keep
  *     neighbours in space neighbours in memory;
- *   - collapse detection at every collision (collisions.collapse_dt) and
- *     the TC model (collisions.tc).
+ *   - collapse detection at every collision (EDMD_COLLAPSE_RUN intervals
+ *     in a row below collisions.collapse_dt) and the TC model
+ *     (collisions.tc: a disk that collided less than tc ago collides
+ *     elastically and without friction).
  * Each job ends in edmd_rebuild: all disks moved to the present, cells
  * recomputed, every event predicted anew.  Checkpoints do the same, in the
  * saving run and in the resumed one, so both follow the same arithmetic.  */
@@ -27,6 +29,10 @@
 #include "edmd/queue.h"
 #include "edmd/walls.h"
 #include "edmd/collide.h"
+
+/* Collisions of one disk in a row, each closer to the last than
+ * collisions.collapse_dt, that count as inelastic collapse. */
+#define EDMD_COLLAPSE_RUN 4
 
 /* Sorting interval, in events per disk. */
 #define EDMD_SORT_EVENTS 32

@@ -93,7 +93,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
   /* After the rebuild the disks stand in the scene's numbering within
    * each cell, sorted by cell; write them in the scene's numbering. */
   double *d = malloc ((n ? n : 1) * 6 * sizeof (double));
-  int64_t *iv = malloc ((n ? n : 1) * 3 * sizeof (int64_t));
+  int64_t *iv = malloc ((n ? n : 1) * 4 * sizeof (int64_t));
   if (!d || !iv)
     {
       free (d);
@@ -102,7 +102,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
     }
   double *x = d, *y = d + n, *vx = d + 2 * n, *vy = d + 3 * n, *w = d + 4 * n,
          *last = d + 5 * n;
-  int64_t *ix = iv, *iy = iv + n, *lw = iv + 2 * n;
+  int64_t *ix = iv, *iy = iv + n, *lw = iv + 2 * n, *sr = iv + 3 * n;
   for (size_t i = 0; i < n; i++)
     {
       size_t k = (size_t) sim->s.id[i];
@@ -115,6 +115,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
       ix[k] = sim->s.image_x[i];
       iy[k] = sim->s.image_y[i];
       lw[k] = sim->s.last_wall_disk[i];
+      sr[k] = sim->s.short_intervals[i];
     }
   double tally[TALLY_SIZE];
   tally_pack (&sim->tally, tally);
@@ -129,6 +130,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
            || h5_write_ivector (group, "image_y", iy, n, status)
            || h5_write_vector (group, "last_collision", last, n, status)
            || h5_write_ivector (group, "last_wall_disk", lw, n, status)
+           || h5_write_ivector (group, "short_intervals", sr, n, status)
            || h5_write_vector (group, "wall_phase", sim->walls.phase, 2, status)
            || h5_write_attr_double (group, "events_total",
                                     (double) sim->events_total, status)
@@ -164,11 +166,12 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
 {
   edmd_sim *sim = impl;
   size_t n = sim->s.n;
-  double *d = malloc ((n ? n : 1) * 9 * sizeof (double));
+  double *d = malloc ((n ? n : 1) * 10 * sizeof (double));
   if (!d)
     return couette_fail (status, COUETTE_ENOMEM, "loading the state: out of memory");
   double *x = d, *y = d + n, *vx = d + 2 * n, *vy = d + 3 * n, *w = d + 4 * n,
-         *last = d + 5 * n, *ix = d + 6 * n, *iy = d + 7 * n, *lw = d + 8 * n;
+         *last = d + 5 * n, *ix = d + 6 * n, *iy = d + 7 * n, *lw = d + 8 * n,
+         *sr = d + 9 * n;
   double tally[TALLY_SIZE], phase[2], t, events;
   int rc = h5_read_attr_double (group, ".", "t", &t, status)
            || h5_read_attr_double (group, ".", "events_total", &events, status)
@@ -181,6 +184,7 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
            || read_exact (group, "image_y", n, iy, status)
            || read_exact (group, "last_collision", n, last, status)
            || read_exact (group, "last_wall_disk", n, lw, status)
+           || read_exact (group, "short_intervals", n, sr, status)
            || read_exact (group, "wall_phase", 2, phase, status)
            || read_exact (group, "tally", TALLY_SIZE, tally, status);
   if (rc)
@@ -203,6 +207,7 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
       s->image_x[i] = (int32_t) ix[i];
       s->image_y[i] = (int32_t) iy[i];
       s->last_wall_disk[i] = (int32_t) lw[i];
+      s->short_intervals[i] = (int32_t) sr[i];
     }
   free (d);
   sim->walls.phase[0] = phase[0];

@@ -21,10 +21,11 @@ edmd_state_init (edmd_state *s, size_t n, int rough)
   s->stamp = calloc (m, sizeof (uint32_t));
   s->last_collision = malloc (m * sizeof (double));
   s->last_wall_disk = malloc (m * sizeof (int32_t));
+  s->short_intervals = calloc (m, sizeof (int32_t));
   s->id = malloc (m * sizeof (int32_t));
   if (!s->x || !s->y || !s->vx || !s->vy || (rough && !s->w) || !s->t
       || !s->image_x || !s->image_y || !s->stamp || !s->last_collision
-      || !s->last_wall_disk || !s->id)
+      || !s->last_wall_disk || !s->short_intervals || !s->id)
     {
       edmd_state_release (s);
       return -1;
@@ -52,6 +53,7 @@ edmd_state_release (edmd_state *s)
   free (s->stamp);
   free (s->last_collision);
   free (s->last_wall_disk);
+  free (s->short_intervals);
   free (s->id);
   memset (s, 0, sizeof *s);
 }
@@ -82,6 +84,7 @@ edmd_state_permute (edmd_state *s, const size_t *order)
   PERMUTE (uint32_t, s->stamp);
   PERMUTE (double, s->last_collision);
   PERMUTE (int32_t, s->last_wall_disk);
+  PERMUTE (int32_t, s->short_intervals);
   PERMUTE (int32_t, s->id);
   free (scratch);
   return 0;

@@ -21,6 +21,8 @@ typedef struct
   uint32_t *stamp;          /* counts velocity changes: invalidates the
                                events other disks predicted with this one */
   double *last_collision;   /* time of the disk's last collision */
+  int32_t *short_intervals; /* consecutive collisions of the disk closer
+                               than collisions.collapse_dt to the last */
   int32_t *last_wall_disk;  /* wall * disks_per_wall + k of the last
                                collision if it was with a wall disk, else -1 */
   int32_t *id;              /* the disk's index in the scene's numbering */
