@@ -199,6 +199,13 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   double rms = sqrt (sum2 / (double) pulls);
   ck_assert_msg (rms > 0.6 && rms < 1.4, "rms pull %g", rms);
   ck_assert_msg (worst < 4.5, "worst pull %g", worst);
+  /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
+  double tg, tg_err;
+  ck_assert_int_eq (profiles_results (p, file, &st), 0);
+  ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
+  ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
+  double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
+  ck_assert_msg (fabs (tg - tg_want) < 4.0 * tg_err, "T %g +- %g, want %g", tg, tg_err, tg_want);
   free (y);
   H5Fclose (file);
   unlink (path);
@@ -664,6 +671,67 @@ START_TEST (observers_resume_exactly)
 }
 END_TEST
 
+/* Two ensemble members through observe_next_member: each starts its own
+ * schedules at its first sample, the transport averages count both,
+ * snapshots are of the first member only, and no power interval spans the
+ * gap between them (the tally jumps there, which would show). */
+START_TEST (observers_run_an_ensemble)
+{
+  couette_scene *s = test_scene ();
+  s->ensemble = 2;
+  couette_status st;
+  couette_observers *obs = observe_alloc (s, 10.0, &st);
+  ck_assert_ptr_nonnull (obs);
+  test_frame *t = frame_new (s->n, s->lx, s->ly);
+  couette_tally tally;
+  gsl_rng *r = seeded (52);
+  size_t samples = 0;
+  for (int member = 0; member < 2; member++)
+    {
+      double t0 = member ? 500.0 : 0.0;   /* the second member starts later */
+      ck_assert (isinf (observe_next_time (obs)) && observe_next_time (obs) < 0);
+      for (double time = t0; isfinite (time); time = observe_next_time (obs))
+        {
+          fake_state (t, &tally, r, time - t0);   /* a fresh engine's tally */
+          t->f.t = time;
+          if (member)
+            tally.wall_work[0] += 1e6;      /* a jump between the members */
+          ck_assert_int_eq (observe_sample (obs, &t->f, &tally, &st), 0);
+          samples++;
+        }
+      ck_assert_int_eq (observe_next_member (obs, &st), 0);
+    }
+  char path[] = "/tmp/check_observe_ens.XXXXXX";
+  close (mkstemp (path));
+  char *argv[] = { "check_observe", NULL };
+  h5_provenance prov = { 1, argv, 1, NULL, NULL };
+  h5out *out = h5out_create (path, &prov, &st);
+  ck_assert_int_eq (observe_write (obs, out, &st), 0);
+  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  hid_t f = h5in_open (path, &st);
+  double members;
+  ck_assert_int_eq (h5_read_attr_double (f, "/transport", "members", &members, &st), 0);
+  ck_assert_double_eq (members, 2.0);
+  ck_assert (h5_has (f, "/transport/msd_x_err"));
+  ck_assert_double_eq (result (f, "samples"), 2 * 21);   /* 0 .. 10 every 0.5 */
+  ck_assert_double_eq_tol (result (f, "power_in"), 3.0, 1e-12);
+  ck_assert (h5_has (f, "/snapshots/000003"));
+  ck_assert (!h5_has (f, "/snapshots/000004"));
+  double *ts;
+  size_t n, c;
+  ck_assert_int_eq (h5_read_dataset (f, "/timeseries/t", &ts, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 22);
+  ck_assert_double_eq (ts[11], 500.0);
+  free (ts);
+  h5in_close (f);
+  unlink (path);
+  observe_free (obs);
+  frame_free (t);
+  gsl_rng_free (r);
+  scene_free (s);
+}
+END_TEST
+
 int
 main (void)
 {
@@ -682,6 +750,7 @@ main (void)
   tcase_add_test (tc, transport_member_errors);
   tcase_add_test (tc, observers_write_what_they_measured);
   tcase_add_test (tc, observers_resume_exactly);
+  tcase_add_test (tc, observers_run_an_ensemble);
   suite_add_tcase (s, tc);
   SRunner *r = srunner_create (s);
   srunner_run_all (r, CK_NORMAL);

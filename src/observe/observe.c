@@ -194,6 +194,8 @@ observe_write (couette_observers *obs, h5out *out, couette_status *status)
   if (results < 0)
     return status ? status->code : COUETTE_EIO;
   rc = h5_write_scalar (results, "samples", (double) obs->samples, status);
+  if (!rc && obs->profiles)
+    rc = profiles_results (obs->profiles, results, status);
   if (!rc && obs->timeseries)
     rc = timeseries_results (obs->timeseries, results, status);
   if (!rc && obs->pressure)

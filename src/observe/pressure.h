@@ -9,7 +9,9 @@
  * the shear flow u_x(y), so P_xx includes the streaming stress; P_yy (the
  * normal stress on the walls) does not.
  *   pressure        p = (P_xx + P_yy) / 2
- *   temperature     T = < sum_i m |c_i|^2 > / (2 N)   (per direction)
+ *   temperature     T = < sum_i m |c_i|^2 > / (2 N)   (per direction; in
+ *                   the Couette cell it holds the shear flow too, see
+ *                   profiles.h for the temperature about the local flow)
  *   collision_rate  2 (disk-disk collisions) / (N t): collisions per disk
  *                   per unit time
  *   Z               p A / (N T), the compressibility factor (periodic

@@ -3,6 +3,7 @@
 #include "observe/profiles.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -202,6 +203,42 @@ done:
   free (err);
   free (per_block);
   free (column);
+  return rc;
+}
+
+/* Disk-weighted mean of (T_x + T_y)/2 over the stripes, from the sums of
+ * one block (or, with BLOCK = SIZE_MAX, of all blocks). */
+static double
+granular_temperature (const profiles *p, size_t block)
+{
+  double weighted = 0.0, disks = 0.0;
+  for (size_t i = 0; i < p->n_stripes; i++)
+    {
+      double s[S_N] = { 0 }, f[F_N];
+      for (size_t b = 0; b < p->layout.n_blocks; b++)
+        if (block == SIZE_MAX || b == block)
+          for (int k = 0; k < S_N; k++)
+            s[k] += p->sums[(b * p->n_stripes + i) * S_N + k];
+      if (s[S_COUNT] == 0)
+        continue;
+      fields_of (p, s, 1.0, f);
+      weighted += s[S_COUNT] * (f[F_TX] + f[F_TY]) / 2.0;
+      disks += s[S_COUNT];
+    }
+  return disks > 0 ? weighted / disks : NAN;
+}
+
+int
+profiles_results (const profiles *p, hid_t results, couette_status *status)
+{
+  double per_block[BLOCKS_COUNT];
+  for (size_t b = 0; b < p->layout.n_blocks; b++)
+    per_block[b] = granular_temperature (p, b);
+  int rc = h5_write_scalar (results, "granular_temperature",
+                            granular_temperature (p, SIZE_MAX), status);
+  if (!rc)
+    rc = h5_write_scalar (results, "granular_temperature_err",
+                          blocks_error (per_block, p->layout.n_blocks, 1), status);
   return rc;
 }
 

@@ -10,7 +10,10 @@
  *   T_x, T_y       m <(v_x - u_x)^2>, m <(v_y - u_y)^2>: the granular
  *                  temperature per direction (energy units, k_B = 1)
  *   T_rot          I <(omega - <omega>)^2> (only with spins)
- * Each with a block-averaged standard error (blocks.h).  */
+ * Each with a block-averaged standard error (blocks.h).
+ * Result: granular_temperature, the mean of (T_x + T_y)/2 over the disks
+ * (each stripe weighted by its disks), the temperature relative to the
+ * local flow u_x(y), with its block error.  */
 #ifndef COUETTE_OBSERVE_PROFILES_H
 #define COUETTE_OBSERVE_PROFILES_H
 
@@ -30,6 +33,8 @@ void profiles_sample (profiles *p, const couette_frame *frame, size_t sample);
 /* The datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and their
  * *_err into GROUP. */
 int profiles_write (const profiles *p, hid_t group, couette_status *status);
+/* The result above as attributes of RESULTS. */
+int profiles_results (const profiles *p, hid_t results, couette_status *status);
 int profiles_save (const profiles *p, hid_t group, couette_status *status);
 int profiles_load (profiles *p, hid_t group, couette_status *status);
 void profiles_free (profiles *p);
