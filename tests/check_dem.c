@@ -420,8 +420,9 @@ paper_cell (const char *collisions, int pressure)
   int k;
 
   snprintf (rest, sizeof rest, "[particles]\nN = 240\n%s\n[walls]\nU = 5\n"
-            "[observe]\npressure = %s\n[run]\ntime = 1\nmax_overlap = 0.05\n",
-            collisions, pressure ? "yes" : "no");
+            "[observe]\npressure = %s\nwall_sequences = %s\n"
+            "[run]\ntime = 1\nmax_overlap = 0.05\n",
+            collisions, pressure ? "yes" : "no", pressure ? "yes" : "no");
   scene = make_scene ("periodic = x", rest);
   sim = make_sim (scene);
   scene_free (scene);
@@ -453,7 +454,8 @@ touching_brute (const dem_sim *sim)
 }
 
 /* In the sheared cell: no disk leaves the channel, the list finds every
- * contact, and the energy balance closes: E(t) - E(0) = wall work -
+ * contact, wall sequences are counted when asked, and the energy balance
+ * closes: E(t) - E(0) = wall work -
  * dissipated, up to the integrator's error (well under 1% of the energy
  * that passed through). */
 START_TEST (test_sheared_cell)
@@ -489,6 +491,11 @@ START_TEST (test_sheared_cell)
         ck_assert (t->collisions > 100 && t->wall_collisions[0] > 10
                    && t->wall_collisions[1] > 10);
         ck_assert (t->virial[0] > 0 && t->virial[3] > 0);
+        /* Sequences are a subset of the wall collisions, and do occur
+         * (disks in the band roll over the wall disks). */
+        ck_assert (t->wall_sequences[0] + t->wall_sequences[1] > 0);
+        ck_assert (t->wall_sequences[0] < t->wall_collisions[0]
+                   && t->wall_sequences[1] < t->wall_collisions[1]);
         ck_assert_uint_eq (t->events, 10000);
       }
       ck_assert (dem_rebuilds (sim) > 1);

@@ -92,6 +92,7 @@ dem_alloc (const couette_scene *scene, couette_status *status)
   sim->rough = rough;
   sim->backstop = sim->walls && scene->has_backstop;
   sim->want_virial = scene->pressure;
+  sim->want_sequences = sim->walls && scene->wall_sequences;
   sim->dt = sim->params.dt;
   if (dem_law_make (&sim->pp, sim->params.k_n, 0.5 * m, m * q / (2 * (1 + q)),
                     &scene->gas, rough, "collisions", status))
@@ -163,10 +164,15 @@ dem_alloc (const couette_scene *scene, couette_status *status)
       sim->slot_disk = zalloc (n * (size_t) sim->slots, sizeof (int32_t), &failed);
       sim->slot_xi = zalloc (n * (size_t) sim->slots, sizeof (double), &failed);
       sim->back_touch = zalloc (n, sizeof (int32_t), &failed);
+      sim->last_wall = zalloc (n, sizeof (int32_t), &failed);
       sim->back_xi = zalloc (n, sizeof (double), &failed);
       if (!failed)
-        for (s = 0; s < n * (size_t) sim->slots; s++)
-          sim->slot_disk[s] = DEM_NO_WALL_DISK;
+        {
+          for (s = 0; s < n * (size_t) sim->slots; s++)
+            sim->slot_disk[s] = DEM_NO_WALL_DISK;
+          for (s = 0; s < n; s++)
+            sim->last_wall[s] = DEM_NO_WALL_DISK;
+        }
     }
   if (failed)
     {
@@ -220,6 +226,8 @@ dem_set_state (dem_sim *sim, const double *x, const double *y,
         }
       memset (sim->back_touch, 0, sim->n * sizeof *sim->back_touch);
       memset (sim->back_xi, 0, sim->n * sizeof *sim->back_xi);
+      for (i = 0; i < sim->n; i++)
+        sim->last_wall[i] = DEM_NO_WALL_DISK;
     }
   memset (&sim->tally, 0, sizeof sim->tally);
   if ((rc = dem_contacts_rebuild (sim)))
@@ -420,6 +428,7 @@ dem_free (dem_sim *sim)
   free (sim->slot_disk);
   free (sim->slot_xi);
   free (sim->back_touch);
+  free (sim->last_wall);
   free (sim->back_xi);
   free (sim->frame_x);
   free (sim->frame_y);

@@ -162,7 +162,8 @@ engine_save_state (void *impl, hid_t group, couette_status *status)
       || (rc = h5_write_vector (group, "slot_xi", sim->slot_xi,
                                 n * (size_t) sim->slots, status))
       || (rc = write_ints (group, "back_touch", sim->back_touch, n, status))
-      || (rc = h5_write_vector (group, "back_xi", sim->back_xi, n, status)))
+      || (rc = h5_write_vector (group, "back_xi", sim->back_xi, n, status))
+      || (rc = write_ints (group, "last_wall", sim->last_wall, n, status)))
     return rc;
   return 0;
 }
@@ -333,7 +334,8 @@ engine_load_state (void *impl, hid_t group, couette_status *status)
           || (rc = read_doubles (group, "slot_xi", sim->slot_xi,
                                  n * (size_t) sim->slots, status))
           || (rc = read_ints (group, "back_touch", sim->back_touch, n, status))
-          || (rc = read_doubles (group, "back_xi", sim->back_xi, n, status)))
+          || (rc = read_doubles (group, "back_xi", sim->back_xi, n, status))
+          || (rc = read_ints (group, "last_wall", sim->last_wall, n, status)))
         return rc;
     }
   sim->need_rebuild = 0;

@@ -117,7 +117,12 @@ pair_forces (dem_sim *restrict sim, const int rough)
           torque[i] += arm * f_t;
           torque[j] += arm * f_t;
         }
-      new_contacts += !pair->touching;
+      if (!pair->touching)
+        {
+          new_contacts++;
+          if (sim->want_sequences)
+            sim->last_wall[i] = sim->last_wall[j] = DEM_NO_WALL_DISK;
+        }
       pair->touching = 1;
       fx[i] += f_x;
       fy[i] += f_y;
@@ -218,7 +223,19 @@ wall_forces (dem_sim *restrict sim, const int rough)
               if (s < slots)
                 xi = slot_xi[s];
               else
-                sim->tally.wall_collisions[upper]++;
+                {
+                  sim->tally.wall_collisions[upper]++;
+                  if (sim->want_sequences)
+                    {
+                      /* Two wall disks of one wall in a row: the last
+                       * wall disk is another of the same wall. */
+                      int32_t last = sim->last_wall[i];
+                      if (last != DEM_NO_WALL_DISK && last != id
+                          && last / count == upper)
+                        sim->tally.wall_sequences[upper]++;
+                      sim->last_wall[i] = id;
+                    }
+                }
               dist = sqrt (d2);
               wall_contact (sim, rough, i, upper, -dx / dist, -dy / dist,
                             2 * r - dist, 0.5 * dist, s == slots, &xi);
@@ -250,6 +267,8 @@ wall_forces (dem_sim *restrict sim, const int rough)
             {
               int fresh = !sim->back_touch[i];
               sim->tally.backstop_collisions[upper] += fresh;
+              if (fresh && sim->want_sequences)
+                sim->last_wall[i] = DEM_NO_WALL_DISK;
               sim->back_touch[i] = 1;
               wall_contact (sim, rough, i, upper, 0, upper ? 1 : -1, delta,
                             r - delta, fresh, &sim->back_xi[i]);

@@ -29,6 +29,7 @@ struct dem_sim
   int rough;              /* spins and tangential forces */
   int backstop;
   int want_virial;
+  int want_sequences;     /* count wall-disk sequences (observe.wall_sequences) */
   dem_law pp, pw;         /* disk-disk, disk-wall (wall disks and backstop) */
   dem_params params;
   double dt;
@@ -68,6 +69,8 @@ struct dem_sim
   int32_t slots;              /* wall-disk contacts a disk can have */
   int32_t *slot_disk;         /* n * slots: wall * wall_count + k, or none */
   double *slot_xi;
+  int32_t *last_wall;         /* wall disk of each disk's last collision,
+                                 or none (want_sequences only) */
   int32_t *back_touch;        /* backstop contact per disk */
   double *back_xi;
 
