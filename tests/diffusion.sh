@@ -49,6 +49,9 @@ expect_status 0 "$COUETTE" diffusion "$run" \
 expect_status 0 "$COUETTE" diffusion --fit-from=5 "$run" \
   && expect_status 0 "$COUETTE" info "$run" && grep -qx 'msd_fit_from = 5' "$work/out" \
   && pass "a second run replaces /fits" || fail "replace: $(cat "$work/out")"
+chmod 640 "$run" && "$COUETTE" diffusion "$run" >/dev/null \
+  && [ "$(stat -c %a "$run")" = 640 ] && pass "rewrite keeps the file mode" \
+  || fail "mode after rewrite: $(stat -c %a "$run")"
 [ -z "$(ls "$work" | grep '\.tmp\.')" ] && pass "no temporary file left" \
   || fail "temporary left: $(ls "$work")"
 expect_status 0 "$COUETTE" export "$run" /fits/t /fits/msd_model \

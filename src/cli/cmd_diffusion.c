@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static void
@@ -267,6 +268,10 @@ rewrite_with_fits (const char *path, const diffusion_estimate *e,
       free (tmp);
       return rc;
     }
+  /* mkstemp makes the copy private (0600): give it the original's mode */
+  struct stat st;
+  if (stat (path, &st) == 0)
+    fchmod (fd, st.st_mode & 07777);
   rc = copy_into (path, fd, status);
   if (!rc)
     {
