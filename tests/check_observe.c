@@ -15,6 +15,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include "engine.h"
 #include "io/h5.h"
 #include "observe/blocks.h"
 #include "observe/observe.h"
@@ -732,6 +733,72 @@ START_TEST (observers_run_an_ensemble)
 }
 END_TEST
 
+/* --- with a real engine ------------------------------------------------ */
+
+/* Elastic smooth disks in a periodic box, simulated by the event-driven
+ * engine and measured by the observers.  Two checks of the pressure
+ * module against hard-disk physics:
+ *   - Z = p A / (N T) against Henderson's equation of state
+ *     (1 + nu^2/8) / (1 - nu)^2, good to ~0.3 % at nu = 0.3: the bound is
+ *     4 statistical errors plus 0.3 %;
+ *   - the collision rate against the exact equilibrium relation
+ *     rate = 4 (Z - 1) sqrt(T / (pi m)) / sigma (from Z = 1 + 2 nu g(sigma)
+ *     and rate = 2 n sigma g(sigma) sqrt(pi T / m)), within 4 errors.
+ * Both fail if the virial tally, the kinetic part, the area or the rate
+ * normalisation is off by a factor. */
+START_TEST (pressure_of_elastic_hard_disks)
+{
+  static const char ini[] =
+    "[box]\nLx = 60\nLy = 60\nperiodic = xy\n"
+    "[particles]\narea_fraction = 0.3\n"
+    "[collisions]\nmodel = smooth\ne_n = 1\n"
+    "[init]\ntemperature = 1\nseed = 3\n"
+    "[run]\ntime = 400\nrelax = 50\n"
+    "[observe]\nprofiles = no\nsample_every = 0.5\npressure = yes\n";
+  couette_status st;
+  couette_scene *s = scene_parse (ini, "elastic.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  gsl_rng *r = seeded (s->seed);
+  couette_engine *e = engine_alloc (s, r, &st);
+  ck_assert_msg (e != NULL, "%s", st.msg);
+  ck_assert_int_eq (e->ops->advance (e->impl, e->ops->time (e->impl) + s->relax, &st), 0);
+  couette_observers *obs = observe_alloc (s, s->time, &st);
+  couette_frame f;
+  for (double next = -INFINITY; !(isinf (next) && next > 0); next = observe_next_time (obs))
+    {
+      if (next > e->ops->time (e->impl))
+        ck_assert_int_eq (e->ops->advance (e->impl, next, &st), 0);
+      e->ops->frame (e->impl, &f);
+      ck_assert_int_eq (observe_sample (obs, &f, e->ops->tally (e->impl), &st), 0);
+    }
+  char path[] = "/tmp/check_observe_gas.XXXXXX";
+  close (mkstemp (path));
+  char *argv[] = { "check_observe", NULL };
+  h5_provenance prov = { 1, argv, 1, NULL, NULL };
+  h5out *out = h5out_create (path, &prov, &st);
+  ck_assert_int_eq (observe_write (obs, out, &st), 0);
+  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  hid_t file = h5in_open (path, &st);
+  double nu = s->area_fraction, sigma = scene_sigma (s);
+  double Z = result (file, "Z"), Z_err = result (file, "Z_err");
+  double T = result (file, "temperature");
+  double rate = result (file, "collision_rate"), rate_err = result (file, "collision_rate_err");
+  double henderson = (1.0 + nu * nu / 8.0) / ((1.0 - nu) * (1.0 - nu));
+  ck_assert_msg (fabs (Z - henderson) < 4.0 * Z_err + 0.003 * henderson,
+                 "Z = %g +- %g, Henderson %g", Z, Z_err, henderson);
+  double k = 4.0 * sqrt (T / (M_PI * s->mass)) / sigma;
+  double rate_want = k * (Z - 1.0);
+  ck_assert_msg (fabs (rate - rate_want) < 4.0 * hypot (rate_err, k * Z_err),
+                 "collision rate %g +- %g, from Z %g", rate, rate_err, rate_want);
+  h5in_close (file);
+  unlink (path);
+  observe_free (obs);
+  engine_free (e);
+  gsl_rng_free (r);
+  scene_free (s);
+}
+END_TEST
+
 int
 main (void)
 {
@@ -751,6 +818,7 @@ main (void)
   tcase_add_test (tc, observers_write_what_they_measured);
   tcase_add_test (tc, observers_resume_exactly);
   tcase_add_test (tc, observers_run_an_ensemble);
+  tcase_add_test (tc, pressure_of_elastic_hard_disks);
   suite_add_tcase (s, tc);
   SRunner *r = srunner_create (s);
   srunner_run_all (r, CK_NORMAL);
