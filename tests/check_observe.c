@@ -736,8 +736,8 @@ END_TEST
 /* --- with a real engine ------------------------------------------------ */
 
 /* Elastic smooth disks in a periodic box, simulated by the event-driven
- * engine and measured by the observers.  Two checks of the pressure
- * module against hard-disk physics:
+ * engine and measured by the observers.  Checks of the pressure module
+ * against hard-disk physics:
  *   - Z = p A / (N T) against Henderson's equation of state
  *     (1 + nu^2/8) / (1 - nu)^2, good to ~0.3 % at nu = 0.3: the bound is
  *     4 statistical errors plus 0.3 %;
@@ -746,7 +746,7 @@ END_TEST
  *     and rate = 2 n sigma g(sigma) sqrt(pi T / m)), within 4 errors.
  * Both fail if the virial tally, the kinetic part, the area or the rate
  * normalisation is off by a factor. */
-START_TEST (pressure_of_elastic_hard_disks)
+START_TEST (elastic_hard_disks)
 {
   static const char ini[] =
     "[box]\nLx = 60\nLy = 60\nperiodic = xy\n"
@@ -754,7 +754,8 @@ START_TEST (pressure_of_elastic_hard_disks)
     "[collisions]\nmodel = smooth\ne_n = 1\n"
     "[init]\ntemperature = 1\nseed = 3\n"
     "[run]\ntime = 400\nrelax = 50\n"
-    "[observe]\nprofiles = no\nsample_every = 0.5\npressure = yes\n";
+    "[observe]\nprofiles = no\nsample_every = 0.5\npressure = yes\n"
+    "msd = yes\nvacf = yes\ncorr_time = 10\n";
   couette_status st;
   couette_scene *s = scene_parse (ini, "elastic.ini", &st);
   ck_assert_msg (s != NULL, "%s", st.msg);
@@ -790,6 +791,32 @@ START_TEST (pressure_of_elastic_hard_disks)
   double rate_want = k * (Z - 1.0);
   ck_assert_msg (fabs (rate - rate_want) < 4.0 * hypot (rate_err, k * Z_err),
                  "collision rate %g +- %g, from Z %g", rate, rate_err, rate_want);
+  /* The MSD and the VACF of the same trajectories agree:
+   * d(MSD)/dt / 2 = integral of c up to t.  At t = 9.5 (the slope by central
+   * differences, the integral by the trapezoid rule on samples 0.5 apart,
+   * which overestimates it by ~ 2.5 % where c falls fast at the start) the
+   * bound is 5 %.  In y this needs the unwrapping across the periodic
+   * boundary (image_y): a wrapped y would give a bounded MSD. */
+  const char *dirs[2][2] = { { "/transport/msd_x", "/transport/vacf_x" },
+                             { "/transport/msd_y", "/transport/vacf_y" } };
+  for (int d = 0; d < 2; d++)
+    {
+      double *lag, *msd, *vacf, integral = 0.0;
+      size_t n, c;
+      ck_assert_int_eq (h5_read_dataset (file, "/transport/t", &lag, &n, &c, &st), 0);
+      ck_assert_int_eq (h5_read_dataset (file, dirs[d][0], &msd, &n, &c, &st), 0);
+      ck_assert_int_eq (h5_read_dataset (file, dirs[d][1], &vacf, &n, &c, &st), 0);
+      ck_assert_uint_eq (n, 21);
+      for (size_t l = 1; l < n - 1; l++)
+        integral += (vacf[l] + vacf[l - 1]) / 2.0 * (lag[l] - lag[l - 1]);
+      double slope = (msd[n - 1] - msd[n - 3]) / (2.0 * (lag[n - 1] - lag[n - 3]));
+      ck_assert_msg (fabs (slope - integral) < 0.05 * integral,
+                     "%s: D(t = %g) from the MSD %g, from the VACF %g",
+                     dirs[d][0], lag[n - 2], slope, integral);
+      free (lag);
+      free (msd);
+      free (vacf);
+    }
   h5in_close (file);
   unlink (path);
   observe_free (obs);
@@ -818,7 +845,7 @@ main (void)
   tcase_add_test (tc, observers_write_what_they_measured);
   tcase_add_test (tc, observers_resume_exactly);
   tcase_add_test (tc, observers_run_an_ensemble);
-  tcase_add_test (tc, pressure_of_elastic_hard_disks);
+  tcase_add_test (tc, elastic_hard_disks);
   suite_add_tcase (s, tc);
   SRunner *r = srunner_create (s);
   srunner_run_all (r, CK_NORMAL);
