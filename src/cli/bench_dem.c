@@ -368,8 +368,10 @@ speed_error_usage (FILE *out)
            "    cpu_per_time=... err_density=... err_u_x=... err_T=...\n"
            "where err_X is the root mean square over the stripes of the steady\n"
            "profile's difference from the reference, in units of the reference's\n"
-           "own (block-averaged) standard error.  Two runs that differ only by\n"
-           "noise give about sqrt(1 + (se_run / se_ref)^2), 1.4 for equal lengths.\n"
+           "own (block-averaged) standard error.  A second event-driven run with\n"
+           "another seed (engine=edmd-seed2) measures the noise floor: what two\n"
+           "runs that differ only by chance give (about 1.4 if the block errors\n"
+           "are honest).\n"
            "--data FILE writes the same as columns for reproduce/speed-error;\n"
            "--profiles prints every run's profiles too.\n");
 }
@@ -473,6 +475,33 @@ bench_dem_speed_error (int argc, char **argv)
         print_profiles ("edmd", &ref, 40);
       if (data)
         fprintf (data, "%g edmd nan nan nan nan %.6g 0 0 0\n", e_ns[a], ref.cpu_per_time);
+
+      /* The noise floor: the reference engine again with another seed. */
+      {
+        run_profiles again;
+        double ed, eu, et;
+        scene = paper_cell (e_ns[a], "walton", "edmd", 0, 0, relax, time, 2, &status);
+        if (!scene || (rc = run_scene (scene, &again, &status)))
+          {
+            scene_free (scene);
+            rc = rc ? rc : status.code;
+            run_profiles_free (&ref);
+            break;
+          }
+        scene_free (scene);
+        ed = error_in_se (again.density, ref.density, ref.density_err, ref.stripes);
+        eu = error_in_se (again.u_x, ref.u_x, ref.u_x_err, ref.stripes);
+        et = error_in_se (again.temp, ref.temp, ref.temp_err, ref.stripes);
+        printf ("bench speed-error e_n=%g engine=edmd-seed2 cpu_per_time=%.4g "
+                "err_density=%.3g err_u_x=%.3g err_T=%.3g\n", e_ns[a],
+                again.cpu_per_time, ed, eu, et);
+        if (show)
+          print_profiles ("edmd-seed2", &again, 40);
+        if (data)
+          fprintf (data, "%g edmd-seed2 nan nan nan nan %.6g %.4g %.4g %.4g\n", e_ns[a],
+                   again.cpu_per_time, ed, eu, et);
+        run_profiles_free (&again);
+      }
       for (b = 0; b < n_ov && !rc; b++)
         for (c = 0; c < n_spc && !rc; c++)
           {
