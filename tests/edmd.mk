@@ -11,3 +11,7 @@ tests_check_collide_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_edmd_SOURCES = tests/check_edmd.c tests/edmd_testlib.h
 tests_check_edmd_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_edmd_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+# `couette simulate`: the command line, collapse, and bit-for-bit resume.
+TESTS += tests/simulate.sh tests/resume.sh
+EXTRA_DIST += tests/simulate.sh tests/resume.sh reproduce/scenes/paper-cell.ini

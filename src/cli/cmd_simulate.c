@@ -1,11 +1,194 @@
-/* couette simulate: placeholder until its module lands (its author replaces this file). */
+/* couette simulate: run a scene with the event-driven (or soft-sphere)
+ * engine and write the observables (see src/sim.h). */
 #include <config.h>
 #include "cli/commands.h"
+#include "scene.h"
+#include "sim.h"
+#include "status.h"
+#include "io/h5.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED };
+
+static void
+simulate_usage (FILE *out)
+{
+  fprintf (out,
+    "Usage: couette simulate SCENE -o FILE [OPTION]...\n"
+    "  or:  couette simulate --resume=CHECKPOINT -o FILE [OPTION]...\n"
+    "Simulate the disks of a scene file (INI): relax for run.relax, then\n"
+    "measure for run.time, sampling the observables the scene asks for, and\n"
+    "write everything to an HDF5 file (written under a temporary name and\n"
+    "renamed when complete, so it is never half-written).\n"
+    "\n"
+    "  -o, --output=FILE       HDF5 file to write (required)\n"
+    "      --resume=CKPT       continue the run saved in checkpoint CKPT bit for\n"
+    "                          bit (the scene comes from the checkpoint)\n"
+    "      --checkpoint=FILE   where checkpoints go every run.checkpoint_every\n"
+    "                          (default: FILE.ckpt beside the output)\n"
+    "      --engine=ENGINE     edmd (event-driven hard disks) or dem\n"
+    "                          (soft-sphere time steps); overrides run.engine\n"
+    "      --time=T            measurement time, T > 0; overrides run.time\n"
+    "      --seed=S            random seed of the initial condition;\n"
+    "                          overrides init.seed\n"
+    "  -q, --quiet             no progress report (progress is printed on\n"
+    "                          stderr only when stderr is a terminal)\n"
+    "  -h, --help              display this help and exit\n"
+    "  -V, --version           output version information and exit\n"
+    "\n"
+    "The file holds /scene, /state (final positions, velocities, spins), the\n"
+    "observables and, as root attributes, the run's scalars (collisions,\n"
+    "cpu_s, collisions_per_s, power_in, power_dissipated, ...): see\n"
+    "`couette info FILE`.\n"
+    "\n"
+    "Exit status: 0 on success, 2 on bad input (options, an unreadable scene\n"
+    "or checkpoint), 3 when inelastic collapse\n"
+    "stopped the run (the file is written, with the collapse recorded in its\n"
+    "attributes collapsed, collapse_time and collapse_message), 1 otherwise.\n");
+}
+
+static int
+parse_double (const char *text, double *out)
+{
+  char *end;
+  errno = 0;
+  *out = strtod (text, &end);
+  return errno || end == text || *end || !isfinite (*out) ? -1 : 0;
+}
 
 int
 cmd_simulate (int argc, char **argv)
 {
-  cli_error ("simulate", "not built in this version yet");
-  return 2;
+  static const struct option longopts[] = {
+    { "output", required_argument, NULL, 'o' },
+    { "resume", required_argument, NULL, OPT_RESUME },
+    { "checkpoint", required_argument, NULL, OPT_CHECKPOINT },
+    { "engine", required_argument, NULL, OPT_ENGINE },
+    { "time", required_argument, NULL, OPT_TIME },
+    { "seed", required_argument, NULL, OPT_SEED },
+    { "quiet", no_argument, NULL, 'q' },
+    { "help", no_argument, NULL, 'h' },
+    { "version", no_argument, NULL, 'V' },
+    { NULL, 0, NULL, 0 }
+  };
+  sim_options opt = { NULL, NULL, NULL, 0 };
+  const char *engine = NULL;
+  double time = NAN;
+  unsigned long long seed = 0;
+  int have_seed = 0, quiet = 0, c;
+
+  couette_gsl_quiet ();
+  h5_quiet ();
+  optind = 1;
+  while ((c = getopt_long (argc, argv, "o:qhV", longopts, NULL)) != -1)
+    switch (c)
+      {
+      case 'o':
+        opt.output = optarg;
+        break;
+      case OPT_RESUME:
+        opt.resume = optarg;
+        break;
+      case OPT_CHECKPOINT:
+        opt.checkpoint = optarg;
+        break;
+      case OPT_ENGINE:
+        if (strcmp (optarg, "edmd") && strcmp (optarg, "dem"))
+          {
+            cli_error ("simulate", "--engine=%s: allowed edmd or dem", optarg);
+            return cli_usage_error ("simulate");
+          }
+        engine = optarg;
+        break;
+      case OPT_TIME:
+        if (parse_double (optarg, &time) || time <= 0)
+          {
+            cli_error ("simulate", "--time=%s: allowed a number > 0", optarg);
+            return cli_usage_error ("simulate");
+          }
+        break;
+      case OPT_SEED:
+        {
+          char *end;
+          errno = 0;
+          seed = strtoull (optarg, &end, 10);
+          if (errno || end == optarg || *end || optarg[0] == '-')
+            {
+              cli_error ("simulate", "--seed=%s: allowed an integer >= 0", optarg);
+              return cli_usage_error ("simulate");
+            }
+          have_seed = 1;
+        }
+        break;
+      case 'q':
+        quiet = 1;
+        break;
+      case 'h':
+        simulate_usage (stdout);
+        return 0;
+      case 'V':
+        cli_version ();
+        return 0;
+      default:
+        return cli_usage_error ("simulate");
+      }
+  int positional = argc - optind;
+  if (!opt.output)
+    {
+      cli_error ("simulate", "no output file: give -o FILE");
+      return cli_usage_error ("simulate");
+    }
+  if (opt.resume ? positional != 0 : positional != 1)
+    {
+      cli_error ("simulate", opt.resume
+                 ? "--resume takes the scene from the checkpoint: give no SCENE"
+                 : positional ? "one SCENE file only" : "no SCENE file given");
+      return cli_usage_error ("simulate");
+    }
+  if (opt.resume && have_seed)
+    {
+      cli_error ("simulate", "--seed cannot change a resumed run");
+      return cli_usage_error ("simulate");
+    }
+
+  couette_status status;
+  couette_status_clear (&status);
+  couette_scene *scene = opt.resume ? sim_checkpoint_scene (opt.resume, &status)
+                                    : scene_load (argv[optind], &status);
+  if (!scene)
+    {
+      /* an unreadable scene or checkpoint is bad input, like a bad option */
+      cli_error ("simulate", "%s", status.msg);
+      return 2;
+    }
+  if (engine)
+    {
+      scene_engine e = strcmp (engine, "dem") ? SCENE_ENGINE_EDMD : SCENE_ENGINE_DEM;
+      if (opt.resume && e != scene->engine)
+        {
+          cli_error ("simulate", "--engine=%s: the checkpoint was made by the other engine",
+                     engine);
+          scene_free (scene);
+          return 2;
+        }
+      scene->engine = e;
+    }
+  if (!isnan (time))
+    scene->time = time;
+  if (have_seed)
+    scene->seed = seed;
+  opt.progress = !quiet && isatty (STDERR_FILENO);
+
+  int rc = sim_run (scene, argc, argv, &opt, &status);
+  if (rc)
+    cli_error ("simulate", "%s", status.msg);
+  scene_free (scene);
+  return rc ? couette_exit_code (rc) : 0;
 }

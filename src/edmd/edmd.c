@@ -544,7 +544,7 @@ edmd_rebuild (edmd_sim *sim)
       s->t[i] = 0;
       s->last_collision[i] -= now;
     }
-  sim->origin += now;
+  sim->origin = sim->clock;
   sim->t = 0;
   edmd_walls_rebase (&sim->walls, now);
   canonical_order (sim);
@@ -565,6 +565,8 @@ int
 edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
 {
   edmd_queue *q = &sim->q;
+  if (t_end <= sim->clock)
+    return 0;
   for (;;)
     {
       double end = t_end - sim->origin;
@@ -575,17 +577,20 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       double te = edmd_queue_next_time (q);
       if (te > end || te > rebase_at)
         {
-          if (end <= rebase_at)
+          if (t_end <= sim->next_rebase)
             {
               if (end > sim->t)
                 sim->t = end;
+              sim->clock = t_end;
               return 0;
             }
           sim->t = rebase_at;
+          sim->clock = sim->next_rebase;
           edmd_rebuild (sim);
           continue;
         }
       sim->t = te;
+      sim->clock = sim->origin + te;
       sim->tally.events++;
       sim->events_total++;
       edmd_event ev = q->event[i];
@@ -724,7 +729,7 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
       if (sim->rough)
         sim->s.w[i] = w ? w[i] : 0;
     }
-  sim->origin = t0;
+  sim->origin = sim->clock = t0;
   sim->t = 0;
   edmd_rebuild (sim);
   return sim;

@@ -49,6 +49,9 @@ typedef struct
   double lx, ly, radius, sigma, sigma2, mass, inertia;
   double t;               /* engine time, since the last rebasing */
   double origin;          /* simulated time of engine time 0 */
+  double clock;           /* simulated time now: exactly the time asked
+                             for when a run stops, so that the driver's
+                             stops are hit exactly */
   double rebase_every;
   double next_rebase;     /* simulated time */
   uint64_t events_total;  /* since the run's start (sorting schedule) */
@@ -81,7 +84,7 @@ int edmd_advance (edmd_sim *sim, double t_end, couette_status *status);
 static inline double
 edmd_time (const edmd_sim *sim)
 {
-  return sim->origin + sim->t;
+  return sim->clock;
 }
 
 /* Move every disk to the present (positions then exact at edmd_time). */

@@ -140,6 +140,19 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
   return rc ? status->code : 0;
 }
 
+/* A double attribute of GROUP itself. */
+static int
+read_attr (hid_t group, const char *name, double *value, couette_status *status)
+{
+  hid_t attr = H5Aexists (group, name) > 0 ? H5Aopen (group, name, H5P_DEFAULT) : -1;
+  herr_t err = attr < 0 ? -1 : H5Aread (attr, H5T_NATIVE_DOUBLE, value);
+  if (attr >= 0)
+    H5Aclose (attr);
+  if (err < 0)
+    return couette_fail (status, COUETTE_EFORMAT, "/state has no number %s", name);
+  return 0;
+}
+
 /* Read a dataset of exactly N values below GROUP into OUT. */
 static int
 read_exact (hid_t group, const char *name, size_t n, double *out,
@@ -173,8 +186,8 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
          *last = d + 5 * n, *ix = d + 6 * n, *iy = d + 7 * n, *lw = d + 8 * n,
          *sr = d + 9 * n;
   double tally[TALLY_SIZE], phase[2], t, events;
-  int rc = h5_read_attr_double (group, ".", "t", &t, status)
-           || h5_read_attr_double (group, ".", "events_total", &events, status)
+  int rc = read_attr (group, "t", &t, status)
+           || read_attr (group, "events_total", &events, status)
            || read_exact (group, "x", n, x, status)
            || read_exact (group, "y", n, y, status)
            || read_exact (group, "vx", n, vx, status)
@@ -212,7 +225,7 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
   free (d);
   sim->walls.phase[0] = phase[0];
   sim->walls.phase[1] = phase[1];
-  sim->origin = t;
+  sim->origin = sim->clock = t;
   sim->t = 0;
   sim->events_total = (uint64_t) events;
   tally_unpack (&sim->tally, tally);

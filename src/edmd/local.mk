@@ -9,4 +9,5 @@ src_libcouette_a_SOURCES += \
   src/edmd/walls.c src/edmd/walls.h \
   src/edmd/edmd.c src/edmd/edmd.h \
   src/edmd/engine_ops.c src/edmd/engine_ops.h \
-  src/init.c src/init.h src/engine.c src/engine.h
+  src/init.c src/init.h src/engine.c src/engine.h \
+  src/sim.c src/sim.h

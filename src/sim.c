@@ -1,0 +1,476 @@
+/* couette: the simulation driver (see sim.h). */
+#include <config.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <hdf5.h>
+#include <gsl/gsl_rng.h>
+#include "sim.h"
+#include "engine.h"
+#include "io/h5.h"
+#include "observe/observe.h"
+
+typedef struct
+{
+  couette_scene *scene;
+  const sim_options *options;
+  int argc;
+  char **argv;
+  gsl_rng *rng;
+  couette_engine *engine;
+  couette_observers *obs;
+  int measuring;           /* 0: relaxing, 1: measuring */
+  double cpu_measure;      /* CPU seconds spent measuring so far */
+  int collapsed;
+  char collapse_message[COUETTE_STATUS_MSG_MAX];
+  double collapse_time;
+  char *checkpoint_path;
+} run;
+
+static double
+cpu_seconds (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static double
+wall_seconds (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static double
+now (const run *r)
+{
+  return r->engine->ops->time (r->engine->impl);
+}
+
+/* ---- output -------------------------------------------------------- */
+
+static int
+write_scene_group (hid_t g, const couette_scene *s, couette_status *status)
+{
+  static const char *const periodic[] = { "x", "xy" };
+  static const char *const model[] = { "walton", "smooth" };
+  static const char *const frame[] = { "symmetric", "lower_at_rest" };
+  static const char *const placement[] = { "random", "stripe", "restart" };
+  static const char *const engine[] = { "edmd", "dem" };
+  const struct { const char *name; double value; } v[] = {
+    { "Lx", s->lx }, { "Ly", s->ly }, { "N", (double) s->n },
+    { "area_fraction", s->area_fraction }, { "radius", s->radius },
+    { "mass", s->mass }, { "inertia_q", s->inertia_q },
+    { "e_n", s->gas.e_n }, { "e_t", s->gas.e_t }, { "mu", s->gas.mu },
+    { "tc", s->tc }, { "collapse_dt", s->collapse_dt },
+    { "wall_spacing", s->wall_spacing }, { "U", s->wall_u },
+    { "wall_e_n", s->wall.e_n }, { "wall_e_t", s->wall.e_t },
+    { "wall_mu", s->wall.mu }, { "backstop", s->has_backstop },
+    { "v_d", s->v_d }, { "temperature", s->temperature },
+    { "time", s->time }, { "relax", s->relax },
+    { "checkpoint_every", s->checkpoint_every },
+    { "rebase_every", s->rebase_every },
+  };
+  for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
+    if (h5_write_attr_double (g, v[k].name, v[k].value, status))
+      return status->code;
+  if (h5_write_attr_string (g, "periodic", periodic[s->periodic], status)
+      || h5_write_attr_string (g, "model", model[s->model], status)
+      || h5_write_attr_string (g, "frame", frame[s->frame], status)
+      || h5_write_attr_string (g, "placement", placement[s->placement], status)
+      || h5_write_attr_string (g, "engine", engine[s->engine], status)
+      || h5_write_attr_int (g, "seed", (long long) s->seed, status))
+    return status->code;
+  return 0;
+}
+
+/* The run's scalar results, on the root group (`couette info` prints
+ * them). */
+static int
+write_results (hid_t root, const run *r, couette_status *status)
+{
+  const couette_tally *t = r->engine->ops->tally (r->engine->impl);
+  double length = now (r) - r->scene->relax;
+  double per = length > 0 ? 1 / length : NAN;
+  double work = t->wall_work[0] + t->wall_work[1];
+  const struct { const char *name; double value; } v[] = {
+    { "t_end", now (r) },
+    { "measured_time", length > 0 ? length : 0 },
+    { "events", (double) t->events },
+    { "collisions", (double) t->collisions },
+    { "wall_collisions_lower", (double) t->wall_collisions[0] },
+    { "wall_collisions_upper", (double) t->wall_collisions[1] },
+    { "backstop_collisions", (double) (t->backstop_collisions[0]
+                                       + t->backstop_collisions[1]) },
+    { "overlaps_fixed", (double) t->overlaps_fixed },
+    { "cpu_s", r->cpu_measure },
+    { "collisions_per_s", r->cpu_measure > 0 ? t->collisions / r->cpu_measure : 0 },
+    { "dissipated", t->dissipated },
+    { "wall_work", work },
+    { "power_in", work * per },
+    { "power_dissipated", t->dissipated * per },
+    { "collapsed", r->collapsed },
+  };
+  for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
+    if (h5_write_attr_double (root, v[k].name, v[k].value, status))
+      return status->code;
+  if (r->collapsed
+      && (h5_write_attr_double (root, "collapse_time", r->collapse_time, status)
+          || h5_write_attr_string (root, "collapse_message",
+                                   r->collapse_message, status)))
+    return status->code;
+  return 0;
+}
+
+static int
+write_group (h5out *out, const char *path,
+             int (*fill) (const run *, hid_t, couette_status *),
+             const run *r, couette_status *status)
+{
+  hid_t g = h5out_group (out, path, status);
+  if (g < 0)
+    return status->code;
+  int rc = fill (r, g, status);
+  H5Gclose (g);
+  return rc;
+}
+
+static int
+fill_scene (const run *r, hid_t g, couette_status *status)
+{
+  return write_scene_group (g, r->scene, status);
+}
+
+static int
+fill_state (const run *r, hid_t g, couette_status *status)
+{
+  return r->engine->ops->save_state (r->engine->impl, g, status);
+}
+
+static int
+fill_observers (const run *r, hid_t g, couette_status *status)
+{
+  return observe_save (r->obs, g, status);
+}
+
+/* The RNG's type and state bytes, and where the run stands. */
+static int
+fill_checkpoint (const run *r, hid_t g, couette_status *status)
+{
+  hsize_t size = gsl_rng_size (r->rng);
+  hid_t space = H5Screate_simple (1, &size, NULL);
+  hid_t ds = H5Dcreate2 (g, "rng_state", H5T_NATIVE_UINT8, space,
+                         H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t err = ds < 0 ? -1 : H5Dwrite (ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL,
+                                       H5P_DEFAULT, gsl_rng_state (r->rng));
+  if (ds >= 0)
+    H5Dclose (ds);
+  H5Sclose (space);
+  if (err < 0)
+    return couette_fail (status, COUETTE_EIO, "cannot write the RNG state");
+  if (h5_write_attr_string (g, "rng_type", gsl_rng_name (r->rng), status)
+      || h5_write_attr_double (g, "measuring", r->measuring, status)
+      || h5_write_attr_double (g, "cpu_measure", r->cpu_measure, status)
+      || h5_write_attr_double (g, "time", r->scene->time, status)
+      || h5_write_attr_double (g, "relax", r->scene->relax, status)
+      || h5_write_attr_double (g, "checkpoint_every", r->scene->checkpoint_every,
+                               status))
+    return status->code;
+  return 0;
+}
+
+static h5out *
+create (const run *r, const char *path, couette_status *status)
+{
+  h5_provenance prov = { r->argc, r->argv, r->scene->seed, r->scene->text,
+                         r->scene->path };
+  return h5out_create (path, &prov, status);
+}
+
+static int
+write_checkpoint (run *r, couette_status *status)
+{
+  h5out *out = create (r, r->checkpoint_path, status);
+  if (!out)
+    return status->code;
+  if (write_group (out, "/state", fill_state, r, status)
+      || write_group (out, "/checkpoint", fill_checkpoint, r, status)
+      || write_group (out, "/observe", fill_observers, r, status)
+      || h5out_commit (out, status))
+    {
+      h5out_abort (out);
+      return couette_context (status, "checkpoint %s: ", r->checkpoint_path);
+    }
+  return 0;
+}
+
+static int
+write_output (run *r, couette_status *status)
+{
+  h5out *out = create (r, r->options->output, status);
+  if (!out)
+    return status->code;
+  if (write_group (out, "/scene", fill_scene, r, status)
+      || write_group (out, "/state", fill_state, r, status)
+      || write_results (h5out_root (out), r, status)
+      || observe_write (r->obs, out, status)
+      || h5out_commit (out, status))
+    {
+      h5out_abort (out);
+      return couette_context (status, "%s: ", r->options->output);
+    }
+  return 0;
+}
+
+/* ---- resuming ------------------------------------------------------ */
+
+couette_scene *
+sim_checkpoint_scene (const char *path, couette_status *status)
+{
+  hid_t file = h5in_open (path, status);
+  if (file < 0)
+    return NULL;
+  char *text = NULL, *scene_path = NULL;
+  couette_scene *scene = NULL;
+  double time, relax, every;
+  if (h5_read_attr_string (file, "/", "scene_text", &text, status)
+      || h5_read_attr_double (file, "/checkpoint", "time", &time, status)
+      || h5_read_attr_double (file, "/checkpoint", "relax", &relax, status)
+      || h5_read_attr_double (file, "/checkpoint", "checkpoint_every", &every,
+                              status))
+    {
+      couette_context (status, "%s is not a couette checkpoint: ", path);
+      goto done;
+    }
+  if (h5_read_attr_string (file, "/", "scene_path", &scene_path, NULL))
+    scene_path = NULL;
+  scene = scene_parse (text, scene_path ? scene_path : path, status);
+  if (!scene)
+    {
+      couette_context (status, "the scene stored in %s: ", path);
+      goto done;
+    }
+  scene->time = time;
+  scene->relax = relax;
+  scene->checkpoint_every = every;
+done:
+  free (text);
+  free (scene_path);
+  h5in_close (file);
+  return scene;
+}
+
+static int
+load_checkpoint (run *r, couette_status *status)
+{
+  const char *path = r->options->resume;
+  hid_t file = h5in_open (path, status), g = -1, ds = -1;
+  if (file < 0)
+    return status->code;
+  char *type = NULL;
+  double measuring, cpu;
+  int rc = h5_read_attr_string (file, "/checkpoint", "rng_type", &type, status)
+           || h5_read_attr_double (file, "/checkpoint", "measuring", &measuring,
+                                   status)
+           || h5_read_attr_double (file, "/checkpoint", "cpu_measure", &cpu,
+                                   status);
+  if (rc)
+    goto done;
+  if (strcmp (type, gsl_rng_name (r->rng)) != 0)
+    {
+      rc = couette_fail (status, COUETTE_EFORMAT, "RNG %s, expected %s", type,
+                         gsl_rng_name (r->rng));
+      goto done;
+    }
+  ds = H5Dopen2 (file, "/checkpoint/rng_state", H5P_DEFAULT);
+  if (ds < 0 || H5Sget_simple_extent_npoints (H5Dget_space (ds))
+                  != (hssize_t) gsl_rng_size (r->rng)
+      || H5Dread (ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                  gsl_rng_state (r->rng)) < 0)
+    {
+      rc = couette_fail (status, COUETTE_EFORMAT, "no readable RNG state");
+      goto done;
+    }
+  g = H5Gopen2 (file, "/state", H5P_DEFAULT);
+  if (g < 0)
+    {
+      rc = couette_fail (status, COUETTE_EFORMAT, "no /state group");
+      goto done;
+    }
+  rc = r->engine->ops->load_state (r->engine->impl, g, status);
+  H5Gclose (g);
+  g = -1;
+  if (rc)
+    goto done;
+  g = H5Gopen2 (file, "/observe", H5P_DEFAULT);
+  if (g < 0)
+    {
+      rc = couette_fail (status, COUETTE_EFORMAT, "no /observe group");
+      goto done;
+    }
+  rc = observe_load (r->obs, g, status);
+  r->measuring = measuring != 0;
+  r->cpu_measure = cpu;
+done:
+  if (g >= 0)
+    H5Gclose (g);
+  if (ds >= 0)
+    H5Dclose (ds);
+  free (type);
+  h5in_close (file);
+  if (rc)
+    return couette_context (status, "resuming from %s: ", path);
+  return 0;
+}
+
+/* ---- the run ------------------------------------------------------- */
+
+static int
+sample (run *r, couette_status *status)
+{
+  couette_frame frame;
+  r->engine->ops->frame (r->engine->impl, &frame);
+  return observe_sample (r->obs, &frame, r->engine->ops->tally (r->engine->impl),
+                         status);
+}
+
+static void
+progress (const run *r, double *last_wall)
+{
+  double w = wall_seconds ();
+  if (!r->options->progress || w - *last_wall < 0.5)
+    return;
+  *last_wall = w;
+  const couette_tally *t = r->engine->ops->tally (r->engine->impl);
+  fprintf (stderr, "\rcouette simulate: %s t = %.6g of %.6g, %llu collisions   ",
+           r->measuring ? "measuring" : "relaxing", now (r),
+           r->scene->relax + r->scene->time, (unsigned long long) t->collisions);
+}
+
+/* Advance through relaxation and measurement, sampling, checkpointing.
+ * At each instant the order is fixed -- start of measurement, sample,
+ * checkpoint -- so a resumed run finds everything of that instant done. */
+static int
+loop (run *r, couette_status *status)
+{
+  const couette_scene *s = r->scene;
+  const double end = s->relax + s->time, every = s->checkpoint_every;
+  double last_wall = wall_seconds (), cpu_mark = cpu_seconds ();
+  int checkpoint_due = 0, rc;
+  for (;;)
+    {
+      double t = now (r);
+      if (!r->measuring && t >= s->relax)
+        {
+          /* relaxation over: the tallies count the measurement only */
+          memset (r->engine->ops->tally (r->engine->impl), 0, sizeof (couette_tally));
+          r->measuring = 1;
+          cpu_mark = cpu_seconds ();
+        }
+      while (r->measuring && observe_next_time (r->obs) <= t && t <= end)
+        if ((rc = sample (r, status)))
+          return rc;
+      if (checkpoint_due && t < end && (rc = write_checkpoint (r, status)))
+        return rc;
+      checkpoint_due = 0;
+      if (r->measuring && t >= end)
+        break;
+      double target = r->measuring ? end : s->relax;
+      double next_ck = every > 0 ? every * (floor (t / every) + 1) : INFINITY;
+      double stop = target;
+      if (next_ck < stop)
+        stop = next_ck;
+      if (r->measuring && observe_next_time (r->obs) < stop)
+        stop = observe_next_time (r->obs);
+      /* progress reports cut the stretch further; that changes no
+       * arithmetic (the engine moves no disk when it stops) */
+      if (r->options->progress && stop - t > end / 200)
+        stop = t + end / 200;
+      rc = r->engine->ops->advance (r->engine->impl, stop, status);
+      if (r->measuring)
+        {
+          double c = cpu_seconds ();
+          r->cpu_measure += c - cpu_mark;
+          cpu_mark = c;
+        }
+      if (rc == COUETTE_ECOLLAPSE)
+        {
+          r->collapsed = 1;
+          r->collapse_time = now (r);
+          snprintf (r->collapse_message, sizeof r->collapse_message, "%s",
+                    status->msg);
+          break;
+        }
+      if (rc)
+        return rc;
+      checkpoint_due = now (r) == next_ck;
+      progress (r, &last_wall);
+    }
+  if (r->options->progress)
+    fputc ('\n', stderr);
+  return r->collapsed ? COUETTE_ECOLLAPSE : 0;
+}
+
+int
+sim_run (couette_scene *scene, int argc, char **argv,
+         const sim_options *options, couette_status *status)
+{
+  run r;
+  memset (&r, 0, sizeof r);
+  r.scene = scene;
+  r.options = options;
+  r.argc = argc;
+  r.argv = argv;
+  int rc = 0;
+  if (options->checkpoint)
+    r.checkpoint_path = strdup (options->checkpoint);
+  else
+    {
+      size_t len = strlen (options->output) + 8;
+      r.checkpoint_path = malloc (len);
+      if (r.checkpoint_path)
+        snprintf (r.checkpoint_path, len, "%s.ckpt", options->output);
+    }
+  r.rng = gsl_rng_alloc (gsl_rng_mt19937);
+  if (!r.rng || !r.checkpoint_path)
+    {
+      rc = couette_fail (status, COUETTE_ENOMEM, "out of memory");
+      goto done;
+    }
+  gsl_rng_set (r.rng, (unsigned long) scene->seed);
+  r.engine = engine_alloc (scene, r.rng, status);
+  if (!r.engine)
+    {
+      rc = status->code;
+      goto done;
+    }
+  r.obs = observe_alloc (scene, scene->time, status);
+  if (!r.obs)
+    {
+      rc = status->code;
+      goto done;
+    }
+  if (options->resume && (rc = load_checkpoint (&r, status)))
+    goto done;
+  rc = loop (&r, status);
+  if (rc == 0 || rc == COUETTE_ECOLLAPSE)
+    {
+      couette_status write_status;
+      couette_status_clear (&write_status);
+      if (write_output (&r, &write_status))
+        {
+          *status = write_status;
+          rc = write_status.code;
+        }
+    }
+done:
+  observe_free (r.obs);
+  engine_free (r.engine);
+  gsl_rng_free (r.rng);
+  free (r.checkpoint_path);
+  return rc;
+}
