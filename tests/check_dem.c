@@ -302,6 +302,30 @@ START_TEST (test_wall_sliding)
 }
 END_TEST
 
+/* With wall disks 2 sigma apart a disk falling midway between two of them
+ * meets the flat backstop on their centre line (at its centre height
+ * -Ly/2 + r it is still sqrt(5) r from both wall disks), and bounces with
+ * the wall's e_n. */
+START_TEST (test_backstop)
+{
+  couette_scene *scene = make_scene ("periodic = x",
+                                     "[particles]\nN = 1\n[collisions]\ne_n = 0.8\n"
+                                     "[walls]\nspacing = 4\nU = 0\ne_n = 0.9\n"
+                                     "[run]\ntime = 1\nstiffness = 1e7\n");
+  dem_sim *sim;
+  double x[1] = { 2 }, y[1] = { -19 + 0.01 }, vx[1] = { 0 }, vy[1] = { -2 };
+  ck_assert (scene->has_backstop);
+  sim = make_sim (scene);
+  set_state (sim, x, y, vx, vy, NULL);
+  run_past_contact (sim, 0.01 / 2);
+  ck_assert_uint_eq (dem_tally (sim)->backstop_collisions[TALLY_LOWER], 1);
+  ck_assert_uint_eq (dem_tally (sim)->wall_collisions[TALLY_LOWER], 0);
+  ck_assert_msg (fabs (sim->vy[0] / 2 - 0.9) < 0.009, "backstop e_n %.5f", sim->vy[0] / 2);
+  dem_free (sim);
+  scene_free (scene);
+}
+END_TEST
+
 /* ---- the integrator ---- */
 
 /* Largest energy error (kinetic + stored) during elastic collisions at
@@ -581,6 +605,7 @@ dem_suite (void)
   tcase_add_test (walls, test_wall_normal_restitution);
   tcase_add_test (walls, test_wall_sticking);
   tcase_add_test (walls, test_wall_sliding);
+  tcase_add_test (walls, test_backstop);
   tcase_add_test (integrator, test_convergence_order);
   tcase_add_test (integrator, test_dt_too_large);
   tcase_add_test (integrator, test_default_stiffness);
