@@ -7,9 +7,9 @@
  * a = |r_ij| / 2 (the contact point is the middle of the overlap;
  * omega_j = 0 for a wall disk and the backstop, where a = r - delta), g_n =
  * g.n > 0 approaching, g_t = g.t.  The force on i is -F_n n + F_t t, its
- * torque a F_t; j gets the opposite force and the same torque.  The dashpots see the velocities predicted to the end
- * of the step; the spring xi advances with the mid-step velocities, as the
- * positions do. */
+ * torque a F_t; j gets the opposite force and the same torque.  The
+ * dashpots see the velocities predicted to the end of the step; the spring
+ * xi advances with the mid-step velocities, as the positions do. */
 #include <config.h>
 #include "dem/sim.h"
 
