@@ -528,14 +528,31 @@ START_TEST (test_sheared_cell)
 }
 END_TEST
 
-/* A frame holds wrapped positions, and spins only for rough disks. */
+/* A frame holds wrapped positions with image counts that unwrap them
+ * continuously, and spins only for rough disks. */
 START_TEST (test_frame)
 {
   dem_sim *sim = paper_cell ("[collisions]\nmodel = smooth\ne_n = 0.9", 0);
   couette_frame f;
+  double unwrapped[240];
   size_t i;
-  dem_step (sim, 3000);
+  int k;
   dem_frame (sim, &f);
+  for (i = 0; i < f.n; i++)
+    unwrapped[i] = f.x[i] + f.image_x[i] * f.lx;
+  for (k = 0; k < 300; k++)
+    {
+      dem_step (sim, 10);
+      dem_frame (sim, &f);
+      /* 10 steps move a disk by less than 0.1 (speeds < 20, dt ~ 4e-4). */
+      for (i = 0; i < f.n; i++)
+        {
+          double now = f.x[i] + f.image_x[i] * f.lx;
+          ck_assert_msg (fabs (now - unwrapped[i]) < 0.1, "disk %zu jumped by %g",
+                         i, now - unwrapped[i]);
+          unwrapped[i] = now;
+        }
+    }
   ck_assert_ptr_null (f.omega);
   ck_assert_ptr_null (f.image_y);
   ck_assert_uint_eq (f.n, 240);

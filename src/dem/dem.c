@@ -135,6 +135,8 @@ dem_alloc (const couette_scene *scene, couette_status *status)
   sim->y_ref = zalloc (n, sizeof (double), &failed);
   sim->frame_x = zalloc (n, sizeof (double), &failed);
   sim->frame_y = zalloc (n, sizeof (double), &failed);
+  sim->frame_image_x = zalloc (n, sizeof (int32_t), &failed);
+  sim->frame_image_y = zalloc (n, sizeof (int32_t), &failed);
   sim->image_x = zalloc (n, sizeof (int32_t), &failed);
   sim->image_y = zalloc (n, sizeof (int32_t), &failed);
   if (rough)
@@ -356,27 +358,37 @@ dem_stored_energy (const dem_sim *sim)
 }
 
 void
-dem_frame (dem_sim *sim, couette_frame *frame)
+dem_wrap_copies (dem_sim *sim)
 {
   size_t i;
+  /* Positions are wrapped only at list builds, so a disk may be up to
+   * skin/2 outside the box; wrap the copies and count the image. */
   for (i = 0; i < sim->n; i++)
     {
       double x = sim->x[i], y = sim->y[i];
-      /* Positions are wrapped only at list builds; wrap the copies. */
+      int32_t ix = sim->image_x[i], iy = sim->image_y[i];
       if (x < 0)
-        x += sim->lx;
+        x += sim->lx, ix--;
       else if (x >= sim->lx)
-        x -= sim->lx;
+        x -= sim->lx, ix++;
       if (!sim->walls)
         {
           if (y < -0.5 * sim->ly)
-            y += sim->ly;
+            y += sim->ly, iy--;
           else if (y >= 0.5 * sim->ly)
-            y -= sim->ly;
+            y -= sim->ly, iy++;
         }
       sim->frame_x[i] = x;
       sim->frame_y[i] = y;
+      sim->frame_image_x[i] = ix;
+      sim->frame_image_y[i] = iy;
     }
+}
+
+void
+dem_frame (dem_sim *sim, couette_frame *frame)
+{
+  dem_wrap_copies (sim);
   frame->n = sim->n;
   frame->t = dem_time (sim);
   frame->lx = sim->lx;
@@ -386,8 +398,8 @@ dem_frame (dem_sim *sim, couette_frame *frame)
   frame->vx = sim->vx;
   frame->vy = sim->vy;
   frame->omega = sim->rough ? sim->omega : NULL;
-  frame->image_x = sim->image_x;
-  frame->image_y = sim->walls ? NULL : sim->image_y;
+  frame->image_x = sim->frame_image_x;
+  frame->image_y = sim->walls ? NULL : sim->frame_image_y;
   frame->mass = sim->mass;
   frame->inertia = sim->inertia;
   frame->radius = sim->radius;
@@ -432,5 +444,7 @@ dem_free (dem_sim *sim)
   free (sim->back_xi);
   free (sim->frame_x);
   free (sim->frame_y);
+  free (sim->frame_image_x);
+  free (sim->frame_image_y);
   free (sim);
 }

@@ -1,7 +1,9 @@
 /* couette dem: the soft-sphere engine behind the engine table (engine.h).
  *
  * advance() steps until the engine time reaches the requested time, so it
- * may pass it by less than one time step.  save_state writes everything
+ * may pass it by less than one time step.  save_state writes the state
+ * as every engine does (x, y wrapped into the box, vx, vy, omega,
+ * image_x, image_y) and, for continuing, everything
  * the next step depends on -- including the neighbour list in its order,
  * since the order of the force sums decides the round-off -- so that
  * load_state continues bit for bit. */
@@ -115,21 +117,26 @@ engine_save_state (void *impl, hid_t group, couette_status *status)
   double *pairs;
   int rc = 0;
 
+  dem_wrap_copies (sim);
   if ((rc = h5_write_attr_string (group, "engine", "dem", status))
       || (rc = h5_write_attr_double (group, "t0", sim->t0, status))
       || (rc = h5_write_attr_int (group, "steps", (long long) sim->steps, status))
       || (rc = h5_write_attr_double (group, "dt", sim->dt, status))
       || (rc = h5_write_attr_double (group, "time", dem_time (sim), status))
-      || (rc = h5_write_vector (group, "x", sim->x, n, status))
-      || (rc = h5_write_vector (group, "y", sim->y, n, status))
+      || (rc = h5_write_vector (group, "x", sim->frame_x, n, status))
+      || (rc = h5_write_vector (group, "y", sim->frame_y, n, status))
+      || (rc = write_ints (group, "image_x", sim->frame_image_x, n, status))
+      || (rc = write_ints (group, "image_y", sim->frame_image_y, n, status))
+      || (rc = h5_write_vector (group, "list_x", sim->x, n, status))
+      || (rc = h5_write_vector (group, "list_y", sim->y, n, status))
+      || (rc = write_ints (group, "list_image_x", sim->image_x, n, status))
+      || (rc = write_ints (group, "list_image_y", sim->image_y, n, status))
       || (rc = h5_write_vector (group, "vx", sim->vx, n, status))
       || (rc = h5_write_vector (group, "vy", sim->vy, n, status))
       || (rc = h5_write_vector (group, "ax", sim->ax, n, status))
       || (rc = h5_write_vector (group, "ay", sim->ay, n, status))
       || (rc = h5_write_vector (group, "x_ref", sim->x_ref, n, status))
-      || (rc = h5_write_vector (group, "y_ref", sim->y_ref, n, status))
-      || (rc = write_ints (group, "image_x", sim->image_x, n, status))
-      || (rc = write_ints (group, "image_y", sim->image_y, n, status)))
+      || (rc = h5_write_vector (group, "y_ref", sim->y_ref, n, status)))
     return rc;
   if (sim->rough
       && ((rc = h5_write_vector (group, "omega", sim->omega, n, status))
@@ -251,16 +258,16 @@ engine_load_state (void *impl, hid_t group, couette_status *status)
                          "dem state: saved with run.dt = %.17g, the scene now gives "
                          "%.17g; continue with the same scene", dt, sim->dt);
   sim->steps = (uint64_t) steps;
-  if ((rc = read_doubles (group, "x", sim->x, n, status))
-      || (rc = read_doubles (group, "y", sim->y, n, status))
+  if ((rc = read_doubles (group, "list_x", sim->x, n, status))
+      || (rc = read_doubles (group, "list_y", sim->y, n, status))
       || (rc = read_doubles (group, "vx", sim->vx, n, status))
       || (rc = read_doubles (group, "vy", sim->vy, n, status))
       || (rc = read_doubles (group, "ax", sim->ax, n, status))
       || (rc = read_doubles (group, "ay", sim->ay, n, status))
       || (rc = read_doubles (group, "x_ref", sim->x_ref, n, status))
       || (rc = read_doubles (group, "y_ref", sim->y_ref, n, status))
-      || (rc = read_ints (group, "image_x", sim->image_x, n, status))
-      || (rc = read_ints (group, "image_y", sim->image_y, n, status))
+      || (rc = read_ints (group, "list_image_x", sim->image_x, n, status))
+      || (rc = read_ints (group, "list_image_y", sim->image_y, n, status))
       || (rc = read_doubles (group, "tally", tally, TALLY_FIELDS, status)))
     return rc;
   if (sim->rough

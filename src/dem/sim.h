@@ -77,8 +77,10 @@ struct dem_sim
   couette_tally tally;
   int failed;                 /* COUETTE_ENOMEM if a list could not grow */
 
-  /* Frame buffers (wrapped copies). */
+  /* Frame buffers: wrapped copies of the positions and the image counts
+   * that go with them. */
   double *frame_x, *frame_y;
+  int32_t *frame_image_x, *frame_image_y;
 };
 
 /* contacts.c: rebuild the Verlet list (wraps positions, carries histories). */
@@ -89,6 +91,8 @@ int dem_cells_bin (dem_sim *sim);
 /* forces.c: fill ax, ay, alpha with forces and torques (not yet divided by
  * mass and inertia) and update contact histories and the tally. */
 void dem_forces (dem_sim *sim);
+/* dem.c: fill the frame buffers (wrapped positions, their images). */
+void dem_wrap_copies (dem_sim *sim);
 /* Energy left in a tangential spring that opens. */
 static inline double
 dem_spring_energy (double k, double s)
