@@ -12,15 +12,15 @@ set ylabel 'rms profile error / reference standard error'
 set key top right font ",7"
 set yrange [0.3:30]
 dem(col) = strcol(2) eq 'dem' ? column(col) : NaN
-floor(col) = strcol(2) eq 'edmd-seed2' ? column(col) : NaN
+noise(col) = strcol(2) eq 'edmd-seed2' ? column(col) : NaN
 do for [b = 0:1] {
   set title sprintf('e_n = %s', b == 0 ? '0.8' : '0.9')
   plot data index b using (dem(7)):(dem(8)) with points pt 7 lc 1 title 'density (soft spheres)', \
        data index b using (dem(7)):(dem(9)) with points pt 5 lc 2 title 'u_x', \
        data index b using (dem(7)):(dem(10)) with points pt 9 lc 3 title 'T', \
-       data index b using (floor(7)):(floor(8)) with points pt 6 ps 2 lc 1 title 'event-driven, other seed', \
-       data index b using (floor(7)):(floor(9)) with points pt 4 ps 2 lc 2 notitle, \
-       data index b using (floor(7)):(floor(10)) with points pt 8 ps 2 lc 3 notitle
+       data index b using (noise(7)):(noise(8)) with points pt 6 ps 2 lc 1 title 'event-driven, other seed', \
+       data index b using (noise(7)):(noise(9)) with points pt 4 ps 2 lc 2 notitle, \
+       data index b using (noise(7)):(noise(10)) with points pt 8 ps 2 lc 3 notitle
 }
 unset multiplot
 set terminal pngcairo size 1200,600 font ",10"
@@ -31,8 +31,8 @@ do for [b = 0:1] {
   plot data index b using (dem(7)):(dem(8)) with points pt 7 lc 1 title 'density (soft spheres)', \
        data index b using (dem(7)):(dem(9)) with points pt 5 lc 2 title 'u_x', \
        data index b using (dem(7)):(dem(10)) with points pt 9 lc 3 title 'T', \
-       data index b using (floor(7)):(floor(8)) with points pt 6 ps 2 lc 1 title 'event-driven, other seed', \
-       data index b using (floor(7)):(floor(9)) with points pt 4 ps 2 lc 2 notitle, \
-       data index b using (floor(7)):(floor(10)) with points pt 8 ps 2 lc 3 notitle
+       data index b using (noise(7)):(noise(8)) with points pt 6 ps 2 lc 1 title 'event-driven, other seed', \
+       data index b using (noise(7)):(noise(9)) with points pt 4 ps 2 lc 2 notitle, \
+       data index b using (noise(7)):(noise(10)) with points pt 8 ps 2 lc 3 notitle
 }
 unset multiplot

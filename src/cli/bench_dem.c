@@ -29,8 +29,11 @@ cpu_seconds (void)
 /* The paper's cell (Sec. II): N = 240, Lx = Ly = 40, r = 1, U = 5,
  * e_t = -0.3, mu = 0.2, with E_N, the collision MODEL, the engine and its
  * stiffness and time step (0 = default).  Runs RELAX, then measures TIME.
- * v_d = 2.5 (as in reproduce/fig01) sends the dense band to the upper
- * wall, so that runs of both engines break the symmetry the same way. */
+ * v_d (default 2.5, as in reproduce/fig01) sends the dense band to the
+ * upper wall (v_d < 0: the lower), so that runs of both engines break the
+ * symmetry the same way. */
+static double cell_v_d = 2.5;
+
 static couette_scene *
 paper_cell (double e_n, const char *model, const char *engine,
             double stiffness, double dt, double relax, double time,
@@ -42,12 +45,12 @@ paper_cell (double e_n, const char *model, const char *engine,
             "[particles]\nN = 240\n"
             "[collisions]\nmodel = %s\ne_n = %.17g\n%s"
             "[walls]\nU = 5\n"
-            "[init]\ntemperature = 25\nv_d = 2.5\nseed = %llu\n"
+            "[init]\ntemperature = 25\nv_d = %.17g\nseed = %llu\n"
             "[run]\nengine = %s\ntime = %.17g\nrelax = %.17g\n"
             "stiffness = %.17g\ndt = %.17g\n",
             model, e_n,
             strcmp (model, "smooth") ? "e_t = -0.3\nmu = 0.2\n" : "",
-            (unsigned long long) seed, engine, time, relax, stiffness, dt);
+            cell_v_d, (unsigned long long) seed, engine, time, relax, stiffness, dt);
   return scene_parse (text, "(bench: the paper's cell)", status);
 }
 
@@ -321,6 +324,22 @@ done:
   return rc;
 }
 
+/* A = <y> / (Ly/2) from the density profile: the sign says at which wall
+ * the dense band sits (+1: all disks at the upper wall). */
+static double
+asymmetry (const run_profiles *r, double ly)
+{
+  double mass = 0, moment = 0;
+  size_t k;
+  for (k = 0; k < r->stripes; k++)
+    {
+      double y = -0.5 * ly + ((double) k + 0.5) * ly / (double) r->stripes;
+      mass += r->density[k];
+      moment += r->density[k] * y;
+    }
+  return mass > 0 ? moment / mass / (0.5 * ly) : NAN;
+}
+
 /* One line per stripe: the profile beside its error. */
 static void
 print_profiles (const char *label, const run_profiles *r, double ly)
@@ -355,14 +374,15 @@ static void
 speed_error_usage (FILE *out)
 {
   fprintf (out,
-           "Usage: couette bench --speed-error [--time T] [--relax T] [--e_n E]...\n"
+           "Usage: couette bench --speed-error [--time T] [--relax T] [--v_d V] [--e_n E]...\n"
            "                                   [--overlap F]... [--steps-per-contact S]...\n"
            "                                   [--data FILE]\n"
            "For the paper's cell (N = 240, Lx = Ly = 40, r = 1, U = 5, e_t = -0.3,\n"
            "mu = 0.2, v_d = 2.5 so that the band forms at the upper wall in every\n"
-           "run) run the event-driven engine as the reference and the soft-sphere\n"
-           "engine for each overlap bound F (run.max_overlap; default 0.04 0.02\n"
-           "0.01 0.005) and time step t_c / S (default S = 20 50 100), each for\n"
+           "run) run the event-driven engine as the reference (seed 1) and the\n"
+           "soft-sphere engine (seed 2) for each overlap bound F (run.max_overlap;\n"
+           "default 0.04 0.02 0.01 0.005) and time step t_c / S (default S = 20\n"
+           "50 100), each for\n"
            "RELAX (default 100) then TIME (default 200) time units, and print\n"
            "  bench speed-error e_n=... engine=... max_overlap=... k_n=... dt=...\n"
            "    cpu_per_time=... err_density=... err_u_x=... err_T=...\n"
@@ -373,7 +393,9 @@ speed_error_usage (FILE *out)
            "runs that differ only by chance give (about 1.4 if the block errors\n"
            "are honest).\n"
            "--data FILE writes the same as columns for reproduce/speed-error;\n"
-           "--profiles prints every run's profiles too.\n");
+           "--profiles prints every run's profiles too; A = <y>/(Ly/2) from the\n"
+           "density profile says where the dense band sits.  --v_d V (default 2.5)\n"
+           "sets the initial drift that chooses the band's wall.\n");
 }
 
 #define MAX_LIST 8
@@ -430,6 +452,7 @@ bench_dem_speed_error (int argc, char **argv)
         }
       if ((rc = option_value (argc, argv, &k, "--time", &time))
           || (rc = option_value (argc, argv, &k, "--relax", &relax))
+          || (rc = option_value (argc, argv, &k, "--v_d", &cell_v_d))
           || (rc = list_value (argc, argv, &k, "--e_n", e_ns, &n_en, &given_en))
           || (rc = list_value (argc, argv, &k, "--overlap", overlaps, &n_ov, &given_ov))
           || (rc = list_value (argc, argv, &k, "--steps-per-contact", spcs, &n_spc,
@@ -469,8 +492,8 @@ bench_dem_speed_error (int argc, char **argv)
           break;
         }
       scene_free (scene);
-      printf ("bench speed-error e_n=%g engine=edmd cpu_per_time=%.4g stripes=%zu\n",
-              e_ns[a], ref.cpu_per_time, ref.stripes);
+      printf ("bench speed-error e_n=%g engine=edmd cpu_per_time=%.4g stripes=%zu "
+              "A=%.4g\n", e_ns[a], ref.cpu_per_time, ref.stripes, asymmetry (&ref, 40));
       if (show)
         print_profiles ("edmd", &ref, 40);
       if (data)
@@ -493,8 +516,8 @@ bench_dem_speed_error (int argc, char **argv)
         eu = error_in_se (again.u_x, ref.u_x, ref.u_x_err, ref.stripes);
         et = error_in_se (again.temp, ref.temp, ref.temp_err, ref.stripes);
         printf ("bench speed-error e_n=%g engine=edmd-seed2 cpu_per_time=%.4g "
-                "err_density=%.3g err_u_x=%.3g err_T=%.3g\n", e_ns[a],
-                again.cpu_per_time, ed, eu, et);
+                "err_density=%.3g err_u_x=%.3g err_T=%.3g A=%.4g\n", e_ns[a],
+                again.cpu_per_time, ed, eu, et, asymmetry (&again, 40));
         if (show)
           print_profiles ("edmd-seed2", &again, 40);
         if (data)
@@ -508,7 +531,11 @@ bench_dem_speed_error (int argc, char **argv)
             run_profiles run;
             dem_params params;
             double ed, eu, et;
-            scene = paper_cell (e_ns[a], "walton", "dem", 0, 0, relax, time, 1,
+            /* Seed 2, as the noise-floor run: the initial state is
+             * remembered for hundreds of time units, and a soft-sphere
+             * run from the reference's own start would look closer to
+             * it than chance allows. */
+            scene = paper_cell (e_ns[a], "walton", "dem", 0, 0, relax, time, 2,
                                 &status);
             if (!scene)
               {
@@ -533,8 +560,9 @@ bench_dem_speed_error (int argc, char **argv)
             et = error_in_se (run.temp, ref.temp, ref.temp_err, ref.stripes);
             printf ("bench speed-error e_n=%g engine=dem max_overlap=%g k_n=%.4g "
                     "dt=%.4g steps_per_contact=%g cpu_per_time=%.4g err_density=%.3g "
-                    "err_u_x=%.3g err_T=%.3g\n", e_ns[a], overlaps[b], params.k_n,
-                    params.t_contact / spcs[c], spcs[c], run.cpu_per_time, ed, eu, et);
+                    "err_u_x=%.3g err_T=%.3g A=%.4g\n", e_ns[a], overlaps[b], params.k_n,
+                    params.t_contact / spcs[c], spcs[c], run.cpu_per_time, ed, eu, et,
+                    asymmetry (&run, 40));
             if (show)
               print_profiles ("dem", &run, 40);
             fflush (stdout);
