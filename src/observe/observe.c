@@ -276,3 +276,24 @@ observe_free (couette_observers *obs)
   transport_free (obs->transport);
   free (obs);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge in observe/merge.c; see observe/merge.h).  Nothing above
+ * is changed. ---- */
+#include "observe/merge.h"
+
+void
+observe_get_parts (couette_observers *obs, observe_parts *p)
+{
+  p->started = &obs->started;
+  p->samples = &obs->samples;
+  p->sample = &obs->sample;
+  p->series = &obs->series;
+  p->snaps = &obs->snaps;
+  p->profiles = obs->profiles;
+  p->timeseries = obs->timeseries;
+  p->snapshots = obs->snapshots;
+  p->pressure = obs->pressure;
+  p->walls = obs->walls;
+  p->transport = obs->transport;
+}

@@ -38,6 +38,20 @@ double observe_next_time (const couette_observers *obs);
  * pressure and wall tallies keep accumulating over members; snapshots are
  * of the first member only.  A single run need not call it. */
 int observe_next_member (couette_observers *obs, couette_status *status);
+/* (ensemble author's note) Parallel ensembles: observers that ran
+ * members FIRST, FIRST+1, ... of an ensemble (in a worker process, say)
+ * are told so before their first sample with observe_first_member, so
+ * that their samples fall into the blocks (of the block errors) that a
+ * sequential run would put them in, and only member 0 takes snapshots.
+ * observe_merge then adds SRC's accumulated sums to DST's (same scene,
+ * both between members: after observe_next_member); merging the workers
+ * in the order of their members into fresh observers gives what one
+ * process running all members in turn gives, to round-off (the sums are
+ * added in another order).  Details per observable: observe/merge.h. */
+int observe_first_member (couette_observers *obs, size_t first,
+                          couette_status *status);
+int observe_merge (couette_observers *dst, couette_observers *src,
+                   couette_status *status);
 /* Write every group that was asked for (/profiles, /timeseries,
  * /snapshots, /pressure, /walls, /transport) and the run's scalar results
  * (on /results as attributes) into OUT. */

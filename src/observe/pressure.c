@@ -207,3 +207,23 @@ pressure_free (pressure *p)
   free (p->blocks);
   free (p);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
+#include "observe/merge.h"
+
+int
+pressure_merge (pressure *dst, const pressure *src, couette_status *status)
+{
+  if (dst->layout.n_blocks != src->layout.n_blocks
+      || dst->layout.block_len != src->layout.block_len)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "pressure: merging %zu blocks into %zu",
+                         src->layout.n_blocks, dst->layout.n_blocks);
+  for (size_t k = 0; k < src->layout.n_blocks * B_N; k++)
+    dst->blocks[k] += src->blocks[k];
+  if (src->n_disks > 0)
+    dst->n_disks = src->n_disks;
+  dst->prev[P_HAVE] = 0.0;      /* no collision interval spans the join */
+  return 0;
+}

@@ -281,3 +281,34 @@ profiles_free (profiles *p)
   free (p->sums);
   free (p);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
+#include "observe/merge.h"
+
+int
+profiles_merge (profiles *dst, const profiles *src, couette_status *status)
+{
+  if (dst->n_stripes != src->n_stripes
+      || dst->layout.n_blocks != src->layout.n_blocks
+      || dst->layout.block_len != src->layout.block_len)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "profiles: merging %zu stripes x %zu blocks into %zu x %zu",
+                         src->n_stripes, src->layout.n_blocks, dst->n_stripes,
+                         dst->layout.n_blocks);
+  double had = 0.0;
+  for (size_t b = 0; b < src->layout.n_blocks; b++)
+    had += src->meta[1 + b];
+  if (had > 0.0)
+    {
+      dst->meta[0] = src->meta[0] || dst->meta[0];
+      dst->radius = src->radius;
+      dst->mass = src->mass;
+      dst->inertia = src->inertia;
+    }
+  for (size_t b = 0; b < src->layout.n_blocks; b++)
+    dst->meta[1 + b] += src->meta[1 + b];
+  for (size_t k = 0; k < sums_len (src); k++)
+    dst->sums[k] += src->sums[k];
+  return 0;
+}

@@ -130,3 +130,23 @@ snapshots_free (snapshots *s)
   free (s->data);
   free (s);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
+#include "observe/merge.h"
+
+int
+snapshots_merge (snapshots *dst, const snapshots *src, couette_status *status)
+{
+  if (dst->count != src->count || dst->n != src->n)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "snapshots: merging %zu of %zu disks into %zu of %zu",
+                         src->count, src->n, dst->count, dst->n);
+  if (dst->taken > 0 || src->taken == 0)
+    return 0;
+  memcpy (dst->t, src->t, src->taken * sizeof *src->t);
+  memcpy (dst->data, src->data, src->taken * F_N * src->n * sizeof *src->data);
+  dst->taken = src->taken;
+  dst->spins = src->spins;
+  return 0;
+}

@@ -215,3 +215,19 @@ timeseries_free (timeseries *ts)
   free (ts->data);
   free (ts);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
+#include "observe/merge.h"
+
+int
+timeseries_merge (timeseries *dst, const timeseries *src, couette_status *status)
+{
+  int rc = grow (dst, dst->rows + src->rows, status);
+  if (rc)
+    return rc;
+  memcpy (dst->data + dst->rows * C_N, src->data, src->rows * C_N * sizeof *src->data);
+  dst->rows += src->rows;
+  dst->prev[P_HAVE] = 0.0;      /* no power interval spans the join */
+  return 0;
+}

@@ -486,3 +486,31 @@ transport_free (transport *tr)
   free (tr->s_pyy);
   free (tr);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
+#include "observe/merge.h"
+
+int
+transport_merge (transport *dst, const transport *src, couette_status *status)
+{
+  size_t L = dst->c.lags, ns = dst->n_stripes ? dst->n_stripes : 1;
+  if (src->c.lags != L || src->n_stripes != dst->n_stripes || src->c.n != dst->c.n
+      || src->c.samples != dst->c.samples || src->c.msd != dst->c.msd
+      || src->c.vacf != dst->c.vacf)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "transport: merging %zu lags x %zu stripes into %zu x %zu",
+                         src->c.lags, src->n_stripes, L, dst->n_stripes);
+  if (src->taken || dst->taken)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "transport: merging in the middle of a member "
+                         "(%zu and %zu samples taken)", src->taken, dst->taken);
+  for (size_t k = 0; k < A_N * L; k++)
+    dst->acc[k] += src->acc[k];
+  for (size_t k = 0; k < X_N * L; k++)
+    dst->spread[k] += src->spread[k];
+  for (size_t k = 0; k < SA_N * ns * L; k++)
+    dst->stripe_acc[k] += src->stripe_acc[k];
+  dst->members += src->members;
+  return 0;
+}

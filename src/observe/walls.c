@@ -119,3 +119,18 @@ walls_free (walls *w)
 {
   free (w);
 }
+
+/* ---- merging ensemble members (added by the ensemble author for
+ * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
+#include "observe/merge.h"
+
+int
+walls_merge (walls *dst, const walls *src, couette_status *status)
+{
+  if (dst->have || src->have)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "walls: merging in the middle of a measurement");
+  for (int q = 0; q < Q_N; q++)
+    dst->done[q] += src->done[q];
+  return 0;
+}
