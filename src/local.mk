@@ -15,3 +15,4 @@ bin_PROGRAMS += src/couette
 src_couette_SOURCES =
 include src/cli/local.mk
 src_couette_LDADD = src/libcouette.a $(COUETTE_LIBS)
+include src/ensemble.mk

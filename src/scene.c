@@ -110,6 +110,10 @@ static const scene_key scene_keys[] = {
   { "observe", "transport_stripe", KEY_DOUBLE, OFF (transport_stripe), 0, INF,
     0, 1, NULL },
   { "observe", "ensemble", KEY_SIZE, OFF (ensemble), 1, 100000, 0, 0, NULL },
+  { "observe", "ensemble_relax", KEY_DOUBLE, OFF (ensemble_relax), 0, INF, 0, 1,
+    NULL },
+  { "observe", "ensemble_profile_time", KEY_DOUBLE, OFF (ensemble_profile_time),
+    0, INF, 1, 1, NULL },
 };
 #define N_KEYS (sizeof scene_keys / sizeof scene_keys[0])
 
@@ -155,6 +159,8 @@ scene_defaults (couette_scene *s)
   s->sample_every = 0.5;
   s->corr_time = 100.0;
   s->ensemble = 1;
+  s->ensemble_relax = 20.0;
+  s->ensemble_profile_time = 100.0;
 }
 
 /* ---- small helpers ---- */

@@ -95,6 +95,10 @@ typedef struct
   double corr_time;       /* longest lag of MSD and VACF */
   double transport_stripe;/* stripe width for per-stripe VACF, 0 = none */
   int ensemble;           /* members of the transport ensemble */
+  double ensemble_relax;  /* each member's relaxation after its velocity
+                             perturbation (src/ensemble.h) */
+  double ensemble_profile_time; /* length of the T(y) pass before the
+                             members (src/ensemble.h) */
 
   /* provenance */
   char *path;             /* file the scene came from */

@@ -35,3 +35,4 @@ include tests/edmd.mk
 include tests/observe.mk
 include tests/dem.mk
 include tests/simulation.mk
+include tests/transport.mk

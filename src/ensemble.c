@@ -1,0 +1,699 @@
+/* couette: the ensemble protocol of Sec. IV (see ensemble.h). */
+#include <config.h>
+#include "ensemble.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <gsl/gsl_rng.h>
+#include "io/h5.h"
+
+static double
+cpu_seconds (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
+}
+
+int
+ensemble_wanted (const couette_scene *scene)
+{
+  return scene->ensemble > 1 && (scene->msd || scene->vacf);
+}
+
+/* ---- tallies ------------------------------------------------------- */
+
+/* couette_tally as a flat vector (counts exact in a double to 2^53). */
+enum { TV_N = 27 };
+
+static void
+tally_pack (const couette_tally *t, double *v)
+{
+  double *p = v;
+  *p++ = (double) t->events;
+  *p++ = (double) t->collisions;
+  for (int w = 0; w < 2; w++)
+    {
+      *p++ = (double) t->wall_collisions[w];
+      *p++ = (double) t->backstop_collisions[w];
+      *p++ = (double) t->wall_sequences[w];
+      *p++ = t->wall_work[w];
+      *p++ = t->wall_impulse[w][0];
+      *p++ = t->wall_impulse[w][1];
+    }
+  *p++ = (double) t->overlaps_fixed;
+  *p++ = t->dissipated;
+  for (int k = 0; k < 4; k++)
+    *p++ = t->virial[k];
+  while (p < v + TV_N)
+    *p++ = 0.0;
+}
+
+static void
+tally_unpack (couette_tally *t, const double *v)
+{
+  const double *p = v;
+  t->events = (uint64_t) *p++;
+  t->collisions = (uint64_t) *p++;
+  for (int w = 0; w < 2; w++)
+    {
+      t->wall_collisions[w] = (uint64_t) *p++;
+      t->backstop_collisions[w] = (uint64_t) *p++;
+      t->wall_sequences[w] = (uint64_t) *p++;
+      t->wall_work[w] = *p++;
+      t->wall_impulse[w][0] = *p++;
+      t->wall_impulse[w][1] = *p++;
+    }
+  t->overlaps_fixed = (uint64_t) *p++;
+  t->dissipated = *p++;
+  for (int k = 0; k < 4; k++)
+    t->virial[k] = *p++;
+}
+
+static void
+tally_add (couette_tally *dst, const couette_tally *src)
+{
+  double a[TV_N], b[TV_N];
+  tally_pack (dst, a);
+  tally_pack (src, b);
+  for (int k = 0; k < TV_N; k++)
+    a[k] += b[k];
+  tally_unpack (dst, a);
+}
+
+/* ---- per-member seeds ---------------------------------------------- */
+
+static uint64_t
+splitmix64 (uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+static unsigned long
+member_seed (uint64_t seed, size_t member)
+{
+  return (unsigned long) splitmix64 (seed ^ splitmix64 ((uint64_t) member + 1));
+}
+
+/* ---- the shared state of a run ---------------------------------------- */
+
+typedef struct
+{
+  const couette_scene *scene;
+  couette_engine *engine;
+  const ensemble_options *options;
+  ensemble_result *res;
+  hid_t base_file, base;    /* in-memory HDF5 file and the /base group */
+  size_t n;
+  double *y, *vx, *vy;      /* the base state (scene numbering) */
+  double *pvx, *pvy;        /* a member's perturbed velocities */
+  double width;             /* of the T(y) stripes */
+} ens;
+
+static double
+now (const ens *e)
+{
+  return e->engine->ops->time (e->engine->impl);
+}
+
+static size_t
+stripe_of (const ens *e, double y)
+{
+  double s = floor ((y + e->scene->ly / 2.0) / e->width);
+  if (s < 0.0)
+    return 0;
+  if (s >= (double) e->res->stripes)
+    return e->res->stripes - 1;
+  return (size_t) s;
+}
+
+/* Step 2: T(y) over observe.ensemble_profile_time. */
+static int
+measure_temperature (ens *e, couette_status *status)
+{
+  const couette_scene *s = e->scene;
+  ensemble_result *r = e->res;
+  long ns = lround (s->ly / s->stripe_width_obs);
+  r->stripes = ns < 1 ? 1 : (size_t) ns;
+  e->width = s->ly / (double) r->stripes;
+  r->y = malloc (r->stripes * sizeof *r->y);
+  r->T = malloc (r->stripes * sizeof *r->T);
+  double *sum = calloc (5 * (r->stripes + 1), sizeof *sum);
+  if (!r->y || !r->T || !sum)
+    {
+      free (sum);
+      return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+    }
+  double t0 = now (e), dt = s->sample_every;
+  size_t count = (size_t) floor (s->ensemble_profile_time / dt + 1e-9) + 1;
+  double mass = 1.0;
+  for (size_t k = 0; k < count; k++)
+    {
+      double t = t0 + (double) k * dt;
+      int rc = t > now (e) ? e->engine->ops->advance (e->engine->impl, t, status) : 0;
+      if (rc)
+        {
+          free (sum);
+          return couette_context (status, "ensemble: the T(y) pass: ");
+        }
+      couette_frame f;
+      e->engine->ops->frame (e->engine->impl, &f);
+      mass = f.mass;
+      for (size_t i = 0; i < f.n; i++)
+        {
+          /* stripe i's sums, and (last row) all disks' */
+          double *rows[2] = { sum + 5 * stripe_of (e, f.y[i]), sum + 5 * r->stripes };
+          for (int q = 0; q < 2; q++)
+            {
+              rows[q][0] += 1.0;
+              rows[q][1] += f.vx[i];
+              rows[q][2] += f.vx[i] * f.vx[i];
+              rows[q][3] += f.vy[i];
+              rows[q][4] += f.vy[i] * f.vy[i];
+            }
+        }
+    }
+  for (size_t i = 0; i <= r->stripes; i++)
+    {
+      const double *q = sum + 5 * i;
+      double T = NAN;
+      if (q[0] > 0)
+        {
+          double ux = q[1] / q[0], uy = q[3] / q[0];
+          T = mass * ((q[2] / q[0] - ux * ux) + (q[4] / q[0] - uy * uy)) / 2.0;
+        }
+      if (i < r->stripes)
+        {
+          r->y[i] = -s->ly / 2.0 + ((double) i + 0.5) * e->width;
+          r->T[i] = T;
+        }
+      else                  /* empty stripes: the mean over all disks */
+        for (size_t j = 0; j < r->stripes; j++)
+          if (!isfinite (r->T[j]))
+            r->T[j] = T;
+    }
+  free (sum);
+  return 0;
+}
+
+/* Step 3a: the base state, in memory. */
+static int
+save_base (ens *e, couette_status *status)
+{
+  char name[64];
+  snprintf (name, sizeof name, "couette-ensemble-base-%ld", (long) getpid ());
+  hid_t fapl = H5Pcreate (H5P_FILE_ACCESS);
+  if (fapl < 0 || H5Pset_fapl_core (fapl, 1 << 16, 0) < 0)
+    {
+      if (fapl >= 0)
+        H5Pclose (fapl);
+      return couette_fail (status, COUETTE_EIO, "ensemble: no in-memory HDF5 file");
+    }
+  e->base_file = H5Fcreate (name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose (fapl);
+  if (e->base_file < 0)
+    return couette_fail (status, COUETTE_EIO, "ensemble: no in-memory HDF5 file");
+  e->base = H5Gcreate2 (e->base_file, "base", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (e->base < 0)
+    return couette_fail (status, COUETTE_EIO, "ensemble: cannot make the base group");
+  int rc = e->engine->ops->save_state (e->engine->impl, e->base, status);
+  if (rc)
+    return couette_context (status, "ensemble: saving the base state: ");
+  size_t rows, cols;
+  double **arrays[3] = { &e->y, &e->vx, &e->vy };
+  const char *names[3] = { "y", "vx", "vy" };
+  for (int k = 0; k < 3; k++)
+    {
+      if ((rc = h5_read_dataset (e->base, names[k], arrays[k], &rows, &cols, status)))
+        return couette_context (status, "ensemble: the base state: ");
+      if (rows * cols != e->n)
+        return couette_fail (status, COUETTE_EFORMAT,
+                             "ensemble: base state %s of %zu values, expected %zu",
+                             names[k], rows * cols, e->n);
+    }
+  e->pvx = malloc ((e->n ? e->n : 1) * sizeof *e->pvx);
+  e->pvy = malloc ((e->n ? e->n : 1) * sizeof *e->pvy);
+  if (!e->pvx || !e->pvy)
+    return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+  return 0;
+}
+
+static int
+overwrite (hid_t group, const char *name, const double *data, couette_status *status)
+{
+  hid_t ds = H5Dopen2 (group, name, H5P_DEFAULT);
+  herr_t err = ds < 0 ? -1 : H5Dwrite (ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                                       H5P_DEFAULT, data);
+  if (ds >= 0)
+    H5Dclose (ds);
+  if (err < 0)
+    return couette_fail (status, COUETTE_EIO, "ensemble: cannot write %s", name);
+  return 0;
+}
+
+/* Load the base state into the engine, with velocities perturbed for
+ * member M (or, M = SIZE_MAX, as they were). */
+static int
+load_member (ens *e, size_t m, couette_status *status)
+{
+  const double *vx = e->vx, *vy = e->vy;
+  if (m != SIZE_MAX)
+    {
+      gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+      if (!rng)
+        return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+      gsl_rng_set (rng, member_seed (e->scene->seed, m));
+      double mass = e->scene->mass;
+      for (size_t i = 0; i < e->n; i++)
+        {
+          double T = e->res->T[stripe_of (e, e->y[i])];
+          double a = T > 0 ? sqrt (T / mass) : 0.0;
+          e->pvx[i] = e->vx[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
+          e->pvy[i] = e->vy[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
+        }
+      gsl_rng_free (rng);
+      vx = e->pvx;
+      vy = e->pvy;
+    }
+  int rc = overwrite (e->base, "vx", vx, status)
+           || overwrite (e->base, "vy", vy, status);
+  if (rc)
+    return status->code;
+  if ((rc = e->engine->ops->load_state (e->engine->impl, e->base, status)))
+    return couette_context (status, "ensemble: loading member %zu: ", m);
+  memset (e->engine->ops->tally (e->engine->impl), 0, sizeof (couette_tally));
+  return 0;
+}
+
+/* What one process did (a worker's share, or all members). */
+typedef struct
+{
+  size_t members;
+  double cpu_s, cpu_measure, collisions_all;
+  couette_tally measure;
+  int collapsed;
+  double collapse_time;
+  char collapse_message[COUETTE_STATUS_MSG_MAX];
+} share;
+
+static int
+advance (ens *e, double t, share *sh, couette_status *status)
+{
+  int rc = e->engine->ops->advance (e->engine->impl, t, status);
+  if (rc == COUETTE_ECOLLAPSE)
+    {
+      sh->collapsed = 1;
+      sh->collapse_time = now (e);
+      snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
+    }
+  return rc;
+}
+
+/* Step 3b: members FIRST .. END-1 into OBS. */
+static int
+run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh,
+             couette_status *status)
+{
+  const couette_scene *s = e->scene;
+  double cpu0 = cpu_seconds ();
+  int rc = 0;
+  for (size_t m = first; m < end && !rc; m++)
+    {
+      if (e->options->progress && first == 0)
+        fprintf (stderr, "\rcouette simulate: ensemble member %zu of %zu (this worker)   ",
+                 m + 1, end);
+      if ((rc = load_member (e, m, status)))
+        break;
+      couette_tally *tally = e->engine->ops->tally (e->engine->impl);
+      if ((rc = advance (e, now (e) + s->ensemble_relax, sh, status)))
+        {
+          sh->collisions_all += (double) tally->collisions;
+          break;
+        }
+      sh->collisions_all += (double) tally->collisions;
+      memset (tally, 0, sizeof *tally);
+      double c0 = cpu_seconds ();
+      double end_t = now (e) + s->time, tol = 1e-9 * s->sample_every;
+      for (;;)
+        {
+          double next = observe_next_time (obs);
+          if (!(next <= end_t + tol))
+            break;
+          if (next > now (e) && (rc = advance (e, next, sh, status)))
+            break;
+          couette_frame f;
+          e->engine->ops->frame (e->engine->impl, &f);
+          if ((rc = observe_sample (obs, &f, tally, status)))
+            break;
+        }
+      if (!rc && now (e) < end_t)
+        rc = advance (e, end_t, sh, status);
+      sh->cpu_measure += cpu_seconds () - c0;
+      sh->collisions_all += (double) tally->collisions;
+      tally_add (&sh->measure, tally);
+      int rc2 = observe_next_member (obs, status);
+      if (!rc)
+        {
+          rc = rc2;
+          if (!rc)
+            sh->members++;
+        }
+    }
+  if (e->options->progress && first == 0)
+    fputc ('\n', stderr);
+  sh->cpu_s += cpu_seconds () - cpu0;
+  return rc;
+}
+
+/* ---- workers -------------------------------------------------------- */
+
+static char *
+worker_path (const ens *e, int k)
+{
+  const char *prefix = e->options->scratch ? e->options->scratch : "couette";
+  size_t len = strlen (prefix) + 32;
+  char *p = malloc (len);
+  if (p)
+    snprintf (p, len, "%s.ensemble.%d", prefix, k);
+  return p;
+}
+
+/* In the worker: its share and observers into its file. */
+static int
+worker_write (const ens *e, const char *path, couette_observers *obs,
+              const share *sh, int rc, const couette_status *run_status)
+{
+  couette_status st;
+  couette_status_clear (&st);
+  char *argv[] = { "couette-ensemble-worker", NULL };
+  h5_provenance prov = { 1, argv, e->scene->seed, NULL, NULL };
+  h5out *out = h5out_create (path, &prov, &st);
+  if (!out)
+    return 1;
+  hid_t root = h5out_root (out);
+  double tv[TV_N];
+  tally_pack (&sh->measure, tv);
+  int bad = h5_write_attr_double (root, "rc", rc, &st)
+            || h5_write_attr_string (root, "message", rc ? run_status->msg : "", &st)
+            || h5_write_attr_double (root, "members", (double) sh->members, &st)
+            || h5_write_attr_double (root, "cpu_s", sh->cpu_s, &st)
+            || h5_write_attr_double (root, "cpu_measure", sh->cpu_measure, &st)
+            || h5_write_attr_double (root, "collisions_all", sh->collisions_all, &st)
+            || h5_write_attr_double (root, "collapsed", sh->collapsed, &st)
+            || h5_write_attr_double (root, "collapse_time", sh->collapse_time, &st)
+            || h5_write_attr_string (root, "collapse_message", sh->collapse_message, &st)
+            || h5_write_vector (root, "tally", tv, TV_N, &st);
+  if (!bad)
+    {
+      hid_t g = h5out_group (out, "/observe", &st);
+      bad = g < 0 || observe_save (obs, g, &st);
+      if (g >= 0)
+        H5Gclose (g);
+    }
+  if (bad || h5out_commit (out, &st))
+    {
+      if (bad)
+        h5out_abort (out);
+      return 1;
+    }
+  return 0;
+}
+
+/* In the parent: a worker's file merged into OBS and SH. */
+static int
+worker_merge (const ens *e, const char *path, couette_observers *obs, share *sh,
+              couette_status *status)
+{
+  hid_t file = h5in_open (path, status);
+  if (file < 0)
+    return couette_context (status, "ensemble worker: ");
+  double rc = 0, members = 0, cpu = 0, cpum = 0, coll = 0, collapsed = 0, ct = 0;
+  char *message = NULL, *cmessage = NULL;
+  double *tv = NULL;
+  size_t rows, cols;
+  couette_observers *tmp = NULL;
+  int err = h5_read_attr_double (file, "/", "rc", &rc, status)
+            || h5_read_attr_string (file, "/", "message", &message, status)
+            || h5_read_attr_double (file, "/", "members", &members, status)
+            || h5_read_attr_double (file, "/", "cpu_s", &cpu, status)
+            || h5_read_attr_double (file, "/", "cpu_measure", &cpum, status)
+            || h5_read_attr_double (file, "/", "collisions_all", &coll, status)
+            || h5_read_attr_double (file, "/", "collapsed", &collapsed, status)
+            || h5_read_attr_double (file, "/", "collapse_time", &ct, status)
+            || h5_read_attr_string (file, "/", "collapse_message", &cmessage, status)
+            || h5_read_dataset (file, "/tally", &tv, &rows, &cols, status);
+  if (!err && rows * cols != TV_N)
+    err = couette_fail (status, COUETTE_EFORMAT, "%s: tally of %zu values", path,
+                        rows * cols);
+  if (!err && rc != 0 && rc != COUETTE_ECOLLAPSE)
+    err = couette_fail (status, (int) rc, "%s", message);
+  if (!err)
+    {
+      tmp = observe_alloc (e->scene, e->scene->time, status);
+      hid_t g = tmp ? H5Gopen2 (file, "/observe", H5P_DEFAULT) : -1;
+      err = !tmp || g < 0 || observe_load (tmp, g, status)
+            || observe_merge (obs, tmp, status);
+      if (g >= 0)
+        H5Gclose (g);
+      if (err && !status->code)
+        couette_fail (status, COUETTE_EFORMAT, "%s: no observers", path);
+    }
+  if (!err)
+    {
+      couette_tally t;
+      tally_unpack (&t, tv);
+      tally_add (&sh->measure, &t);
+      sh->members += (size_t) members;
+      sh->cpu_s += cpu;
+      sh->cpu_measure += cpum;
+      sh->collisions_all += coll;
+      if (collapsed && !sh->collapsed)
+        {
+          sh->collapsed = 1;
+          sh->collapse_time = ct;
+          snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s",
+                    cmessage ? cmessage : "");
+        }
+    }
+  observe_free (tmp);
+  free (message);
+  free (cmessage);
+  free (tv);
+  h5in_close (file);
+  return err ? status->code : 0;
+}
+
+static int
+run_parallel (ens *e, couette_observers *obs, int jobs, share *sh,
+              couette_status *status)
+{
+  size_t M = (size_t) e->scene->ensemble;
+  pid_t *pid = calloc ((size_t) jobs, sizeof *pid);
+  char **path = calloc ((size_t) jobs, sizeof *path);
+  int rc = 0, started = 0;
+  if (!pid || !path)
+    {
+      rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+      goto done;
+    }
+  for (int k = 0; k < jobs; k++)
+    if (!(path[k] = worker_path (e, k)))
+      {
+        rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+        goto done;
+      }
+  fflush (NULL);
+  for (int k = 0; k < jobs; k++)
+    {
+      size_t first = M * (size_t) k / (size_t) jobs;
+      size_t end = M * (size_t) (k + 1) / (size_t) jobs;
+      unlink (path[k]);
+      pid[k] = fork ();
+      if (pid[k] < 0)
+        {
+          rc = couette_fail (status, COUETTE_EIO, "ensemble: fork: %s", strerror (errno));
+          break;
+        }
+      if (pid[k] == 0)
+        {
+          /* the worker: its own copy of the engine, fresh observers */
+          couette_status st;
+          couette_status_clear (&st);
+          share mine;
+          memset (&mine, 0, sizeof mine);
+          couette_observers *wobs = observe_alloc (e->scene, e->scene->time, &st);
+          int wrc = wobs ? observe_first_member (wobs, first, &st) : st.code;
+          if (!wrc)
+            wrc = run_members (e, wobs, first, end, &mine, &st);
+          int bad = wobs ? worker_write (e, path[k], wobs, &mine, wrc, &st) : 1;
+          _exit (bad ? 1 : 0);
+        }
+      started++;
+    }
+  /* wait for every worker, then merge in member order */
+  int failed = -1, wstatus = 0;
+  for (int k = 0; k < started; k++)
+    {
+      int ws;
+      while (waitpid (pid[k], &ws, 0) < 0 && errno == EINTR)
+        ;
+      if (failed < 0 && !(WIFEXITED (ws) && WEXITSTATUS (ws) == 0))
+        {
+          failed = k;
+          wstatus = ws;
+        }
+    }
+  if (!rc && failed >= 0)
+    rc = couette_fail (status, COUETTE_EINTERNAL,
+                       "ensemble: worker %d %s %d", failed,
+                       WIFSIGNALED (wstatus) ? "died of signal" : "exited with status",
+                       WIFSIGNALED (wstatus) ? WTERMSIG (wstatus) : WEXITSTATUS (wstatus));
+  for (int k = 0; k < started && !rc; k++)
+    rc = worker_merge (e, path[k], obs, sh, status);
+done:
+  if (path)
+    for (int k = 0; k < jobs; k++)
+      if (path[k])
+        {
+          unlink (path[k]);
+          free (path[k]);
+        }
+  free (path);
+  free (pid);
+  return rc;
+}
+
+/* ---- the protocol ---------------------------------------------------- */
+
+int
+ensemble_run (const couette_scene *scene, couette_engine *engine,
+              couette_observers *obs, const ensemble_options *options,
+              ensemble_result *res, couette_status *status)
+{
+  memset (res, 0, sizeof *res);
+  ens e;
+  memset (&e, 0, sizeof e);
+  e.scene = scene;
+  e.engine = engine;
+  e.options = options;
+  e.res = res;
+  e.base_file = e.base = -1;
+  e.n = scene->n;
+  share sh;
+  memset (&sh, 0, sizeof sh);
+  double cpu0 = cpu_seconds ();
+  int rc;
+
+  size_t M = (size_t) (scene->ensemble > 1 ? scene->ensemble : 1);
+  int jobs = options->jobs > 0 ? options->jobs : (int) sysconf (_SC_NPROCESSORS_ONLN);
+  if (jobs < 1)
+    jobs = 1;
+  if ((size_t) jobs > M)
+    jobs = (int) M;
+  res->jobs = jobs;
+
+  /* 1. relaxation, 2. T(y) */
+  if ((rc = advance (&e, scene->relax, &sh, status)))
+    goto collapsed_early;
+  if ((rc = measure_temperature (&e, status)))
+    goto collapsed_early;
+  sh.collisions_all += (double) engine->ops->tally (engine->impl)->collisions;
+  if ((rc = save_base (&e, status)))
+    goto done;
+  sh.cpu_s += cpu_seconds () - cpu0;
+
+  /* 3. the members */
+  if (jobs == 1)
+    rc = run_members (&e, obs, 0, M, &sh, status);
+  else
+    rc = run_parallel (&e, obs, jobs, &sh, status);
+  if (rc && rc != COUETTE_ECOLLAPSE)
+    goto done;
+  if (sh.collapsed && !rc)
+    rc = COUETTE_ECOLLAPSE;
+  if (rc == COUETTE_ECOLLAPSE)
+    snprintf (status->msg, sizeof status->msg, "%s", sh.collapse_message);
+
+  /* the engine back in the base state, with the members' tallies */
+  couette_status st;
+  couette_status_clear (&st);
+  if (load_member (&e, SIZE_MAX, &st))
+    {
+      *status = st;
+      rc = st.code;
+      goto done;
+    }
+  *engine->ops->tally (engine->impl) = sh.measure;
+  goto done;
+
+collapsed_early:
+  if (rc == COUETTE_ECOLLAPSE)
+    snprintf (status->msg, sizeof status->msg, "%s", sh.collapse_message);
+done:
+  if (rc && rc != COUETTE_ECOLLAPSE && status && status->code == 0)
+    status->code = rc;
+  res->members = sh.members;
+  res->cpu_s = sh.cpu_s;
+  res->cpu_measure = sh.cpu_measure;
+  res->collisions_all = sh.collisions_all;
+  res->measure = sh.measure;
+  res->measured_time = (double) sh.members * scene->time;
+  res->collapsed = sh.collapsed;
+  res->collapse_time = sh.collapse_time;
+  memcpy (res->collapse_message, sh.collapse_message, sizeof res->collapse_message);
+  if (e.base >= 0)
+    H5Gclose (e.base);
+  if (e.base_file >= 0)
+    H5Fclose (e.base_file);
+  free (e.y);
+  free (e.vx);
+  free (e.vy);
+  free (e.pvx);
+  free (e.pvy);
+  return rc;
+}
+
+int
+ensemble_write (const ensemble_result *r, const couette_scene *scene, hid_t loc,
+                hid_t group, couette_status *status)
+{
+  const struct { const char *name; double value; } v[] = {
+    { "ensemble_members", (double) r->members },
+    { "ensemble_jobs", r->jobs },
+    { "ensemble_cpu_s", r->cpu_s },
+    { "ensemble_collisions", r->collisions_all },
+    { "ensemble_measured_time", r->measured_time },
+    { "ensemble_relax", scene->ensemble_relax },
+    { "ensemble_profile_time", scene->ensemble_profile_time },
+  };
+  for (size_t k = 0; k < sizeof v / sizeof *v; k++)
+    if (h5_write_attr_double (loc, v[k].name, v[k].value, status))
+      return status->code;
+  if (group >= 0 && r->stripes
+      && (h5_write_vector (group, "y", r->y, r->stripes, status)
+          || h5_write_vector (group, "T", r->T, r->stripes, status)))
+    return status->code;
+  return 0;
+}
+
+void
+ensemble_result_free (ensemble_result *r)
+{
+  if (!r)
+    return;
+  free (r->y);
+  free (r->T);
+  r->y = r->T = NULL;
+  r->stripes = 0;
+}

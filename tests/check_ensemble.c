@@ -1,0 +1,256 @@
+/* couette: the ensemble protocol (src/ensemble.h) and observe_merge.
+ *
+ *  - the same ensemble run in one process and in 2 or 3 worker processes
+ *    gives the same observables to round-off (the members' trajectories
+ *    are the same bits; only the order of the merged sums differs), and
+ *    the same costs (collisions exactly);
+ *  - the T(y) profile it perturbs with is the temperature of the base
+ *    state, and the members differ from one another (the perturbation
+ *    took effect);
+ *  - observe_merge refuses observers in the middle of a member.  */
+#include <config.h>
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <gsl/gsl_rng.h>
+
+#include "engine.h"
+#include "ensemble.h"
+#include "io/h5.h"
+#include "observe/observe.h"
+#include "scene.h"
+#include "status.h"
+
+/* The paper's small cell (Fig. 10/11: 20 x 20, N = 50), short. */
+static const char cell_ini[] =
+  "[box]\nLx = 20\nLy = 20\n"
+  "[particles]\nN = 50\n"
+  "[collisions]\ne_n = 0.8\ne_t = -0.3\nmu = 0.2\n"
+  "[walls]\nU = 5\n"
+  "[init]\ntemperature = 10\nseed = 7\n"
+  "[run]\ntime = 10\nrelax = 20\n"
+  "[observe]\nsample_every = 0.5\nstripe_width = 4\nmsd = yes\nvacf = yes\n"
+  "corr_time = 5\ntransport_stripe = 4\nensemble = 6\nensemble_relax = 5\n"
+  "ensemble_profile_time = 10\npressure = yes\ntimeseries = 1\nsnapshots = 3\n"
+  "wall_sequences = yes\n";
+
+typedef struct
+{
+  char path[64];
+  ensemble_result res;
+  int rc;
+} run_out;
+
+static void
+run_ensemble (const char *ini, int jobs, run_out *o)
+{
+  couette_status st;
+  couette_status_clear (&st);
+  couette_scene *s = scene_parse (ini, "ensemble.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  gsl_rng *r = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (r, s->seed);
+  couette_engine *e = engine_alloc (s, r, &st);
+  ck_assert_msg (e != NULL, "%s", st.msg);
+  couette_observers *obs = observe_alloc (s, s->time, &st);
+  ck_assert_msg (obs != NULL, "%s", st.msg);
+  strcpy (o->path, "/tmp/check_ensemble.XXXXXX");
+  close (mkstemp (o->path));
+  ensemble_options opt = { jobs, o->path, 0 };
+  o->rc = ensemble_run (s, e, obs, &opt, &o->res, &st);
+  ck_assert_msg (o->rc == 0, "jobs %d: %s", jobs, st.msg);
+  char *argv[] = { "check_ensemble", NULL };
+  h5_provenance prov = { 1, argv, 1, NULL, NULL };
+  h5out *out = h5out_create (o->path, &prov, &st);
+  ck_assert_ptr_nonnull (out);
+  hid_t g = h5out_group (out, "/ensemble", &st);
+  ck_assert_int_eq (ensemble_write (&o->res, s, h5out_root (out), g, &st), 0);
+  H5Gclose (g);
+  g = h5out_group (out, "/state", &st);
+  ck_assert_int_eq (e->ops->save_state (e->impl, g, &st), 0);
+  H5Gclose (g);
+  ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
+  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  observe_free (obs);
+  engine_free (e);
+  gsl_rng_free (r);
+  scene_free (s);
+}
+
+/* max |a - b| / max |a| over a dataset (NaN where both are NaN is equal) */
+static double
+dataset_diff (hid_t fa, hid_t fb, const char *name)
+{
+  couette_status st;
+  double *a, *b;
+  size_t ra, ca, rb, cb;
+  ck_assert_msg (h5_read_dataset (fa, name, &a, &ra, &ca, &st) == 0, "%s: %s", name, st.msg);
+  ck_assert_msg (h5_read_dataset (fb, name, &b, &rb, &cb, &st) == 0, "%s: %s", name, st.msg);
+  ck_assert_uint_eq (ra * ca, rb * cb);
+  double scale = 0.0, diff = 0.0;
+  for (size_t i = 0; i < ra * ca; i++)
+    {
+      if (isnan (a[i]) && isnan (b[i]))
+        continue;
+      ck_assert_msg (isfinite (a[i]) == isfinite (b[i]), "%s[%zu]: %g vs %g", name, i,
+                     a[i], b[i]);
+      scale = fmax (scale, fabs (a[i]));
+      diff = fmax (diff, fabs (a[i] - b[i]));
+    }
+  free (a);
+  free (b);
+  return scale > 0 ? diff / scale : diff;
+}
+
+static double
+attr (hid_t f, const char *obj, const char *name)
+{
+  couette_status st;
+  double v = NAN;
+  ck_assert_msg (h5_read_attr_double (f, obj, name, &v, &st) == 0, "%s", st.msg);
+  return v;
+}
+
+/* Sums of the same terms added in another order differ by a few ulps of
+ * the largest partial sum (seen: 2e-16 for the means).  The member
+ * errors are square roots of <f^2> - <f>^2, which cancels: their
+ * round-off is amplified by <f>^2 / var f, ~1e2 here (seen: 8e-14).
+ * 1e-12 relative leaves room over both, while any real difference
+ * between the members (another trajectory: the dynamics is chaotic)
+ * shows at the 1e-2 level or more. */
+#define ROUNDOFF 1e-12
+
+START_TEST (parallel_equals_sequential)
+{
+  run_out seq, par[2];
+  run_ensemble (cell_ini, 1, &seq);
+  run_ensemble (cell_ini, 2, &par[0]);
+  run_ensemble (cell_ini, 3, &par[1]);
+  couette_status st;
+  hid_t fs = h5in_open (seq.path, &st);
+  ck_assert_msg (fs >= 0, "%s", st.msg);
+  static const char *const sets[] = {
+    "/transport/msd_x", "/transport/msd_y", "/transport/vacf_x", "/transport/vacf_y",
+    "/transport/msd_x_err", "/transport/vacf_x_err", "/transport/vacf_x_stripe",
+    "/transport/vacf_y_stripe", "/transport/stripe_pairs", "/transport/pairs",
+    "/transport/mean_dx", "/profiles/density", "/profiles/u_x", "/profiles/T_x",
+    "/profiles/T_x_err", "/profiles/T_rot", "/pressure/tensor", "/pressure/tensor_err",
+    "/walls/collisions", "/walls/sequences", "/walls/work", "/timeseries/t",
+    "/timeseries/power_in", "/timeseries/asymmetry", "/snapshots/000002/vx",
+    "/ensemble/T", "/state/vx" };
+  for (int p = 0; p < 2; p++)
+    {
+      hid_t fp = h5in_open (par[p].path, &st);
+      ck_assert_msg (fp >= 0, "%s", st.msg);
+      for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
+        {
+          double d = dataset_diff (fs, fp, sets[k]);
+          ck_assert_msg (d <= ROUNDOFF, "jobs %d: %s differs by %g (relative)",
+                         p + 2, sets[k], d);
+        }
+      static const char *const results[] = { "pressure", "temperature_err",
+                                              "power_in", "granular_temperature",
+                                              "samples" };
+      for (size_t k = 0; k < sizeof results / sizeof *results; k++)
+        {
+          double a = attr (fs, "/results", results[k]), b = attr (fp, "/results", results[k]);
+          ck_assert_msg (fabs (a - b) <= ROUNDOFF * fabs (a), "jobs %d: %s %.17g vs %.17g",
+                         p + 2, results[k], a, b);
+        }
+      ck_assert_double_eq (attr (fp, "/transport", "members"), 6.0);
+      ck_assert_double_eq (attr (fp, "/", "ensemble_members"), 6.0);
+      ck_assert_double_eq (attr (fp, "/", "ensemble_jobs"), p + 2);
+      /* collisions are counted exactly */
+      ck_assert_double_eq (attr (fp, "/", "ensemble_collisions"),
+                           attr (fs, "/", "ensemble_collisions"));
+      ck_assert (par[p].res.measure.collisions == seq.res.measure.collisions);
+      ck_assert (par[p].res.measure.collisions > 0);
+      h5in_close (fp);
+      unlink (par[p].path);
+      ensemble_result_free (&par[p].res);
+    }
+  /* six members of 21 samples each */
+  ck_assert_double_eq (attr (fs, "/results", "samples"), 6 * 21);
+  h5in_close (fs);
+  unlink (seq.path);
+  ensemble_result_free (&seq.res);
+}
+END_TEST
+
+/* The T(y) used is finite and positive in every stripe, every member
+ * starts at base + ensemble_relax, and the members differ (their
+ * perturbations took effect): their first kinetic energies differ. */
+START_TEST (members_differ_and_profile_is_sane)
+{
+  run_out seq;
+  run_ensemble (cell_ini, 1, &seq);
+  ck_assert_uint_eq (seq.res.stripes, 5);
+  for (size_t i = 0; i < seq.res.stripes; i++)
+    ck_assert_msg (isfinite (seq.res.T[i]) && seq.res.T[i] > 0, "T[%zu] = %g", i,
+                   seq.res.T[i]);
+  couette_status st;
+  hid_t f = h5in_open (seq.path, &st);
+  double *t, *e;
+  size_t n, c;
+  ck_assert_int_eq (h5_read_dataset (f, "/timeseries/t", &t, &n, &c, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (f, "/timeseries/e_trans", &e, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 6 * 11);           /* rows every 1 over 10, per member */
+  /* each member starts at the same time (base + ensemble_relax) ... */
+  ck_assert_double_eq (t[0], t[11]);
+  ck_assert_double_eq_tol (t[0], 20.0 + 10.0 + 5.0, 1e-9);
+  /* ... from a perturbed copy of the same state: energies differ */
+  ck_assert_msg (e[0] != e[11] && e[11] != e[22], "members 0, 1, 2 start with "
+                 "kinetic energy %.17g %.17g %.17g", e[0], e[11], e[22]);
+  free (t);
+  free (e);
+  h5in_close (f);
+  unlink (seq.path);
+  ensemble_result_free (&seq.res);
+}
+END_TEST
+
+START_TEST (merge_refuses_a_running_member)
+{
+  couette_status st;
+  couette_scene *s = scene_parse (cell_ini, "ensemble.ini", &st);
+  ck_assert_ptr_nonnull (s);
+  couette_observers *a = observe_alloc (s, s->time, &st);
+  couette_observers *b = observe_alloc (s, s->time, &st);
+  gsl_rng *r = gsl_rng_alloc (gsl_rng_mt19937);
+  couette_engine *e = engine_alloc (s, r, &st);
+  couette_frame f;
+  e->ops->frame (e->impl, &f);
+  ck_assert_int_eq (observe_sample (b, &f, e->ops->tally (e->impl), &st), 0);
+  ck_assert_int_ne (observe_merge (a, b, &st), 0);
+  ck_assert_int_ne (observe_first_member (b, 3, &st), 0);
+  ck_assert_int_eq (observe_next_member (b, &st), 0);
+  ck_assert_msg (observe_merge (a, b, &st) == 0, "%s", st.msg);
+  engine_free (e);
+  gsl_rng_free (r);
+  observe_free (a);
+  observe_free (b);
+  scene_free (s);
+}
+END_TEST
+
+int
+main (void)
+{
+  couette_gsl_quiet ();
+  h5_quiet ();
+  Suite *s = suite_create ("ensemble");
+  TCase *tc = tcase_create ("ensemble");
+  tcase_set_timeout (tc, 60);
+  tcase_add_test (tc, parallel_equals_sequential);
+  tcase_add_test (tc, members_differ_and_profile_is_sane);
+  tcase_add_test (tc, merge_refuses_a_running_member);
+  suite_add_tcase (s, tc);
+  SRunner *sr = srunner_create (s);
+  srunner_run_all (sr, CK_NORMAL);
+  int failed = srunner_ntests_failed (sr);
+  srunner_free (sr);
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,7 @@
+# Tests of the ensemble protocol and the end-to-end transport checks
+# (included from tests/local.mk).
+check_PROGRAMS += tests/check_ensemble
+TESTS += tests/check_ensemble
+tests_check_ensemble_SOURCES = tests/check_ensemble.c
+tests_check_ensemble_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_ensemble_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
