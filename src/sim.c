@@ -9,6 +9,7 @@
 #include <gsl/gsl_rng.h>
 #include "sim.h"
 #include "engine.h"
+#include "ensemble.h"
 #include "io/h5.h"
 #include "observe/observe.h"
 
@@ -27,6 +28,7 @@ typedef struct
   char collapse_message[COUETTE_STATUS_MSG_MAX];
   double collapse_time;
   char *checkpoint_path;
+  ensemble_result *ensemble; /* the ensemble protocol ran (ensemble.h) */
 } run;
 
 static double
@@ -94,7 +96,8 @@ static int
 write_results (hid_t root, const run *r, couette_status *status)
 {
   const couette_tally *t = r->engine->ops->tally (r->engine->impl);
-  double length = now (r) - r->scene->relax;
+  double length = r->ensemble ? r->ensemble->measured_time
+                              : now (r) - r->scene->relax;
   double per = length > 0 ? 1 / length : NAN;
   double work = t->wall_work[0] + t->wall_work[1];
   const struct { const char *name; double value; } v[] = {
@@ -208,6 +211,18 @@ write_checkpoint (run *r, couette_status *status)
   return 0;
 }
 
+/* The ensemble protocol's scalars and T(y) profile (ensemble.h). */
+static int
+write_ensemble (h5out *out, const run *r, couette_status *status)
+{
+  hid_t g = h5out_group (out, "/ensemble", status);
+  if (g < 0)
+    return status->code;
+  int rc = ensemble_write (r->ensemble, r->scene, h5out_root (out), g, status);
+  H5Gclose (g);
+  return rc;
+}
+
 static int
 write_output (run *r, couette_status *status)
 {
@@ -217,6 +232,7 @@ write_output (run *r, couette_status *status)
   if (write_group (out, "/scene", fill_scene, r, status)
       || write_group (out, "/state", fill_state, r, status)
       || write_results (h5out_root (out), r, status)
+      || (r->ensemble && write_ensemble (out, r, status))
       || observe_write (r->obs, out, status)
       || h5out_commit (out, status))
     {
@@ -456,7 +472,29 @@ sim_run (couette_scene *scene, int argc, char **argv,
     }
   if (options->resume && (rc = load_checkpoint (&r, status)))
     goto done;
-  rc = loop (&r, status);
+  ensemble_result ens;
+  memset (&ens, 0, sizeof ens);
+  if (ensemble_wanted (scene))
+    {
+      /* the paper's ensemble of perturbed members (ensemble.h) */
+      ensemble_options eo = { options->jobs, options->output, options->progress };
+      if (options->resume)
+        {
+          rc = couette_fail (status, COUETTE_EINVAL, "--resume: an ensemble run "
+                             "(observe.ensemble > 1) writes no checkpoints");
+          goto done;
+        }
+      rc = ensemble_run (scene, r.engine, r.obs, &eo, &ens, status);
+      r.ensemble = &ens;
+      r.measuring = 1;
+      r.cpu_measure = ens.cpu_measure;
+      r.collapsed = ens.collapsed;
+      r.collapse_time = ens.collapse_time;
+      snprintf (r.collapse_message, sizeof r.collapse_message, "%s",
+                ens.collapse_message);
+    }
+  else
+    rc = loop (&r, status);
   if (rc == 0 || rc == COUETTE_ECOLLAPSE)
     {
       couette_status write_status;
@@ -468,6 +506,7 @@ sim_run (couette_scene *scene, int argc, char **argv,
         }
     }
 done:
+  ensemble_result_free (r.ensemble);
   observe_free (r.obs);
   engine_free (r.engine);
   gsl_rng_free (r.rng);

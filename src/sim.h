@@ -31,6 +31,8 @@ typedef struct
   const char *checkpoint;  /* checkpoint file; NULL: OUTPUT.ckpt */
   const char *resume;      /* continue from this checkpoint; NULL: start */
   int progress;            /* print progress on stderr */
+  int jobs;                /* worker processes of a transport ensemble
+                              (ensemble.h); <= 0: the online CPUs */
 } sim_options;
 
 /* Run SCENE (which sim_run may adjust from a checkpoint when resuming).

@@ -38,6 +38,9 @@ simulate_usage (FILE *out)
     "      --time=T            measurement time, T > 0; overrides run.time\n"
     "      --seed=S            random seed of the initial condition;\n"
     "                          overrides init.seed\n"
+    "  -j, --jobs=N            worker processes for the members of a transport\n"
+    "                          ensemble (observe.ensemble > 1; default: the\n"
+    "                          online CPUs); the result does not depend on N\n"
     "  -q, --quiet             no progress report (progress is printed on\n"
     "                          stderr only when stderr is a terminal)\n"
     "  -h, --help              display this help and exit\n"
@@ -73,12 +76,13 @@ cmd_simulate (int argc, char **argv)
     { "engine", required_argument, NULL, OPT_ENGINE },
     { "time", required_argument, NULL, OPT_TIME },
     { "seed", required_argument, NULL, OPT_SEED },
+    { "jobs", required_argument, NULL, 'j' },
     { "quiet", no_argument, NULL, 'q' },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
-  sim_options opt = { NULL, NULL, NULL, 0 };
+  sim_options opt = { NULL, NULL, NULL, 0, 0 };
   const char *engine = NULL;
   double time = NAN;
   unsigned long long seed = 0;
@@ -87,7 +91,7 @@ cmd_simulate (int argc, char **argv)
   couette_gsl_quiet ();
   h5_quiet ();
   optind = 1;
-  while ((c = getopt_long (argc, argv, "o:qhV", longopts, NULL)) != -1)
+  while ((c = getopt_long (argc, argv, "o:j:qhV", longopts, NULL)) != -1)
     switch (c)
       {
       case 'o':
@@ -125,6 +129,19 @@ cmd_simulate (int argc, char **argv)
               return cli_usage_error ("simulate");
             }
           have_seed = 1;
+        }
+        break;
+      case 'j':
+        {
+          char *end;
+          errno = 0;
+          long jobs = strtol (optarg, &end, 10);
+          if (errno || end == optarg || *end || jobs < 1 || jobs > 4096)
+            {
+              cli_error ("simulate", "--jobs=%s: allowed an integer 1..4096", optarg);
+              return cli_usage_error ("simulate");
+            }
+          opt.jobs = (int) jobs;
         }
         break;
       case 'q':
