@@ -1,7 +1,7 @@
 # Tests of the event-driven engine (src/edmd), its initial conditions and
 # `couette simulate`.
-check_PROGRAMS += tests/check_collide tests/check_edmd
-TESTS += tests/check_collide tests/check_edmd
+check_PROGRAMS += tests/check_collide tests/check_edmd tests/check_edmd_physics
+TESTS += tests/check_collide tests/check_edmd tests/check_edmd_physics
 EXTRA_DIST += tests/edmd_testlib.h
 
 tests_check_collide_SOURCES = tests/check_collide.c
@@ -11,6 +11,10 @@ tests_check_collide_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_edmd_SOURCES = tests/check_edmd.c tests/edmd_testlib.h
 tests_check_edmd_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_edmd_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+tests_check_edmd_physics_SOURCES = tests/check_edmd_physics.c tests/edmd_testlib.h
+tests_check_edmd_physics_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_edmd_physics_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 
 # `couette simulate`: the command line, collapse, and bit-for-bit resume.
 TESTS += tests/simulate.sh tests/resume.sh
