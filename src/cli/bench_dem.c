@@ -71,7 +71,7 @@ bench_dem_usage (FILE *out)
            "Run the soft-sphere engine on the paper's cell (N = 240, 40 x 40,\n"
            "U = 5, e_t = -0.3, mu = 0.2; default e_n = 0.8, model walton) for\n"
            "RELAX (default 5) time units, then time TIME more (default 20) and print\n"
-           "  bench dem-cell N=240 steps=... cpu_s=... particle_steps_per_s=...\n"
+           "  bench dem-cell N=240 steps=... cpu_s=... particle_steps_per_s=... model=...\n"
            "The target is 4e7 particle-steps per CPU second on one core.\n");
 }
 
@@ -168,10 +168,10 @@ bench_dem (int argc, char **argv)
     engine->ops->frame (engine->impl, &frame);
     for (i = 0; i < frame.n; i++)
       kinetic += 0.5 * frame.mass * (frame.vx[i] * frame.vx[i] + frame.vy[i] * frame.vy[i]);
-    printf ("bench dem-cell N=%zu model=%s e_n=%g steps=%.0f cpu_s=%.3f "
-            "particle_steps_per_s=%.4g dt=%.4g contacts=%llu wall_contacts=%llu "
-            "kinetic_per_disk=%.4g\n", scene->n, model, e_n, steps, cpu,
-            steps * (double) scene->n / cpu, dem_params_dt (scene),
+    printf ("bench dem-cell N=%zu steps=%.0f cpu_s=%.3f particle_steps_per_s=%.4g "
+            "model=%s e_n=%g dt=%.4g contacts=%llu wall_contacts=%llu "
+            "kinetic_per_disk=%.4g\n", scene->n, steps, cpu,
+            steps * (double) scene->n / cpu, model, e_n, dem_params_dt (scene),
             (unsigned long long) tally->collisions,
             (unsigned long long) (tally->wall_collisions[0] + tally->wall_collisions[1]),
             kinetic / (double) frame.n);
