@@ -70,7 +70,8 @@ bench_dem_usage (FILE *out)
            "                           [--e_n E] [--stiffness K] [--dt DT]\n"
            "Run the soft-sphere engine on the paper's cell (N = 240, 40 x 40,\n"
            "U = 5, e_t = -0.3, mu = 0.2; default e_n = 0.8, model walton) for\n"
-           "RELAX (default 5) time units, then time TIME more (default 20) and print\n"
+           "RELAX (default 100: the band has formed) time units, then time TIME\n"
+           "more (default 20) and print\n"
            "  bench dem-cell N=240 steps=... cpu_s=... particle_steps_per_s=... model=...\n"
            "The target is 4e7 particle-steps per CPU second on one core.\n");
 }
@@ -100,7 +101,7 @@ option_value (int argc, char **argv, int *k, const char *key, double *value)
 int
 bench_dem (int argc, char **argv)
 {
-  double time = 20, relax = 5, e_n = 0.8, stiffness = 0, dt = 0;
+  double time = 20, relax = 100, e_n = 0.8, stiffness = 0, dt = 0;
   const char *model = "walton";
   couette_status status;
   couette_scene *scene;
