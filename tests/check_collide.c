@@ -116,8 +116,10 @@ START_TEST (rough_pair_invariants)
         {
           n_slide++;
           ck_assert_double_eq_tol (fabs (imp.j_t), mu * imp.j_n, ROUNDOFF * vscale);
-          /* Sliding removes less tangential velocity than sticking would. */
+          /* Sliding removes less tangential velocity than sticking
+           * would, and friction opposes the slip. */
           ck_assert (fabs (gt1 - gt) < (1 - e_t) * fabs (gt));
+          ck_assert ((gt1 - gt) * gt < 0);
         }
       else
         {
