@@ -4,7 +4,7 @@
  * Leaf i holds disk i's event time; every inner node holds the time and
  * the disk of the earliest event below it, so the root names the next
  * event.  Changing one disk's event walks its path to the root: log2(N)
- * steps, each reading the two children side by side in one cache line.
+ * steps, each reading one sibling (time and disk side by side).
  * An event names its partner and the partner's stamp at prediction time;
  * it is stale, and skipped, when the partner's stamp has changed since.  */
 #ifndef COUETTE_EDMD_QUEUE_H
@@ -62,20 +62,28 @@ edmd_queue_next_time (const edmd_queue *q)
   return q->tree[1].t;
 }
 
-/* Set disk I's event time to T and restore the tree above it. */
+/* Set disk I's event time to T and restore the tree above it.  Walking
+ * up, each node becomes the earlier of the value just made below it and
+ * its untouched sibling, so each level reads one node and writes one. */
 static inline void
 edmd_queue_set (edmd_queue *q, size_t i, double t)
 {
   edmd_node *tree = q->tree;
   size_t node = q->leaves + i;
+  double best_t = t;
+  int32_t best_disk = tree[node].disk;
   tree[node].t = t;
-  node >>= 1;
-  while (node)
+  while (node > 1)
     {
-      size_t left = 2 * node;
-      /* branch-free: the comparison picks the child's index */
-      tree[node] = tree[left + (tree[left + 1].t < tree[left].t)];
+      const edmd_node *sibling = &tree[node ^ 1];
+      double st = sibling->t;
+      int32_t sd = sibling->disk;
+      int take = st < best_t;
+      best_disk = take ? sd : best_disk;
+      best_t = take ? st : best_t;
       node >>= 1;
+      tree[node].t = best_t;
+      tree[node].disk = best_disk;
     }
 }
 
