@@ -5,3 +5,8 @@ TESTS += tests/check_ensemble
 tests_check_ensemble_SOURCES = tests/check_ensemble.c
 tests_check_ensemble_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_ensemble_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+# End to end: an elastic fluid's MSD slope equals its VACF integral
+# through couette simulate (ensemble, workers) and couette diffusion.
+TESTS += tests/elastic-vacf.sh
+EXTRA_DIST += tests/elastic-vacf.sh
