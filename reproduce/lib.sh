@@ -148,12 +148,37 @@ plot_with () {
   "$GNUPLOT" -e "$_pw_gp" "$_pw_s"
 }
 
-# asym_stats FILE TSKIP: statistics of a run's asymmetry time series A(t)
-# on its plateau t >= TSKIP (reproduce/asymmetry/series.awk): one line of
-# name=value words (A, A_err, dn, tau_c, tau_rise, slope, switches, ...).
+# asym_stats FILE TSKIP [TMAX]: statistics of a run's asymmetry time series
+# A(t) on the window TSKIP <= t <= TMAX (default: to the end)
+# (reproduce/asymmetry/series.awk): one line of name=value words (A, A_err,
+# dn, tau_c, tau_rise, slope, switches, ...).
 asym_stats () {
   "$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry /timeseries/dn |
-    awk -v tskip="$2" -f "$srcdir/reproduce/asymmetry/series.awk"
+    awk -v tskip="$2" -v tmax="${3:-}" -f "$srcdir/reproduce/asymmetry/series.awk"
+}
+
+# aligned_series FILE SIGN: "t A*SIGN" lines of a run's asymmetry series.
+aligned_series () {
+  "$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry |
+    awk -v s="$2" '{ print $1, $2 * s }'
+}
+
+# vx_series FILE SIGN T0 DT: "t <v_x>*SIGN" at each snapshot of a run (the
+# k-th snapshot at T0 + k DT): the mean x-velocity of the gas in the frame
+# of the centre line, i.e. v_d(t).  (/timeseries has no mean v_x column.)
+vx_series () {
+  _vx_k=0
+  while _vx_l=$("$COUETTE" export "$1" "$(printf '/snapshots/%06d/vx' "$_vx_k")" 2>/dev/null); do
+    printf '%s\n' "$_vx_l" | awk -v s="$2" -v t="$(awk -v a="$3" -v b="$4" -v k="$_vx_k" 'BEGIN { print a + k * b }')" \
+      '{ m += $1 } END { print t, s * m / NR }'
+    _vx_k=$((_vx_k + 1))
+  done
+}
+
+# decay_fit TSKIP BIN < "RUN t X" lines: the ensemble decay of X (A or
+# v_d aligned with sign(v_d)) (reproduce/asymmetry/decay.awk).
+decay_fit () {
+  awk -v tskip="$1" -v bin="$2" -f "$srcdir/reproduce/asymmetry/decay.awk"
 }
 
 # ensemble_stats: statistics over the runs whose "SIGN name=value..."

@@ -20,4 +20,5 @@ EXTRA_DIST += reproduce/fig01/run reproduce/fig01/fig01.gp \
   reproduce/asymmetry/run reproduce/asymmetry/asymmetry.gp \
   reproduce/asymmetry/series.awk reproduce/asymmetry/ensemble.awk \
   reproduce/asymmetry/base.ini reproduce/asymmetry/spacing4.ini \
-  reproduce/asymmetry/smooth.ini reproduce/asymmetry/elastic-walls.ini
+  reproduce/asymmetry/smooth.ini reproduce/asymmetry/elastic-walls.ini \
+  doc/results-symmetry.md

@@ -1,7 +1,8 @@
 # Statistics of one run's asymmetry time series, for the simulation checks.
 # Input: lines "t A dn" (couette export FILE /timeseries/t
 # /timeseries/asymmetry /timeseries/dn), rows evenly spaced in t.
-# Variable: tskip (the plateau is t >= tskip).
+# Variables: tskip, tmax (the plateau is tskip <= t <= tmax; tmax empty:
+# to the end).
 # Output, one line of name=value words:
 #   A, A_err      plateau mean of A and its standard error from NB
 #                 contiguous blocks (independent when a block is much
@@ -23,7 +24,7 @@
 #   reversed      fraction of plateau rows with A sign(A_plateau) < 0
 #   t_plateau     length of the plateau
 BEGIN { NB = 20 }
-{ t[n] = $1; a[n] = $2; d[n] = $3; n++ }
+tmax == "" || $1 <= tmax + 0 { t[n] = $1; a[n] = $2; d[n] = $3; n++ }
 END {
   if (n < 2) { print "A=nan A_err=nan"; exit 1 }
   dt = t[1] - t[0]
