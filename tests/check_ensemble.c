@@ -7,7 +7,12 @@
  *  - the T(y) profile it perturbs with is the temperature of the base
  *    state, and the members differ from one another (the perturbation
  *    took effect);
- *  - observe_merge refuses observers in the middle of a member.  */
+ *  - observe_merge refuses observers in the middle of a member;
+ *  - synthetic Ornstein-Uhlenbeck disks (VACF T exp(-t/tau) exactly,
+ *    D = T tau) fed to observers member by member, sequentially and in
+ *    two merged halves: the merged MSD and VACF equal the sequential ones,
+ *    and the fits of transport/diffusion.h recover A = T, tau and
+ *    D = T tau from both the MSD and the VACF.  */
 #include <config.h>
 #include <check.h>
 #include <math.h>
@@ -23,6 +28,8 @@
 #include "observe/observe.h"
 #include "scene.h"
 #include "status.h"
+#include "transport/diffusion.h"
+#include <gsl/gsl_randist.h>
 
 /* The paper's small cell (Fig. 10/11: 20 x 20, N = 50), short. */
 static const char cell_ini[] =
@@ -115,13 +122,21 @@ attr (hid_t f, const char *obj, const char *name)
 }
 
 /* Sums of the same terms added in another order differ by a few ulps of
- * the largest partial sum (seen: 2e-16 for the means).  The member
- * errors are square roots of <f^2> - <f>^2, which cancels: their
- * round-off is amplified by <f>^2 / var f, ~1e2 here (seen: 8e-14).
- * 1e-12 relative leaves room over both, while any real difference
- * between the members (another trajectory: the dynamics is chaotic)
- * shows at the 1e-2 level or more. */
+ * the largest partial sum (seen: 2e-16 for the means): bound 1e-12.  The
+ * member errors (*_err) are square roots of <f^2> - <f>^2, which
+ * cancels: their round-off is amplified by <f>^2 / (2 var f), up to ~1e5
+ * where the members agree closely (c(0) of the synthetic test below:
+ * relative spread ~3e-3; seen 1e-12 there, 8e-14 in the engine runs):
+ * bound 1e-9.  Any real difference between the members (another
+ * trajectory: the dynamics is chaotic) shows at the 1e-2 level or more. */
 #define ROUNDOFF 1e-12
+#define ROUNDOFF_ERR 1e-9
+
+static double
+tolerance_of (const char *name)
+{
+  return strstr (name, "_err") ? ROUNDOFF_ERR : ROUNDOFF;
+}
 
 START_TEST (parallel_equals_sequential)
 {
@@ -148,7 +163,7 @@ START_TEST (parallel_equals_sequential)
       for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
         {
           double d = dataset_diff (fs, fp, sets[k]);
-          ck_assert_msg (d <= ROUNDOFF, "jobs %d: %s differs by %g (relative)",
+          ck_assert_msg (d <= tolerance_of (sets[k]), "jobs %d: %s differs by %g (relative)",
                          p + 2, sets[k], d);
         }
       static const char *const results[] = { "pressure", "temperature_err",
@@ -236,6 +251,160 @@ START_TEST (merge_refuses_a_running_member)
 }
 END_TEST
 
+
+/* --- synthetic Ornstein-Uhlenbeck disks ------------------------------- */
+
+enum { OU_N = 50, OU_MEMBERS = 4 };
+static const double OU_T = 1.0, OU_TAU = 5.0;
+
+static const char ou_ini[] =
+  "[box]\nLx = 1000\nLy = 1000\nperiodic = xy\n"
+  "[particles]\nN = 50\n"
+  "[collisions]\nmodel = smooth\ne_n = 1\n"
+  "[run]\ntime = 2000\n"
+  "[observe]\nprofiles = no\nsample_every = 0.5\nmsd = yes\nvacf = yes\n"
+  "corr_time = 50\nensemble = 4\n";
+
+/* Member M of the OU ensemble into OBS: every velocity component an exact
+ * OU process of variance T and correlation time tau (sampled at the
+ * sample interval), positions by the trapezoid rule, from an RNG seeded
+ * by M alone (so any split of the members sees the same data). */
+static void
+ou_member (couette_observers *obs, const couette_scene *s, int m)
+{
+  static double x[OU_N], y[OU_N], vx[OU_N], vy[OU_N];
+  couette_frame f = { .n = OU_N, .lx = s->lx, .ly = s->ly, .x = x, .y = y,
+                      .vx = vx, .vy = vy, .mass = 1, .inertia = 0.4, .radius = 1 };
+  couette_tally tally;
+  memset (&tally, 0, sizeof tally);
+  gsl_rng *r = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (r, 1000 + (unsigned long) m);
+  double dt = s->sample_every, q = exp (-dt / OU_TAU), kick = sqrt (OU_T * (1 - q * q));
+  for (int i = 0; i < OU_N; i++)
+    {
+      x[i] = 500.0;
+      y[i] = 0.0;
+      vx[i] = gsl_ran_gaussian (r, sqrt (OU_T));
+      vy[i] = gsl_ran_gaussian (r, sqrt (OU_T));
+    }
+  couette_status st;
+  double t0 = 100.0 * m;
+  for (double t = observe_next_time (obs); isfinite (t) || t < 0; t = observe_next_time (obs))
+    {
+      f.t = isfinite (t) ? t : t0;
+      ck_assert_int_eq (observe_sample (obs, &f, &tally, &st), 0);
+      for (int i = 0; i < OU_N; i++)
+        {
+          double ux = vx[i] * q + kick * gsl_ran_gaussian (r, 1.0);
+          double uy = vy[i] * q + kick * gsl_ran_gaussian (r, 1.0);
+          x[i] += (vx[i] + ux) / 2 * dt;
+          y[i] += (vy[i] + uy) / 2 * dt;
+          vx[i] = ux;
+          vy[i] = uy;
+        }
+    }
+  ck_assert_int_eq (observe_next_member (obs, &st), 0);
+  gsl_rng_free (r);
+}
+
+static void
+write_obs (couette_observers *obs, const char *path)
+{
+  couette_status st;
+  char *argv[] = { "check_ensemble", NULL };
+  h5_provenance prov = { 1, argv, 1, NULL, NULL };
+  h5out *out = h5out_create (path, &prov, &st);
+  ck_assert_ptr_nonnull (out);
+  ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
+  ck_assert_int_eq (h5out_commit (out, &st), 0);
+}
+
+static double *
+read_set (hid_t f, const char *name, size_t *n)
+{
+  couette_status st;
+  double *d;
+  size_t c;
+  ck_assert_msg (h5_read_dataset (f, name, &d, n, &c, &st) == 0, "%s", st.msg);
+  return d;
+}
+
+START_TEST (ou_disks_merged_and_fitted)
+{
+  couette_status st;
+  couette_scene *s = scene_parse (ou_ini, "ou.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  couette_observers *seq = observe_alloc (s, s->time, &st);
+  couette_observers *lo = observe_alloc (s, s->time, &st);
+  couette_observers *hi = observe_alloc (s, s->time, &st);
+  couette_observers *merged = observe_alloc (s, s->time, &st);
+  ck_assert_int_eq (observe_first_member (hi, 2, &st), 0);
+  for (int m = 0; m < OU_MEMBERS; m++)
+    {
+      ou_member (seq, s, m);
+      ou_member (m < 2 ? lo : hi, s, m);
+    }
+  ck_assert_int_eq (observe_merge (merged, lo, &st), 0);
+  ck_assert_int_eq (observe_merge (merged, hi, &st), 0);
+  char pa[] = "/tmp/check_ensemble_ou_a.XXXXXX", pb[] = "/tmp/check_ensemble_ou_b.XXXXXX";
+  close (mkstemp (pa));
+  close (mkstemp (pb));
+  write_obs (seq, pa);
+  write_obs (merged, pb);
+  hid_t fa = h5in_open (pa, &st), fb = h5in_open (pb, &st);
+  static const char *const sets[] = { "/transport/msd_x", "/transport/msd_y",
+    "/transport/vacf_x", "/transport/vacf_y", "/transport/msd_x_err",
+    "/transport/vacf_x_err" };
+  for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
+    {
+      double d = dataset_diff (fa, fb, sets[k]);
+      ck_assert_msg (d <= tolerance_of (sets[k]), "%s differs by %g", sets[k], d);
+    }
+  ck_assert_double_eq (attr (fb, "/transport", "members"), OU_MEMBERS);
+
+  /* the fits, on the merged functions (default windows: the MSD's second
+   * half of the lags [25, 50], the VACF's all lags).  Expected: A = T = 1,
+   * tau = 5, D = T tau = 5 both ways (the trapezoid positions add
+   * (dt/tau)^2/12 ~ 1e-3; the MSD slope on [25, 50] is 2 T tau (1 -
+   * exp(-t/tau)), low by ~0.3 %).  Statistics: 200 (disk, member)
+   * trajectories of 2000 give 8000 independent stretches of 50, so the
+   * MSD at the longest lags is good to ~sqrt(2/8000) ~ 1.6 % and the
+   * slope on the window to ~2-3 %; the VACF's A to ~0.3 % and tau to ~1 %.
+   * The bounds are ~4 of those: 10 % for D from the MSD, 2 % for A, 5 %
+   * for tau and D_vacf. */
+  size_t n;
+  double *t = read_set (fb, "/transport/t", &n);
+  double *msd = read_set (fb, "/transport/msd_x", &n);
+  double *msd_err = read_set (fb, "/transport/msd_x_err", &n);
+  double *vacf = read_set (fb, "/transport/vacf_x", &n);
+  double *vacf_err = read_set (fb, "/transport/vacf_x_err", &n);
+  ck_assert_uint_eq (n, 101);
+  diffusion_window none = { NAN, NAN };
+  diffusion_estimate est;
+  ck_assert_msg (diffusion_fit (t, n, msd, msd_err, vacf, vacf_err, none, none, &est, &st)
+                 == 0, "%s", st.msg);
+  double D = OU_T * OU_TAU;
+  ck_assert_msg (fabs (est.D_slope - D) <= 0.10 * D, "D_slope = %g +- %g, want %g",
+                 est.D_slope, est.D_slope_err, D);
+  ck_assert_msg (fabs (est.vacf.A - OU_T) <= 0.02 * OU_T, "A = %g +- %g", est.vacf.A,
+                 est.vacf.A_err);
+  ck_assert_msg (fabs (est.vacf.tau - OU_TAU) <= 0.05 * OU_TAU, "tau = %g +- %g",
+                 est.vacf.tau, est.vacf.tau_err);
+  ck_assert_msg (fabs (est.vacf.D - D) <= 0.05 * D, "D_vacf = %g +- %g", est.vacf.D,
+                 est.vacf.D_err);
+  free (t); free (msd); free (msd_err); free (vacf); free (vacf_err);
+  h5in_close (fa);
+  h5in_close (fb);
+  unlink (pa);
+  unlink (pb);
+  observe_free (seq);
+  observe_free (lo);
+  observe_free (hi);
+  observe_free (merged);
+  scene_free (s);
+}
+END_TEST
+
 int
 main (void)
 {
@@ -247,6 +416,7 @@ main (void)
   tcase_add_test (tc, parallel_equals_sequential);
   tcase_add_test (tc, members_differ_and_profile_is_sane);
   tcase_add_test (tc, merge_refuses_a_running_member);
+  tcase_add_test (tc, ou_disks_merged_and_fitted);
   suite_add_tcase (s, tc);
   SRunner *sr = srunner_create (s);
   srunner_run_all (sr, CK_NORMAL);
