@@ -34,16 +34,16 @@ scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
     {
       if ((size_t) j == i)
         continue;
-      double dtj = t - s->t[j];
-      double dvx = s->vx[j] - vxi, dvy = s->vy[j] - vyi;
-      double dx = s->x[j] + s->vx[j] * dtj + ox;
-      double dy = s->y[j] + s->vy[j] * dtj + oy;
+      double dtj = t - s->m[j].t;
+      double dvx = s->m[j].vx - vxi, dvy = s->m[j].vy - vyi;
+      double dx = s->m[j].x + s->m[j].vx * dtj + ox;
+      double dy = s->m[j].y + s->m[j].vy * dtj + oy;
       double tj = edmd_predict_pair (dx, dy, dvx, dvy, sigma2);
       if (tj < best->t)
         {
           best->t = tj;
           best->partner = j;
-          best->aux = s->stamp[j];
+          best->aux = s->m[j].stamp;
         }
     }
 }
@@ -157,7 +157,7 @@ predict_full (edmd_sim *sim, size_t i)
 {
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
-  const double xi = s->x[i], yi = s->y[i], vxi = s->vx[i], vyi = s->vy[i];
+  const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
   const int cx = c->cx[i], cy = c->cy[i];
   int dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &dir);
@@ -198,13 +198,13 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
   const edmd_cells *c = &sim->cells;
   int32_t p = sim->cand[i].partner;
   int valid = p == EDMD_EV_NONE
-              || (p >= 0 && s->stamp[p] == sim->cand[i].aux);
+              || (p >= 0 && s->m[p].stamp == sim->cand[i].aux);
   if (!valid)
     {
       predict (sim, i);
       return;
     }
-  const double xi = s->x[i], yi = s->y[i], vxi = s->vx[i], vyi = s->vy[i];
+  const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
   const int cx = c->cx[i], cy = c->cy[i];
   int next_dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &next_dir);
@@ -244,7 +244,7 @@ collapse (edmd_sim *sim, size_t i, double interval, const char *what,
                        "inelastic collapse at t = %.17g: disk %d at "
                        "(%.6g, %.6g) collided again (%s) after %.3g: %d "
                        "intervals in a row below collisions.collapse_dt = %.3g",
-                       edmd_time (sim), (int) s->id[i], s->x[i], s->y[i],
+                       edmd_time (sim), (int) s->id[i], s->m[i].x, s->m[i].y,
                        what, interval, EDMD_COLLAPSE_RUN, sim->collapse_dt);
 }
 
@@ -280,7 +280,7 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
   const double t = sim->t;
   edmd_state_move (s, i, t);
   edmd_state_move (s, j, t);
-  double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i];
+  double dx = s->m[j].x - s->m[i].x, dy = s->m[j].y - s->m[i].y;
   dx -= sim->lx * nearbyint (dx / sim->lx);
   if (sim->cells.periodic_y)
     dy -= sim->ly * nearbyint (dy / sim->ly);
@@ -293,27 +293,27 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
   const edmd_contact *c = &sim->gas;
   if (sim->tc > 0 && (di < sim->tc || dj < sim->tc))
     c = &sim->gas_elastic;
-  double vxi = s->vx[i], vyi = s->vy[i];
+  double vxi = s->m[i].vx, vyi = s->m[i].vy;
   edmd_impulse imp;
   if (sim->rough && c != &sim->gas_elastic)
-    edmd_collide_rough (c, nx, ny, &s->vx[i], &s->vy[i], &s->w[i],
-                        &s->vx[j], &s->vy[j], &s->w[j], &imp);
+    edmd_collide_rough (c, nx, ny, &s->m[i].vx, &s->m[i].vy, &s->w[i],
+                        &s->m[j].vx, &s->m[j].vy, &s->w[j], &imp);
   else
-    edmd_collide_smooth (c, nx, ny, &s->vx[i], &s->vy[i], &s->vx[j],
-                         &s->vy[j], &imp);
+    edmd_collide_smooth (c, nx, ny, &s->m[i].vx, &s->m[i].vy, &s->m[j].vx,
+                         &s->m[j].vy, &imp);
   couette_tally *ty = &sim->tally;
   ty->collisions++;
   ty->dissipated += sim->mass * imp.loss;
   if (sim->count_virial)
     {
-      double jx = sim->mass * (s->vx[i] - vxi), jy = sim->mass * (s->vy[i] - vyi);
+      double jx = sim->mass * (s->m[i].vx - vxi), jy = sim->mass * (s->m[i].vy - vyi);
       ty->virial[0] += -dx * jx;
       ty->virial[1] += -dx * jy;
       ty->virial[2] += -dy * jx;
       ty->virial[3] += -dy * jy;
     }
-  s->stamp[i]++;
-  s->stamp[j]++;
+  s->m[i].stamp++;
+  s->m[j].stamp++;
   s->last_wall_disk[i] = -1;
   s->last_wall_disk[j] = -1;
   predict (sim, i);
@@ -338,13 +338,13 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
   if (sim->tc > 0 && di < sim->tc)
     c = &sim->wall_elastic;
   double u = sim->walls.u[w];
-  double vxi = s->vx[i], vyi = s->vy[i];
+  double vxi = s->m[i].vx, vyi = s->m[i].vy;
   edmd_impulse imp;
-  edmd_collide_wall (c, nx, ny, u, 0, &s->vx[i], &s->vy[i],
+  edmd_collide_wall (c, nx, ny, u, 0, &s->m[i].vx, &s->m[i].vy,
                      (sim->rough && c != &sim->wall_elastic) ? &s->w[i] : NULL,
                      &imp);
   couette_tally *ty = &sim->tally;
-  double jx = sim->mass * (s->vx[i] - vxi), jy = sim->mass * (s->vy[i] - vyi);
+  double jx = sim->mass * (s->m[i].vx - vxi), jy = sim->mass * (s->m[i].vy - vyi);
   if (code >= 0)
     {
       ty->wall_collisions[w]++;
@@ -365,7 +365,7 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
   ty->wall_work[w] += jx * u;
   ty->wall_impulse[w][0] += jx;
   ty->wall_impulse[w][1] += jy;
-  s->stamp[i]++;
+  s->m[i].stamp++;
   predict (sim, i);
   if (book_interval (sim, i, di))
     return collapse (sim, i, di, code >= 0 ? "with a wall disk" : "with the backstop",
@@ -380,8 +380,8 @@ collide_wall_disk (edmd_sim *sim, size_t i, uint32_t aux, couette_status *status
   int w = (int) (aux / sim->walls.disks), k = (int) (aux % sim->walls.disks);
   edmd_state_move (s, i, sim->t);
   double xk, yk;
-  edmd_walls_disk (&sim->walls, w, k, sim->t, s->x[i], &xk, &yk);
-  double dx = xk - s->x[i], dy = yk - s->y[i];
+  edmd_walls_disk (&sim->walls, w, k, sim->t, s->m[i].x, &xk, &yk);
+  double dx = xk - s->m[i].x, dy = yk - s->m[i].y;
   double d2 = dx * dx + dy * dy;
   if (d2 < sim->sigma2 * (1 - OVERLAP_COUNTED))
     sim->tally.overlaps_fixed++;
@@ -411,7 +411,7 @@ cross (edmd_sim *sim, size_t i, int dir)
       if (++cx == c->ncx)
         {
           cx = 0;
-          s->x[i] -= c->lx;
+          s->m[i].x -= c->lx;
           s->image_x[i]++;
         }
       break;
@@ -419,7 +419,7 @@ cross (edmd_sim *sim, size_t i, int dir)
       if (--cx < 0)
         {
           cx = c->ncx - 1;
-          s->x[i] += c->lx;
+          s->m[i].x += c->lx;
           s->image_x[i]--;
         }
       break;
@@ -427,7 +427,7 @@ cross (edmd_sim *sim, size_t i, int dir)
       if (++cy == c->ncy)
         {
           cy = 0;
-          s->y[i] -= c->ly;
+          s->m[i].y -= c->ly;
           s->image_y[i]++;
         }
       break;
@@ -435,7 +435,7 @@ cross (edmd_sim *sim, size_t i, int dir)
       if (--cy < 0)
         {
           cy = c->ncy - 1;
-          s->y[i] += c->ly;
+          s->m[i].y += c->ly;
           s->image_y[i]--;
         }
       break;
@@ -463,7 +463,7 @@ fill_cells (edmd_sim *sim)
   for (size_t i = sim->s.n; i-- > 0;)
     {
       int32_t cx, cy;
-      edmd_cells_locate (c, sim->s.x[i], sim->s.y[i], &cx, &cy);
+      edmd_cells_locate (c, sim->s.m[i].x, sim->s.m[i].y, &cx, &cy);
       edmd_cells_insert (c, (int32_t) i, cx, cy);
     }
 }
@@ -493,26 +493,26 @@ static void
 wrap (edmd_sim *sim, size_t i)
 {
   edmd_state *s = &sim->s;
-  while (s->x[i] >= sim->lx)
+  while (s->m[i].x >= sim->lx)
     {
-      s->x[i] -= sim->lx;
+      s->m[i].x -= sim->lx;
       s->image_x[i]++;
     }
-  while (s->x[i] < 0)
+  while (s->m[i].x < 0)
     {
-      s->x[i] += sim->lx;
+      s->m[i].x += sim->lx;
       s->image_x[i]--;
     }
   if (!sim->cells.periodic_y)
     return;
-  while (s->y[i] >= 0.5 * sim->ly)
+  while (s->m[i].y >= 0.5 * sim->ly)
     {
-      s->y[i] -= sim->ly;
+      s->m[i].y -= sim->ly;
       s->image_y[i]++;
     }
-  while (s->y[i] < -0.5 * sim->ly)
+  while (s->m[i].y < -0.5 * sim->ly)
     {
-      s->y[i] += sim->ly;
+      s->m[i].y += sim->ly;
       s->image_y[i]--;
     }
 }
@@ -541,7 +541,7 @@ edmd_rebuild (edmd_sim *sim)
   for (size_t i = 0; i < s->n; i++)
     {
       wrap (sim, i);
-      s->t[i] = 0;
+      s->m[i].t = 0;
       s->last_collision[i] -= now;
     }
   sim->origin = sim->clock;
@@ -552,7 +552,7 @@ edmd_rebuild (edmd_sim *sim)
   sort_by_cell (sim);
   fill_cells (sim);
   for (size_t i = 0; i < s->n; i++)
-    sim->q.tree[sim->q.leaves + i].t = predict_full (sim, i);
+    sim->q.time[i] = predict_full (sim, i);
   edmd_queue_build (&sim->q);
   double k = floor (sim->origin / sim->rebase_every);
   sim->next_rebase = (k + 1) * sim->rebase_every;
@@ -597,7 +597,7 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       int rc = 0;
       if (ev.partner >= 0)
         {
-          if (sim->s.stamp[ev.partner] == ev.aux)
+          if (sim->s.m[ev.partner].stamp == ev.aux)
             rc = collide_pair (sim, i, (size_t) ev.partner, status);
           else
             {
@@ -722,10 +722,10 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
     }
   for (size_t i = 0; i < n; i++)
     {
-      sim->s.x[i] = x[i];
-      sim->s.y[i] = y[i];
-      sim->s.vx[i] = vx[i];
-      sim->s.vy[i] = vy[i];
+      sim->s.m[i].x = x[i];
+      sim->s.m[i].y = y[i];
+      sim->s.m[i].vx = vx[i];
+      sim->s.m[i].vy = vy[i];
       if (sim->rough)
         sim->s.w[i] = w ? w[i] : 0;
     }
@@ -764,7 +764,7 @@ edmd_frame (edmd_sim *sim, couette_frame *f)
     {
       size_t k = (size_t) s->id[i];
       /* wrap into the box the frame promises; images count the wraps */
-      double x = s->x[i], y = s->y[i];
+      double x = s->m[i].x, y = s->m[i].y;
       int32_t ix = s->image_x[i], iy = s->image_y[i];
       while (x >= sim->lx)
         x -= sim->lx, ix++;
@@ -779,8 +779,8 @@ edmd_frame (edmd_sim *sim, couette_frame *f)
         }
       sim->fx[k] = x;
       sim->fy[k] = y;
-      sim->fvx[k] = s->vx[i];
-      sim->fvy[k] = s->vy[i];
+      sim->fvx[k] = s->m[i].vx;
+      sim->fvy[k] = s->m[i].vy;
       if (sim->rough)
         sim->fw[k] = s->w[i];
       sim->fix[k] = ix;
@@ -809,7 +809,7 @@ edmd_kinetic_energy (edmd_sim *sim)
   double e = 0;
   for (size_t i = 0; i < s->n; i++)
     {
-      e += 0.5 * sim->mass * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]);
+      e += 0.5 * sim->mass * (s->m[i].vx * s->m[i].vx + s->m[i].vy * s->m[i].vy);
       if (sim->rough)
         e += 0.5 * sim->inertia * s->w[i] * s->w[i];
     }
@@ -828,7 +828,7 @@ edmd_max_overlap (edmd_sim *sim, size_t *outside)
     {
       for (size_t j = i + 1; j < s->n; j++)
         {
-          double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i];
+          double dx = s->m[j].x - s->m[i].x, dy = s->m[j].y - s->m[i].y;
           dx -= sim->lx * nearbyint (dx / sim->lx);
           if (c->periodic_y)
             dy -= sim->ly * nearbyint (dy / sim->ly);
@@ -839,24 +839,24 @@ edmd_max_overlap (edmd_sim *sim, size_t *outside)
       if (sim->walls.present)
         {
           const edmd_walls *wl = &sim->walls;
-          if (fabs (s->y[i]) >= 0.5 * sim->ly)
+          if (fabs (s->m[i].y) >= 0.5 * sim->ly)
             out++;
           for (int w = 0; w < 2; w++)
             for (size_t k = 0; k < wl->disks; k++)
               {
                 double xk, yk;
-                edmd_walls_disk (wl, w, (int) k, sim->t, s->x[i], &xk, &yk);
-                double dx = xk - s->x[i], dy = yk - s->y[i];
+                edmd_walls_disk (wl, w, (int) k, sim->t, s->m[i].x, &xk, &yk);
+                double dx = xk - s->m[i].x, dy = yk - s->m[i].y;
                 double ov = sim->sigma - sqrt (dx * dx + dy * dy);
                 if (ov > worst)
                   worst = ov;
               }
           if (wl->backstop)
             {
-              double ov = s->y[i] - wl->backstop_y[1];
+              double ov = s->m[i].y - wl->backstop_y[1];
               if (ov > worst)
                 worst = ov;
-              ov = wl->backstop_y[0] - s->y[i];
+              ov = wl->backstop_y[0] - s->m[i].y;
               if (ov > worst)
                 worst = ov;
             }

@@ -106,10 +106,10 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
   for (size_t i = 0; i < n; i++)
     {
       size_t k = (size_t) sim->s.id[i];
-      x[k] = sim->s.x[i];
-      y[k] = sim->s.y[i];
-      vx[k] = sim->s.vx[i];
-      vy[k] = sim->s.vy[i];
+      x[k] = sim->s.m[i].x;
+      y[k] = sim->s.m[i].y;
+      vx[k] = sim->s.m[i].vx;
+      vy[k] = sim->s.m[i].vy;
       w[k] = sim->rough ? sim->s.w[i] : 0;
       last[k] = sim->s.last_collision[i];
       ix[k] = sim->s.image_x[i];
@@ -209,13 +209,13 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
   for (size_t i = 0; i < n; i++)
     {
       s->id[i] = (int32_t) i;
-      s->x[i] = x[i];
-      s->y[i] = y[i];
-      s->vx[i] = vx[i];
-      s->vy[i] = vy[i];
+      s->m[i].x = x[i];
+      s->m[i].y = y[i];
+      s->m[i].vx = vx[i];
+      s->m[i].vy = vy[i];
       if (sim->rough)
         s->w[i] = w[i];
-      s->t[i] = 0;
+      s->m[i].t = 0;
       s->last_collision[i] = last[i];
       s->image_x[i] = (int32_t) ix[i];
       s->image_y[i] = (int32_t) iy[i];

@@ -1,4 +1,4 @@
-/* edmd: tournament tree of per-disk event times. */
+/* edmd: the two-level event calendar. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,23 +9,25 @@ edmd_queue_init (edmd_queue *q, size_t n)
 {
   memset (q, 0, sizeof *q);
   q->n = n;
+  q->blocks = (n + EDMD_QUEUE_BLOCK - 1) / EDMD_QUEUE_BLOCK;
+  if (q->blocks < 1)
+    q->blocks = 1;
   q->leaves = 2;
-  while (q->leaves < n)
+  while (q->leaves < q->blocks)
     q->leaves *= 2;
-  /* aligned so that the two children of a node share a cache line */
+  size_t slots = q->blocks * EDMD_QUEUE_BLOCK;
+  /* aligned so that a block's times fill whole cache lines */
+  q->time = aligned_alloc (64, slots * sizeof (double));
+  q->block_min = malloc (q->blocks * sizeof (int32_t));
   q->tree = aligned_alloc (64, 2 * q->leaves * sizeof (edmd_node));
   q->event = calloc (n ? n : 1, sizeof (edmd_event));
-  if (!q->tree || !q->event)
+  if (!q->time || !q->block_min || !q->tree || !q->event)
     {
       edmd_queue_release (q);
       return -1;
     }
-  for (size_t k = 0; k < q->leaves; k++)
-    {
-      q->tree[q->leaves + k].t = INFINITY;
-      q->tree[q->leaves + k].disk = (int32_t) (k < n ? k : 0);
-      q->tree[q->leaves + k].unused = 0;
-    }
+  for (size_t k = 0; k < slots; k++)
+    q->time[k] = INFINITY;
   for (size_t i = 0; i < n; i++)
     q->event[i].partner = EDMD_EV_NONE;
   edmd_queue_build (q);
@@ -35,6 +37,8 @@ edmd_queue_init (edmd_queue *q, size_t n)
 void
 edmd_queue_release (edmd_queue *q)
 {
+  free (q->time);
+  free (q->block_min);
   free (q->tree);
   free (q->event);
   memset (q, 0, sizeof *q);
@@ -43,6 +47,23 @@ edmd_queue_release (edmd_queue *q)
 void
 edmd_queue_build (edmd_queue *q)
 {
+  for (size_t k = 0; k < q->leaves; k++)
+    {
+      edmd_node *leaf = &q->tree[q->leaves + k];
+      if (k < q->blocks)
+        {
+          int32_t m = edmd_queue_scan (q, k);
+          q->block_min[k] = m;
+          leaf->t = q->time[m];
+          leaf->disk = m;
+        }
+      else
+        {
+          leaf->t = INFINITY;
+          leaf->disk = 0;
+        }
+      leaf->unused = 0;
+    }
   for (size_t node = q->leaves - 1; node >= 1; node--)
     {
       const edmd_node *a = &q->tree[2 * node], *b = a + 1;

@@ -1,10 +1,14 @@
-/* edmd: the event calendar -- one pending event per disk in a complete
- * binary tournament tree.
+/* edmd: the event calendar -- one pending event per disk.
  *
- * Leaf i holds disk i's event time; every inner node holds the time and
- * the disk of the earliest event below it, so the root names the next
- * event.  Changing one disk's event walks its path to the root: log2(N)
- * steps, each reading one sibling (time and disk side by side).
+ * Two levels: the disks' event times lie in blocks of EDMD_QUEUE_BLOCK
+ * consecutive disks, each block remembers its earliest disk, and a
+ * complete binary tournament tree over the blocks holds in every node the
+ * time and the disk of the earliest event below it, so the root names the
+ * next event.  Changing a disk's time touches its block (two cache lines)
+ * and, only when the block's earliest event changes, one path of the
+ * tree: each level reads one sibling and writes one node.  The tree is
+ * EDMD_QUEUE_BLOCK times smaller than a tree over the disks, so for large
+ * N it stays in cache.
  * An event names its partner and the partner's stamp at prediction time;
  * it is stale, and skipped, when the partner's stamp has changed since.  */
 #ifndef COUETTE_EDMD_QUEUE_H
@@ -12,6 +16,9 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 /* Kinds of event, stored in edmd_event.partner when negative. */
 enum
@@ -37,17 +44,22 @@ typedef struct
   int32_t unused;
 } edmd_node;
 
+#define EDMD_QUEUE_BLOCK_LOG 4
+#define EDMD_QUEUE_BLOCK (1 << EDMD_QUEUE_BLOCK_LOG)
+
 typedef struct
 {
-  size_t n, leaves;        /* leaves: power of two >= n */
-  edmd_node *tree;         /* 2 * leaves nodes, node 1 is the root */
-  edmd_event *event;       /* n entries: the pending event of each disk */
+  size_t n, blocks, leaves;  /* leaves: power of two >= blocks */
+  double *time;              /* blocks * EDMD_QUEUE_BLOCK; padding +inf */
+  int32_t *block_min;        /* earliest disk of each block */
+  edmd_node *tree;           /* 2 * leaves nodes, node 1 is the root */
+  edmd_event *event;         /* n entries: the pending event of each disk */
 } edmd_queue;
 
 int edmd_queue_init (edmd_queue *q, size_t n);
 void edmd_queue_release (edmd_queue *q);
 
-/* Rebuild every inner node from the leaves. */
+/* Rebuild the blocks' minima and the tree from the disks' times. */
 void edmd_queue_build (edmd_queue *q);
 
 static inline size_t
@@ -62,17 +74,18 @@ edmd_queue_next_time (const edmd_queue *q)
   return q->tree[1].t;
 }
 
-/* Set disk I's event time to T and restore the tree above it.  Walking
- * up, each node becomes the earlier of the value just made below it and
- * its untouched sibling, so each level reads one node and writes one. */
+/* Enter block B's earliest event (disk D at time T) and restore the tree
+ * above it: each node becomes the earlier of the value just made below
+ * it and its untouched sibling. */
 static inline void
-edmd_queue_set (edmd_queue *q, size_t i, double t)
+edmd_queue_tree_set (edmd_queue *q, size_t b, double t, int32_t d)
 {
   edmd_node *tree = q->tree;
-  size_t node = q->leaves + i;
+  size_t node = q->leaves + b;
   double best_t = t;
-  int32_t best_disk = tree[node].disk;
+  int32_t best_disk = d;
   tree[node].t = t;
+  tree[node].disk = d;
   while (node > 1)
     {
       const edmd_node *sibling = &tree[node ^ 1];
@@ -85,6 +98,62 @@ edmd_queue_set (edmd_queue *q, size_t i, double t)
       tree[node].t = best_t;
       tree[node].disk = best_disk;
     }
+}
+
+/* The earliest disk of block B (the first of equal times).  With SSE2
+ * (every x86-64) the minimum is found two times at a time, then its
+ * place; elsewhere by a plain loop with the same result. */
+static inline int32_t
+edmd_queue_scan (const edmd_queue *q, size_t b)
+{
+  const double *time = q->time + (b << EDMD_QUEUE_BLOCK_LOG);
+#ifdef __SSE2__
+  __m128d lo = _mm_load_pd (time), hi = _mm_load_pd (time + 2);
+  for (int k = 4; k < EDMD_QUEUE_BLOCK; k += 4)
+    {
+      lo = _mm_min_pd (lo, _mm_load_pd (time + k));
+      hi = _mm_min_pd (hi, _mm_load_pd (time + k + 2));
+    }
+  lo = _mm_min_pd (lo, hi);
+  __m128d m = _mm_min_pd (lo, _mm_unpackhi_pd (lo, lo));
+  m = _mm_unpacklo_pd (m, m);
+  for (int k = 0; k < EDMD_QUEUE_BLOCK; k += 2)
+    {
+      int eq = _mm_movemask_pd (_mm_cmpeq_pd (_mm_load_pd (time + k), m));
+      if (eq)
+        return (int32_t) ((b << EDMD_QUEUE_BLOCK_LOG) + k + (eq & 1 ? 0 : 1));
+    }
+#endif
+  int k_min = 0;
+  double t_min = time[0];
+  for (int k = 1; k < EDMD_QUEUE_BLOCK; k++)
+    if (time[k] < t_min)
+      {
+        t_min = time[k];
+        k_min = k;
+      }
+  return (int32_t) ((b << EDMD_QUEUE_BLOCK_LOG) + k_min);
+}
+
+/* Set disk I's event time to T. */
+static inline void
+edmd_queue_set (edmd_queue *q, size_t i, double t)
+{
+  size_t b = i >> EDMD_QUEUE_BLOCK_LOG;
+  int32_t m = q->block_min[b];
+  double old = q->time[i];
+  q->time[i] = t;
+  if ((size_t) m == i)
+    {
+      if (t > old)
+        m = edmd_queue_scan (q, b);
+    }
+  else if (t < q->time[m])
+    m = (int32_t) i;
+  else
+    return;              /* the block's earliest event is unchanged */
+  q->block_min[b] = m;
+  edmd_queue_tree_set (q, b, q->time[m], m);
 }
 
 #endif

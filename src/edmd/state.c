@@ -10,21 +10,16 @@ edmd_state_init (edmd_state *s, size_t n, int rough)
   memset (s, 0, sizeof *s);
   s->n = n;
   size_t m = n ? n : 1;
-  s->x = calloc (m, sizeof (double));
-  s->y = calloc (m, sizeof (double));
-  s->vx = calloc (m, sizeof (double));
-  s->vy = calloc (m, sizeof (double));
+  s->m = calloc (m, sizeof (edmd_motion));
   s->w = rough ? calloc (m, sizeof (double)) : NULL;
-  s->t = calloc (m, sizeof (double));
   s->image_x = calloc (m, sizeof (int32_t));
   s->image_y = calloc (m, sizeof (int32_t));
-  s->stamp = calloc (m, sizeof (uint32_t));
   s->last_collision = malloc (m * sizeof (double));
   s->last_wall_disk = malloc (m * sizeof (int32_t));
   s->short_intervals = calloc (m, sizeof (int32_t));
   s->id = malloc (m * sizeof (int32_t));
-  if (!s->x || !s->y || !s->vx || !s->vy || (rough && !s->w) || !s->t
-      || !s->image_x || !s->image_y || !s->stamp || !s->last_collision
+  if (!s->m || (rough && !s->w)
+      || !s->image_x || !s->image_y || !s->last_collision
       || !s->last_wall_disk || !s->short_intervals || !s->id)
     {
       edmd_state_release (s);
@@ -42,15 +37,10 @@ edmd_state_init (edmd_state *s, size_t n, int rough)
 void
 edmd_state_release (edmd_state *s)
 {
-  free (s->x);
-  free (s->y);
-  free (s->vx);
-  free (s->vy);
+  free (s->m);
   free (s->w);
-  free (s->t);
   free (s->image_x);
   free (s->image_y);
-  free (s->stamp);
   free (s->last_collision);
   free (s->last_wall_disk);
   free (s->short_intervals);
@@ -69,19 +59,14 @@ edmd_state_release (edmd_state *s)
 int
 edmd_state_permute (edmd_state *s, const size_t *order)
 {
-  void *scratch = malloc ((s->n ? s->n : 1) * sizeof (double));
+  void *scratch = malloc ((s->n ? s->n : 1) * sizeof (edmd_motion));
   if (!scratch)
     return -1;
-  PERMUTE (double, s->x);
-  PERMUTE (double, s->y);
-  PERMUTE (double, s->vx);
-  PERMUTE (double, s->vy);
+  PERMUTE (edmd_motion, s->m);
   if (s->w)
     PERMUTE (double, s->w);
-  PERMUTE (double, s->t);
   PERMUTE (int32_t, s->image_x);
   PERMUTE (int32_t, s->image_y);
-  PERMUTE (uint32_t, s->stamp);
   PERMUTE (double, s->last_collision);
   PERMUTE (int32_t, s->last_wall_disk);
   PERMUTE (int32_t, s->short_intervals);

@@ -1,4 +1,4 @@
-/* edmd: the particle arrays (structure of arrays) and lazy updates.
+/* edmd: the particle arrays and lazy updates.
  *
  * Each disk carries the time T[i] of its last update; its true position at
  * a later time t is x[i] + vx[i] (t - t[i]).  A disk is moved only when it
@@ -11,15 +11,26 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* What the event loop reads of a disk at every turn -- its own motion
+ * when it moves, and its neighbours' when it predicts -- kept together so
+ * that one disk costs one memory access, not one per quantity: with N =
+ * 1e5 the disks no longer fit in the caches, and separate arrays cost
+ * about three times the cache misses per event. */
+typedef struct
+{
+  double x, y, vx, vy;
+  double t;                 /* time of the last update */
+  uint32_t stamp;           /* counts velocity changes: invalidates the
+                               events other disks predicted with this one */
+  int32_t unused;
+} edmd_motion;
+
 typedef struct
 {
   size_t n;
-  double *x, *y, *vx, *vy;
+  edmd_motion *m;           /* the hot part, one record per disk */
   double *w;                /* spins; NULL for smooth disks */
-  double *t;                /* time of the last update */
   int32_t *image_x, *image_y;
-  uint32_t *stamp;          /* counts velocity changes: invalidates the
-                               events other disks predicted with this one */
   double *last_collision;   /* time of the disk's last collision */
   int32_t *short_intervals; /* consecutive collisions of the disk closer
                                than collisions.collapse_dt to the last */
@@ -36,10 +47,11 @@ void edmd_state_release (edmd_state *s);
 static inline void
 edmd_state_move (edmd_state *s, size_t i, double t)
 {
-  double dt = t - s->t[i];
-  s->x[i] += s->vx[i] * dt;
-  s->y[i] += s->vy[i] * dt;
-  s->t[i] = t;
+  edmd_motion *m = &s->m[i];
+  double dt = t - m->t;
+  m->x += m->vx * dt;
+  m->y += m->vy * dt;
+  m->t = t;
 }
 
 /* Reorder the disks: disk ORDER[k] becomes disk k (used to keep memory in
