@@ -8,4 +8,6 @@ reproduce-speed-error: all
 reproduce-dem-band: all
 	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/dem-band/run
 EXTRA_DIST += reproduce/speed-error/run reproduce/speed-error/speed-error.gp \
-  reproduce/speed-error/rules.mk reproduce/dem-band/run reproduce/dem-band/band.ini
+  reproduce/speed-error/measured.dat \
+  reproduce/speed-error/rules.mk reproduce/dem-band/run reproduce/dem-band/band.ini \
+  reproduce/dem-band/band-smooth.ini
