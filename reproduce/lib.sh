@@ -163,16 +163,21 @@ aligned_series () {
     awk -v s="$2" '{ print $1, $2 * s }'
 }
 
-# vx_series FILE SIGN T0 DT: "t <v_x>*SIGN" at each snapshot of a run (the
-# k-th snapshot at T0 + k DT): the mean x-velocity of the gas in the frame
+# vx_series FILE SIGN T0 DT COUNT: "t <v_x>*SIGN" at each of the COUNT
+# snapshots of a run (the k-th at T0 + k DT): the mean x-velocity of the gas in the frame
 # of the centre line, i.e. v_d(t).  (/timeseries has no mean v_x column.)
 vx_series () {
+  _vx_n=$5
+  _vx_d=
   _vx_k=0
-  while _vx_l=$("$COUETTE" export "$1" "$(printf '/snapshots/%06d/vx' "$_vx_k")" 2>/dev/null); do
-    printf '%s\n' "$_vx_l" | awk -v s="$2" -v t="$(awk -v a="$3" -v b="$4" -v k="$_vx_k" 'BEGIN { print a + k * b }')" \
-      '{ m += $1 } END { print t, s * m / NR }'
-    _vx_k=$((_vx_k + 1))
+  while [ "$_vx_k" -lt "$_vx_n" ]; do
+    _vx_d="$_vx_d $(printf '/snapshots/%06d/vx' "$_vx_k")"; _vx_k=$((_vx_k + 1))
   done
+  # shellcheck disable=SC2086
+  "$COUETTE" export "$1" $_vx_d |
+    awk -v s="$2" -v t0="$3" -v dt="$4" '
+      { for (k = 1; k <= NF; k++) m[k] += $k; n++ }
+      END { for (k = 1; k <= NF; k++) print t0 + (k - 1) * dt, s * m[k] / n }'
 }
 
 # decay_fit TSKIP BIN < "RUN t X" lines: the ensemble decay of X (A or
@@ -191,7 +196,10 @@ ensemble_stats () {
 # kv NAME WORDS...: the value of NAME in name=value words.
 kv () {
   _kv_k=$1; shift
-  printf '%s\n' "$@" | tr ' ' '\n' | sed -n "s/^$_kv_k=//p" | head -n 1
+  _kv_s=" $* "
+  case $_kv_s in
+    *" $_kv_k="*) _kv_s=${_kv_s#*" $_kv_k="}; printf '%s\n' "${_kv_s%% *}" ;;
+  esac
 }
 
 # claim NAME VERDICT TEXT: one line saying what the data say about one of
@@ -199,4 +207,22 @@ kv () {
 # a claim the data contradict is a result, not a failure.
 claim () {
   echo "claim $1: $2 ($3)"
+}
+
+# isnum X: true when X is a finite number (mawk compares nan as true).
+isnum () {
+  case $1 in
+    ''|*nan*|*inf*|*[!-+.0-9eE]*) return 1 ;;
+  esac
+  return 0
+}
+
+# zverdict Z: "supported" when Z > 2 (a difference of two standard errors
+# in the claimed direction), "contradicted" when Z < -2, else (or when Z
+# is not a number) "undecided".
+zverdict () {
+  if ! isnum "$1"; then echo undecided
+  elif awk -v z="$1" 'BEGIN { exit !(z > 2) }'; then echo supported
+  elif awk -v z="$1" 'BEGIN { exit !(z < -2) }'; then echo contradicted
+  else echo undecided; fi
 }

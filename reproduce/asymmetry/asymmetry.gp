@@ -1,8 +1,11 @@
-# The simulation's bifurcation diagram: (a) the plateau value of the
-# asymmetry A = <y>/(Ly/2) of every run (mean over t >= tskip) against
-# e_n, with the ensemble mean of |A| and its standard error; (b) A(t)
-# sign(v_d) of every run of the main series, coloured by e_n.
-# Given by reproduce/asymmetry/run: outbase, outdir, couette, tskip, and
+# The simulation's bifurcation diagram: (a) the asymmetry A = <y>/(Ly/2)
+# of every run averaged over the late window late0 <= t <= late1 (open
+# points) against e_n, with the ensemble mean of |A| and its standard
+# error in the late window (solid) and in the early one, early0 <= t <=
+# early1 (dashed, a run of the paper's length); (b) A(t) sign(v_d) of
+# every run of the rough series, coloured by e_n.
+# Given by reproduce/asymmetry/run: outbase, outdir, couette, early0,
+# early1, late0, late1, and
 # lists of "E_N:SIGN:FILE" words: rough (touching wall disks), sp4 (wall
 # spacing 4 with the backstop), smooth, elastic (elastic wall
 # collisions); an empty list draws nothing.  Data only through
@@ -15,34 +18,41 @@ array series_titles[4] = ["rough, d = 2", "rough, d = 4 + backstop", "smooth, d 
 array series_pt[4] = [7, 5, 9, 13]       # means: filled
 array series_open[4] = [6, 4, 8, 12]    # single runs: open
 array series_lc[4] = ["#1f4e9c", "#2e8b57", "#b22222", "#8b008b"]
-# Plateau values: $runs1..4, columns e_n, A, sign(v_d).
+# Window means: $runs1..4 (late) and $eruns1..4 (early), columns e_n, A,
+# sign(v_d).
 do for [s = 1:4] {
-  eval sprintf("set print $runs%d", s)
-  print "# e_n A sign(v_d)"
-  list = series_lists[s]
-  do for [i = 1:words(list)] {
-    tok = word(list, i)
-    f = field(tok, 3)
-    stats series(f) using ($1 >= tskip ? $2 : 1/0) nooutput
-    print sprintf("%s %g %s", field(tok, 1), STATS_mean, field(tok, 2))
-  }
-  unset print
-}
-# Ensemble mean of |A| and its standard error per e_n: $mean1..4.
-do for [s = 1:4] {
-  eval sprintf("set print $mean%d", s)
-  print "# e_n mean|A| error runs"
-  list = series_lists[s]
-  done = ""
-  do for [i = 1:words(list)] {
-    en = field(word(list, i), 1)
-    if (strstrt(done, " " . en . " ") == 0) {
-      done = done . " " . en . " "
-      eval sprintf("stats $runs%d using ($1 == %s ? abs($2) : 1/0) nooutput", s, en)
-      print sprintf("%s %g %g %d", en, STATS_mean, (STATS_records > 1 ? STATS_ssd / sqrt(STATS_records - 1) : 0), STATS_records)
+  do for [w = 1:2] {
+    eval sprintf("set print $%sruns%d", (w == 1 ? "" : "e"), s)
+    print "# e_n A sign(v_d)"
+    list = series_lists[s]
+    t0 = (w == 1 ? late0 : early0); t1 = (w == 1 ? late1 : early1)
+    do for [i = 1:words(list)] {
+      tok = word(list, i)
+      stats series(field(tok, 3)) using (($1 >= t0 && $1 <= t1) ? $2 : 1/0) nooutput
+      print sprintf("%s %g %s", field(tok, 1), STATS_mean, field(tok, 2))
     }
+    unset print
   }
-  unset print
+}
+# Ensemble mean of |A| and its standard error per e_n: $mean1..4 (late),
+# $emean1..4 (early).
+do for [s = 1:4] {
+  do for [w = 1:2] {
+    pre = (w == 1 ? "" : "e")
+    eval sprintf("set print $%smean%d", pre, s)
+    print "# e_n mean|A| error runs"
+    list = series_lists[s]
+    done = ""
+    do for [i = 1:words(list)] {
+      en = field(word(list, i), 1)
+      if (strstrt(done, " " . en . " ") == 0) {
+        done = done . " " . en . " "
+        eval sprintf("stats $%sruns%d using ($1 == %s ? abs($2) : 1/0) nooutput", pre, s, en)
+        print sprintf("%s %g %g %d", en, STATS_mean, (STATS_records > 1 ? STATS_ssd / sqrt(STATS_records - 1) : 0), STATS_records)
+      }
+    }
+    unset print
+  }
 }
 # The rough series' words split once (field() runs a shell).
 nrough = words(rough)
@@ -63,7 +73,7 @@ do for [term = 1:2] {
     set output outdir . "/" . outbase . ".png"
   }
   set multiplot layout 1,2
-  set title "(a) plateau A of every run (open), mean |A| (line), N = 240"
+  set title sprintf("(a) A, t in [%g, %g]: runs (open), mean |A| (solid); mean |A|, t in [%g, %g] (dashed)", late0, late1, early0, early1) font ",9"
   set xlabel "e_n"
   set ylabel "A = <y>/(L_y/2)"
   set xrange [0.58:1.01]
@@ -72,8 +82,9 @@ do for [term = 1:2] {
   set xtics 0.05
   plot for [s = 1:4] sprintf("$runs%d", s) using ($1 + 0.003 * (s - 2.5)):2 with points pt series_open[s] ps 0.6 lc rgb series_lc[s] notitle, \
        for [s = 1:4] sprintf("$mean%d", s) using 1:2:3 with yerrorlines pt series_pt[s] ps 0.8 lc rgb series_lc[s] title series_titles[s], \
+       for [s = 1:4] sprintf("$emean%d", s) using 1:2:3 with yerrorlines pt series_pt[s] ps 0.6 dt 2 lc rgb series_lc[s] notitle, \
        0 with lines lc rgb "black" dt 2 notitle
-  set title "(b) A(t) sign(v_d), every run of the rough series"
+  set title "(b) A(t) sign(v_d), every run of the rough series" font ",10"
   set xlabel "t"
   set ylabel "A sign(v_d)"
   set autoscale x

@@ -10,7 +10,7 @@
 #   dn, dn_err    the same for the half-number difference N(y>0) - N(y<0)
 #   tau_c         integrated autocorrelation time of A on the plateau
 #                 (sum of the normalised autocorrelation up to its first
-#                 zero), in time units
+#                 zero), in time units; tau_c_cut = 1: a lower bound
 #   tau_rise      first time the running mean of A (window +-10 rows) has
 #                 covered 1 - 1/e of the way from A(0) to the plateau; nan
 #                 when the plateau is not resolved (|A| < 3 A_err)
@@ -50,13 +50,17 @@ END {
   for (b = 0; b < NB; b++) rss += (sa[b] - ma - slope * (st[b] - tm))^2
   slope_err = sqrt(rss / (NB - 2) / sxx)
   # integrated autocorrelation time on the plateau
+  # (from the last 10000 rows at most, lags up to 500 rows: the cost stays
+  # bounded in long runs; a sum cut at 500 lags gives a lower bound, and
+  # tau_c_cut = 1 says so)
   c0 = 0; for (i = i0; i < n; i++) c0 += (a[i] - ma)^2; c0 /= m
   tau = 0.5
-  kmax = int(m / 4)
+  j0 = n - 10000; if (j0 < i0) j0 = i0
+  kmax = int((n - j0) / 4); if (kmax > 500) kmax = 500; cut = 1
   for (k = 1; k < kmax; k++) {
-    ck = 0; for (i = i0; i + k < n; i++) ck += (a[i] - ma) * (a[i + k] - ma)
-    ck /= (m - k)
-    if (c0 <= 0 || ck <= 0) break
+    ck = 0; for (i = j0; i + k < n; i++) ck += (a[i] - ma) * (a[i + k] - ma)
+    ck /= (n - j0 - k)
+    if (c0 <= 0 || ck <= 0) { cut = 0; break }
     tau += ck / c0
   }
   tau_c = tau * dt
@@ -89,6 +93,6 @@ END {
     if (state != 0 && st2 != state) sw++
     state = st2
   }
-  printf "A=%.6g A_err=%.3g dn=%.5g dn_err=%.3g tau_c=%.4g tau_rise=%s slope=%.4g slope_err=%.3g switches=%d h_noise=%.3g reversed=%.4f t_plateau=%g\n", \
-    ma, ea, md, ed, tau_c, rise, slope, slope_err, sw, (rnoise > 0 ? h / rnoise : 0), rev / m, t[n - 1] - t[i0]
+  printf "A=%.6g A_err=%.3g dn=%.5g dn_err=%.3g tau_c=%.4g tau_rise=%s slope=%.4g slope_err=%.3g tau_c_cut=%d switches=%d h_noise=%.3g reversed=%.4f t_plateau=%g\n", \
+    ma, ea, md, ed, tau_c, rise, slope, slope_err, cut, sw, (rnoise > 0 ? h / rnoise : 0), rev / m, t[n - 1] - t[i0]
 }
