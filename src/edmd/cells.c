@@ -9,8 +9,8 @@ edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
                  double min_size, size_t n)
 {
   memset (c, 0, sizeof *c);
-  c->ncx = (int) floor (lx / min_size);
-  c->ncy = (int) floor (ly / min_size);
+  c->ncx = (int) fmin (floor (lx / min_size), EDMD_CELLS_MAX);
+  c->ncy = (int) fmin (floor (ly / min_size), EDMD_CELLS_MAX);
   if (c->ncx < 3 || c->ncy < (periodic_y ? 3 : 1))
     return -1;
   c->periodic_y = periodic_y;
@@ -24,11 +24,8 @@ edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
   size_t ncell = (size_t) c->ncx * (size_t) c->ncy;
   size_t m = n ? n : 1;
   c->head = malloc (ncell * sizeof (int32_t));
-  c->next = malloc (m * sizeof (int32_t));
-  c->prev = malloc (m * sizeof (int32_t));
-  c->cx = malloc (m * sizeof (int32_t));
-  c->cy = malloc (m * sizeof (int32_t));
-  if (!c->head || !c->next || !c->prev || !c->cx || !c->cy)
+  c->link = malloc (m * sizeof (edmd_link));
+  if (!c->head || !c->link)
     {
       edmd_cells_release (c);
       return -2;
@@ -41,10 +38,7 @@ void
 edmd_cells_release (edmd_cells *c)
 {
   free (c->head);
-  free (c->next);
-  free (c->prev);
-  free (c->cx);
-  free (c->cy);
+  free (c->link);
   memset (c, 0, sizeof *c);
 }
 

@@ -14,6 +14,14 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* A disk's place in the lists: one record, so that following a list or
+ * moving a disk between cells costs one memory access per disk. */
+typedef struct
+{
+  int32_t next, prev;        /* neighbours in the cell's list, -1: none */
+  int16_t cx, cy;            /* the cell's column and row */
+} edmd_link;
+
 typedef struct
 {
   int ncx, ncy;
@@ -23,17 +31,17 @@ typedef struct
   double inv_width, inv_height;
   double y0;                 /* lower edge of the grid: -Ly/2 */
   int32_t *head;             /* first disk of each cell, -1 if empty */
-  int32_t *next, *prev;      /* per disk */
-  int32_t *cx, *cy;          /* per disk: its cell's column and row */
+  edmd_link *link;           /* per disk */
 } edmd_cells;
 
 /* Directions of a crossing. */
 enum { EDMD_CROSS_LEFT, EDMD_CROSS_RIGHT, EDMD_CROSS_DOWN, EDMD_CROSS_UP };
 
-/* A grid over LX x LY with cells at least MIN_SIZE wide and high, for N
- * disks.  Returns 0, or -1 when the box holds fewer than 3 cells in a
- * periodic direction (the neighbour lists would repeat a cell), -2 when
- * out of memory. */
+/* A grid over LX x LY with cells at least MIN_SIZE wide and high (and at
+ * most EDMD_CELLS_MAX a side), for N disks.  Returns 0, or -1 when the box
+ * holds fewer than 3 cells in a periodic direction (the neighbour lists
+ * would repeat a cell), -2 when out of memory. */
+#define EDMD_CELLS_MAX 32767
 int edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
                      double min_size, size_t n);
 void edmd_cells_release (edmd_cells *c);
@@ -49,25 +57,27 @@ edmd_cells_insert (edmd_cells *c, int32_t i, int32_t cx, int32_t cy)
 {
   int32_t cell = cy * c->ncx + cx;
   int32_t h = c->head[cell];
-  c->cx[i] = cx;
-  c->cy[i] = cy;
-  c->prev[i] = -1;
-  c->next[i] = h;
+  edmd_link *l = &c->link[i];
+  l->cx = (int16_t) cx;
+  l->cy = (int16_t) cy;
+  l->prev = -1;
+  l->next = h;
   if (h >= 0)
-    c->prev[h] = i;
+    c->link[h].prev = i;
   c->head[cell] = i;
 }
 
 static inline void
 edmd_cells_remove (edmd_cells *c, int32_t i)
 {
-  int32_t p = c->prev[i], nx = c->next[i];
+  const edmd_link *l = &c->link[i];
+  int32_t p = l->prev, nx = l->next;
   if (p >= 0)
-    c->next[p] = nx;
+    c->link[p].next = nx;
   else
-    c->head[c->cy[i] * c->ncx + c->cx[i]] = nx;
+    c->head[l->cy * c->ncx + l->cx] = nx;
   if (nx >= 0)
-    c->prev[nx] = p;
+    c->link[nx].prev = p;
 }
 
 /* Time until a disk at (X, Y) with velocity (VX, VY) leaves cell (CX, CY),

@@ -28,9 +28,9 @@ scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
            double vxi, double vyi, best_event *best)
 {
   const edmd_state *s = &sim->s;
-  const int32_t *next = sim->cells.next;
+  const edmd_link *link = sim->cells.link;
   const double t = sim->t, sigma2 = sim->sigma2;
-  for (; j >= 0; j = next[j])
+  for (; j >= 0; j = link[j].next)
     {
       if ((size_t) j == i)
         continue;
@@ -135,10 +135,11 @@ scan_walls (const edmd_sim *sim, int cy, double t_cross, double xi, double yi,
 static inline double
 settle (edmd_sim *sim, size_t i, const best_event *cand, double t_cross, int dir)
 {
-  sim->cand_t[i] = sim->t + cand->t;
-  sim->cand[i].partner = cand->partner;
-  sim->cand[i].aux = cand->aux;
-  edmd_event *ev = &sim->q.event[i];
+  edmd_pending *p = &sim->q.pending[i];
+  p->best_t = sim->t + cand->t;
+  p->best.partner = cand->partner;
+  p->best.aux = cand->aux;
+  edmd_event *ev = &p->event;
   if (t_cross <= cand->t)
     {
       ev->partner = EDMD_EV_CROSS;
@@ -158,7 +159,7 @@ predict_full (edmd_sim *sim, size_t i)
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
   const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
-  const int cx = c->cx[i], cy = c->cy[i];
+  const int cx = c->link[i].cx, cy = c->link[i].cy;
   int dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &dir);
   best_event best = { INFINITY, EDMD_EV_NONE, 0 };
@@ -196,19 +197,20 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
 {
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
-  int32_t p = sim->cand[i].partner;
+  const edmd_pending *pend = &sim->q.pending[i];
+  int32_t p = pend->best.partner;
   int valid = p == EDMD_EV_NONE
-              || (p >= 0 && s->m[p].stamp == sim->cand[i].aux);
+              || (p >= 0 && s->m[p].stamp == pend->best.aux);
   if (!valid)
     {
       predict (sim, i);
       return;
     }
   const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
-  const int cx = c->cx[i], cy = c->cy[i];
+  const int cx = c->link[i].cx, cy = c->link[i].cy;
   int next_dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &next_dir);
-  best_event best = { sim->cand_t[i] - sim->t, p, sim->cand[i].aux };
+  best_event best = { pend->best_t - sim->t, p, pend->best.aux };
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
@@ -404,7 +406,7 @@ cross (edmd_sim *sim, size_t i, int dir)
   edmd_state *s = &sim->s;
   edmd_cells *c = &sim->cells;
   edmd_state_move (s, i, sim->t);
-  int cx = c->cx[i], cy = c->cy[i];
+  int cx = c->link[i].cx, cy = c->link[i].cy;
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
@@ -468,22 +470,85 @@ fill_cells (edmd_sim *sim)
     }
 }
 
-/* Renumber the disks in cell order (a counting sort by cell). */
-static void
-sort_by_cell (edmd_sim *sim)
+/* The disks in cell order, read off the cell lists; NULL when out of
+ * memory (sorting only speeds things up, so it is then skipped). */
+static size_t *
+cell_order (const edmd_sim *sim)
 {
-  size_t n = sim->s.n;
+  size_t n = sim->s.n, k = 0;
   size_t ncell = (size_t) sim->cells.ncx * (size_t) sim->cells.ncy;
   size_t *order = malloc ((n ? n : 1) * sizeof (size_t));
   if (!order)
-    return;   /* sorting only speeds things up: skip it */
-  size_t k = 0;
+    return NULL;
   for (size_t cell = 0; cell < ncell; cell++)
-    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->cells.next[j])
+    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->cells.link[j].next)
       order[k++] = (size_t) j;
-  if (k == n)
+  if (k != n)
+    {
+      free (order);
+      return NULL;
+    }
+  return order;
+}
+
+static void
+sort_by_cell (edmd_sim *sim)
+{
+  size_t *order = cell_order (sim);
+  if (order)
     edmd_state_permute (&sim->s, order);
   free (order);
+}
+
+#define PERMUTE_INTO(type, a, scratch)                            \
+  do {                                                            \
+    type *to_ = (type *) (scratch);                               \
+    for (size_t k_ = 0; k_ < n; k_++)                             \
+      to_[k_] = (a)[order[k_]];                                   \
+    memcpy ((a), to_, n * sizeof (type));                         \
+  } while (0)
+
+/* Renumber the disks in cell order between two events, leaving their
+ * motion and their pending events as they are: every array indexed by
+ * disk is permuted, partners are renamed, the cell lists and the calendar
+ * are rebuilt from the permuted cells and times.  Much cheaper than a
+ * rebuild, which predicts every event anew. */
+static void
+resort (edmd_sim *sim)
+{
+  size_t n = sim->s.n;
+  edmd_cells *c = &sim->cells;
+  sim->next_sort = sim->events_total + (uint64_t) EDMD_SORT_EVENTS * (n + 1);
+  size_t *order = cell_order (sim);
+  size_t *rename = malloc ((n ? n : 1) * sizeof (size_t));
+  void *scratch = malloc ((n ? n : 1) * sizeof (edmd_pending));
+  if (!order || !rename || !scratch || edmd_state_permute (&sim->s, order))
+    {
+      free (order);
+      free (rename);
+      free (scratch);
+      return;
+    }
+  for (size_t k = 0; k < n; k++)
+    rename[order[k]] = k;
+  PERMUTE_INTO (edmd_pending, sim->q.pending, scratch);
+  PERMUTE_INTO (double, sim->q.time, scratch);
+  PERMUTE_INTO (edmd_link, c->link, scratch);
+  for (size_t k = 0; k < n; k++)
+    {
+      edmd_pending *p = &sim->q.pending[k];
+      if (p->best.partner >= 0)
+        p->best.partner = (int32_t) rename[p->best.partner];
+      if (p->event.partner >= 0)
+        p->event.partner = (int32_t) rename[p->event.partner];
+    }
+  edmd_cells_clear (c);
+  for (size_t i = n; i-- > 0;)
+    edmd_cells_insert (c, (int32_t) i, c->link[i].cx, c->link[i].cy);
+  edmd_queue_build (&sim->q);
+  free (order);
+  free (rename);
+  free (scratch);
 }
 
 /* Wrap disk I into 0 <= x < Lx (and -Ly/2 <= y < Ly/2 in a periodic box),
@@ -572,7 +637,7 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       double end = t_end - sim->origin;
       double rebase_at = sim->next_rebase - sim->origin;
       if (sim->events_total >= sim->next_sort)
-        edmd_rebuild (sim);
+        resort (sim);
       size_t i = edmd_queue_next (q);
       double te = edmd_queue_next_time (q);
       if (te > end || te > rebase_at)
@@ -593,7 +658,7 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       sim->clock = sim->origin + te;
       sim->tally.events++;
       sim->events_total++;
-      edmd_event ev = q->event[i];
+      edmd_event ev = q->pending[i].event;
       int rc = 0;
       if (ev.partner >= 0)
         {
@@ -704,8 +769,6 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
       return NULL;
     }
   size_t m = n ? n : 1;
-  sim->cand_t = malloc (m * sizeof (double));
-  sim->cand = malloc (m * sizeof (edmd_event));
   sim->fx = malloc (m * sizeof (double));
   sim->fy = malloc (m * sizeof (double));
   sim->fvx = malloc (m * sizeof (double));
@@ -713,7 +776,7 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
   sim->fw = sim->rough ? malloc (m * sizeof (double)) : NULL;
   sim->fix = malloc (m * sizeof (int32_t));
   sim->fiy = malloc (m * sizeof (int32_t));
-  if (!sim->cand_t || !sim->cand || !sim->fx || !sim->fy || !sim->fvx || !sim->fvy || (sim->rough && !sim->fw)
+  if (!sim->fx || !sim->fy || !sim->fvx || !sim->fvy || (sim->rough && !sim->fw)
       || !sim->fix || !sim->fiy)
     {
       edmd_free (sim);
@@ -743,8 +806,6 @@ edmd_free (edmd_sim *sim)
   edmd_state_release (&sim->s);
   edmd_cells_release (&sim->cells);
   edmd_queue_release (&sim->q);
-  free (sim->cand_t);
-  free (sim->cand);
   free (sim->fx);
   free (sim->fy);
   free (sim->fvx);

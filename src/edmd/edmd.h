@@ -9,12 +9,13 @@
  *     present, which becomes engine time 0, so event times never carry the
  *     round-off of a long run;
  *   - cell-order sorting every EDMD_SORT_EVENTS * N events, to keep
- *     neighbours in space neighbours in memory;
+ *     neighbours in space neighbours in memory (a renumbering that
+ *     leaves motion and events as they are);
  *   - collapse detection at every collision (EDMD_COLLAPSE_RUN intervals
  *     in a row below collisions.collapse_dt) and the TC model
  *     (collisions.tc: a disk that collided less than tc ago collides
  *     elastically and without friction).
- * Each job ends in edmd_rebuild: all disks moved to the present, cells
+ * Rebasing ends in edmd_rebuild: all disks moved to the present, cells
  * recomputed, every event predicted anew.  Checkpoints do the same, in the
  * saving run and in the resumed one, so both follow the same arithmetic.  */
 #ifndef COUETTE_EDMD_EDMD_H
@@ -59,10 +60,6 @@ typedef struct
   double collapse_dt, tc;
   int count_sequences, count_virial;
   couette_tally tally;
-  /* each disk's best collision (engine time), kept apart from the
-   * crossing that may come first (see predict_after_cross) */
-  double *cand_t;
-  edmd_event *cand;
   /* frame buffers, in the scene's numbering */
   double *fx, *fy, *fvx, *fvy, *fw;
   int32_t *fix, *fiy;

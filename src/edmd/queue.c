@@ -20,8 +20,8 @@ edmd_queue_init (edmd_queue *q, size_t n)
   q->time = aligned_alloc (64, slots * sizeof (double));
   q->block_min = malloc (q->blocks * sizeof (int32_t));
   q->tree = aligned_alloc (64, 2 * q->leaves * sizeof (edmd_node));
-  q->event = calloc (n ? n : 1, sizeof (edmd_event));
-  if (!q->time || !q->block_min || !q->tree || !q->event)
+  q->pending = calloc (n ? n : 1, sizeof (edmd_pending));
+  if (!q->time || !q->block_min || !q->tree || !q->pending)
     {
       edmd_queue_release (q);
       return -1;
@@ -29,7 +29,11 @@ edmd_queue_init (edmd_queue *q, size_t n)
   for (size_t k = 0; k < slots; k++)
     q->time[k] = INFINITY;
   for (size_t i = 0; i < n; i++)
-    q->event[i].partner = EDMD_EV_NONE;
+    {
+      q->pending[i].event.partner = EDMD_EV_NONE;
+      q->pending[i].best.partner = EDMD_EV_NONE;
+      q->pending[i].best_t = INFINITY;
+    }
   edmd_queue_build (q);
   return 0;
 }
@@ -40,7 +44,7 @@ edmd_queue_release (edmd_queue *q)
   free (q->time);
   free (q->block_min);
   free (q->tree);
-  free (q->event);
+  free (q->pending);
   memset (q, 0, sizeof *q);
 }
 

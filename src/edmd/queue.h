@@ -37,6 +37,16 @@ typedef struct
   uint32_t aux;
 } edmd_event;
 
+/* What a disk has pending: its event, and apart from it its best
+ * collision (which a cell crossing may precede), with that collision's
+ * time; one record, one memory access. */
+typedef struct
+{
+  double best_t;
+  edmd_event best;
+  edmd_event event;
+} edmd_pending;
+
 typedef struct
 {
   double t;
@@ -53,7 +63,7 @@ typedef struct
   double *time;              /* blocks * EDMD_QUEUE_BLOCK; padding +inf */
   int32_t *block_min;        /* earliest disk of each block */
   edmd_node *tree;           /* 2 * leaves nodes, node 1 is the root */
-  edmd_event *event;         /* n entries: the pending event of each disk */
+  edmd_pending *pending;     /* n entries */
 } edmd_queue;
 
 int edmd_queue_init (edmd_queue *q, size_t n);
