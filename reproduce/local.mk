@@ -13,6 +13,7 @@ REPRODUCE_FIGS =
 include reproduce/kinetic.mk
 include reproduce/simulation.mk
 include reproduce/transport.mk
+include reproduce/speed-error/rules.mk
 
 reproduce: $(REPRODUCE_FIGS)
 	@echo "reproduce ($(REPRODUCE_MODE)): $(REPRODUCE_FIGS): done; figures in $(REPRODUCE_OUT)"
