@@ -6,7 +6,7 @@
 
 int
 edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
-                 double min_size, size_t n)
+                 double min_size)
 {
   memset (c, 0, sizeof *c);
   c->ncx = (int) fmin (floor (lx / min_size), EDMD_CELLS_MAX);
@@ -22,10 +22,8 @@ edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
   c->inv_height = 1 / c->height;
   c->y0 = -0.5 * ly;
   size_t ncell = (size_t) c->ncx * (size_t) c->ncy;
-  size_t m = n ? n : 1;
   c->head = malloc (ncell * sizeof (int32_t));
-  c->link = malloc (m * sizeof (edmd_link));
-  if (!c->head || !c->link)
+  if (!c->head)
     {
       edmd_cells_release (c);
       return -2;
@@ -38,7 +36,6 @@ void
 edmd_cells_release (edmd_cells *c)
 {
   free (c->head);
-  free (c->link);
   memset (c, 0, sizeof *c);
 }
 

@@ -2,7 +2,8 @@
  *
  * The box is cut into NCX x NCY cells no smaller than a disk diameter, so
  * a disk can only touch disks in its own and the eight neighbouring cells.
- * Each cell holds a doubly linked list of its disks.  A disk leaves its
+ * Each cell holds a doubly linked list of its disks, linked through the
+ * disks' own records (edmd_motion.link, state.h).  A disk leaves its
  * cell through a crossing event; its cell index is then updated by one
  * step (not recomputed from the position), so round-off can never put a
  * disk in a cell it has not reached.  With walls the grid spans
@@ -13,14 +14,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
-
-/* A disk's place in the lists: one record, so that following a list or
- * moving a disk between cells costs one memory access per disk. */
-typedef struct
-{
-  int32_t next, prev;        /* neighbours in the cell's list, -1: none */
-  int16_t cx, cy;            /* the cell's column and row */
-} edmd_link;
+#include "edmd/state.h"
 
 typedef struct
 {
@@ -31,19 +25,18 @@ typedef struct
   double inv_width, inv_height;
   double y0;                 /* lower edge of the grid: -Ly/2 */
   int32_t *head;             /* first disk of each cell, -1 if empty */
-  edmd_link *link;           /* per disk */
 } edmd_cells;
 
 /* Directions of a crossing. */
 enum { EDMD_CROSS_LEFT, EDMD_CROSS_RIGHT, EDMD_CROSS_DOWN, EDMD_CROSS_UP };
 
 /* A grid over LX x LY with cells at least MIN_SIZE wide and high (and at
- * most EDMD_CELLS_MAX a side), for N disks.  Returns 0, or -1 when the box
+ * most EDMD_CELLS_MAX a side).  Returns 0, or -1 when the box
  * holds fewer than 3 cells in a periodic direction (the neighbour lists
  * would repeat a cell), -2 when out of memory. */
 #define EDMD_CELLS_MAX 32767
 int edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
-                     double min_size, size_t n);
+                     double min_size);
 void edmd_cells_release (edmd_cells *c);
 
 /* The cell containing (x, y), clamped into the grid. */
@@ -53,31 +46,32 @@ void edmd_cells_locate (const edmd_cells *c, double x, double y,
 void edmd_cells_clear (edmd_cells *c);
 
 static inline void
-edmd_cells_insert (edmd_cells *c, int32_t i, int32_t cx, int32_t cy)
+edmd_cells_insert (edmd_cells *c, edmd_motion *m, int32_t i, int32_t cx,
+                   int32_t cy)
 {
   int32_t cell = cy * c->ncx + cx;
   int32_t h = c->head[cell];
-  edmd_link *l = &c->link[i];
+  edmd_link *l = &m[i].link;
   l->cx = (int16_t) cx;
   l->cy = (int16_t) cy;
   l->prev = -1;
   l->next = h;
   if (h >= 0)
-    c->link[h].prev = i;
+    m[h].link.prev = i;
   c->head[cell] = i;
 }
 
 static inline void
-edmd_cells_remove (edmd_cells *c, int32_t i)
+edmd_cells_remove (edmd_cells *c, edmd_motion *m, int32_t i)
 {
-  const edmd_link *l = &c->link[i];
+  const edmd_link *l = &m[i].link;
   int32_t p = l->prev, nx = l->next;
   if (p >= 0)
-    c->link[p].next = nx;
+    m[p].link.next = nx;
   else
     c->head[l->cy * c->ncx + l->cx] = nx;
   if (nx >= 0)
-    c->link[nx].prev = p;
+    m[nx].link.prev = p;
 }
 
 /* Time until a disk at (X, Y) with velocity (VX, VY) leaves cell (CX, CY),

@@ -28,9 +28,9 @@ scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
            double vxi, double vyi, best_event *best)
 {
   const edmd_state *s = &sim->s;
-  const edmd_link *link = sim->cells.link;
+  const edmd_motion *m = s->m;
   const double t = sim->t, sigma2 = sim->sigma2;
-  for (; j >= 0; j = link[j].next)
+  for (; j >= 0; j = m[j].link.next)
     {
       if ((size_t) j == i)
         continue;
@@ -159,7 +159,7 @@ predict_full (edmd_sim *sim, size_t i)
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
   const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
-  const int cx = c->link[i].cx, cy = c->link[i].cy;
+  const int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
   int dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &dir);
   best_event best = { INFINITY, EDMD_EV_NONE, 0 };
@@ -207,7 +207,7 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
       return;
     }
   const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
-  const int cx = c->link[i].cx, cy = c->link[i].cy;
+  const int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
   int next_dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &next_dir);
   best_event best = { pend->best_t - sim->t, p, pend->best.aux };
@@ -254,7 +254,7 @@ collapse (edmd_sim *sim, size_t i, double interval, const char *what,
 static inline double
 since_last (const edmd_sim *sim, size_t i)
 {
-  return sim->t - sim->s.last_collision[i];
+  return sim->t - sim->s.m[i].last_collision;
 }
 
 /* Book disk I's collision after an interval DT since its last one.
@@ -266,7 +266,7 @@ static inline int
 book_interval (edmd_sim *sim, size_t i, double dt)
 {
   int32_t *run = &sim->s.short_intervals[i];
-  sim->s.last_collision[i] = sim->t;
+  sim->s.m[i].last_collision = sim->t;
   if (dt >= sim->collapse_dt)
     {
       *run = 0;
@@ -406,7 +406,7 @@ cross (edmd_sim *sim, size_t i, int dir)
   edmd_state *s = &sim->s;
   edmd_cells *c = &sim->cells;
   edmd_state_move (s, i, sim->t);
-  int cx = c->link[i].cx, cy = c->link[i].cy;
+  int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
@@ -442,8 +442,8 @@ cross (edmd_sim *sim, size_t i, int dir)
         }
       break;
     }
-  edmd_cells_remove (c, (int32_t) i);
-  edmd_cells_insert (c, (int32_t) i, cx, cy);
+  edmd_cells_remove (c, s->m, (int32_t) i);
+  edmd_cells_insert (c, s->m, (int32_t) i, cx, cy);
   predict_after_cross (sim, i, dir);
 }
 
@@ -466,7 +466,7 @@ fill_cells (edmd_sim *sim)
     {
       int32_t cx, cy;
       edmd_cells_locate (c, sim->s.m[i].x, sim->s.m[i].y, &cx, &cy);
-      edmd_cells_insert (c, (int32_t) i, cx, cy);
+      edmd_cells_insert (c, sim->s.m, (int32_t) i, cx, cy);
     }
 }
 
@@ -481,7 +481,7 @@ cell_order (const edmd_sim *sim)
   if (!order)
     return NULL;
   for (size_t cell = 0; cell < ncell; cell++)
-    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->cells.link[j].next)
+    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->s.m[j].link.next)
       order[k++] = (size_t) j;
   if (k != n)
     {
@@ -533,7 +533,6 @@ resort (edmd_sim *sim)
     rename[order[k]] = k;
   PERMUTE_INTO (edmd_pending, sim->q.pending, scratch);
   PERMUTE_INTO (double, sim->q.time, scratch);
-  PERMUTE_INTO (edmd_link, c->link, scratch);
   for (size_t k = 0; k < n; k++)
     {
       edmd_pending *p = &sim->q.pending[k];
@@ -544,7 +543,8 @@ resort (edmd_sim *sim)
     }
   edmd_cells_clear (c);
   for (size_t i = n; i-- > 0;)
-    edmd_cells_insert (c, (int32_t) i, c->link[i].cx, c->link[i].cy);
+    edmd_cells_insert (c, sim->s.m, (int32_t) i, sim->s.m[i].link.cx,
+                       sim->s.m[i].link.cy);
   edmd_queue_build (&sim->q);
   free (order);
   free (rename);
@@ -607,7 +607,7 @@ edmd_rebuild (edmd_sim *sim)
     {
       wrap (sim, i);
       s->m[i].t = 0;
-      s->last_collision[i] -= now;
+      s->m[i].last_collision -= now;
     }
   sim->origin = sim->clock;
   sim->t = 0;
@@ -755,7 +755,7 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
       return NULL;
     }
   int rc = edmd_cells_init (&sim->cells, scene->lx, scene->ly, periodic_y,
-                            sim->sigma, n);
+                            sim->sigma);
   if (rc)
     {
       edmd_free (sim);

@@ -111,7 +111,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
       vx[k] = sim->s.m[i].vx;
       vy[k] = sim->s.m[i].vy;
       w[k] = sim->rough ? sim->s.w[i] : 0;
-      last[k] = sim->s.last_collision[i];
+      last[k] = sim->s.m[i].last_collision;
       ix[k] = sim->s.image_x[i];
       iy[k] = sim->s.image_y[i];
       lw[k] = sim->s.last_wall_disk[i];
@@ -216,7 +216,7 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
       if (sim->rough)
         s->w[i] = w[i];
       s->m[i].t = 0;
-      s->last_collision[i] = last[i];
+      s->m[i].last_collision = last[i];
       s->image_x[i] = (int32_t) ix[i];
       s->image_y[i] = (int32_t) iy[i];
       s->last_wall_disk[i] = (int32_t) lw[i];

@@ -4,22 +4,25 @@
 #include <math.h>
 #include "edmd/state.h"
 
+_Static_assert (sizeof (edmd_motion) == 64, "a disk's record fills one cache line");
+
 int
 edmd_state_init (edmd_state *s, size_t n, int rough)
 {
   memset (s, 0, sizeof *s);
   s->n = n;
   size_t m = n ? n : 1;
-  s->m = calloc (m, sizeof (edmd_motion));
+  s->m = aligned_alloc (64, m * sizeof (edmd_motion));
+  if (s->m)
+    memset (s->m, 0, m * sizeof (edmd_motion));
   s->w = rough ? calloc (m, sizeof (double)) : NULL;
   s->image_x = calloc (m, sizeof (int32_t));
   s->image_y = calloc (m, sizeof (int32_t));
-  s->last_collision = malloc (m * sizeof (double));
   s->last_wall_disk = malloc (m * sizeof (int32_t));
   s->short_intervals = calloc (m, sizeof (int32_t));
   s->id = malloc (m * sizeof (int32_t));
   if (!s->m || (rough && !s->w)
-      || !s->image_x || !s->image_y || !s->last_collision
+      || !s->image_x || !s->image_y
       || !s->last_wall_disk || !s->short_intervals || !s->id)
     {
       edmd_state_release (s);
@@ -27,7 +30,7 @@ edmd_state_init (edmd_state *s, size_t n, int rough)
     }
   for (size_t i = 0; i < n; i++)
     {
-      s->last_collision[i] = -INFINITY;
+      s->m[i].last_collision = -INFINITY;
       s->last_wall_disk[i] = -1;
       s->id[i] = (int32_t) i;
     }
@@ -41,7 +44,6 @@ edmd_state_release (edmd_state *s)
   free (s->w);
   free (s->image_x);
   free (s->image_y);
-  free (s->last_collision);
   free (s->last_wall_disk);
   free (s->short_intervals);
   free (s->id);
@@ -67,7 +69,6 @@ edmd_state_permute (edmd_state *s, const size_t *order)
     PERMUTE (double, s->w);
   PERMUTE (int32_t, s->image_x);
   PERMUTE (int32_t, s->image_y);
-  PERMUTE (double, s->last_collision);
   PERMUTE (int32_t, s->last_wall_disk);
   PERMUTE (int32_t, s->short_intervals);
   PERMUTE (int32_t, s->id);

@@ -12,18 +12,27 @@
 #include <stdint.h>
 
 /* What the event loop reads of a disk at every turn -- its own motion
- * when it moves, and its neighbours' when it predicts -- kept together so
- * that one disk costs one memory access, not one per quantity: with N =
- * 1e5 the disks no longer fit in the caches, and separate arrays cost
- * about three times the cache misses per event. */
+ * when it moves, its neighbours' motion and place in the cell lists when
+ * it predicts -- kept together in one cache line, so that one disk costs
+ * one memory access, not one per quantity: with N = 1e5 the disks no
+ * longer fit in the caches, and separate arrays cost about three times
+ * the cache misses per event. */
+/* A disk's place in its cell's list (see cells.h). */
+typedef struct
+{
+  int32_t next, prev;       /* neighbours in the cell's list, -1: none */
+  int16_t cx, cy;           /* the cell's column and row */
+} edmd_link;
+
 typedef struct
 {
   double x, y, vx, vy;
   double t;                 /* time of the last update */
+  double last_collision;    /* time of the disk's last collision */
   uint32_t stamp;           /* counts velocity changes: invalidates the
                                events other disks predicted with this one */
-  int32_t unused;
-} edmd_motion;
+  edmd_link link;
+} edmd_motion;              /* 64 bytes: one cache line */
 
 typedef struct
 {
@@ -31,7 +40,6 @@ typedef struct
   edmd_motion *m;           /* the hot part, one record per disk */
   double *w;                /* spins; NULL for smooth disks */
   int32_t *image_x, *image_y;
-  double *last_collision;   /* time of the disk's last collision */
   int32_t *short_intervals; /* consecutive collisions of the disk closer
                                than collisions.collapse_dt to the last */
   int32_t *last_wall_disk;  /* wall * disks_per_wall + k of the last
