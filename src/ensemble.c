@@ -138,9 +138,33 @@ stripe_of (const ens *e, double y)
   return (size_t) s;
 }
 
+/* What one process did (a worker's share, or all members). */
+typedef struct
+{
+  size_t members;
+  double cpu_s, cpu_measure, collisions_all;
+  couette_tally measure;
+  int collapsed;
+  double collapse_time;
+  char collapse_message[COUETTE_STATUS_MSG_MAX];
+} share;
+
+static int
+advance (ens *e, double t, share *sh, couette_status *status)
+{
+  int rc = e->engine->ops->advance (e->engine->impl, t, status);
+  if (rc == COUETTE_ECOLLAPSE)
+    {
+      sh->collapsed = 1;
+      sh->collapse_time = now (e);
+      snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
+    }
+  return rc;
+}
+
 /* Step 2: T(y) over observe.ensemble_profile_time. */
 static int
-measure_temperature (ens *e, couette_status *status)
+measure_temperature (ens *e, share *sh, couette_status *status)
 {
   const couette_scene *s = e->scene;
   ensemble_result *r = e->res;
@@ -161,11 +185,11 @@ measure_temperature (ens *e, couette_status *status)
   for (size_t k = 0; k < count; k++)
     {
       double t = t0 + (double) k * dt;
-      int rc = t > now (e) ? e->engine->ops->advance (e->engine->impl, t, status) : 0;
+      int rc = t > now (e) ? advance (e, t, sh, status) : 0;
       if (rc)
         {
           free (sum);
-          return couette_context (status, "ensemble: the T(y) pass: ");
+          return rc;
         }
       couette_frame f;
       e->engine->ops->frame (e->engine->impl, &f);
@@ -294,30 +318,6 @@ load_member (ens *e, size_t m, couette_status *status)
     return couette_context (status, "ensemble: loading member %zu: ", m);
   memset (e->engine->ops->tally (e->engine->impl), 0, sizeof (couette_tally));
   return 0;
-}
-
-/* What one process did (a worker's share, or all members). */
-typedef struct
-{
-  size_t members;
-  double cpu_s, cpu_measure, collisions_all;
-  couette_tally measure;
-  int collapsed;
-  double collapse_time;
-  char collapse_message[COUETTE_STATUS_MSG_MAX];
-} share;
-
-static int
-advance (ens *e, double t, share *sh, couette_status *status)
-{
-  int rc = e->engine->ops->advance (e->engine->impl, t, status);
-  if (rc == COUETTE_ECOLLAPSE)
-    {
-      sh->collapsed = 1;
-      sh->collapse_time = now (e);
-      snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
-    }
-  return rc;
 }
 
 /* Step 3b: members FIRST .. END-1 into OBS. */
@@ -606,7 +606,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   /* 1. relaxation, 2. T(y) */
   if ((rc = advance (&e, scene->relax, &sh, status)))
     goto collapsed_early;
-  if ((rc = measure_temperature (&e, status)))
+  if ((rc = measure_temperature (&e, &sh, status)))
     goto collapsed_early;
   sh.collisions_all += (double) engine->ops->tally (engine->impl)->collisions;
   if ((rc = save_base (&e, status)))

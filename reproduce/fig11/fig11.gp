@@ -3,9 +3,11 @@
 # on the second half of the lags) and from the VACF (triangles: A tau of
 # c_x = A exp(-t/tau)), each the mean over independent runs with its
 # standard error; the dashed line is the paper's e_c = 0.82, the dotted
-# one the two-line fit's e_c (when a rise was found).  Given by
+# one the two-line fit's e_c (when a rise was found), the dash-dotted one
+# the knee e_k of the mirror fit (plateau below, fall above; when that
+# model fits).  Given by
 # reproduce/fig11/run: outbase, outdir, couette, data (the table it made
-# from `couette diffusion` of every run), ec (-1: no transition found).
+# from `couette diffusion` of every run), ec, ek (-1: none found).
 do for [term = 1:2] {
   if (term == 1) {
     set terminal pdfcairo size 5in,3.6in font "Helvetica,10"
@@ -26,6 +28,13 @@ do for [term = 1:2] {
     set arrow 2 from ec, graph 0 to ec, graph 1 nohead dt 3 lc rgb "#b22222"
   } else {
     unset arrow 2
+  }
+  if (ek > 0) {
+    set arrow 3 from ek, graph 0 to ek, graph 1 nohead dt 4 lc rgb "#2e8b57"
+    set label 3 sprintf("knee e_k = %.3f", ek) at ek + 0.002, graph 0.15 left font ",8" tc rgb "#2e8b57"
+  } else {
+    unset arrow 3
+    unset label 3
   }
   plot data using 1:2:3 with yerrorbars pt 12 ps 1.2 lc rgb "#1f4e9c" title "from r_x^2 (MSD)", \
        data using 1:4:5 with yerrorbars pt 8 ps 1.2 lc rgb "#b22222" title "A {/Symbol t} (VACF)"

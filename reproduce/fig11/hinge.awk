@@ -8,11 +8,17 @@
 # name=value words: e_c, e_c_err, e_c_lo, e_c_hi, slope, slope_err (at
 # e_c), plateau, plateau_err, chi2, dof, points.  slope > 0 means D
 # grows as e_n falls below e_c (the paper's transition).
+# With -v side=above the mirror model D = a - s max(0, e_n - e_c) is
+# fitted instead: a plateau below e_c and a fall (s > 0) above it.
 { e[n] = $1; d[n] = $2; w[n] = ($3 > 0) ? 1 / ($3 * $3) : 0; n++ }
+function arg(ec, ee) {
+  if (side == "above") return (ee > ec) ? -(ee - ec) : 0
+  return (ec > ee) ? ec - ee : 0
+}
 function fit(ec,   i, x, S, Sx, Sxx, Sy, Sxy, det, chi) {
   S = Sx = Sxx = Sy = Sxy = 0
   for (i = 0; i < n; i++) {
-    x = (ec > e[i]) ? ec - e[i] : 0
+    x = arg(ec, e[i])
     S += w[i]; Sx += w[i] * x; Sxx += w[i] * x * x
     Sy += w[i] * d[i]; Sxy += w[i] * x * d[i]
   }
@@ -22,7 +28,7 @@ function fit(ec,   i, x, S, Sx, Sxx, Sy, Sxy, det, chi) {
   fa_err = sqrt(Sxx / det); fs_err = sqrt(S / det)
   chi = 0
   for (i = 0; i < n; i++) {
-    x = (ec > e[i]) ? ec - e[i] : 0
+    x = arg(ec, e[i])
     chi += w[i] * (d[i] - fa - fs * x) ^ 2
   }
   return chi
