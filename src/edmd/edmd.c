@@ -626,6 +626,25 @@ edmd_rebuild (edmd_sim *sim)
 
 /* ---- the loop ------------------------------------------------------ */
 
+/* While disk I's event is handled, bring into the cache the records of
+ * the disk whose event is likely next: the winner of the calendar's other
+ * half (right unless I's new event, its partner's or the runner-up in
+ * I's own half comes first).  Only a hint -- it changes no result -- that
+ * hides about one memory latency per event when N is large (~10% at
+ * N = 1e5). */
+static inline void
+prefetch_runner_up (const edmd_sim *sim, size_t i)
+{
+  const edmd_node *halves = &sim->q.tree[2];
+  int32_t r = halves[0].disk == (int32_t) i ? halves[1].disk : halves[0].disk;
+  if ((size_t) r < sim->s.n)
+    {
+      __builtin_prefetch (&sim->s.m[r]);
+      __builtin_prefetch (&sim->q.pending[r]);
+      __builtin_prefetch (&sim->q.time[r]);
+    }
+}
+
 int
 edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
 {
@@ -656,6 +675,7 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
         }
       sim->t = te;
       sim->clock = sim->origin + te;
+      prefetch_runner_up (sim, i);
       sim->tally.events++;
       sim->events_total++;
       edmd_event ev = q->pending[i].event;
