@@ -206,12 +206,20 @@ place_stripe (const couette_scene *s, double u_mean, double *x, double *y,
 {
   size_t n = s->n;
   double width = s->stripe_width, sigma = 2 * s->radius;
-  double a = sqrt (s->lx * width / (double) n);
-  size_t cols = (size_t) floor (s->lx / a);
-  if (cols < 1)
-    cols = 1;
-  size_t rows = (n + cols - 1) / cols;
-  double ax = s->lx / cols, ay = width / rows;
+  /* the lattice whose smaller spacing is largest */
+  size_t cols = 1, rows = n;
+  double ax = s->lx, ay = width / n;
+  for (size_t c = 2; c <= n; c++)
+    {
+      size_t r = (n + c - 1) / c;
+      if (fmin (s->lx / c, width / r) > fmin (ax, ay))
+        {
+          cols = c;
+          rows = r;
+          ax = s->lx / c;
+          ay = width / r;
+        }
+    }
   if (ax <= sigma || ay <= sigma || width >= s->ly - 2 * sigma)
     return couette_fail (status, COUETTE_EINVAL,
                          "init.stripe_width = %g: %zu disks need a lattice of "

@@ -1,7 +1,9 @@
 # Tests of the event-driven engine (src/edmd), its initial conditions and
 # `couette simulate`.
-check_PROGRAMS += tests/check_collide tests/check_edmd tests/check_edmd_physics
-TESTS += tests/check_collide tests/check_edmd tests/check_edmd_physics
+check_PROGRAMS += tests/check_collide tests/check_edmd tests/check_edmd_physics \
+  tests/check_edmd_init
+TESTS += tests/check_collide tests/check_edmd tests/check_edmd_physics \
+  tests/check_edmd_init
 EXTRA_DIST += tests/edmd_testlib.h
 
 tests_check_collide_SOURCES = tests/check_collide.c
@@ -15,6 +17,10 @@ tests_check_edmd_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_edmd_physics_SOURCES = tests/check_edmd_physics.c tests/edmd_testlib.h
 tests_check_edmd_physics_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_edmd_physics_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+tests_check_edmd_init_SOURCES = tests/check_edmd_init.c tests/edmd_testlib.h
+tests_check_edmd_init_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_edmd_init_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 
 # `couette simulate`: the command line, collapse, and bit-for-bit resume.
 TESTS += tests/simulate.sh tests/resume.sh
