@@ -201,7 +201,7 @@ two_disks (couette_scene *sc, double b, double *vx1)
   edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
   ck_assert_msg (sim != NULL, "%s", st.msg);
   advance_ok (sim, 20);
-  *vx1 = sim->s.vx[sim->s.id[0] == 1 ? 0 : 1];
+  *vx1 = sim->s.m[sim->s.id[0] == 1 ? 0 : 1].vx;
   return sim;
 }
 
@@ -292,7 +292,7 @@ START_TEST (overlap_resolution)
       ck_assert_uint_eq (sim->tally.collisions, (unsigned) approaching);
       ck_assert_uint_eq (sim->tally.overlaps_fixed, (unsigned) approaching);
       /* either way they now recede */
-      double dv = sim->s.vx[1] - sim->s.vx[0];
+      double dv = sim->s.m[1].vx - sim->s.m[0].vx;
       ck_assert_double_gt (dv * (sim->s.id[1] == 1 ? 1 : -1), 0);
       edmd_free (sim);
     }

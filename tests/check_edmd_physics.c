@@ -36,7 +36,7 @@ temperature (edmd_sim *sim)
 {
   double e = 0;
   for (size_t i = 0; i < sim->s.n; i++)
-    e += sim->s.vx[i] * sim->s.vx[i] + sim->s.vy[i] * sim->s.vy[i];
+    e += sim->s.m[i].vx * sim->s.m[i].vx + sim->s.m[i].vy * sim->s.m[i].vy;
   return 0.5 * sim->mass * e / sim->s.n;   /* two translational degrees */
 }
 

@@ -46,8 +46,8 @@ momentum (edmd_sim *sim, double p[2])
   p[0] = p[1] = 0;
   for (size_t i = 0; i < sim->s.n; i++)
     {
-      p[0] += sim->mass * sim->s.vx[i];
-      p[1] += sim->mass * sim->s.vy[i];
+      p[0] += sim->mass * sim->s.m[i].vx;
+      p[1] += sim->mass * sim->s.m[i].vy;
     }
 }
 
