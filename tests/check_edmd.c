@@ -92,7 +92,8 @@ END_TEST
 
 /* The sheared cell at high density and e_n = 0.6: no overlap beyond
  * 1e-9 sigma, nobody outside the channel, and the energy balance closes
- * exactly: E(T) - E(0) = wall work - dissipation. */
+ * exactly: E(T) - E(0) = wall work - dissipation.  (At this density the
+ * flow may end in inelastic collapse, which must be clean.) */
 START_TEST (dense_inelastic_couette)
 {
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n"
@@ -185,6 +186,40 @@ START_TEST (crystal_at_wall)
       ck_assert_double_lt (edmd_max_overlap (sim, &outside), 1e-9);
       ck_assert_uint_eq (outside, 0);
       gsl_rng_free (rng);
+      edmd_free (sim);
+      scene_free (sc);
+    }
+}
+END_TEST
+
+/* Wall sequences (a disk hitting two different wall disks of one wall
+ * with no other collision between) are counted only when asked for, on
+ * both walls of the sheared cell, and are fewer than the wall collisions
+ * they are made of. */
+START_TEST (wall_sequences)
+{
+  for (int asked = 0; asked < 2; asked++)
+    {
+      couette_scene *sc = test_scene (asked
+        ? "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n[collisions]\ne_n = 0.9\n"
+          "e_t = -0.3\nmu = 0.2\n[walls]\nU = 5\n[run]\ntime = 1\n"
+          "[observe]\nwall_sequences = yes\n"
+        : "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n[collisions]\ne_n = 0.9\n"
+          "e_t = -0.3\nmu = 0.2\n[walls]\nU = 5\n[run]\ntime = 1\n");
+      edmd_sim *sim = test_engine (sc, 7);
+      advance_ok (sim, 300);
+      for (int w = 0; w < 2; w++)
+        {
+          ck_assert_uint_gt (sim->tally.wall_collisions[w], 1000);
+          if (asked)
+            {
+              ck_assert_uint_gt (sim->tally.wall_sequences[w], 10);
+              ck_assert_uint_lt (sim->tally.wall_sequences[w],
+                                 sim->tally.wall_collisions[w]);
+            }
+          else
+            ck_assert_uint_eq (sim->tally.wall_sequences[w], 0);
+        }
       edmd_free (sim);
       scene_free (sc);
     }
@@ -379,6 +414,7 @@ main (void)
   tcase_add_test (tc, inelastic_energy_bookkeeping);
   tcase_add_test (tc, dense_inelastic_couette);
   tcase_add_test (tc, crystal_at_wall);
+  tcase_add_test (tc, wall_sequences);
   tcase_add_test (tc, grazing);
   tcase_add_test (tc, between_wall_disks);
   tcase_add_test (tc, overlap_resolution);

@@ -33,7 +33,7 @@
 
 /* Collisions of one disk in a row, each closer to the last than
  * collisions.collapse_dt, that count as inelastic collapse. */
-#define EDMD_COLLAPSE_RUN 4
+#define EDMD_COLLAPSE_RUN 16
 
 /* Sorting interval, in events per disk. */
 #define EDMD_SORT_EVENTS 32
