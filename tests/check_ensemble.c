@@ -227,6 +227,41 @@ START_TEST (members_differ_and_profile_is_sane)
 }
 END_TEST
 
+/* The protocol's scene keys: defaults, and the ranges the manual gives
+ * (ensemble_relax >= 0, ensemble_profile_time > 0). */
+START_TEST (scene_keys)
+{
+  couette_status st;
+  couette_scene *s = scene_parse ("[box]\nLx = 20\nLy = 20\n[particles]\nN = 10\n[collisions]\ne_n = 0.9\n[run]\ntime = 10\n[walls]\nU = 5\n",
+                                  "keys.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  ck_assert_double_eq (s->ensemble_relax, 20.0);
+  ck_assert_double_eq (s->ensemble_profile_time, 100.0);
+  ck_assert (!ensemble_wanted (s));          /* ensemble = 1, no msd */
+  scene_free (s);
+  s = scene_parse ("[box]\nLx = 20\nLy = 20\n[particles]\nN = 10\n[collisions]\ne_n = 0.9\n[run]\ntime = 10\n[walls]\nU = 5\n[observe]\n"
+                   "msd = yes\nensemble = 3\nensemble_relax = 0\n"
+                   "ensemble_profile_time = 2.5\n", "keys.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  ck_assert (ensemble_wanted (s));
+  ck_assert_double_eq (s->ensemble_relax, 0.0);
+  ck_assert_double_eq (s->ensemble_profile_time, 2.5);
+  scene_free (s);
+  static const char *const bad[] = { "ensemble_relax = -1\n",
+                                     "ensemble_profile_time = 0\n",
+                                     "ensemble_profile_time = x\n" };
+  for (size_t k = 0; k < 3; k++)
+    {
+      char ini[256];
+      snprintf (ini, sizeof ini, "[box]\nLx = 20\nLy = 20\n[particles]\nN = 10\n[collisions]\ne_n = 0.9\n[run]\ntime = 10\n[walls]\nU = 5\n"
+                "[observe]\n%s", bad[k]);
+      s = scene_parse (ini, "keys.ini", &st);
+      ck_assert_msg (s == NULL, "accepted %s", bad[k]);
+      ck_assert_msg (strstr (st.msg, "observe.ensemble_") != NULL, "%s", st.msg);
+    }
+}
+END_TEST
+
 START_TEST (merge_refuses_a_running_member)
 {
   couette_status st;
@@ -415,6 +450,7 @@ main (void)
   tcase_set_timeout (tc, 60);
   tcase_add_test (tc, parallel_equals_sequential);
   tcase_add_test (tc, members_differ_and_profile_is_sane);
+  tcase_add_test (tc, scene_keys);
   tcase_add_test (tc, merge_refuses_a_running_member);
   tcase_add_test (tc, ou_disks_merged_and_fitted);
   suite_add_tcase (s, tc);
