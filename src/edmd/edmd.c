@@ -500,14 +500,6 @@ sort_by_cell (edmd_sim *sim)
   free (order);
 }
 
-#define PERMUTE_INTO(type, a, scratch)                            \
-  do {                                                            \
-    type *to_ = (type *) (scratch);                               \
-    for (size_t k_ = 0; k_ < n; k_++)                             \
-      to_[k_] = (a)[order[k_]];                                   \
-    memcpy ((a), to_, n * sizeof (type));                         \
-  } while (0)
-
 /* Renumber the disks in cell order between two events, leaving their
  * motion and their pending events as they are: every array indexed by
  * disk is permuted, partners are renamed, the cell lists and the calendar
@@ -531,8 +523,8 @@ resort (edmd_sim *sim)
     }
   for (size_t k = 0; k < n; k++)
     rename[order[k]] = k;
-  PERMUTE_INTO (edmd_pending, sim->q.pending, scratch);
-  PERMUTE_INTO (double, sim->q.time, scratch);
+  edmd_permute (sim->q.pending, sizeof (edmd_pending), order, n, scratch);
+  edmd_permute (sim->q.time, sizeof (double), order, n, scratch);
   for (size_t k = 0; k < n; k++)
     {
       edmd_pending *p = &sim->q.pending[k];

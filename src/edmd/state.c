@@ -50,13 +50,17 @@ edmd_state_release (edmd_state *s)
   memset (s, 0, sizeof *s);
 }
 
-#define PERMUTE(type, a)                                         \
-  do {                                                           \
-    type *to_ = (type *) scratch;                                \
-    for (size_t k_ = 0; k_ < s->n; k_++)                         \
-      to_[k_] = (a)[order[k_]];                                  \
-    memcpy ((a), to_, s->n * sizeof (type));                     \
-  } while (0)
+void
+edmd_permute (void *array, size_t size, const size_t *order, size_t n,
+              void *scratch)
+{
+  char *a = array, *to = scratch;
+  for (size_t k = 0; k < n; k++)
+    memcpy (to + k * size, a + order[k] * size, size);
+  memcpy (a, to, n * size);
+}
+
+#define PERMUTE(a) edmd_permute ((a), sizeof *(a), order, s->n, scratch)
 
 int
 edmd_state_permute (edmd_state *s, const size_t *order)
@@ -64,14 +68,14 @@ edmd_state_permute (edmd_state *s, const size_t *order)
   void *scratch = malloc ((s->n ? s->n : 1) * sizeof (edmd_motion));
   if (!scratch)
     return -1;
-  PERMUTE (edmd_motion, s->m);
+  PERMUTE (s->m);
   if (s->w)
-    PERMUTE (double, s->w);
-  PERMUTE (int32_t, s->image_x);
-  PERMUTE (int32_t, s->image_y);
-  PERMUTE (int32_t, s->last_wall_disk);
-  PERMUTE (int32_t, s->short_intervals);
-  PERMUTE (int32_t, s->id);
+    PERMUTE (s->w);
+  PERMUTE (s->image_x);
+  PERMUTE (s->image_y);
+  PERMUTE (s->last_wall_disk);
+  PERMUTE (s->short_intervals);
+  PERMUTE (s->id);
   free (scratch);
   return 0;
 }

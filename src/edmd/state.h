@@ -67,4 +67,9 @@ edmd_state_move (edmd_state *s, size_t i, double t)
  * Returns 0 or -1 (out of memory). */
 int edmd_state_permute (edmd_state *s, const size_t *order);
 
+/* The same for any array of N elements of SIZE bytes; SCRATCH holds N
+ * elements. */
+void edmd_permute (void *array, size_t size, const size_t *order, size_t n,
+                   void *scratch);
+
 #endif
