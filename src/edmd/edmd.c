@@ -210,7 +210,8 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
   const int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
   int next_dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &next_dir);
-  best_event best = { pend->best_t - sim->t, p, pend->best.aux };
+  /* never before the present, whatever the round-off of best_t */
+  best_event best = { fmax (pend->best_t - sim->t, 0), p, pend->best.aux };
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
