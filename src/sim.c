@@ -118,9 +118,16 @@ write_results (hid_t root, const run *r, couette_status *status)
     { "power_dissipated", t->dissipated * per },
     { "collapsed", r->collapsed },
   };
+  /* With a time series the observers give the two powers, with their
+   * errors, under the same names in /results: write them once. */
+  int powers_from_series = r->scene->timeseries > 0;
   for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
-    if (h5_write_attr_double (root, v[k].name, v[k].value, status))
-      return status->code;
+    {
+      if (powers_from_series && !strncmp (v[k].name, "power_", 6))
+        continue;
+      if (h5_write_attr_double (root, v[k].name, v[k].value, status))
+        return status->code;
+    }
   if (r->collapsed
       && (h5_write_attr_double (root, "collapse_time", r->collapse_time, status)
           || h5_write_attr_string (root, "collapse_message",
@@ -181,7 +188,11 @@ fill_checkpoint (const run *r, hid_t g, couette_status *status)
       || h5_write_attr_double (g, "time", r->scene->time, status)
       || h5_write_attr_double (g, "relax", r->scene->relax, status)
       || h5_write_attr_double (g, "checkpoint_every", r->scene->checkpoint_every,
-                               status))
+                               status)
+      /* options that override the scene text (--engine, --seed) */
+      || h5_write_attr_string (g, "engine", r->scene->engine == SCENE_ENGINE_DEM
+                                            ? "dem" : "edmd", status)
+      || h5_write_attr_int (g, "seed", (long long) r->scene->seed, status))
     return status->code;
   return 0;
 }
@@ -250,14 +261,16 @@ sim_checkpoint_scene (const char *path, couette_status *status)
   hid_t file = h5in_open (path, status);
   if (file < 0)
     return NULL;
-  char *text = NULL, *scene_path = NULL;
+  char *text = NULL, *scene_path = NULL, *engine = NULL;
   couette_scene *scene = NULL;
-  double time, relax, every;
+  double time, relax, every, seed;
   if (h5_read_attr_string (file, "/", "scene_text", &text, status)
       || h5_read_attr_double (file, "/checkpoint", "time", &time, status)
       || h5_read_attr_double (file, "/checkpoint", "relax", &relax, status)
       || h5_read_attr_double (file, "/checkpoint", "checkpoint_every", &every,
-                              status))
+                              status)
+      || h5_read_attr_string (file, "/checkpoint", "engine", &engine, status)
+      || h5_read_attr_double (file, "/checkpoint", "seed", &seed, status))
     {
       couette_context (status, "%s is not a couette checkpoint: ", path);
       goto done;
@@ -273,8 +286,11 @@ sim_checkpoint_scene (const char *path, couette_status *status)
   scene->time = time;
   scene->relax = relax;
   scene->checkpoint_every = every;
+  scene->engine = strcmp (engine, "dem") ? SCENE_ENGINE_EDMD : SCENE_ENGINE_DEM;
+  scene->seed = (uint64_t) seed;
 done:
   free (text);
+  free (engine);
   free (scene_path);
   h5in_close (file);
   return scene;
@@ -385,9 +401,12 @@ loop (run *r, couette_status *status)
           /* relaxation over: the tallies count the measurement only */
           memset (r->engine->ops->tally (r->engine->impl), 0, sizeof (couette_tally));
           r->measuring = 1;
+          observe_start (r->obs, s->relax);
           cpu_mark = cpu_seconds ();
         }
-      while (r->measuring && observe_next_time (r->obs) <= t && t <= end)
+      /* a sample due by the end is taken even when a time-step engine has
+       * stepped just past it */
+      while (r->measuring && observe_next_time (r->obs) <= fmin (t, end))
         if ((rc = sample (r, status)))
           return rc;
       if (checkpoint_due && t < end && (rc = write_checkpoint (r, status)))
@@ -423,7 +442,9 @@ loop (run *r, couette_status *status)
         }
       if (rc)
         return rc;
-      checkpoint_due = now (r) == next_ck;
+      /* the event-driven engine stops exactly at next_ck, the soft-sphere
+       * engine at the first step at or past it */
+      checkpoint_due = now (r) >= next_ck;
       progress (r, &last_wall);
     }
   if (r->options->progress)

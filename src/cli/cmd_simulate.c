@@ -197,6 +197,17 @@ cmd_simulate (int argc, char **argv)
         }
       scene->engine = e;
     }
+  /* The observers' blocks are laid out for the whole run.time, so a
+   * resumed run must keep it (extend a finished run with placement =
+   * restart instead). */
+  if (opt.resume && !isnan (time) && time != scene->time)
+    {
+      cli_error ("simulate", "--time=%g: a resumed run keeps the run.time of "
+                 "its checkpoint (%g); to go further, start a new run with "
+                 "init.placement = restart", time, scene->time);
+      scene_free (scene);
+      return 2;
+    }
   if (!isnan (time))
     scene->time = time;
   if (have_seed)

@@ -101,6 +101,13 @@ start (couette_observers *obs, double t0)
   obs->started = 1;
 }
 
+void
+observe_start (couette_observers *obs, double t0)
+{
+  if (!obs->started)
+    start (obs, t0);
+}
+
 int
 observe_sample (couette_observers *obs, const couette_frame *f,
                 const couette_tally *tally, couette_status *status)

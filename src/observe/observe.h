@@ -19,6 +19,11 @@ typedef struct couette_observers couette_observers;
 /* T_MEASURE is the length of the measurement phase (for sizing buffers). */
 couette_observers *observe_alloc (const couette_scene *scene, double t_measure,
                                   couette_status *status);
+/* Anchor the sampling schedules of the measurement at T0 (its nominal
+ * start).  Without it the first observe_sample anchors them at its own
+ * time; an engine that stops only at whole time steps (dem) would then
+ * shift every sample by the overshoot and miss the last one. */
+void observe_start (couette_observers *obs, double t0);
 /* Called at each sample; FRAME->t is the simulated time. */
 int observe_sample (couette_observers *obs, const couette_frame *frame,
                     const couette_tally *tally, couette_status *status);
