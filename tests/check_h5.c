@@ -73,6 +73,14 @@ START_TEST (test_round_trip)
   ck_assert_int_ge (f, 0);
   ck_assert_int_eq (h5_read_attr_double (f, "/results", "marker", &marker, &st), 0);
   ck_assert_double_eq (marker, 7.25);
+  /* the same through the group itself ("." names the location) */
+  {
+    hid_t g = H5Gopen2 (f, "/results", H5P_DEFAULT);
+    marker = 0;
+    ck_assert_int_eq (h5_read_attr_double (g, ".", "marker", &marker, &st), 0);
+    ck_assert_double_eq (marker, 7.25);
+    H5Gclose (g);
+  }
   ck_assert_int_eq (h5_read_dataset (f, "/results/v", &data, &rows, &cols, &st), 0);
   ck_assert_uint_eq (rows, 3);
   ck_assert_uint_eq (cols, 1);

@@ -358,8 +358,9 @@ h5_has (hid_t file, const char *path)
   const char *p;
   char buf[1024];
 
-  /* H5Lexists needs each parent to exist, so walk the path. */
-  if (!strcmp (path, "/"))
+  /* H5Lexists needs each parent to exist, so walk the path; "/" and "."
+   * (the location itself) always exist. */
+  if (!strcmp (path, "/") || !strcmp (path, "."))
     return 1;
   for (p = path + 1;; p++)
     if (*p == '/' || *p == '\0')
