@@ -245,25 +245,6 @@ place_stripe (const couette_scene *s, double u_mean, double *x, double *y,
   return 0;
 }
 
-static int
-read_column (hid_t file, const char *path, size_t n, double *out,
-             couette_status *status)
-{
-  double *data = NULL;
-  size_t rows, cols;
-  if (h5_read_dataset (file, path, &data, &rows, &cols, status))
-    return status->code;
-  if (rows * cols != n)
-    {
-      free (data);
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "%s holds %zu values, the scene has N = %zu",
-                           path, rows * cols, n);
-    }
-  memcpy (out, data, n * sizeof (double));
-  free (data);
-  return 0;
-}
 
 static int
 place_restart (const couette_scene *s, double *x, double *y, double *vx,
@@ -275,14 +256,14 @@ place_restart (const couette_scene *s, double *x, double *y, double *vx,
   hid_t file = h5in_open (s->restart_file, status);
   if (file < 0)
     return status->code;
-  int rc = read_column (file, "/state/x", s->n, x, status)
-           || read_column (file, "/state/y", s->n, y, status)
-           || read_column (file, "/state/vx", s->n, vx, status)
-           || read_column (file, "/state/vy", s->n, vy, status);
+  int rc = h5_read_exact (file, "/state/x", s->n, x, status)
+           || h5_read_exact (file, "/state/y", s->n, y, status)
+           || h5_read_exact (file, "/state/vx", s->n, vx, status)
+           || h5_read_exact (file, "/state/vy", s->n, vy, status);
   if (!rc && omega)
     {
       if (h5_has (file, "/state/omega"))
-        rc = read_column (file, "/state/omega", s->n, omega, status);
+        rc = h5_read_exact (file, "/state/omega", s->n, omega, status);
       else
         memset (omega, 0, s->n * sizeof (double));
     }

@@ -144,35 +144,9 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
 static int
 read_attr (hid_t group, const char *name, double *value, couette_status *status)
 {
-  hid_t attr = H5Aexists (group, name) > 0 ? H5Aopen (group, name, H5P_DEFAULT) : -1;
-  herr_t err = attr < 0 ? -1 : H5Aread (attr, H5T_NATIVE_DOUBLE, value);
-  if (attr >= 0)
-    H5Aclose (attr);
-  if (err < 0)
-    return couette_fail (status, COUETTE_EFORMAT, "/state has no number %s", name);
-  return 0;
+  return h5_read_attr_double (group, ".", name, value, status);
 }
 
-/* Read a dataset of exactly N values below GROUP into OUT. */
-static int
-read_exact (hid_t group, const char *name, size_t n, double *out,
-            couette_status *status)
-{
-  double *data = NULL;
-  size_t rows, cols;
-  if (h5_read_dataset (group, name, &data, &rows, &cols, status))
-    return status->code;
-  if (rows * cols != n)
-    {
-      free (data);
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "/state/%s holds %zu values, expected %zu",
-                           name, rows * cols, n);
-    }
-  memcpy (out, data, n * sizeof (double));
-  free (data);
-  return 0;
-}
 
 static int
 ops_load_state (void *impl, hid_t group, couette_status *status)
@@ -188,18 +162,18 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
   double tally[TALLY_SIZE], phase[2], t, events;
   int rc = read_attr (group, "t", &t, status)
            || read_attr (group, "events_total", &events, status)
-           || read_exact (group, "x", n, x, status)
-           || read_exact (group, "y", n, y, status)
-           || read_exact (group, "vx", n, vx, status)
-           || read_exact (group, "vy", n, vy, status)
-           || (sim->rough && read_exact (group, "omega", n, w, status))
-           || read_exact (group, "image_x", n, ix, status)
-           || read_exact (group, "image_y", n, iy, status)
-           || read_exact (group, "last_collision", n, last, status)
-           || read_exact (group, "last_wall_disk", n, lw, status)
-           || read_exact (group, "short_intervals", n, sr, status)
-           || read_exact (group, "wall_phase", 2, phase, status)
-           || read_exact (group, "tally", TALLY_SIZE, tally, status);
+           || h5_read_exact (group, "x", n, x, status)
+           || h5_read_exact (group, "y", n, y, status)
+           || h5_read_exact (group, "vx", n, vx, status)
+           || h5_read_exact (group, "vy", n, vy, status)
+           || (sim->rough && h5_read_exact (group, "omega", n, w, status))
+           || h5_read_exact (group, "image_x", n, ix, status)
+           || h5_read_exact (group, "image_y", n, iy, status)
+           || h5_read_exact (group, "last_collision", n, last, status)
+           || h5_read_exact (group, "last_wall_disk", n, lw, status)
+           || h5_read_exact (group, "short_intervals", n, sr, status)
+           || h5_read_exact (group, "wall_phase", 2, phase, status)
+           || h5_read_exact (group, "tally", TALLY_SIZE, tally, status);
   if (rc)
     {
       free (d);

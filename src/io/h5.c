@@ -426,6 +426,27 @@ h5_read_dataset (hid_t file, const char *path, double **data, size_t *rows,
   return 0;
 }
 
+int
+h5_read_exact (hid_t loc, const char *path, size_t n, double *out,
+               couette_status *status)
+{
+  double *data = NULL;
+  size_t rows, cols;
+
+  if (h5_read_dataset (loc, path, &data, &rows, &cols, status))
+    return status ? status->code : COUETTE_EFORMAT;
+  if (rows * cols != n)
+    {
+      free (data);
+      return couette_fail (status, COUETTE_EFORMAT,
+                           "%s holds %zu values, expected %zu", path,
+                           rows * cols, n);
+    }
+  memcpy (out, data, n * sizeof *out);
+  free (data);
+  return 0;
+}
+
 static hid_t
 open_attr (hid_t loc, const char *obj, const char *name,
            couette_status *status)

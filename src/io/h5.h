@@ -68,6 +68,10 @@ void h5in_close (hid_t file);
  * (COLS = 1 for a vector). */
 int h5_read_dataset (hid_t file, const char *path, double **data,
                      size_t *rows, size_t *cols, couette_status *status);
+/* Read a dataset that must hold exactly N doubles into OUT (the caller's
+ * buffer); any other size is a COUETTE_EFORMAT error naming both sizes. */
+int h5_read_exact (hid_t loc, const char *path, size_t n, double *out,
+                   couette_status *status);
 int h5_read_attr_double (hid_t loc, const char *obj, const char *name,
                          double *value, couette_status *status);
 /* *VALUE is malloc'd. */
