@@ -5,6 +5,7 @@
  * eqs. 1-8) is checked against it in paper_rule_slips.  Every tolerance
  * is round-off: a few ulps of the largest term, scaled by the speeds. */
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_rng.h>
@@ -351,9 +352,5 @@ main (void)
   tcase_add_test (tc, wall_disk_rule);
   tcase_add_test (tc, paper_rule_slips);
   suite_add_tcase (s, tc);
-  SRunner *sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  int failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

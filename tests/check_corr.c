@@ -5,6 +5,7 @@
  * numbers.  */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_randist.h>
@@ -216,7 +217,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
   Suite *s = suite_create ("corr");
   TCase *tc = tcase_create ("corr");
   tcase_add_test (tc, corr_matches_direct_sum);
@@ -226,9 +226,5 @@ main (void)
   tcase_add_test (tc, msd_ballistic);
   tcase_add_test (tc, msd_diffusive);
   suite_add_tcase (s, tc);
-  SRunner *r = srunner_create (s);
-  srunner_run_all (r, CK_NORMAL);
-  int failed = srunner_ntests_failed (r);
-  srunner_free (r);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

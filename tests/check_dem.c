@@ -3,6 +3,7 @@
  * integrator's order, walls, the neighbour list and checkpoints. */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -640,11 +641,5 @@ dem_suite (void)
 int
 main (void)
 {
-  SRunner *runner = srunner_create (dem_suite ());
-  int failed;
-  couette_gsl_quiet ();
-  srunner_run_all (runner, CK_NORMAL);
-  failed = srunner_ntests_failed (runner);
-  srunner_free (runner);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (dem_suite ());
 }

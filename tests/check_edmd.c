@@ -10,6 +10,7 @@
  * grows like a random walk: after 1e6 collisions about 1e-13 relative. */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -405,7 +406,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
   Suite *s = suite_create ("edmd");
   TCase *tc = tcase_create ("engine");
   tcase_set_timeout (tc, 60);
@@ -421,9 +421,5 @@ main (void)
   tcase_add_test (tc, collapse_and_tc);
   tcase_add_test (tc, rebasing_long_run);
   suite_add_tcase (s, tc);
-  SRunner *sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  int failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

@@ -4,6 +4,7 @@
  * /state group; walls at +-U or at 0 and 2U. */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -211,8 +212,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
-  h5_quiet ();
   Suite *s = suite_create ("edmd_init");
   TCase *tc = tcase_create ("init");
   tcase_add_test (tc, random_placement);
@@ -220,9 +219,5 @@ main (void)
   tcase_add_test (tc, stripe_placement);
   tcase_add_test (tc, restart_placement);
   suite_add_tcase (s, tc);
-  SRunner *sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  int failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

@@ -24,6 +24,7 @@
  *    power dissipated, within its error bar. */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -277,7 +278,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
   Suite *s = suite_create ("edmd_physics");
   TCase *tc = tcase_create ("physics");
   tcase_set_timeout (tc, 60);
@@ -286,9 +286,5 @@ main (void)
   tcase_add_test (tc, rotational_ratio);
   tcase_add_test (tc, power_balance);
   suite_add_tcase (s, tc);
-  SRunner *sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  int failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

@@ -15,6 +15,7 @@
  *    D = T tau from both the MSD and the VACF.  */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -443,8 +444,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
-  h5_quiet ();
   Suite *s = suite_create ("ensemble");
   TCase *tc = tcase_create ("ensemble");
   tcase_set_timeout (tc, 60);
@@ -454,9 +453,5 @@ main (void)
   tcase_add_test (tc, merge_refuses_a_running_member);
   tcase_add_test (tc, ou_disks_merged_and_fitted);
   suite_add_tcase (s, tc);
-  SRunner *sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  int failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

@@ -11,6 +11,7 @@
  * chi^2/dof scaling or a wrong propagation is off by far more.  */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_randist.h>
@@ -181,7 +182,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
   Suite *s = suite_create ("fits");
   TCase *tc = tcase_create ("fits");
   tcase_add_test (tc, power_law_subdiffusive_weighted);
@@ -191,9 +191,5 @@ main (void)
   tcase_add_test (tc, exp_errors_calibrated);
   tcase_add_test (tc, fits_reject_bad_input);
   suite_add_tcase (s, tc);
-  SRunner *r = srunner_create (s);
-  srunner_run_all (r, CK_NORMAL);
-  int failed = srunner_ntests_failed (r);
-  srunner_free (r);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

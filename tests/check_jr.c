@@ -4,6 +4,7 @@
  * e_n -> 1 (lambda -> 0), dilute and dense gases, flat walls.  */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <float.h>
 #include <math.h>
 #include <string.h>
@@ -332,9 +333,6 @@ main (void)
 {
   Suite *su = suite_create ("jr");
   TCase *tc = tcase_create ("jr");
-  SRunner *r;
-  int failed;
-  couette_gsl_quiet ();
   tcase_add_loop_test (tc, lambda_equation, 0, N_EN);
   tcase_add_loop_test (tc, bulk_balance, 0, N_EN);
   tcase_add_loop_test (tc, stresses_constant, 0, N_EN);
@@ -347,9 +345,5 @@ main (void)
   tcase_add_test (tc, nu_inversion);
   tcase_add_test (tc, flat_wall);
   suite_add_tcase (su, tc);
-  r = srunner_create (su);
-  srunner_run_all (r, CK_NORMAL);
-  failed = srunner_ntests_failed (r);
-  srunner_free (r);
-  return failed ? 1 : 0;
+  return check_run (su);
 }

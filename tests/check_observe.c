@@ -7,6 +7,7 @@
  * Random numbers: gsl_rng_mt19937 with fixed seeds.  */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -829,8 +830,6 @@ END_TEST
 int
 main (void)
 {
-  couette_gsl_quiet ();
-  h5_quiet ();
   Suite *s = suite_create ("observe");
   TCase *tc = tcase_create ("observe");
   tcase_set_timeout (tc, 30);
@@ -847,9 +846,5 @@ main (void)
   tcase_add_test (tc, observers_run_an_ensemble);
   tcase_add_test (tc, elastic_hard_disks);
   suite_add_tcase (s, tc);
-  SRunner *r = srunner_create (s);
-  srunner_run_all (r, CK_NORMAL);
-  int failed = srunner_ntests_failed (r);
-  srunner_free (r);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (s);
 }

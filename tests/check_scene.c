@@ -2,6 +2,7 @@
  * giving "FILE:LINE: section.key: ..." with the right line. */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -253,10 +254,5 @@ scene_suite (void)
 int
 main (void)
 {
-  SRunner *sr = srunner_create (scene_suite ());
-  int failed;
-  srunner_run_all (sr, CK_ENV);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return check_run (scene_suite ());
 }

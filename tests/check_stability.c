@@ -5,6 +5,7 @@
  * k -> 0 and large k. */
 #include <config.h>
 #include <check.h>
+#include "check_main.h"
 #include <float.h>
 #include <math.h>
 
@@ -298,9 +299,6 @@ main (void)
 {
   Suite *su = suite_create ("stability");
   TCase *tc = tcase_create ("stability");
-  SRunner *r;
-  int failed;
-  couette_gsl_quiet ();
   tcase_add_loop_test (tc, base_is_steady, 0, 16);
   tcase_add_loop_test (tc, appendix_agrees, 0, 16);
   tcase_add_test (tc, complex_step_matches_differences);
@@ -312,9 +310,5 @@ main (void)
   tcase_add_test (tc, small_and_large_k);
   tcase_add_loop_test (tc, upper_zero_is_zero, 0, 4);
   suite_add_tcase (su, tc);
-  r = srunner_create (su);
-  srunner_run_all (r, CK_NORMAL);
-  failed = srunner_ntests_failed (r);
-  srunner_free (r);
-  return failed ? 1 : 0;
+  return check_run (su);
 }
