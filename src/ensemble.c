@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <gsl/gsl_rng.h>
 #include "io/h5.h"
+#include "observe/tally.h"
 
 static double
 cpu_seconds (void)
@@ -27,66 +28,6 @@ int
 ensemble_wanted (const couette_scene *scene)
 {
   return scene->ensemble > 1 && (scene->msd || scene->vacf);
-}
-
-/* ---- tallies ------------------------------------------------------- */
-
-/* couette_tally as a flat vector (counts exact in a double to 2^53). */
-enum { TV_N = 27 };
-
-static void
-tally_pack (const couette_tally *t, double *v)
-{
-  double *p = v;
-  *p++ = (double) t->events;
-  *p++ = (double) t->collisions;
-  for (int w = 0; w < 2; w++)
-    {
-      *p++ = (double) t->wall_collisions[w];
-      *p++ = (double) t->backstop_collisions[w];
-      *p++ = (double) t->wall_sequences[w];
-      *p++ = t->wall_work[w];
-      *p++ = t->wall_impulse[w][0];
-      *p++ = t->wall_impulse[w][1];
-    }
-  *p++ = (double) t->overlaps_fixed;
-  *p++ = t->dissipated;
-  for (int k = 0; k < 4; k++)
-    *p++ = t->virial[k];
-  while (p < v + TV_N)
-    *p++ = 0.0;
-}
-
-static void
-tally_unpack (couette_tally *t, const double *v)
-{
-  const double *p = v;
-  t->events = (uint64_t) *p++;
-  t->collisions = (uint64_t) *p++;
-  for (int w = 0; w < 2; w++)
-    {
-      t->wall_collisions[w] = (uint64_t) *p++;
-      t->backstop_collisions[w] = (uint64_t) *p++;
-      t->wall_sequences[w] = (uint64_t) *p++;
-      t->wall_work[w] = *p++;
-      t->wall_impulse[w][0] = *p++;
-      t->wall_impulse[w][1] = *p++;
-    }
-  t->overlaps_fixed = (uint64_t) *p++;
-  t->dissipated = *p++;
-  for (int k = 0; k < 4; k++)
-    t->virial[k] = *p++;
-}
-
-static void
-tally_add (couette_tally *dst, const couette_tally *src)
-{
-  double a[TV_N], b[TV_N];
-  tally_pack (dst, a);
-  tally_pack (src, b);
-  for (int k = 0; k < TV_N; k++)
-    a[k] += b[k];
-  tally_unpack (dst, a);
 }
 
 /* ---- per-member seeds ---------------------------------------------- */
@@ -402,7 +343,7 @@ worker_write (const ens *e, const char *path, couette_observers *obs,
   if (!out)
     return 1;
   hid_t root = h5out_root (out);
-  double tv[TV_N];
+  double tv[TALLY_PACKED];
   tally_pack (&sh->measure, tv);
   int bad = h5_write_attr_double (root, "rc", rc, &st)
             || h5_write_attr_string (root, "message", rc ? run_status->msg : "", &st)
@@ -413,7 +354,7 @@ worker_write (const ens *e, const char *path, couette_observers *obs,
             || h5_write_attr_double (root, "collapsed", sh->collapsed, &st)
             || h5_write_attr_double (root, "collapse_time", sh->collapse_time, &st)
             || h5_write_attr_string (root, "collapse_message", sh->collapse_message, &st)
-            || h5_write_vector (root, "tally", tv, TV_N, &st);
+            || h5_write_vector (root, "tally", tv, TALLY_PACKED, &st);
   if (!bad)
     {
       hid_t g = h5out_group (out, "/observe", &st);
@@ -453,7 +394,7 @@ worker_merge (const ens *e, const char *path, couette_observers *obs, share *sh,
             || h5_read_attr_double (file, "/", "collapse_time", &ct, status)
             || h5_read_attr_string (file, "/", "collapse_message", &cmessage, status)
             || h5_read_dataset (file, "/tally", &tv, &rows, &cols, status);
-  if (!err && rows * cols != TV_N)
+  if (!err && rows * cols != TALLY_PACKED)
     err = couette_fail (status, COUETTE_EFORMAT, "%s: tally of %zu values", path,
                         rows * cols);
   if (!err && rc != 0 && rc != COUETTE_ECOLLAPSE)

@@ -11,6 +11,7 @@
 #include "dem/sim.h"
 #include "init.h"
 #include "io/h5.h"
+#include "observe/tally.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -48,50 +49,6 @@ engine_time (void *impl)
   return dem_time (impl);
 }
 
-/* The tally as a vector, in a fixed order. */
-#define TALLY_FIELDS 22
-static void
-tally_pack (const couette_tally *t, double *v)
-{
-  int k = 0, w;
-  v[k++] = (double) t->events;
-  v[k++] = (double) t->collisions;
-  for (w = 0; w < 2; w++)
-    {
-      v[k++] = (double) t->wall_collisions[w];
-      v[k++] = (double) t->backstop_collisions[w];
-      v[k++] = (double) t->wall_sequences[w];
-      v[k++] = t->wall_work[w];
-      v[k++] = t->wall_impulse[w][0];
-      v[k++] = t->wall_impulse[w][1];
-    }
-  v[k++] = (double) t->overlaps_fixed;
-  v[k++] = t->dissipated;
-  for (w = 0; w < 4; w++)
-    v[k++] = t->virial[w];
-}
-
-static void
-tally_unpack (couette_tally *t, const double *v)
-{
-  int k = 0, w;
-  t->events = (uint64_t) v[k++];
-  t->collisions = (uint64_t) v[k++];
-  for (w = 0; w < 2; w++)
-    {
-      t->wall_collisions[w] = (uint64_t) v[k++];
-      t->backstop_collisions[w] = (uint64_t) v[k++];
-      t->wall_sequences[w] = (uint64_t) v[k++];
-      t->wall_work[w] = v[k++];
-      t->wall_impulse[w][0] = v[k++];
-      t->wall_impulse[w][1] = v[k++];
-    }
-  t->overlaps_fixed = (uint64_t) v[k++];
-  t->dissipated = v[k++];
-  for (w = 0; w < 4; w++)
-    t->virial[w] = v[k++];
-}
-
 static int
 write_ints (hid_t group, const char *name, const int32_t *data, size_t n,
             couette_status *status)
@@ -113,7 +70,7 @@ engine_save_state (void *impl, hid_t group, couette_status *status)
 {
   dem_sim *sim = impl;
   size_t n = sim->n, p;
-  double tally[TALLY_FIELDS];
+  double tally[TALLY_PACKED];
   double *pairs;
   int rc = 0;
 
@@ -143,7 +100,7 @@ engine_save_state (void *impl, hid_t group, couette_status *status)
           || (rc = h5_write_vector (group, "alpha", sim->alpha, n, status))))
     return rc;
   tally_pack (&sim->tally, tally);
-  if ((rc = h5_write_vector (group, "tally", tally, TALLY_FIELDS, status)))
+  if ((rc = h5_write_vector (group, "tally", tally, TALLY_PACKED, status)))
     return rc;
   pairs = malloc ((sim->n_pairs ? sim->n_pairs : 1) * 6 * sizeof *pairs);
   if (!pairs)
@@ -242,7 +199,7 @@ engine_load_state (void *impl, hid_t group, couette_status *status)
 {
   dem_sim *sim = impl;
   size_t n = sim->n, p, n_pairs;
-  double tally[TALLY_FIELDS], *pairs;
+  double tally[TALLY_PACKED], *pairs;
   double dt;
   unsigned long long steps;
   hid_t set, space;
@@ -268,7 +225,7 @@ engine_load_state (void *impl, hid_t group, couette_status *status)
       || (rc = read_doubles (group, "y_ref", sim->y_ref, n, status))
       || (rc = read_ints (group, "list_image_x", sim->image_x, n, status))
       || (rc = read_ints (group, "list_image_y", sim->image_y, n, status))
-      || (rc = read_doubles (group, "tally", tally, TALLY_FIELDS, status)))
+      || (rc = read_doubles (group, "tally", tally, TALLY_PACKED, status)))
     return rc;
   if (sim->rough
       && ((rc = read_doubles (group, "omega", sim->omega, n, status))

@@ -14,6 +14,7 @@
 #include "edmd/edmd.h"
 #include "init.h"
 #include "io/h5.h"
+#include "observe/tally.h"
 
 static int
 ops_advance (void *impl, double t_end, couette_status *status)
@@ -37,51 +38,6 @@ static double
 ops_time (void *impl)
 {
   return edmd_time (impl);
-}
-
-/* The tally as a flat vector (counts are exact in a double up to 2^53). */
-#define TALLY_SIZE 22
-
-static void
-tally_pack (const couette_tally *t, double *v)
-{
-  double *p = v;
-  *p++ = (double) t->events;
-  *p++ = (double) t->collisions;
-  for (int w = 0; w < 2; w++)
-    {
-      *p++ = (double) t->wall_collisions[w];
-      *p++ = (double) t->backstop_collisions[w];
-      *p++ = (double) t->wall_sequences[w];
-      *p++ = t->wall_work[w];
-      *p++ = t->wall_impulse[w][0];
-      *p++ = t->wall_impulse[w][1];
-    }
-  *p++ = (double) t->overlaps_fixed;
-  *p++ = t->dissipated;
-  for (int k = 0; k < 4; k++)
-    *p++ = t->virial[k];
-}
-
-static void
-tally_unpack (couette_tally *t, const double *v)
-{
-  const double *p = v;
-  t->events = (uint64_t) *p++;
-  t->collisions = (uint64_t) *p++;
-  for (int w = 0; w < 2; w++)
-    {
-      t->wall_collisions[w] = (uint64_t) *p++;
-      t->backstop_collisions[w] = (uint64_t) *p++;
-      t->wall_sequences[w] = (uint64_t) *p++;
-      t->wall_work[w] = *p++;
-      t->wall_impulse[w][0] = *p++;
-      t->wall_impulse[w][1] = *p++;
-    }
-  t->overlaps_fixed = (uint64_t) *p++;
-  t->dissipated = *p++;
-  for (int k = 0; k < 4; k++)
-    t->virial[k] = *p++;
 }
 
 static int
@@ -117,7 +73,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
       lw[k] = sim->s.last_wall_disk[i];
       sr[k] = sim->s.short_intervals[i];
     }
-  double tally[TALLY_SIZE];
+  double tally[TALLY_PACKED];
   tally_pack (&sim->tally, tally);
   int rc = h5_write_attr_double (group, "t", edmd_time (sim), status)
            || h5_write_attr_string (group, "engine", "edmd", status)
@@ -134,7 +90,7 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
            || h5_write_vector (group, "wall_phase", sim->walls.phase, 2, status)
            || h5_write_attr_double (group, "events_total",
                                     (double) sim->events_total, status)
-           || h5_write_vector (group, "tally", tally, TALLY_SIZE, status);
+           || h5_write_vector (group, "tally", tally, TALLY_PACKED, status);
   free (d);
   free (iv);
   return rc ? status->code : 0;
@@ -159,7 +115,7 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
   double *x = d, *y = d + n, *vx = d + 2 * n, *vy = d + 3 * n, *w = d + 4 * n,
          *last = d + 5 * n, *ix = d + 6 * n, *iy = d + 7 * n, *lw = d + 8 * n,
          *sr = d + 9 * n;
-  double tally[TALLY_SIZE], phase[2], t, events;
+  double tally[TALLY_PACKED], phase[2], t, events;
   int rc = read_attr (group, "t", &t, status)
            || read_attr (group, "events_total", &events, status)
            || h5_read_exact (group, "x", n, x, status)
@@ -173,7 +129,7 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
            || h5_read_exact (group, "last_wall_disk", n, lw, status)
            || h5_read_exact (group, "short_intervals", n, sr, status)
            || h5_read_exact (group, "wall_phase", 2, phase, status)
-           || h5_read_exact (group, "tally", TALLY_SIZE, tally, status);
+           || h5_read_exact (group, "tally", TALLY_PACKED, tally, status);
   if (rc)
     {
       free (d);
