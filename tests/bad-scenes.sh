@@ -4,10 +4,6 @@
 # message it must produce on its first line ("; expect: ...").
 . "${srcdir:-.}/tests/testlib.sh"
 
-"$COUETTE" simulate "$srcdir/tests/scenes/bad-syntax.ini" -o "$work/x.h5" 2>"$work/err"
-if grep -q 'not built in this version' "$work/err"; then
-  echo "simulate is not built yet: skipped"; exit 77
-fi
 for scene in "$srcdir"/tests/scenes/bad-*.ini; do
   name=$(basename "$scene")
   expect=$(sed -n '1s/^; expect: //p' "$scene")

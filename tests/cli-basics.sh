@@ -10,11 +10,8 @@ expect_status 2 "$COUETTE" && pass "no subcommand: exit 2"
 expect_status 2 "$COUETTE" frobnicate && grep -q "unknown subcommand 'frobnicate'" "$work/err" \
   && pass "unknown subcommand" || fail "unknown subcommand message"
 for sub in simulate jr stability diffusion export info bench; do
-  "$COUETTE" $sub --help >"$work/out" 2>"$work/err"
-  if grep -q 'not built in this version yet' "$work/err"; then
-    echo "skip: $sub is not built yet"; continue
-  fi
-  grep -q "Usage: couette $sub" "$work/out" && pass "$sub --help" || fail "$sub --help"
+  expect_status 0 "$COUETTE" $sub --help && grep -q "Usage: couette $sub" "$work/out" \
+    && pass "$sub --help" || fail "$sub --help"
 done
 expect_status 2 "$COUETTE" info --no-such-option && pass "bad option: exit 2"
 
