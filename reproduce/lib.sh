@@ -173,6 +173,13 @@ vx_series () {
   while [ "$_vx_k" -lt "$_vx_n" ]; do
     _vx_d="$_vx_d $(printf '/snapshots/%06d/vx' "$_vx_k")"; _vx_k=$((_vx_k + 1))
   done
+  # a run stopped by inelastic collapse has fewer snapshots: drop the
+  # missing ones from the end until the export works
+  # shellcheck disable=SC2086
+  while [ -n "$_vx_d" ] && ! "$COUETTE" export "$1" $_vx_d >/dev/null 2>&1; do
+    _vx_d=${_vx_d% *}
+  done
+  [ -n "$_vx_d" ] || return 0
   # shellcheck disable=SC2086
   "$COUETTE" export "$1" $_vx_d |
     awk -v s="$2" -v t0="$3" -v dt="$4" '
@@ -225,4 +232,28 @@ zverdict () {
   elif awk -v z="$1" 'BEGIN { exit !(z > 2) }'; then echo supported
   elif awk -v z="$1" 'BEGIN { exit !(z < -2) }'; then echo contradicted
   else echo undecided; fi
+}
+
+# agree NAME X EX REF EREF: a regression check that a measured X +- EX
+# agrees with a reference REF +- EREF (the full-mode measurement recorded
+# in the run script) within 3 combined standard errors: a false alarm
+# then has probability 0.3 % for Gaussian errors.
+agree () {
+  check "$1" 'd <= 3 * sqrt(ex * ex + er * er)' \
+    d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
+    ex="$3" er="$5"
+}
+
+# binom_ok NAME K N P: a regression check that K of N runs is not too few
+# for a success probability P (a full-mode lower bound): the binomial
+# probability of K or fewer is at least 1 %.
+binom_ok () {
+  check "$1" 'cdf >= 0.01' cdf="$(awk -v k="$2" -v n="$3" -v p="$4" 'BEGIN {
+    c = 0; lb = 0
+    for (j = 0; j <= k; j++) {
+      lb = 0; for (i = 1; i <= n; i++) lb += log(i)
+      for (i = 1; i <= j; i++) lb -= log(i)
+      for (i = 1; i <= n - j; i++) lb -= log(i)
+      c += exp(lb + j * log(p) + (n - j) * log(1 - p)) }
+    printf "%.4g", c }')" k="$2" n="$3" p="$4"
 }

@@ -77,7 +77,7 @@ do for [term = 1:2] {
   set xlabel "e_n"
   set ylabel "A = <y>/(L_y/2)"
   set xrange [0.58:1.01]
-  set yrange [-0.8:0.8]
+  set yrange [-0.3:0.3]
   set key bottom left font ",8"
   set xtics 0.05
   plot for [s = 1:4] sprintf("$runs%d", s) using ($1 + 0.003 * (s - 2.5)):2 with points pt series_open[s] ps 0.6 lc rgb series_lc[s] notitle, \
@@ -89,7 +89,7 @@ do for [term = 1:2] {
   set ylabel "A sign(v_d)"
   set autoscale x
   set xtics autofreq
-  set yrange [-0.4:0.8]
+  set yrange [-0.1:0.3]
   set cbrange [0.6:1]
   set cblabel "e_n"
   set palette defined (0.6 "#08306b", 0.8 "#6baed6", 0.9 "#fd8d3c", 1 "#7f0000")

@@ -26,7 +26,10 @@
 BEGIN { NB = 20 }
 tmax == "" || $1 <= tmax + 0 { t[n] = $1; a[n] = $2; d[n] = $3; n++ }
 END {
-  if (n < 2) { print "A=nan A_err=nan"; exit 1 }
+  if (n < 2) { print "A=nan A_err=nan"; exit 0 }
+  # a run that stopped early (inelastic collapse) does not cover a window
+  # that ends after its last row: no window mean from it
+  if (tmax != "" && t[n - 1] < tmax - 1) { print "A=nan A_err=nan note=window_not_reached"; exit 0 }
   dt = t[1] - t[0]
   i0 = 0; while (i0 < n && t[i0] < tskip) i0++
   m = n - i0
