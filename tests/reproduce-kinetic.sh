@@ -4,9 +4,8 @@
 # here (GNUPLOT empty); `make reproduce-figNN` draws them.
 set -u
 : "${COUETTE:?}" "${top_srcdir:?}"
-out=${top_builddir_tests:-.}/reproduce-kinetic.out
-rm -rf "$out"
-mkdir -p "$out"
+out=$(mktemp -d "${TMPDIR:-/tmp}/couette-kinetic.XXXXXX")
+trap 'rm -rf "$out"' EXIT
 srcdir=$(cd "$top_srcdir" && pwd)
 status=0
 for fig in fig04 fig05 fig06 fig07 fig08 fig09; do
