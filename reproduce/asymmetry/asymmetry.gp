@@ -94,7 +94,7 @@ do for [term = 1:2] {
   set cblabel "e_n"
   set palette defined (0.6 "#08306b", 0.8 "#6baed6", 0.9 "#fd8d3c", 1 "#7f0000")
   unset key
-  plot for [i = 1:nrough] series(rough_file[i]) using 1:($2 * rough_sign[i]):(rough_en[i]) with lines lw 0.6 lc palette, \
+  plot for [i = 1:nrough] series(rough_file[i]) every 20 using 1:($2 * rough_sign[i]):(rough_en[i]) with lines lw 0.6 lc palette, \
        0 with lines lc rgb "black" dt 2
   unset multiplot
   unset output

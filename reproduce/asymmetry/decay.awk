@@ -29,7 +29,8 @@ END {
       k++; X[k] = tc; Y[k] = log(m); W[k] = (e > 0 ? (m / e)^2 : 1e12); M[k] = m; E[k] = e
     }
   }
-  if (k < 2) { printf "rate=nan rate_err=nan tau_d=nan tau_lo95=nan bins=%d\n", k + 0; exit }
+  # at least 3 bins: a decay faster than two bins is not resolved (nan)
+  if (k < 3) { printf "rate=nan rate_err=nan tau_d=nan tau_lo95=nan bins=%d\n", k + 0; exit }
   for (i = 1; i <= k; i++) { sw += W[i]; sx += W[i] * X[i]; sy += W[i] * Y[i] }
   xm = sx / sw; ym = sy / sw
   for (i = 1; i <= k; i++) { sxx += W[i] * (X[i] - xm)^2; sxy += W[i] * (X[i] - xm) * (Y[i] - ym) }
