@@ -20,8 +20,8 @@ do for [term = 1:2] {
   set title "(c) A(t) = <y>/(L_y/2), every seed"
   set size noratio
   set autoscale x
-  set yrange [-1:1]
-  set ytics 0.25
+  set yrange [-0.4:0.4]
+  set ytics 0.1
   set xtics autofreq
   set xlabel "t"
   set ylabel "A"
