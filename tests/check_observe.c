@@ -609,6 +609,14 @@ START_TEST (observers_write_what_they_measured)
   ck_assert_double_eq (col[n - 1], 120.0);
   free (col);
   ck_assert_double_eq (rows, 21);
+  /* mean_vx: each row the mean of 40 unit Gaussians, standard deviation
+   * 1/sqrt(40) = 0.16; 5 of them bound every row (a sum instead of a
+   * mean, or another column, would be of order 1 or more) */
+  ck_assert_int_eq (h5_read_dataset (f, "/timeseries/mean_vx", &col, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 21);
+  for (size_t k = 0; k < n; k++)
+    ck_assert_msg (fabs (col[k]) < 5.0 / sqrt (40.0), "mean_vx[%zu] = %g", k, col[k]);
+  free (col);
   ck_assert (h5_has (f, "/snapshots/000003/x"));
   ck_assert (!h5_has (f, "/snapshots/000004"));
   double snap_t;

@@ -10,10 +10,11 @@
 #include "observe/blocks.h"
 #include "observe/checkpoint.h"
 
-enum { C_T, C_MEAN_Y, C_ASYM, C_DN, C_ETRANS, C_EROT, C_PIN, C_PDISS, C_N };
+enum { C_T, C_MEAN_Y, C_ASYM, C_DN, C_ETRANS, C_EROT, C_PIN, C_PDISS,
+       C_MEAN_VX, C_N };
 static const char *const column_names[C_N] =
   { "t", "mean_y", "asymmetry", "dn", "e_trans", "e_rot", "power_in",
-    "power_dissipated" };
+    "power_dissipated", "mean_vx" };
 
 /* The tally values a power is a difference of. */
 enum { P_HAVE, P_T, P_WORK, P_DISS, P_N };
@@ -73,11 +74,12 @@ timeseries_sample (timeseries *ts, const couette_frame *f,
   if (rc)
     return rc;
   double *row = ts->data + ts->rows * C_N;
-  double sum_y = 0.0, e_trans = 0.0, e_rot = 0.0;
+  double sum_y = 0.0, sum_vx = 0.0, e_trans = 0.0, e_rot = 0.0;
   long dn = 0;
   for (size_t i = 0; i < f->n; i++)
     {
       sum_y += f->y[i];
+      sum_vx += f->vx[i];
       dn += (f->y[i] > 0.0) - (f->y[i] < 0.0);
       e_trans += f->vx[i] * f->vx[i] + f->vy[i] * f->vy[i];
       if (f->omega)
@@ -88,6 +90,7 @@ timeseries_sample (timeseries *ts, const couette_frame *f,
   row[C_MEAN_Y] = f->n ? sum_y / (double) f->n : NAN;
   row[C_ASYM] = row[C_MEAN_Y] / (ts->ly / 2.0);
   row[C_DN] = (double) dn;
+  row[C_MEAN_VX] = f->n ? sum_vx / (double) f->n : NAN;
   row[C_ETRANS] = 0.5 * f->mass * e_trans;
   row[C_EROT] = 0.5 * f->inertia * e_rot;
   if (ts->prev[P_HAVE] && f->t > ts->prev[P_T])

@@ -10,6 +10,8 @@
  *                     per unit time (from the engine's tally)
  *   power_dissipated  energy lost in collisions since the previous row, per
  *                     unit time
+ *   mean_vx           <v_x> over the disks (in the scene's frame: v_d is
+ *                     mean_vx less the mean of the two wall speeds)
  * The powers are NaN on the first row of a measurement (no interval yet).
  * Results: the means of asymmetry, power_in, power_dissipated and e_trans
  * over the rows, each with a block-averaged standard error.  */
@@ -32,7 +34,7 @@ int timeseries_sample (timeseries *ts, const couette_frame *frame,
 void timeseries_restart (timeseries *ts);
 size_t timeseries_rows (const timeseries *ts);
 /* Datasets t, mean_y, asymmetry, dn, e_trans, e_rot, power_in,
- * power_dissipated into GROUP. */
+ * power_dissipated, mean_vx into GROUP. */
 int timeseries_write (const timeseries *ts, hid_t group, couette_status *status);
 /* Scalar results as attributes of RESULTS. */
 int timeseries_results (const timeseries *ts, hid_t results, couette_status *status);
