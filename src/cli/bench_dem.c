@@ -17,6 +17,8 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 
 static double
 cpu_seconds (void)
@@ -341,34 +343,299 @@ asymmetry (const run_profiles *r, double ly)
   return mass > 0 ? moment / mass / (0.5 * ly) : NAN;
 }
 
-/* One line per stripe: the profile beside its error. */
-static void
-print_profiles (const char *label, const run_profiles *r, double ly)
+/* ---- ensembles of independent runs ---- */
+
+/* Run the N scenes SCENES[0..N-1] (independent: other seeds), JOBS at a
+ * time in forked children (each times its own CPU), and return their
+ * profiles in OUT[0..N-1]. */
+static int
+write_all (int fd, const void *buf, size_t len)
 {
-  size_t k;
-  for (k = 0; k < r->stripes; k++)
-    printf ("profile %s y=%.3g density=%.4g+-%.2g u_x=%.4g+-%.2g T=%.4g+-%.2g\n",
-            label, -0.5 * ly + ((double) k + 0.5) * ly / (double) r->stripes,
-            r->density[k], r->density_err[k], r->u_x[k], r->u_x_err[k],
-            r->temp[k], r->temp_err[k]);
+  const char *p = buf;
+  while (len)
+    {
+      ssize_t w = write (fd, p, len);
+      if (w <= 0)
+        return -1;
+      p += w;
+      len -= (size_t) w;
+    }
+  return 0;
 }
 
-/* Root mean square over the stripes of (run - reference) / reference's
- * standard error, for one field; stripes without disks are skipped. */
+static int
+read_all (int fd, void *buf, size_t len)
+{
+  char *p = buf;
+  while (len)
+    {
+      ssize_t r = read (fd, p, len);
+      if (r <= 0)
+        return -1;
+      p += r;
+      len -= (size_t) r;
+    }
+  return 0;
+}
+
+static int
+run_child (const couette_scene *scene, int fd)
+{
+  run_profiles r;
+  couette_status status;
+  int rc;
+  couette_status_clear (&status);
+  rc = run_scene (scene, &r, &status);
+  if (write_all (fd, &rc, sizeof rc))
+    return 1;
+  if (rc)
+    {
+      char msg[sizeof status.msg];
+      snprintf (msg, sizeof msg, "%s", status.msg);
+      return write_all (fd, msg, sizeof msg) ? 1 : 0;
+    }
+  if (write_all (fd, &r.stripes, sizeof r.stripes)
+      || write_all (fd, &r.cpu, sizeof r.cpu)
+      || write_all (fd, &r.cpu_per_time, sizeof r.cpu_per_time)
+      || write_all (fd, r.density, r.stripes * sizeof (double))
+      || write_all (fd, r.u_x, r.stripes * sizeof (double))
+      || write_all (fd, r.temp, r.stripes * sizeof (double))
+      || write_all (fd, r.density_err, r.stripes * sizeof (double))
+      || write_all (fd, r.u_x_err, r.stripes * sizeof (double))
+      || write_all (fd, r.temp_err, r.stripes * sizeof (double)))
+    return 1;
+  run_profiles_free (&r);
+  return 0;
+}
+
+static int
+read_child (int fd, run_profiles *r, couette_status *status)
+{
+  int rc;
+  double **cols[6];
+  size_t j;
+  memset (r, 0, sizeof *r);
+  if (read_all (fd, &rc, sizeof rc))
+    return couette_fail (status, COUETTE_EIO, "bench: a run's process died");
+  if (rc)
+    {
+      char msg[sizeof status->msg];
+      if (read_all (fd, msg, sizeof msg))
+        msg[0] = 0;
+      msg[sizeof msg - 1] = 0;
+      return couette_fail (status, rc, "%s", msg);
+    }
+  if (read_all (fd, &r->stripes, sizeof r->stripes)
+      || read_all (fd, &r->cpu, sizeof r->cpu)
+      || read_all (fd, &r->cpu_per_time, sizeof r->cpu_per_time))
+    return couette_fail (status, COUETTE_EIO, "bench: a run's process died");
+  cols[0] = &r->density;
+  cols[1] = &r->u_x;
+  cols[2] = &r->temp;
+  cols[3] = &r->density_err;
+  cols[4] = &r->u_x_err;
+  cols[5] = &r->temp_err;
+  for (j = 0; j < 6; j++)
+    {
+      *cols[j] = malloc (r->stripes * sizeof (double));
+      if (!*cols[j] || read_all (fd, *cols[j], r->stripes * sizeof (double)))
+        {
+          run_profiles_free (r);
+          return couette_fail (status, COUETTE_EIO, "bench: a run's process died");
+        }
+    }
+  return 0;
+}
+
+static int
+run_batch (couette_scene *const *scenes, size_t n, int jobs, run_profiles *out,
+           couette_status *status)
+{
+  size_t i, j, m;
+  int rc = 0;
+  if (jobs <= 1)
+    {
+      for (i = 0; i < n && !rc; i++)
+        rc = run_scene (scenes[i], &out[i], status);
+      return rc;
+    }
+  fflush (NULL);   /* the children leave by _exit: no buffer is written twice */
+  for (i = 0; i < n && !rc; i += (size_t) jobs)
+    {
+      pid_t pids[64];
+      int fds[64];
+      m = n - i < (size_t) jobs ? n - i : (size_t) jobs;
+      for (j = 0; j < m; j++)
+        {
+          int p[2];
+          fds[j] = -1;
+          pids[j] = -1;
+          if (pipe (p))
+            {
+              rc = couette_fail (status, COUETTE_EIO, "bench: no pipe");
+              break;
+            }
+          pids[j] = fork ();
+          if (pids[j] == 0)
+            {
+              close (p[0]);
+              _exit (run_child (scenes[i + j], p[1]));
+            }
+          close (p[1]);
+          if (pids[j] < 0)
+            {
+              close (p[0]);
+              rc = couette_fail (status, COUETTE_EIO, "bench: cannot fork");
+              break;
+            }
+          fds[j] = p[0];
+        }
+      for (j = 0; j < m; j++)
+        {
+          if (fds[j] >= 0)
+            {
+              int r2 = read_child (fds[j], &out[i + j], status);
+              if (!rc)
+                rc = r2;
+              close (fds[j]);
+            }
+          if (pids[j] > 0)
+            waitpid (pids[j], NULL, 0);
+        }
+    }
+  return rc;
+}
+
+/* Mean and standard error over K independent runs, stripe by stripe:
+ * se = s / sqrt(K) with s the sample standard deviation over the runs
+ * (stripes where fewer than 2 runs have a finite value get NaN).  This
+ * is the honest error of a mean profile: it contains the slow drift of
+ * the dense band, which block averages within one run miss. */
+typedef struct
+{
+  size_t stripes, runs;
+  double *mean[3], *se[3];     /* density, u_x, T */
+  double cpu_per_time;         /* mean over the runs */
+  double asym;                 /* A of the mean density profile */
+} ensemble;
+
+static void
+ensemble_free (ensemble *e)
+{
+  int f;
+  for (f = 0; f < 3; f++)
+    {
+      free (e->mean[f]);
+      free (e->se[f]);
+    }
+  memset (e, 0, sizeof *e);
+}
+
+static int
+ensemble_of (const run_profiles *runs, size_t k, ensemble *e, couette_status *status)
+{
+  size_t s, i;
+  int f;
+  memset (e, 0, sizeof *e);
+  e->stripes = runs[0].stripes;
+  e->runs = k;
+  for (f = 0; f < 3; f++)
+    {
+      e->mean[f] = calloc (e->stripes, sizeof (double));
+      e->se[f] = calloc (e->stripes, sizeof (double));
+      if (!e->mean[f] || !e->se[f])
+        {
+          ensemble_free (e);
+          return couette_fail (status, COUETTE_ENOMEM, "bench: no memory");
+        }
+    }
+  for (i = 0; i < k; i++)
+    {
+      if (runs[i].stripes != e->stripes)
+        {
+          ensemble_free (e);
+          return couette_fail (status, COUETTE_EINVAL, "bench: runs with different stripes");
+        }
+      e->cpu_per_time += runs[i].cpu_per_time / (double) k;
+    }
+  for (f = 0; f < 3; f++)
+    for (s = 0; s < e->stripes; s++)
+      {
+        double sum = 0, sum2 = 0, m;
+        size_t used = 0;
+        for (i = 0; i < k; i++)
+          {
+            const double *v = f == 0 ? runs[i].density : f == 1 ? runs[i].u_x : runs[i].temp;
+            if (isfinite (v[s]))
+              {
+                sum += v[s];
+                used++;
+              }
+          }
+        if (used < 2)
+          {
+            e->mean[f][s] = e->se[f][s] = NAN;
+            continue;
+          }
+        m = sum / (double) used;
+        for (i = 0; i < k; i++)
+          {
+            const double *v = f == 0 ? runs[i].density : f == 1 ? runs[i].u_x : runs[i].temp;
+            if (isfinite (v[s]))
+              sum2 += (v[s] - m) * (v[s] - m);
+          }
+        e->mean[f][s] = m;
+        e->se[f][s] = sqrt (sum2 / (double) (used - 1) / (double) used);
+      }
+  {
+    run_profiles tmp;
+    memset (&tmp, 0, sizeof tmp);
+    tmp.stripes = e->stripes;
+    tmp.density = e->mean[0];
+    e->asym = asymmetry (&tmp, 40);
+  }
+  return 0;
+}
+
+/* The error of ensemble A against ensemble B in field F: the root mean
+ * square over the stripes of z = (mean_A - mean_B) / sqrt(se_A^2 +
+ * se_B^2), the difference of the means in units of its combined standard
+ * error.  For two ensembles of the same engine z is noise of unit
+ * variance (a little more: the se are estimated from few runs), so the
+ * rms is about 1.  Stripes without a finite error are skipped; *USED
+ * (if given) says how many counted, and *SUM2 adds their z^2. */
 static double
-error_in_se (const double *run, const double *ref, const double *ref_err,
-             size_t n)
+error_in_se (const ensemble *a, const ensemble *b, int f, size_t *used_out,
+             double *sum2_out)
 {
   double sum = 0;
-  size_t k, used = 0;
-  for (k = 0; k < n; k++)
-    if (ref_err[k] > 0 && isfinite (run[k]) && isfinite (ref[k]))
-      {
-        double z = (run[k] - ref[k]) / ref_err[k];
-        sum += z * z;
-        used++;
-      }
+  size_t s, used = 0;
+  for (s = 0; s < a->stripes && s < b->stripes; s++)
+    {
+      double se = hypot (a->se[f][s], b->se[f][s]);
+      if (se > 0 && isfinite (se) && isfinite (a->mean[f][s]) && isfinite (b->mean[f][s]))
+        {
+          double z = (a->mean[f][s] - b->mean[f][s]) / se;
+          sum += z * z;
+          used++;
+        }
+    }
+  if (used_out)
+    *used_out += used;
+  if (sum2_out)
+    *sum2_out += sum;
   return used ? sqrt (sum / (double) used) : NAN;
+}
+
+static void
+print_ensemble (const char *label, const ensemble *e, double ly)
+{
+  size_t k;
+  for (k = 0; k < e->stripes; k++)
+    printf ("profile %s y=%.3g density=%.4g+-%.2g u_x=%.4g+-%.2g T=%.4g+-%.2g\n",
+            label, -0.5 * ly + ((double) k + 0.5) * ly / (double) e->stripes,
+            e->mean[0][k], e->se[0][k], e->mean[1][k], e->se[1][k],
+            e->mean[2][k], e->se[2][k]);
 }
 
 static void
@@ -377,29 +644,39 @@ speed_error_usage (FILE *out)
   fprintf (out,
            "Usage: couette bench --speed-error [--time T] [--relax T] [--v_d V] [--e_n E]...\n"
            "                                   [--overlap F]... [--steps-per-contact S]...\n"
-           "                                   [--data FILE]\n"
+           "                                   [--ref-seeds K] [--dem-seeds M] [--jobs J]\n"
+           "                                   [--data FILE] [--profiles]\n"
            "For the paper's cell (N = 240, Lx = Ly = 40, r = 1, U = 5, e_t = -0.3,\n"
            "mu = 0.2, v_d = 2.5 so that the band forms at the upper wall in every\n"
-           "run) run the event-driven engine as the reference (seed 1) and the\n"
-           "soft-sphere engine (seed 2) for each overlap bound F (run.max_overlap;\n"
-           "default 0.04 0.02 0.01 0.005) and time step t_c / S (default S = 20\n"
-           "50 100), each for\n"
-           "RELAX (default 100) then TIME (default 200) time units, and print\n"
-           "  bench speed-error e_n=... engine=... max_overlap=... k_n=... dt=...\n"
-           "    cpu_per_time=... err_density=... err_u_x=... err_T=...\n"
-           "where err_X is the root mean square over the stripes of the steady\n"
-           "profile's difference from the reference, in units of the reference's\n"
-           "own (block-averaged) standard error.  A second event-driven run with\n"
-           "another seed (engine=edmd-seed2) measures the noise floor: what two\n"
-           "runs that differ only by chance give (about 1.4 if the block errors\n"
-           "are honest).\n"
+           "run) run the event-driven engine as the reference from K independent\n"
+           "seeds (default 16: seeds 1..K) and the soft-sphere engine from M seeds\n"
+           "(default 6: seeds 1001..1000+M) for each overlap bound F\n"
+           "(run.max_overlap; default 0.04 0.02 0.01 0.005) and time step t_c / S\n"
+           "(default S = 20 50 100); every run relaxes RELAX (default 100) then\n"
+           "measures TIME (default 300) time units.  J runs (default 2) go at once,\n"
+           "in forked processes.  Each engine's profile (density, u_x, T) is the\n"
+           "mean over its seeds, its standard error the scatter of the seeds over\n"
+           "sqrt(seeds); the error of a setting, err_X, is the root mean square\n"
+           "over the stripes of (dem mean - edmd mean) / sqrt(se_edmd^2 + se_dem^2),\n"
+           "the difference in units of its combined standard error.  Prints\n"
+           "  bench speed-error e_n=... engine=edmd seeds=K cpu_per_time=...\n"
+           "  bench speed-error e_n=... engine=edmd-half err_density=... rms=...\n"
+           "    (the first half of the reference seeds against the second: noise\n"
+           "    alone; rms over all fields should be near 1, check_half=ok if in\n"
+           "    [0.5, 2])\n"
+           "  bench speed-error e_n=... overlap=... dt=... cpu_per_time=...\n"
+           "    err_density=... err_u_x=... err_T=...\n"
+           "and last, for each e_n, the cheapest setting with every err_X <= 2:\n"
+           "  cheapest_within_2se e_n=... overlap=... dt=... cost_ratio=...\n"
+           "(cost_ratio: its CPU seconds per time unit over the event-driven\n"
+           "engine's), or `cheapest_within_2se e_n=... none reason=...'.\n"
            "--data FILE writes the same as columns for reproduce/speed-error;\n"
-           "--profiles prints every run's profiles too; A = <y>/(Ly/2) from the\n"
-           "density profile says where the dense band sits.  --v_d V (default 2.5)\n"
-           "sets the initial drift that chooses the band's wall.\n");
+           "--profiles prints the ensembles' profiles too; A = <y>/(Ly/2) from the\n"
+           "mean density profile says where the dense band sits.\n");
 }
 
 #define MAX_LIST 8
+#define MAX_SEEDS 64
 
 static int
 list_value (int argc, char **argv, int *k, const char *key, double *list,
@@ -421,18 +698,96 @@ list_value (int argc, char **argv, int *k, const char *key, double *list,
   return 1;
 }
 
+/* Build the scenes of one ensemble: seeds FIRST .. FIRST+K-1; for the
+ * soft-sphere engine with overlap bound OVERLAP and dt = t_c / SPC
+ * (*PARAMS gets the resolved parameters). */
+static int
+ensemble_scenes (double e_n, const char *engine, double overlap, double spc,
+                 double relax, double time, uint64_t first, size_t k,
+                 couette_scene **scenes, dem_params *params, couette_status *status)
+{
+  size_t i;
+  for (i = 0; i < k; i++)
+    {
+      scenes[i] = paper_cell (e_n, "walton", engine, 0, 0, relax, time, first + i, status);
+      if (!scenes[i])
+        return status->code ? status->code : COUETTE_EINVAL;
+      if (!strcmp (engine, "dem"))
+        {
+          scenes[i]->dem_max_overlap = overlap;
+          if (dem_params_resolve (scenes[i], params, status))
+            return status->code;
+          scenes[i]->dem_dt = params->t_contact / spc;
+        }
+    }
+  return 0;
+}
+
+static int
+run_ensemble (double e_n, const char *engine, double overlap, double spc,
+              double relax, double time, uint64_t first, size_t k, int jobs,
+              ensemble *e, dem_params *params, couette_status *status)
+{
+  couette_scene *scenes[MAX_SEEDS] = { 0 };
+  run_profiles runs[MAX_SEEDS];
+  size_t i;
+  int rc;
+  memset (runs, 0, sizeof runs);
+  rc = ensemble_scenes (e_n, engine, overlap, spc, relax, time, first, k, scenes,
+                        params, status);
+  if (!rc)
+    rc = run_batch (scenes, k, jobs, runs, status);
+  if (!rc)
+    rc = ensemble_of (runs, k, e, status);
+  for (i = 0; i < k; i++)
+    {
+      scene_free (scenes[i]);
+      run_profiles_free (&runs[i]);
+    }
+  return rc;
+}
+
+/* The reference split in halves: runs 0..K/2-1 and K/2..K-1. */
+static int
+half_ensembles (double e_n, double relax, double time, size_t k, int jobs,
+                ensemble *whole, ensemble *h1, ensemble *h2, couette_status *status)
+{
+  couette_scene *scenes[MAX_SEEDS] = { 0 };
+  run_profiles runs[MAX_SEEDS];
+  size_t i, half = k / 2;
+  int rc;
+  memset (runs, 0, sizeof runs);
+  rc = ensemble_scenes (e_n, "edmd", 0, 0, relax, time, 1, k, scenes, NULL, status);
+  if (!rc)
+    rc = run_batch (scenes, k, jobs, runs, status);
+  if (!rc)
+    rc = ensemble_of (runs, k, whole, status);
+  if (!rc)
+    rc = ensemble_of (runs, half, h1, status);
+  if (!rc)
+    rc = ensemble_of (runs + half, k - half, h2, status);
+  for (i = 0; i < k; i++)
+    {
+      scene_free (scenes[i]);
+      run_profiles_free (&runs[i]);
+    }
+  return rc;
+}
+
 int
 bench_dem_speed_error (int argc, char **argv)
 {
-  double time = 200, relax = 100;
+  double time = 300, relax = 100, ref_seeds = 16, dem_seeds = 6, jobs_d = 2;
   double e_ns[MAX_LIST] = { 0.8, 0.9 };
   double overlaps[MAX_LIST] = { 0.04, 0.02, 0.01, 0.005 };
   double spcs[MAX_LIST] = { 20, 50, 100 };
-  size_t n_en = 2, n_ov = 4, n_spc = 3, a, b, c;
-  int given_en = 0, given_ov = 0, given_spc = 0, show = 0, k, rc = 0;
+  size_t n_en = 2, n_ov = 4, n_spc = 3, a, b, c, k_ref, k_dem;
+  int given_en = 0, given_ov = 0, given_spc = 0, show = 0, k, rc = 0, jobs;
   const char *data_path = NULL;
   FILE *data = NULL;
   couette_status status;
+  /* the cheapest setting within 2 se, per e_n */
+  double best_cpu[MAX_LIST], best_ov[MAX_LIST], best_dt[MAX_LIST], ref_cpu[MAX_LIST];
 
   for (k = 1; k < argc; k++)
     {
@@ -454,6 +809,9 @@ bench_dem_speed_error (int argc, char **argv)
       if ((rc = option_value (argc, argv, &k, "--time", &time))
           || (rc = option_value (argc, argv, &k, "--relax", &relax))
           || (rc = option_value (argc, argv, &k, "--v_d", &cell_v_d))
+          || (rc = option_value (argc, argv, &k, "--ref-seeds", &ref_seeds))
+          || (rc = option_value (argc, argv, &k, "--dem-seeds", &dem_seeds))
+          || (rc = option_value (argc, argv, &k, "--jobs", &jobs_d))
           || (rc = list_value (argc, argv, &k, "--e_n", e_ns, &n_en, &given_en))
           || (rc = list_value (argc, argv, &k, "--overlap", overlaps, &n_ov, &given_ov))
           || (rc = list_value (argc, argv, &k, "--steps-per-contact", spcs, &n_spc,
@@ -466,6 +824,17 @@ bench_dem_speed_error (int argc, char **argv)
       cli_error ("bench", "--speed-error: unknown option %s", argv[k]);
       return cli_usage_error ("bench");
     }
+  /* A standard error needs 2 runs; the half-ensemble check, 2 per half. */
+  if (!(ref_seeds >= 4 && ref_seeds <= MAX_SEEDS && dem_seeds >= 2 && dem_seeds <= MAX_SEEDS
+        && jobs_d >= 1 && jobs_d <= 64))
+    {
+      cli_error ("bench", "--speed-error: need 4 <= ref-seeds <= %d, 2 <= dem-seeds <= %d, "
+                 "1 <= jobs <= 64", MAX_SEEDS, MAX_SEEDS);
+      return cli_usage_error ("bench");
+    }
+  k_ref = (size_t) ref_seeds;
+  k_dem = (size_t) dem_seeds;
+  jobs = (int) jobs_d;
   rc = 0;
   couette_status_clear (&status);
   couette_gsl_quiet ();
@@ -475,110 +844,109 @@ bench_dem_speed_error (int argc, char **argv)
       cli_error ("bench", "%s: cannot write", data_path);
       return 1;
     }
+  printf ("bench speed-error: each engine's profiles averaged over its seeds (edmd %zu, "
+          "dem %zu), relax %g + time %g each; err_X = rms over the stripes of "
+          "(mean_dem - mean_edmd) / sqrt(se_edmd^2 + se_dem^2), se = seed scatter / "
+          "sqrt(seeds)\n", k_ref, k_dem, relax, time);
   if (data)
-    fprintf (data, "# couette bench --speed-error: the paper's cell, relax %g, time %g\n"
+    fprintf (data, "# couette bench --speed-error: the paper's cell, relax %g, time %g, "
+             "edmd seeds %zu, dem seeds %zu\n"
+             "# err_X: rms over stripes of (mean - mean_ref) / sqrt(se^2 + se_ref^2), "
+             "se over seeds\n"
              "# e_n engine max_overlap steps_per_contact k_n dt cpu_per_time "
-             "err_density err_u_x err_T\n", relax, time);
+             "err_density err_u_x err_T\n", relax, time, k_ref, k_dem);
 
   for (a = 0; a < n_en && !rc; a++)
     {
-      run_profiles ref;
-      couette_scene *scene = paper_cell (e_ns[a], "walton", "edmd", 0, 0, relax,
-                                         time, 1, &status);
-      if (!scene || (rc = run_scene (scene, &ref, &status)))
+      ensemble ref, h1, h2;
+      double ed, eu, et, sum2 = 0, rms;
+      size_t used = 0;
+      best_cpu[a] = INFINITY;
+      best_ov[a] = best_dt[a] = NAN;
+      if ((rc = half_ensembles (e_ns[a], relax, time, k_ref, jobs, &ref, &h1, &h2, &status)))
         {
           cli_error ("bench", "reference e_n = %g: %s", e_ns[a], status.msg);
-          scene_free (scene);
-          rc = rc ? rc : status.code;
           break;
         }
-      scene_free (scene);
-      printf ("bench speed-error e_n=%g engine=edmd cpu_per_time=%.4g stripes=%zu "
-              "A=%.4g\n", e_ns[a], ref.cpu_per_time, ref.stripes, asymmetry (&ref, 40));
+      ref_cpu[a] = ref.cpu_per_time;
+      printf ("bench speed-error e_n=%g engine=edmd seeds=%zu cpu_per_time=%.4g "
+              "stripes=%zu A=%.4g\n", e_ns[a], ref.runs, ref.cpu_per_time, ref.stripes,
+              ref.asym);
       if (show)
-        print_profiles ("edmd", &ref, 40);
+        print_ensemble ("edmd", &ref, 40);
       if (data)
         fprintf (data, "%g edmd nan nan nan nan %.6g 0 0 0\n", e_ns[a], ref.cpu_per_time);
 
-      /* The noise floor: the reference engine again with another seed. */
-      {
-        run_profiles again;
-        double ed, eu, et;
-        scene = paper_cell (e_ns[a], "walton", "edmd", 0, 0, relax, time, 2, &status);
-        if (!scene || (rc = run_scene (scene, &again, &status)))
-          {
-            scene_free (scene);
-            rc = rc ? rc : status.code;
-            run_profiles_free (&ref);
-            break;
-          }
-        scene_free (scene);
-        ed = error_in_se (again.density, ref.density, ref.density_err, ref.stripes);
-        eu = error_in_se (again.u_x, ref.u_x, ref.u_x_err, ref.stripes);
-        et = error_in_se (again.temp, ref.temp, ref.temp_err, ref.stripes);
-        printf ("bench speed-error e_n=%g engine=edmd-seed2 cpu_per_time=%.4g "
-                "err_density=%.3g err_u_x=%.3g err_T=%.3g A=%.4g\n", e_ns[a],
-                again.cpu_per_time, ed, eu, et, asymmetry (&again, 40));
-        if (show)
-          print_profiles ("edmd-seed2", &again, 40);
-        if (data)
-          fprintf (data, "%g edmd-seed2 nan nan nan nan %.6g %.4g %.4g %.4g\n", e_ns[a],
-                   again.cpu_per_time, ed, eu, et);
-        run_profiles_free (&again);
-      }
+      /* The statistic's validation: the two halves of the reference
+       * differ by chance alone, so their z have unit variance and the rms
+       * over all stripes and fields is near 1.  [0.5, 2] is wide because
+       * the z are not independent (neighbouring stripes, and density,
+       * u_x, T of one stripe, move together with the band) and the se of
+       * each half come from K/2 runs only (t-distributed z: with 8 runs
+       * the variance is 7/5, rms 1.18). */
+      ed = error_in_se (&h1, &h2, 0, &used, &sum2);
+      eu = error_in_se (&h1, &h2, 1, &used, &sum2);
+      et = error_in_se (&h1, &h2, 2, &used, &sum2);
+      rms = used ? sqrt (sum2 / (double) used) : NAN;
+      printf ("bench speed-error e_n=%g engine=edmd-half seeds=%zu+%zu err_density=%.3g "
+              "err_u_x=%.3g err_T=%.3g rms=%.3g check_half=%s\n", e_ns[a], h1.runs,
+              h2.runs, ed, eu, et, rms, rms >= 0.5 && rms <= 2 ? "ok" : "FAILED");
+      if (data)
+        fprintf (data, "%g edmd-half nan nan nan nan %.6g %.4g %.4g %.4g\n", e_ns[a],
+                 ref.cpu_per_time, ed, eu, et);
+      ensemble_free (&h1);
+      ensemble_free (&h2);
+      fflush (stdout);
+
       for (b = 0; b < n_ov && !rc; b++)
         for (c = 0; c < n_spc && !rc; c++)
           {
-            run_profiles run;
+            ensemble run;
             dem_params params;
-            double ed, eu, et;
-            /* Seed 2, as the noise-floor run: the initial state is
-             * remembered for hundreds of time units, and a soft-sphere
-             * run from the reference's own start would look closer to
-             * it than chance allows. */
-            scene = paper_cell (e_ns[a], "walton", "dem", 0, 0, relax, time, 2,
-                                &status);
-            if (!scene)
-              {
-                rc = status.code;
-                break;
-              }
-            scene->dem_max_overlap = overlaps[b];
-            if ((rc = dem_params_resolve (scene, &params, &status)))
-              {
-                scene_free (scene);
-                break;
-              }
-            scene->dem_dt = params.t_contact / spcs[c];
-            if ((rc = run_scene (scene, &run, &status)))
-              {
-                scene_free (scene);
-                break;
-              }
-            scene_free (scene);
-            ed = error_in_se (run.density, ref.density, ref.density_err, ref.stripes);
-            eu = error_in_se (run.u_x, ref.u_x, ref.u_x_err, ref.stripes);
-            et = error_in_se (run.temp, ref.temp, ref.temp_err, ref.stripes);
-            printf ("bench speed-error e_n=%g engine=dem max_overlap=%g k_n=%.4g "
-                    "dt=%.4g steps_per_contact=%g cpu_per_time=%.4g err_density=%.3g "
-                    "err_u_x=%.3g err_T=%.3g A=%.4g\n", e_ns[a], overlaps[b], params.k_n,
-                    params.t_contact / spcs[c], spcs[c], run.cpu_per_time, ed, eu, et,
-                    asymmetry (&run, 40));
+            double dt;
+            /* Seeds 1001.. : none shared with the reference, whose start
+             * the runs would otherwise remember. */
+            if ((rc = run_ensemble (e_ns[a], "dem", overlaps[b], spcs[c], relax, time,
+                                    1001, k_dem, jobs, &run, &params, &status)))
+              break;
+            dt = params.t_contact / spcs[c];
+            ed = error_in_se (&run, &ref, 0, NULL, NULL);
+            eu = error_in_se (&run, &ref, 1, NULL, NULL);
+            et = error_in_se (&run, &ref, 2, NULL, NULL);
+            printf ("bench speed-error e_n=%g overlap=%g dt=%.4g steps_per_contact=%g "
+                    "k_n=%.4g seeds=%zu cpu_per_time=%.4g err_density=%.3g err_u_x=%.3g "
+                    "err_T=%.3g A=%.4g\n", e_ns[a], overlaps[b], dt, spcs[c], params.k_n,
+                    run.runs, run.cpu_per_time, ed, eu, et, run.asym);
             if (show)
-              print_profiles ("dem", &run, 40);
+              print_ensemble ("dem", &run, 40);
             fflush (stdout);
             if (data)
               fprintf (data, "%g dem %g %g %.6g %.6g %.6g %.4g %.4g %.4g\n", e_ns[a],
-                       overlaps[b], spcs[c], params.k_n, params.t_contact / spcs[c],
-                       run.cpu_per_time, ed, eu, et);
-            run_profiles_free (&run);
+                       overlaps[b], spcs[c], params.k_n, dt, run.cpu_per_time, ed, eu, et);
+            /* Within 2 combined standard errors in every field. */
+            if (ed <= 2 && eu <= 2 && et <= 2 && run.cpu_per_time < best_cpu[a])
+              {
+                best_cpu[a] = run.cpu_per_time;
+                best_ov[a] = overlaps[b];
+                best_dt[a] = dt;
+              }
+            ensemble_free (&run);
           }
       if (data)
         fprintf (data, "\n\n");
-      run_profiles_free (&ref);
+      ensemble_free (&ref);
     }
   if (rc)
     cli_error ("bench", "--speed-error: %s", status.msg);
+  else
+    for (a = 0; a < n_en; a++)
+      if (isfinite (best_cpu[a]))
+        printf ("cheapest_within_2se e_n=%g overlap=%g dt=%.4g cpu_per_time=%.4g "
+                "cost_ratio=%.4g\n", e_ns[a], best_ov[a], best_dt[a], best_cpu[a],
+                best_cpu[a] / ref_cpu[a]);
+      else
+        printf ("cheapest_within_2se e_n=%g none reason=no setting tried has every "
+                "err_X <= 2\n", e_ns[a]);
   if (data && fclose (data))
     {
       cli_error ("bench", "%s: write failed", data_path);
