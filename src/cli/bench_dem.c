@@ -661,9 +661,10 @@ speed_error_usage (FILE *out)
            "the difference in units of its combined standard error.  Prints\n"
            "  bench speed-error e_n=... engine=edmd seeds=K cpu_per_time=...\n"
            "  bench speed-error e_n=... engine=edmd-half err_density=... rms=...\n"
-           "    (the first half of the reference seeds against the second: noise\n"
-           "    alone; rms over all fields should be near 1, check_half=ok if in\n"
-           "    [0.5, 2])\n"
+           "    (half of the reference seeds against the other half: noise alone;\n"
+           "    the rms of the standardized differences, averaged over 200 random\n"
+           "    balanced splits, over all fields should be near 1; check_half=ok\n"
+           "    if in [0.5, 2])\n"
            "  bench speed-error e_n=... overlap=... dt=... cpu_per_time=...\n"
            "    err_density=... err_u_x=... err_T=...\n"
            "and last, for each e_n, the cheapest setting with every err_X <= 2:\n"
@@ -747,25 +748,79 @@ run_ensemble (double e_n, const char *engine, double overlap, double spc,
   return rc;
 }
 
-/* The reference split in halves: runs 0..K/2-1 and K/2..K-1. */
+/* The reference split in halves, to validate the statistic: the runs
+ * are exchangeable, so any balanced split of them differs by noise
+ * alone.  One split gives a noisy rms -- the 3 x stripes z are strongly
+ * correlated (the band's position moves density, u_x and T of all
+ * stripes together), so they hold only a few independent numbers, and
+ * single splits of 16 runs gave rms 0.4 .. 2.4 (measured) -- so the check
+ * averages the mean z^2 of each field over SPLITS random balanced splits
+ * (fixed RNG seed: the same answer every time) and reports the root of
+ * that average in ERR[0..2], and over all fields in *RMS. */
+#define SPLITS 200
+
 static int
 half_ensembles (double e_n, double relax, double time, size_t k, int jobs,
-                ensemble *whole, ensemble *h1, ensemble *h2, couette_status *status)
+                ensemble *whole, double *err, double *rms, couette_status *status)
 {
   couette_scene *scenes[MAX_SEEDS] = { 0 };
-  run_profiles runs[MAX_SEEDS];
-  size_t i, half = k / 2;
-  int rc;
+  run_profiles runs[MAX_SEEDS], order[MAX_SEEDS];
+  size_t i, j, half = k / 2, perm[MAX_SEEDS];
+  double field_sum[3] = { 0, 0, 0 }, all_sum = 0;
+  gsl_rng *rng = NULL;
+  int rc, f, sp;
   memset (runs, 0, sizeof runs);
   rc = ensemble_scenes (e_n, "edmd", 0, 0, relax, time, 1, k, scenes, NULL, status);
   if (!rc)
     rc = run_batch (scenes, k, jobs, runs, status);
   if (!rc)
     rc = ensemble_of (runs, k, whole, status);
-  if (!rc)
-    rc = ensemble_of (runs, half, h1, status);
-  if (!rc)
-    rc = ensemble_of (runs + half, k - half, h2, status);
+  if (!rc && !(rng = gsl_rng_alloc (gsl_rng_mt19937)))
+    rc = couette_fail (status, COUETTE_ENOMEM, "bench: no memory for the RNG");
+  if (rng)
+    gsl_rng_set (rng, 20261213);
+  for (i = 0; i < k; i++)
+    perm[i] = i;
+  for (sp = 0; sp < SPLITS && !rc; sp++)
+    {
+      ensemble h1, h2;
+      double sum2_all = 0;
+      size_t used_all = 0;
+      if (sp > 0)      /* split 0: seeds 1..K/2 against the rest */
+        for (i = k - 1; i > 0; i--)
+          {
+            size_t t;
+            j = gsl_rng_uniform_int (rng, i + 1);
+            t = perm[i];
+            perm[i] = perm[j];
+            perm[j] = t;
+          }
+      for (i = 0; i < k; i++)
+        order[i] = runs[perm[i]];       /* shallow copies: not freed */
+      if ((rc = ensemble_of (order, half, &h1, status)))
+        break;
+      if ((rc = ensemble_of (order + half, k - half, &h2, status)))
+        {
+          ensemble_free (&h1);
+          break;
+        }
+      for (f = 0; f < 3; f++)
+        {
+          size_t used = 0;
+          double sum2 = 0;
+          error_in_se (&h1, &h2, f, &used, &sum2);
+          field_sum[f] += used ? sum2 / (double) used : NAN;
+          used_all += used;
+          sum2_all += sum2;
+        }
+      all_sum += used_all ? sum2_all / (double) used_all : NAN;
+      ensemble_free (&h1);
+      ensemble_free (&h2);
+    }
+  for (f = 0; f < 3; f++)
+    err[f] = sqrt (field_sum[f] / SPLITS);
+  *rms = sqrt (all_sum / SPLITS);
+  gsl_rng_free (rng);
   for (i = 0; i < k; i++)
     {
       scene_free (scenes[i]);
@@ -858,12 +913,11 @@ bench_dem_speed_error (int argc, char **argv)
 
   for (a = 0; a < n_en && !rc; a++)
     {
-      ensemble ref, h1, h2;
-      double ed, eu, et, sum2 = 0, rms;
-      size_t used = 0;
+      ensemble ref;
+      double ed, eu, et, half_err[3], rms;
       best_cpu[a] = INFINITY;
       best_ov[a] = best_dt[a] = NAN;
-      if ((rc = half_ensembles (e_ns[a], relax, time, k_ref, jobs, &ref, &h1, &h2, &status)))
+      if ((rc = half_ensembles (e_ns[a], relax, time, k_ref, jobs, &ref, half_err, &rms, &status)))
         {
           cli_error ("bench", "reference e_n = %g: %s", e_ns[a], status.msg);
           break;
@@ -879,23 +933,21 @@ bench_dem_speed_error (int argc, char **argv)
 
       /* The statistic's validation: the two halves of the reference
        * differ by chance alone, so their z have unit variance and the rms
-       * over all stripes and fields is near 1.  [0.5, 2] is wide because
-       * the z are not independent (neighbouring stripes, and density,
-       * u_x, T of one stripe, move together with the band) and the se of
-       * each half come from K/2 runs only (t-distributed z: with 8 runs
-       * the variance is 7/5, rms 1.18). */
-      ed = error_in_se (&h1, &h2, 0, &used, &sum2);
-      eu = error_in_se (&h1, &h2, 1, &used, &sum2);
-      et = error_in_se (&h1, &h2, 2, &used, &sum2);
-      rms = used ? sqrt (sum2 / (double) used) : NAN;
+       * over all stripes and fields is near 1 (a little more: the se of
+       * each half come from K/2 runs only, so z is t-distributed; with 8
+       * runs the variance is 7/5, rms 1.18).  [0.5, 2]: even averaged
+       * over splits the runs hold few independent numbers (see
+       * half_ensembles); a factor 2 either way still catches a se wrong
+       * by a factor 2, as the block errors were (noise floor 3 .. 8). */
+      ed = half_err[0];
+      eu = half_err[1];
+      et = half_err[2];
       printf ("bench speed-error e_n=%g engine=edmd-half seeds=%zu+%zu err_density=%.3g "
-              "err_u_x=%.3g err_T=%.3g rms=%.3g check_half=%s\n", e_ns[a], h1.runs,
-              h2.runs, ed, eu, et, rms, rms >= 0.5 && rms <= 2 ? "ok" : "FAILED");
+              "err_u_x=%.3g err_T=%.3g rms=%.3g splits=%d check_half=%s\n", e_ns[a],
+              k_ref / 2, k_ref - k_ref / 2, ed, eu, et, rms, SPLITS, rms >= 0.5 && rms <= 2 ? "ok" : "FAILED");
       if (data)
         fprintf (data, "%g edmd-half nan nan nan nan %.6g %.4g %.4g %.4g\n", e_ns[a],
                  ref.cpu_per_time, ed, eu, et);
-      ensemble_free (&h1);
-      ensemble_free (&h2);
       fflush (stdout);
 
       for (b = 0; b < n_ov && !rc; b++)
