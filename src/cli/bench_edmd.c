@@ -195,12 +195,8 @@ bench_edmd (int argc, char **argv)
         quick = 1;
         break;
       case 'r':
-        repeat = atoi (optarg);
-        if (repeat < 1 || repeat > 100)
-          {
-            cli_error ("bench", "--repeat=%s: allowed 1..100", optarg);
-            return cli_usage_error ("bench");
-          }
+        if (!cli_parse_int ("bench", "repeat", optarg, 1, 100, &repeat))
+          return cli_usage_error ("bench");
         break;
       case 'h':
         bench_edmd_usage (stdout);

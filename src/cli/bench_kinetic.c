@@ -198,7 +198,6 @@ bench_kinetic (int argc, char **argv)
   };
   couette_status st;
   int c, repeat = 5, rc = 0;
-  char *end;
 
   couette_gsl_quiet ();
   couette_status_clear (&st);
@@ -207,12 +206,8 @@ bench_kinetic (int argc, char **argv)
     switch (c)
       {
       case 'r':
-        repeat = (int) strtol (optarg, &end, 10);
-        if (*end || repeat < 1 || repeat > 1000)
-          {
-            cli_error ("bench", "--repeat = '%s': allowed 1..1000", optarg);
-            return cli_usage_error ("bench");
-          }
+        if (!cli_parse_int ("bench", "repeat", optarg, 1, 1000, &repeat))
+          return cli_usage_error ("bench");
         break;
       case 'h':
         bench_kinetic_usage (stdout);

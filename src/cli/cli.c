@@ -2,8 +2,10 @@
 #include <config.h>
 #include "cli/commands.h"
 
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 void
 cli_error (const char *sub, const char *fmt, ...)
@@ -33,4 +35,22 @@ cli_usage_error (const char *sub)
 {
   fprintf (stderr, "Try 'couette %s --help' for more information.\n", sub);
   return 2;
+}
+
+int
+cli_parse_int (const char *sub, const char *opt, const char *text, long lo,
+               long hi, int *out)
+{
+  char *end;
+  long v;
+
+  errno = 0;
+  v = strtol (text, &end, 10);
+  if (errno || end == text || *end || v < lo || v > hi)
+    {
+      cli_error (sub, "--%s=%s: allowed an integer %ld..%ld", opt, text, lo, hi);
+      return 0;
+    }
+  *out = (int) v;
+  return 1;
 }

@@ -132,17 +132,8 @@ cmd_simulate (int argc, char **argv)
         }
         break;
       case 'j':
-        {
-          char *end;
-          errno = 0;
-          long jobs = strtol (optarg, &end, 10);
-          if (errno || end == optarg || *end || jobs < 1 || jobs > 4096)
-            {
-              cli_error ("simulate", "--jobs=%s: allowed an integer 1..4096", optarg);
-              return cli_usage_error ("simulate");
-            }
-          opt.jobs = (int) jobs;
-        }
+        if (!cli_parse_int ("simulate", "jobs", optarg, 1, 4096, &opt.jobs))
+          return cli_usage_error ("simulate");
         break;
       case 'q':
         quiet = 1;

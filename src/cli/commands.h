@@ -22,6 +22,11 @@ void cli_error (const char *sub, const char *fmt, ...)
   __attribute__ ((format (printf, 2, 3)));
 /* The usual --version text. */
 void cli_version (void);
+/* Parse TEXT, the value of option OPT of subcommand SUB, as a whole number
+ * in LO..HI into *OUT; on anything else print "--OPT=TEXT: allowed an
+ * integer LO..HI" and return 0. */
+int cli_parse_int (const char *sub, const char *opt, const char *text,
+                   long lo, long hi, int *out);
 /* Print "Try 'couette SUB --help'." on stderr and return 2. */
 int cli_usage_error (const char *sub);
 
