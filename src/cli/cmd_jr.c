@@ -161,16 +161,7 @@ int
 cmd_jr (int argc, char **argv)
 {
   static const struct option longopts[] = {
-    { "scene", required_argument, NULL, OPT_INPUT },
-    { "e-n", required_argument, NULL, OPT_INPUT },
-    { "area-fraction", required_argument, NULL, OPT_INPUT },
-    { "ly", required_argument, NULL, OPT_INPUT },
-    { "radius", required_argument, NULL, OPT_INPUT },
-    { "mass", required_argument, NULL, OPT_INPUT },
-    { "spacing", required_argument, NULL, OPT_INPUT },
-    { "wall-speed", required_argument, NULL, OPT_INPUT },
-    { "width", required_argument, NULL, OPT_INPUT },
-    { "theta", required_argument, NULL, OPT_INPUT },
+    JR_INPUT_OPTIONS (OPT_INPUT),
     { "points", required_argument, NULL, OPT_POINTS },
     { "quad", required_argument, NULL, OPT_QUAD },
     { "output", required_argument, NULL, 'o' },

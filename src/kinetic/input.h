@@ -19,6 +19,20 @@ typedef struct
 
 void jr_input_init (jr_input *in);
 
+/* The getopt_long entries of these inputs, each returning CODE, for a
+ * command's option table (`couette jr`, `couette stability`). */
+#define JR_INPUT_OPTIONS(code) \
+  { "scene", required_argument, NULL, (code) }, \
+  { "e-n", required_argument, NULL, (code) }, \
+  { "area-fraction", required_argument, NULL, (code) }, \
+  { "ly", required_argument, NULL, (code) }, \
+  { "radius", required_argument, NULL, (code) }, \
+  { "mass", required_argument, NULL, (code) }, \
+  { "spacing", required_argument, NULL, (code) }, \
+  { "wall-speed", required_argument, NULL, (code) }, \
+  { "width", required_argument, NULL, (code) }, \
+  { "theta", required_argument, NULL, (code) }
+
 /* Set the input named NAME (an option name without "--": scene, e-n,
  * area-fraction, ly, radius, mass, spacing, wall-speed, width, theta) from
  * TEXT.  Returns 1 (not 0) in *KNOWN when NAME is one of these. */
