@@ -421,22 +421,40 @@ done:
   return rc;
 }
 
+/* The accumulated buffers a checkpoint holds, in one table so that saving
+ * and loading cannot drift apart (the trajectory length depends on the
+ * samples taken, so it is set after the meta record). */
+typedef struct
+{
+  const char *name;
+  double *data;
+  size_t n;
+} transport_buffer;
+
+enum { TB_TRAJ, TB_ACC, TB_SPREAD, TB_STRIPE, TB_N };
+
+static void
+transport_buffers (const transport *tr, transport_buffer b[TB_N])
+{
+  size_t ns = tr->n_stripes ? tr->n_stripes : 1;
+  b[TB_TRAJ] = (transport_buffer) { "transport_traj", tr->traj,
+                                    tr->taken * tr->c.n * T_N };
+  b[TB_ACC] = (transport_buffer) { "transport_acc", tr->acc, A_N * tr->c.lags };
+  b[TB_SPREAD] = (transport_buffer) { "transport_spread", tr->spread,
+                                      X_N * tr->c.lags };
+  b[TB_STRIPE] = (transport_buffer) { "transport_stripe_acc", tr->stripe_acc,
+                                      SA_N * ns * tr->c.lags };
+}
+
 int
 transport_save (const transport *tr, hid_t group, couette_status *status)
 {
   double meta[2] = { (double) tr->taken, tr->members };
-  size_t ns = tr->n_stripes ? tr->n_stripes : 1;
+  transport_buffer b[TB_N];
   int rc = checkpoint_put (group, "transport_meta", meta, 2, status);
-  if (!rc)
-    rc = checkpoint_put (group, "transport_traj", tr->traj,
-                         tr->taken * tr->c.n * T_N, status);
-  if (!rc)
-    rc = checkpoint_put (group, "transport_acc", tr->acc, A_N * tr->c.lags, status);
-  if (!rc)
-    rc = checkpoint_put (group, "transport_spread", tr->spread, X_N * tr->c.lags, status);
-  if (!rc)
-    rc = checkpoint_put (group, "transport_stripe_acc", tr->stripe_acc,
-                         SA_N * ns * tr->c.lags, status);
+  transport_buffers (tr, b);
+  for (int k = 0; k < TB_N && !rc; k++)
+    rc = checkpoint_put (group, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
@@ -444,7 +462,7 @@ int
 transport_load (transport *tr, hid_t group, couette_status *status)
 {
   double meta[2];
-  size_t ns = tr->n_stripes ? tr->n_stripes : 1;
+  transport_buffer b[TB_N];
   int rc = checkpoint_get (group, "transport_meta", meta, 2, status);
   if (rc)
     return rc;
@@ -454,15 +472,9 @@ transport_load (transport *tr, hid_t group, couette_status *status)
                          meta[0], tr->c.samples);
   tr->taken = (size_t) meta[0];
   tr->members = meta[1];
-  rc = checkpoint_get (group, "transport_traj", tr->traj,
-                       tr->taken * tr->c.n * T_N, status);
-  if (!rc)
-    rc = checkpoint_get (group, "transport_acc", tr->acc, A_N * tr->c.lags, status);
-  if (!rc)
-    rc = checkpoint_get (group, "transport_spread", tr->spread, X_N * tr->c.lags, status);
-  if (!rc)
-    rc = checkpoint_get (group, "transport_stripe_acc", tr->stripe_acc,
-                         SA_N * ns * tr->c.lags, status);
+  transport_buffers (tr, b);
+  for (int k = 0; k < TB_N && !rc; k++)
+    rc = checkpoint_get (group, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
