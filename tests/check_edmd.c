@@ -211,7 +211,10 @@ START_TEST (wall_sequences)
       advance_ok (sim, 300);
       for (int w = 0; w < 2; w++)
         {
-          ck_assert_uint_gt (sim->tally.wall_collisions[w], 1000);
+          /* 1041 +- 27 per wall over 48 seeds (couette simulate on
+           * this scene): 800 is 9 standard deviations below, so the
+           * check fails only if wall collisions go missing. */
+          ck_assert_uint_gt (sim->tally.wall_collisions[w], 800);
           if (asked)
             {
               ck_assert_uint_gt (sim->tally.wall_sequences[w], 10);

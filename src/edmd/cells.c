@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "edmd/cells.h"
+#include "edmd/hot.h"
 
 int
 edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
@@ -14,6 +15,7 @@ edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
   if (c->ncx < 3 || c->ncy < (periodic_y ? 3 : 1))
     return -1;
   c->periodic_y = periodic_y;
+  c->narrow = c->ncx < 5 || (periodic_y && c->ncy < 5);
   c->lx = lx;
   c->ly = ly;
   c->width = lx / c->ncx;
@@ -22,7 +24,7 @@ edmd_cells_init (edmd_cells *c, double lx, double ly, int periodic_y,
   c->inv_height = 1 / c->height;
   c->y0 = -0.5 * ly;
   size_t ncell = (size_t) c->ncx * (size_t) c->ncy;
-  c->head = malloc (ncell * sizeof (int32_t));
+  c->head = edmd_alloc_hot (ncell * sizeof (int32_t));
   if (!c->head)
     {
       edmd_cells_release (c);

@@ -2,8 +2,8 @@
  *
  * The box is cut into NCX x NCY cells no smaller than a disk diameter, so
  * a disk can only touch disks in its own and the eight neighbouring cells.
- * Each cell holds a doubly linked list of its disks, linked through the
- * disks' own records (edmd_motion.link, state.h).  A disk leaves its
+ * Each cell holds a list of its disks, linked through the disks' own
+ * records (edmd_motion.next, state.h).  A disk leaves its
  * cell through a crossing event; its cell index is then updated by one
  * step (not recomputed from the position), so round-off can never put a
  * disk in a cell it has not reached.  With walls the grid spans
@@ -20,6 +20,10 @@ typedef struct
 {
   int ncx, ncy;
   int periodic_y;
+  int narrow;                /* a periodic side of fewer than 5 cells: the
+                                nearest image of a disk in the cells
+                                around another is then not always the
+                                one those cells hold */
   double lx, ly;
   double width, height;      /* cell size */
   double inv_width, inv_height;
@@ -49,29 +53,25 @@ static inline void
 edmd_cells_insert (edmd_cells *c, edmd_motion *m, int32_t i, int32_t cx,
                    int32_t cy)
 {
-  int32_t cell = cy * c->ncx + cx;
-  int32_t h = c->head[cell];
-  edmd_link *l = &m[i].link;
-  l->cx = (int16_t) cx;
-  l->cy = (int16_t) cy;
-  l->prev = -1;
-  l->next = h;
-  if (h >= 0)
-    m[h].link.prev = i;
-  c->head[cell] = i;
+  int32_t *head = &c->head[cy * c->ncx + cx];
+  m[i].cx = (int16_t) cx;
+  m[i].cy = (int16_t) cy;
+  m[i].next = *head;
+  *head = i;
 }
 
+/* Take disk I out of its cell's list.  The lists are singly linked: a
+ * cell holds a handful of disks at most, and the walk from the head
+ * costs less than keeping a back link in every disk's record up to
+ * date, which touches a neighbour's record at every insertion. */
 static inline void
 edmd_cells_remove (edmd_cells *c, edmd_motion *m, int32_t i)
 {
-  const edmd_link *l = &m[i].link;
-  int32_t p = l->prev, nx = l->next;
-  if (p >= 0)
-    m[p].link.next = nx;
-  else
-    c->head[l->cy * c->ncx + l->cx] = nx;
-  if (nx >= 0)
-    m[nx].link.prev = p;
+  int32_t *link = &c->head[m[i].cy * c->ncx + m[i].cx];
+  while (*link != i && *link >= 0)
+    link = &m[*link].next;
+  if (*link == i)
+    *link = m[i].next;
 }
 
 /* Time until a disk at (X, Y) with velocity (VX, VY) leaves cell (CX, CY),

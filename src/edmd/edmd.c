@@ -20,6 +20,19 @@ typedef struct
   uint32_t aux;
 } best_event;
 
+/* Time from T until disk J collides with a disk at (-OX, -OY) moving with
+ * (VXI, VYI) at time T. */
+static inline double
+pair_time (const edmd_motion *j, double t, double ox, double oy, double vxi,
+           double vyi, double sigma2)
+{
+  double dtj = t - j->t;
+  double dvx = j->vx - vxi, dvy = j->vy - vyi;
+  double dx = j->x + j->vx * dtj + ox;
+  double dy = j->y + j->vy * dtj + oy;
+  return edmd_predict_pair (dx, dy, dvx, dvy, sigma2);
+}
+
 /* Test disk I (at the present, with velocity VXI, VYI) against the disks
  * of one cell list starting at J; (OX, OY) is the shift that turns their
  * positions into displacements from I. */
@@ -27,23 +40,18 @@ static inline __attribute__ ((always_inline)) void
 scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
            double vxi, double vyi, best_event *best)
 {
-  const edmd_state *s = &sim->s;
-  const edmd_motion *m = s->m;
+  const edmd_motion *m = sim->s.m;
   const double t = sim->t, sigma2 = sim->sigma2;
-  for (; j >= 0; j = m[j].link.next)
+  for (; j >= 0; j = m[j].next)
     {
       if ((size_t) j == i)
         continue;
-      double dtj = t - s->m[j].t;
-      double dvx = s->m[j].vx - vxi, dvy = s->m[j].vy - vyi;
-      double dx = s->m[j].x + s->m[j].vx * dtj + ox;
-      double dy = s->m[j].y + s->m[j].vy * dtj + oy;
-      double tj = edmd_predict_pair (dx, dy, dvx, dvy, sigma2);
+      double tj = pair_time (&m[j], t, ox, oy, vxi, vyi, sigma2);
       if (tj < best->t)
         {
           best->t = tj;
           best->partner = j;
-          best->aux = s->m[j].stamp;
+          best->aux = m[j].stamp;
         }
     }
 }
@@ -135,19 +143,15 @@ scan_walls (const edmd_sim *sim, int cy, double t_cross, double xi, double yi,
 static inline double
 settle (edmd_sim *sim, size_t i, const best_event *cand, double t_cross, int dir)
 {
-  edmd_pending *p = &sim->q.pending[i];
-  p->best_t = sim->t + cand->t;
-  p->best.partner = cand->partner;
-  p->best.aux = cand->aux;
-  edmd_event *ev = &p->event;
+  edmd_motion *m = &sim->s.m[i];
+  m->best.partner = cand->partner;
+  m->best.aux = cand->aux;
   if (t_cross <= cand->t)
     {
-      ev->partner = EDMD_EV_CROSS;
-      ev->aux = (uint32_t) dir;
+      m->cross = (int8_t) dir;
       return sim->t + t_cross;
     }
-  ev->partner = cand->partner;
-  ev->aux = cand->aux;
+  m->cross = EDMD_NO_CROSS;
   return sim->t + cand->t;
 }
 
@@ -159,7 +163,7 @@ predict_full (edmd_sim *sim, size_t i)
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
   const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
-  const int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
+  const int cx = s->m[i].cx, cy = s->m[i].cy;
   int dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &dir);
   best_event best = { INFINITY, EDMD_EV_NONE, 0 };
@@ -191,27 +195,38 @@ predict (edmd_sim *sim, size_t i)
  * has not changed course since, and every disk of those cells that did
  * change course has predicted against I itself.  So only the three cells
  * that have just come into reach are searched (and the walls, whose
- * search horizon was the crossing). */
+ * search horizon was the crossing).  The candidate's time is computed
+ * again from the partner's record, which the stamp check reads anyway:
+ * cheaper than a second cache line per disk to keep it. */
 static void
 predict_after_cross (edmd_sim *sim, size_t i, int dir)
 {
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
-  const edmd_pending *pend = &sim->q.pending[i];
-  int32_t p = pend->best.partner;
-  int valid = p == EDMD_EV_NONE
-              || (p >= 0 && s->m[p].stamp == pend->best.aux);
-  if (!valid)
+  const edmd_event cand = s->m[i].best;
+  int32_t p = cand.partner;
+  int valid = p == EDMD_EV_NONE || (p >= 0 && s->m[p].stamp == cand.aux);
+  if (!valid || c->narrow)
     {
       predict (sim, i);
       return;
     }
   const double xi = s->m[i].x, yi = s->m[i].y, vxi = s->m[i].vx, vyi = s->m[i].vy;
-  const int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
+  const int cx = s->m[i].cx, cy = s->m[i].cy;
   int next_dir;
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &next_dir);
-  /* never before the present, whatever the round-off of best_t */
-  best_event best = { fmax (pend->best_t - sim->t, 0), p, pend->best.aux };
+  best_event best = { INFINITY, p, cand.aux };
+  if (p >= 0)
+    {
+      /* the partner's nearest image: it lies in the cells around I */
+      double dtp = sim->t - s->m[p].t, ox = -xi, oy = -yi;
+      double dx = s->m[p].x + s->m[p].vx * dtp - xi;
+      double dy = s->m[p].y + s->m[p].vy * dtp - yi;
+      ox -= sim->lx * nearbyint (dx / sim->lx);
+      if (c->periodic_y)
+        oy -= sim->ly * nearbyint (dy / sim->ly);
+      best.t = pair_time (&s->m[p], sim->t, ox, oy, vxi, vyi, sim->sigma2);
+    }
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
@@ -255,7 +270,7 @@ collapse (edmd_sim *sim, size_t i, double interval, const char *what,
 static inline double
 since_last (const edmd_sim *sim, size_t i)
 {
-  return sim->t - sim->s.m[i].last_collision;
+  return sim->t - sim->s.h[i].last_collision;
 }
 
 /* Book disk I's collision after an interval DT since its last one.
@@ -266,8 +281,9 @@ since_last (const edmd_sim *sim, size_t i)
 static inline int
 book_interval (edmd_sim *sim, size_t i, double dt)
 {
-  int32_t *run = &sim->s.short_intervals[i];
-  sim->s.m[i].last_collision = sim->t;
+  edmd_history *h = &sim->s.h[i];
+  int32_t *run = &h->short_intervals;
+  h->last_collision = sim->t;
   if (dt >= sim->collapse_dt)
     {
       *run = 0;
@@ -292,7 +308,12 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
     sim->tally.overlaps_fixed++;
   double inv = 1 / sqrt (d2);
   double nx = dx * inv, ny = dy * inv;
-  double di = since_last (sim, i), dj = since_last (sim, j);
+  double di = INFINITY, dj = INFINITY;
+  if (sim->history)
+    {
+      di = since_last (sim, i);
+      dj = since_last (sim, j);
+    }
   const edmd_contact *c = &sim->gas;
   if (sim->tc > 0 && (di < sim->tc || dj < sim->tc))
     c = &sim->gas_elastic;
@@ -317,10 +338,12 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
     }
   s->m[i].stamp++;
   s->m[j].stamp++;
-  s->last_wall_disk[i] = -1;
-  s->last_wall_disk[j] = -1;
   predict (sim, i);
   predict (sim, j);
+  if (!sim->history)
+    return 0;
+  s->h[i].last_wall_disk = -1;
+  s->h[j].last_wall_disk = -1;
   if (book_interval (sim, i, di))
     return collapse (sim, i, di, "with a disk", status);
   if (book_interval (sim, j, dj))
@@ -336,7 +359,7 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
                   int32_t code, couette_status *status)
 {
   edmd_state *s = &sim->s;
-  double di = since_last (sim, i);
+  double di = sim->history ? since_last (sim, i) : INFINITY;
   const edmd_contact *c = &sim->wall;
   if (sim->tc > 0 && di < sim->tc)
     c = &sim->wall_elastic;
@@ -353,7 +376,7 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
       ty->wall_collisions[w]++;
       if (sim->count_sequences)
         {
-          int32_t last = s->last_wall_disk[i];
+          int32_t last = s->h[i].last_wall_disk;
           if (last >= 0 && last != code
               && last / (int32_t) sim->walls.disks == w)
             ty->wall_sequences[w]++;
@@ -361,7 +384,6 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
     }
   else
     ty->backstop_collisions[w]++;
-  s->last_wall_disk[i] = code;
   ty->dissipated += sim->mass * imp.loss;
   /* The wall's work is its impulse times its velocity (the wall disk has
    * no spin and a constant velocity). */
@@ -370,6 +392,9 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
   ty->wall_impulse[w][1] += jy;
   s->m[i].stamp++;
   predict (sim, i);
+  if (!sim->history)
+    return 0;
+  s->h[i].last_wall_disk = code;
   if (book_interval (sim, i, di))
     return collapse (sim, i, di, code >= 0 ? "with a wall disk" : "with the backstop",
                      status);
@@ -407,7 +432,7 @@ cross (edmd_sim *sim, size_t i, int dir)
   edmd_state *s = &sim->s;
   edmd_cells *c = &sim->cells;
   edmd_state_move (s, i, sim->t);
-  int cx = s->m[i].link.cx, cy = s->m[i].link.cy;
+  int cx = s->m[i].cx, cy = s->m[i].cy;
   switch (dir)
     {
     case EDMD_CROSS_RIGHT:
@@ -482,7 +507,7 @@ cell_order (const edmd_sim *sim)
   if (!order)
     return NULL;
   for (size_t cell = 0; cell < ncell; cell++)
-    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->s.m[j].link.next)
+    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->s.m[j].next)
       order[k++] = (size_t) j;
   if (k != n)
     {
@@ -514,7 +539,7 @@ resort (edmd_sim *sim)
   sim->next_sort = sim->events_total + (uint64_t) EDMD_SORT_EVENTS * (n + 1);
   size_t *order = cell_order (sim);
   size_t *rename = malloc ((n ? n : 1) * sizeof (size_t));
-  void *scratch = malloc ((n ? n : 1) * sizeof (edmd_pending));
+  void *scratch = malloc ((n ? n : 1) * sizeof (double));
   if (!order || !rename || !scratch || edmd_state_permute (&sim->s, order))
     {
       free (order);
@@ -524,20 +549,17 @@ resort (edmd_sim *sim)
     }
   for (size_t k = 0; k < n; k++)
     rename[order[k]] = k;
-  edmd_permute (sim->q.pending, sizeof (edmd_pending), order, n, scratch);
   edmd_permute (sim->q.time, sizeof (double), order, n, scratch);
   for (size_t k = 0; k < n; k++)
     {
-      edmd_pending *p = &sim->q.pending[k];
-      if (p->best.partner >= 0)
-        p->best.partner = (int32_t) rename[p->best.partner];
-      if (p->event.partner >= 0)
-        p->event.partner = (int32_t) rename[p->event.partner];
+      edmd_event *best = &sim->s.m[k].best;
+      if (best->partner >= 0)
+        best->partner = (int32_t) rename[best->partner];
     }
   edmd_cells_clear (c);
   for (size_t i = n; i-- > 0;)
-    edmd_cells_insert (c, sim->s.m, (int32_t) i, sim->s.m[i].link.cx,
-                       sim->s.m[i].link.cy);
+    edmd_cells_insert (c, sim->s.m, (int32_t) i, sim->s.m[i].cx,
+                       sim->s.m[i].cy);
   edmd_queue_build (&sim->q);
   free (order);
   free (rename);
@@ -600,7 +622,7 @@ edmd_rebuild (edmd_sim *sim)
     {
       wrap (sim, i);
       s->m[i].t = 0;
-      s->m[i].last_collision -= now;
+      s->h[i].last_collision -= now;
     }
   sim->origin = sim->clock;
   sim->t = 0;
@@ -633,7 +655,6 @@ prefetch_runner_up (const edmd_sim *sim, size_t i)
   if ((size_t) r < sim->s.n)
     {
       __builtin_prefetch (&sim->s.m[r]);
-      __builtin_prefetch (&sim->q.pending[r]);
       __builtin_prefetch (&sim->q.time[r]);
     }
 }
@@ -671,9 +692,12 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       prefetch_runner_up (sim, i);
       sim->tally.events++;
       sim->events_total++;
-      edmd_event ev = q->pending[i].event;
+      const edmd_motion *m = &sim->s.m[i];
+      edmd_event ev = m->best;
       int rc = 0;
-      if (ev.partner >= 0)
+      if (m->cross != EDMD_NO_CROSS)
+        cross (sim, i, m->cross);
+      else if (ev.partner >= 0)
         {
           if (sim->s.m[ev.partner].stamp == ev.aux)
             rc = collide_pair (sim, i, (size_t) ev.partner, status);
@@ -686,9 +710,6 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
       else
         switch (ev.partner)
           {
-          case EDMD_EV_CROSS:
-            cross (sim, i, (int) ev.aux);
-            break;
           case EDMD_EV_WALL_DISK:
             rc = collide_wall_disk (sim, i, ev.aux, status);
             break;
@@ -706,6 +727,14 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
 }
 
 /* ---- setting up ---------------------------------------------------- */
+
+/* Whether a contact loses energy: inelastic, or rough with a tangential
+ * impulse (e_t = 1 gives none). */
+static int
+contact_dissipates (const scene_contact *c, int rough)
+{
+  return c->e_n < 1 || (rough && c->e_t != 1);
+}
 
 edmd_sim *
 edmd_alloc (const couette_scene *scene, const double *x, const double *y,
@@ -732,6 +761,10 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
   sim->rebase_every = scene->rebase_every > 0 ? scene->rebase_every : INFINITY;
   sim->count_sequences = scene->wall_sequences;
   sim->count_virial = scene->pressure;
+  sim->history = sim->tc > 0 || sim->count_sequences
+                 || contact_dissipates (&scene->gas, sim->rough)
+                 || (scene->periodic != SCENE_PERIODIC_XY
+                     && contact_dissipates (&scene->wall, sim->rough));
   double q = scene->inertia_q > 0 ? scene->inertia_q : 0.5;
   edmd_contact_init (&sim->gas, scene->gas.e_n, scene->gas.e_t, scene->gas.mu,
                      q, scene->radius, 1);

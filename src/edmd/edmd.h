@@ -59,6 +59,10 @@ typedef struct
   uint64_t next_sort;
   double collapse_dt, tc;
   int count_sequences, count_virial;
+  int history;            /* keep edmd_history up to date: for collapse
+                             detection, which only a dissipative contact
+                             needs, the TC model and the sequence counts;
+                             an elastic fluid needs none of it */
   couette_tally tally;
   /* frame buffers, in the scene's numbering */
   double *fx, *fy, *fvx, *fvy, *fw;

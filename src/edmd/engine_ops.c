@@ -67,11 +67,11 @@ ops_save_state (void *impl, hid_t group, couette_status *status)
       vx[k] = sim->s.m[i].vx;
       vy[k] = sim->s.m[i].vy;
       w[k] = sim->rough ? sim->s.w[i] : 0;
-      last[k] = sim->s.m[i].last_collision;
+      last[k] = sim->s.h[i].last_collision;
       ix[k] = sim->s.image_x[i];
       iy[k] = sim->s.image_y[i];
-      lw[k] = sim->s.last_wall_disk[i];
-      sr[k] = sim->s.short_intervals[i];
+      lw[k] = sim->s.h[i].last_wall_disk;
+      sr[k] = sim->s.h[i].short_intervals;
     }
   double tally[TALLY_PACKED];
   tally_pack (&sim->tally, tally);
@@ -146,11 +146,11 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
       if (sim->rough)
         s->w[i] = w[i];
       s->m[i].t = 0;
-      s->m[i].last_collision = last[i];
+      s->h[i].last_collision = last[i];
       s->image_x[i] = (int32_t) ix[i];
       s->image_y[i] = (int32_t) iy[i];
-      s->last_wall_disk[i] = (int32_t) lw[i];
-      s->short_intervals[i] = (int32_t) sr[i];
+      s->h[i].last_wall_disk = (int32_t) lw[i];
+      s->h[i].short_intervals = (int32_t) sr[i];
     }
   free (d);
   sim->walls.phase[0] = phase[0];

@@ -1,6 +1,7 @@
 # edmd: the event-driven engine for hard disks, its initial conditions and
 # the engine table.
 src_libcouette_a_SOURCES += \
+  src/edmd/hot.c src/edmd/hot.h \
   src/edmd/state.c src/edmd/state.h \
   src/edmd/cells.c src/edmd/cells.h \
   src/edmd/queue.c src/edmd/queue.h \

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "edmd/hot.h"
 #include "edmd/queue.h"
 
 int
@@ -17,23 +18,16 @@ edmd_queue_init (edmd_queue *q, size_t n)
     q->leaves *= 2;
   size_t slots = q->blocks * EDMD_QUEUE_BLOCK;
   /* aligned so that a block's times fill whole cache lines */
-  q->time = aligned_alloc (64, slots * sizeof (double));
+  q->time = edmd_alloc_hot (slots * sizeof (double));
   q->block_min = malloc (q->blocks * sizeof (int32_t));
-  q->tree = aligned_alloc (64, 2 * q->leaves * sizeof (edmd_node));
-  q->pending = calloc (n ? n : 1, sizeof (edmd_pending));
-  if (!q->time || !q->block_min || !q->tree || !q->pending)
+  q->tree = edmd_alloc_hot (2 * q->leaves * sizeof (edmd_node));
+  if (!q->time || !q->block_min || !q->tree)
     {
       edmd_queue_release (q);
       return -1;
     }
   for (size_t k = 0; k < slots; k++)
     q->time[k] = INFINITY;
-  for (size_t i = 0; i < n; i++)
-    {
-      q->pending[i].event.partner = EDMD_EV_NONE;
-      q->pending[i].best.partner = EDMD_EV_NONE;
-      q->pending[i].best_t = INFINITY;
-    }
   edmd_queue_build (q);
   return 0;
 }
@@ -44,7 +38,6 @@ edmd_queue_release (edmd_queue *q)
   free (q->time);
   free (q->block_min);
   free (q->tree);
-  free (q->pending);
   memset (q, 0, sizeof *q);
 }
 

@@ -9,8 +9,7 @@
  * tree: each level reads one sibling and writes one node.  The tree is
  * EDMD_QUEUE_BLOCK times smaller than a tree over the disks, so for large
  * N it stays in cache.
- * An event names its partner and the partner's stamp at prediction time;
- * it is stale, and skipped, when the partner's stamp has changed since.  */
+ * What the event is, the disk's own record says (edmd_motion, state.h). */
 #ifndef COUETTE_EDMD_QUEUE_H
 #define COUETTE_EDMD_QUEUE_H
 
@@ -19,33 +18,6 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
-
-/* Kinds of event, stored in edmd_event.partner when negative. */
-enum
-{
-  EDMD_EV_NONE = -1,      /* nothing predicted (time = +inf) */
-  EDMD_EV_CROSS = -2,     /* cell crossing; aux = direction 0..3 */
-  EDMD_EV_WALL_DISK = -3, /* aux = wall * disks_per_wall + k */
-  EDMD_EV_BACKSTOP = -4,  /* aux = wall (0 lower, 1 upper) */
-  EDMD_EV_HORIZON = -5    /* wall-disk search horizon reached: predict again */
-};
-
-/* Compact: 8 bytes.  PARTNER >= 0 is a disk, AUX its stamp then. */
-typedef struct
-{
-  int32_t partner;
-  uint32_t aux;
-} edmd_event;
-
-/* What a disk has pending: its event, and apart from it its best
- * collision (which a cell crossing may precede), with that collision's
- * time; one record, one memory access. */
-typedef struct
-{
-  double best_t;
-  edmd_event best;
-  edmd_event event;
-} edmd_pending;
 
 typedef struct
 {
@@ -63,7 +35,6 @@ typedef struct
   double *time;              /* blocks * EDMD_QUEUE_BLOCK; padding +inf */
   int32_t *block_min;        /* earliest disk of each block */
   edmd_node *tree;           /* 2 * leaves nodes, node 1 is the root */
-  edmd_pending *pending;     /* n entries */
 } edmd_queue;
 
 int edmd_queue_init (edmd_queue *q, size_t n);

@@ -11,39 +11,64 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* What the event loop reads of a disk at every turn -- its own motion
- * when it moves, its neighbours' motion and place in the cell lists when
- * it predicts -- kept together in one cache line, so that one disk costs
- * one memory access, not one per quantity: with N = 1e5 the disks no
- * longer fit in the caches, and separate arrays cost about three times
- * the cache misses per event. */
-/* A disk's place in its cell's list (see cells.h). */
+/* Kinds of event, stored in edmd_event.partner when negative. */
+enum
+{
+  EDMD_EV_NONE = -1,      /* nothing predicted (time = +inf) */
+  EDMD_EV_WALL_DISK = -3, /* aux = wall * disks_per_wall + k */
+  EDMD_EV_BACKSTOP = -4,  /* aux = wall (0 lower, 1 upper) */
+  EDMD_EV_HORIZON = -5    /* wall-disk search horizon reached: predict again */
+};
+
+/* A predicted collision: PARTNER >= 0 is a disk, AUX its stamp at the
+ * prediction (the event is stale, and skipped, when the stamp has changed
+ * since); otherwise a kind above.  8 bytes. */
 typedef struct
 {
-  int32_t next, prev;       /* neighbours in the cell's list, -1: none */
-  int16_t cx, cy;           /* the cell's column and row */
-} edmd_link;
+  int32_t partner;
+  uint32_t aux;
+} edmd_event;
 
+/* No cell crossing pending (edmd_motion.cross). */
+#define EDMD_NO_CROSS (-1)
+
+/* What the event loop reads of a disk at every turn -- its motion, its
+ * place in the cell lists, its pending event -- kept together in one
+ * cache line, so that one disk costs one memory access, not one per
+ * quantity: with N = 1e5 the disks no longer fit in the caches, and every
+ * separate array costs about one cache miss per event.  The time of the
+ * pending event is kept by the calendar (queue.h). */
 typedef struct
 {
   double x, y, vx, vy;
   double t;                 /* time of the last update */
-  double last_collision;    /* time of the disk's last collision */
   uint32_t stamp;           /* counts velocity changes: invalidates the
                                events other disks predicted with this one */
-  edmd_link link;
+  int32_t next;             /* next disk in the cell's list, -1: none */
+  int16_t cx, cy;           /* the cell's column and row (cells.h) */
+  edmd_event best;          /* the best collision predicted */
+  int8_t cross;             /* the pending event: a crossing in this
+                               direction (cells.h) before BEST, or
+                               EDMD_NO_CROSS: BEST itself */
 } edmd_motion;              /* 64 bytes: one cache line */
+
+/* What only the disk's own collisions read and write. */
+typedef struct
+{
+  double last_collision;    /* time of the disk's last collision */
+  int32_t short_intervals;  /* consecutive collisions of the disk closer
+                               than collisions.collapse_dt to the last */
+  int32_t last_wall_disk;   /* wall * disks_per_wall + k of the last
+                               collision if it was with a wall disk, else -1 */
+} edmd_history;
 
 typedef struct
 {
   size_t n;
   edmd_motion *m;           /* the hot part, one record per disk */
+  edmd_history *h;
   double *w;                /* spins; NULL for smooth disks */
   int32_t *image_x, *image_y;
-  int32_t *short_intervals; /* consecutive collisions of the disk closer
-                               than collisions.collapse_dt to the last */
-  int32_t *last_wall_disk;  /* wall * disks_per_wall + k of the last
-                               collision if it was with a wall disk, else -1 */
   int32_t *id;              /* the disk's index in the scene's numbering */
 } edmd_state;
 
