@@ -28,8 +28,25 @@ typedef struct
   double width, height;      /* cell size */
   double inv_width, inv_height;
   double y0;                 /* lower edge of the grid: -Ly/2 */
+  size_t slots;              /* heads, with the padding of the last tiles */
+  uint32_t *slot_x, *slot_y; /* parts of a head's place (edmd_cells_slot) */
   int32_t *head;             /* first disk of each cell, -1 if empty */
 } edmd_cells;
+
+/* The heads lie in tiles of EDMD_TILE x EDMD_TILE cells, a tile to a
+ * cache line, row by row of tiles.  The nine cells around a disk then
+ * span 2.25 cache lines on average, against 3.4 when the heads lie row by
+ * row, and sorting the disks in the heads' order puts the disks of one
+ * tile next to each other in memory. */
+#define EDMD_TILE 4
+
+/* Where the head of cell (CX, CY) lies: the sum of a part from the
+ * column and a part from the row, each looked up in a small table. */
+static inline size_t
+edmd_cells_slot (const edmd_cells *c, int cx, int cy)
+{
+  return (size_t) c->slot_y[cy] + c->slot_x[cx];
+}
 
 /* Directions of a crossing. */
 enum { EDMD_CROSS_LEFT, EDMD_CROSS_RIGHT, EDMD_CROSS_DOWN, EDMD_CROSS_UP };
@@ -53,7 +70,7 @@ static inline void
 edmd_cells_insert (edmd_cells *c, edmd_motion *m, int32_t i, int32_t cx,
                    int32_t cy)
 {
-  int32_t *head = &c->head[cy * c->ncx + cx];
+  int32_t *head = &c->head[edmd_cells_slot (c, cx, cy)];
   m[i].cx = (int16_t) cx;
   m[i].cy = (int16_t) cy;
   m[i].next = *head;
@@ -67,7 +84,7 @@ edmd_cells_insert (edmd_cells *c, edmd_motion *m, int32_t i, int32_t cx,
 static inline void
 edmd_cells_remove (edmd_cells *c, edmd_motion *m, int32_t i)
 {
-  int32_t *link = &c->head[m[i].cy * c->ncx + m[i].cx];
+  int32_t *link = &c->head[edmd_cells_slot (c, m[i].cx, m[i].cy)];
   while (*link != i && *link >= 0)
     link = &m[*link].next;
   if (*link == i)

@@ -82,7 +82,8 @@ scan_cell (const edmd_sim *sim, size_t i, int cx, int cy, double xi,
       cx -= c->ncx;
       ox += c->lx;
     }
-  scan_list (sim, i, c->head[cy * c->ncx + cx], ox, oy, vxi, vyi, best);
+  scan_list (sim, i, c->head[edmd_cells_slot (c, cx, cy)], ox, oy, vxi, vyi,
+             best);
 }
 
 /* Wall disks within the search horizon (at most T_CROSS ahead), and the
@@ -168,13 +169,14 @@ predict_full (edmd_sim *sim, size_t i)
   double t_cross = edmd_cells_crossing (c, cx, cy, xi, yi, vxi, vyi, &dir);
   best_event best = { INFINITY, EDMD_EV_NONE, 0 };
   if (cx > 0 && cx < c->ncx - 1 && cy > 0 && cy < c->ncy - 1)
-    /* inside the grid: no images, cells side by side in memory */
-    for (int dcy = -1; dcy <= 1; dcy++)
-      {
-        int32_t row = (cy + dcy) * c->ncx + cx;
-        for (int32_t cell = row - 1; cell <= row + 1; cell++)
-          scan_list (sim, i, c->head[cell], -xi, -yi, vxi, vyi, &best);
-      }
+    {
+      /* inside the grid: no images */
+      const uint32_t *col = &c->slot_x[cx - 1], *row = &c->slot_y[cy - 1];
+      for (int r = 0; r < 3; r++)
+        for (int k = 0; k < 3; k++)
+          scan_list (sim, i, c->head[(size_t) row[r] + col[k]], -xi, -yi, vxi, vyi,
+                     &best);
+    }
   else
     for (int dcy = -1; dcy <= 1; dcy++)
       for (int dcx = -1; dcx <= 1; dcx++)
@@ -502,12 +504,12 @@ static size_t *
 cell_order (const edmd_sim *sim)
 {
   size_t n = sim->s.n, k = 0;
-  size_t ncell = (size_t) sim->cells.ncx * (size_t) sim->cells.ncy;
+  size_t slots = sim->cells.slots;
   size_t *order = malloc ((n ? n : 1) * sizeof (size_t));
   if (!order)
     return NULL;
-  for (size_t cell = 0; cell < ncell; cell++)
-    for (int32_t j = sim->cells.head[cell]; j >= 0; j = sim->s.m[j].next)
+  for (size_t slot = 0; slot < slots; slot++)
+    for (int32_t j = sim->cells.head[slot]; j >= 0; j = sim->s.m[j].next)
       order[k++] = (size_t) j;
   if (k != n)
     {
