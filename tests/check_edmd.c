@@ -47,6 +47,41 @@ END_TEST
 
 /* Perfectly rough elastic disks (e_t = -1, never sliding): translational
  * plus rotational energy conserved, and energy flows into the spins. */
+/* The smallest periodic boxes: 3 cells a side, where a disk and its
+ * image can both lie in the cells around another (the engine then
+ * predicts afresh after every crossing, cells.narrow), and 5 cells, the
+ * smallest where it carries its candidate collision across a crossing.
+ * Both must stay exact: a missed collision would leave an overlap, a
+ * wrong image a jump in energy or momentum. */
+START_TEST (narrow_periodic_boxes)
+{
+  const char *boxes[] = { "Lx = 3.5\nLy = 5.2\n", "Lx = 5.5\nLy = 5.5\n" };
+  const int disks[] = { 6, 10 };
+  for (int b = 0; b < 2; b++)
+    {
+      char text[512];
+      snprintf (text, sizeof text, "[box]\n%speriodic = xy\n[particles]\n"
+                "N = %d\nradius = 0.5\n[collisions]\nmodel = smooth\n"
+                "e_n = 1\n[run]\ntime = 1\n", boxes[b], disks[b]);
+      couette_scene *sc = test_scene (text);
+      edmd_sim *sim = test_engine (sc, 3);
+      ck_assert_int_eq (sim->cells.narrow, b == 0);
+      double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
+      momentum (sim, p0);
+      advance_ok (sim, 2000);
+      momentum (sim, p1);
+      ck_assert_uint_gt (sim->tally.collisions, 10000);
+      ck_assert_double_eq_tol (edmd_kinetic_energy (sim), e0, CONSERVED * e0);
+      double pscale = sqrt (2 * e0 * sim->mass * sim->s.n);
+      ck_assert_double_eq_tol (p1[0], p0[0], CONSERVED * pscale);
+      ck_assert_double_eq_tol (p1[1], p0[1], CONSERVED * pscale);
+      ck_assert_double_lt (edmd_max_overlap (sim, NULL), 1e-9);
+      edmd_free (sim);
+      scene_free (sc);
+    }
+}
+END_TEST
+
 START_TEST (elastic_rough_periodic)
 {
   couette_scene *sc = test_scene ("[box]\nLx = 30\nLy = 30\nperiodic = xy\n"
@@ -413,6 +448,7 @@ main (void)
   TCase *tc = tcase_create ("engine");
   tcase_set_timeout (tc, 60);
   tcase_add_test (tc, elastic_smooth_periodic);
+  tcase_add_test (tc, narrow_periodic_boxes);
   tcase_add_test (tc, elastic_rough_periodic);
   tcase_add_test (tc, inelastic_energy_bookkeeping);
   tcase_add_test (tc, dense_inelastic_couette);

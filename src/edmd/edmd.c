@@ -641,25 +641,34 @@ edmd_rebuild (edmd_sim *sim)
   sim->next_sort = sim->events_total + (uint64_t) EDMD_SORT_EVENTS * (s->n + 1);
 }
 
-/* ---- the loop ------------------------------------------------------ */
+/* ---- prefetching --------------------------------------------------- */
 
-/* While disk I's event is handled, bring into the cache the records of
- * the disk whose event is likely next: the winner of the calendar's other
- * half (right unless I's new event, its partner's or the runner-up in
- * I's own half comes first).  Only a hint -- it changes no result -- that
- * hides about one memory latency per event when N is large (~10% at
- * N = 1e5). */
-static inline void
-prefetch_runner_up (const edmd_sim *sim, size_t i)
+/* With N = 1e5 the disks no longer fit in the caches, and consecutive
+ * events lie far apart, so the records an event touches are mostly cache
+ * misses.  While disk I's event is handled, the record and the calendar
+ * block of the disk whose event most likely comes next are fetched, so
+ * that the next turn finds them at hand.  Only a hint -- it changes no
+ * result.  Measured at N = 1e5, phi = 0.3: 10-15% more collisions per
+ * second than without, against 3% fewer at N = 1e4, where everything is
+ * in the cache anyway.
+ *
+ * The helpers are forced inline: GCC 12 takes a function whose only
+ * effects are prefetches for one without effects, and drops the call. */
+#define PREFETCH_INLINE __attribute__ ((always_inline))
+
+static inline PREFETCH_INLINE void
+prefetch_ahead (const edmd_sim *sim)
 {
-  const edmd_node *halves = &sim->q.tree[2];
-  int32_t r = halves[0].disk == (int32_t) i ? halves[1].disk : halves[0].disk;
-  if ((size_t) r < sim->s.n)
-    {
-      __builtin_prefetch (&sim->s.m[r]);
-      __builtin_prefetch (&sim->q.time[r]);
-    }
+  int32_t r = edmd_queue_runner_up (&sim->q);
+  if ((size_t) r >= sim->s.n)
+    return;
+  const double *block = &sim->q.time[r & ~(EDMD_QUEUE_BLOCK - 1)];
+  __builtin_prefetch (&sim->s.m[r]);
+  __builtin_prefetch (block);
+  __builtin_prefetch (block + EDMD_QUEUE_BLOCK / 2);
 }
+
+/* ---- the loop ------------------------------------------------------ */
 
 int
 edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
@@ -691,7 +700,7 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
         }
       sim->t = te;
       sim->clock = sim->origin + te;
-      prefetch_runner_up (sim, i);
+      prefetch_ahead (sim);
       sim->tally.events++;
       sim->events_total++;
       const edmd_motion *m = &sim->s.m[i];

@@ -14,8 +14,12 @@ edmd_queue_init (edmd_queue *q, size_t n)
   if (q->blocks < 1)
     q->blocks = 1;
   q->leaves = 2;
+  q->depth = 1;
   while (q->leaves < q->blocks)
-    q->leaves *= 2;
+    {
+      q->leaves *= 2;
+      q->depth++;
+    }
   size_t slots = q->blocks * EDMD_QUEUE_BLOCK;
   /* aligned so that a block's times fill whole cache lines */
   q->time = edmd_alloc_hot (slots * sizeof (double));

@@ -13,6 +13,7 @@
 #ifndef COUETTE_EDMD_QUEUE_H
 #define COUETTE_EDMD_QUEUE_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 #ifdef __SSE2__
@@ -32,6 +33,7 @@ typedef struct
 typedef struct
 {
   size_t n, blocks, leaves;  /* leaves: power of two >= blocks */
+  int depth;                 /* log2 (leaves) */
   double *time;              /* blocks * EDMD_QUEUE_BLOCK; padding +inf */
   int32_t *block_min;        /* earliest disk of each block */
   edmd_node *tree;           /* 2 * leaves nodes, node 1 is the root */
@@ -53,6 +55,30 @@ static inline double
 edmd_queue_next_time (const edmd_queue *q)
 {
   return q->tree[1].t;
+}
+
+/* The disk whose event most likely follows the next one: the earliest of
+ * the siblings of the next event's path through the tree's top
+ * EDMD_QUEUE_LOOKAHEAD levels.  It is the true runner-up unless that
+ * lies deeper in its subtree (about 1 in 2^EDMD_QUEUE_LOOKAHEAD); the
+ * event loop uses it only to prefetch.  -1 when the tree is too small. */
+#define EDMD_QUEUE_LOOKAHEAD 4
+static inline int32_t
+edmd_queue_runner_up (const edmd_queue *q)
+{
+  const edmd_node *tree = q->tree;
+  size_t leaf = q->leaves + ((size_t) tree[1].disk >> EDMD_QUEUE_BLOCK_LOG);
+  int top = q->depth < EDMD_QUEUE_LOOKAHEAD ? q->depth : EDMD_QUEUE_LOOKAHEAD;
+  double t = INFINITY;
+  int32_t r = -1;
+  for (int l = 1; l <= top; l++)
+    {
+      const edmd_node *sibling = &tree[(leaf >> (q->depth - l)) ^ 1];
+      int take = sibling->t < t;
+      t = take ? sibling->t : t;
+      r = take ? sibling->disk : r;
+    }
+  return r;
 }
 
 /* Enter block B's earliest event (disk D at time T) and restore the tree
