@@ -28,7 +28,10 @@ bench_edmd_usage (FILE *out)
     "over 20 collisions per disk after 2 per disk of equilibration; and\n"
     "paper-cell (N = 240, e_n = 0.8, e_t = -0.3, mu = 0.2, Lx = Ly = 40,\n"
     "r = 1, U = 5), timed over t = 500..2500 after relaxing from a random\n"
-    "start.\n"
+    "start.  First, the cost of a cache miss here: the time of a dependent\n"
+    "load from a random place in 1, 4, 8, 16 and 64 MiB (memory: MiB=...\n"
+    "ns_per_load=...); at N = 1e5 the engine touches about 10 MB at random,\n"
+    "so its rate follows that cost.\n"
     "\n"
     "      --quick        a few-second smoke run: N <= 1e4, shorter runs\n"
     "      --repeat=K     time each case K times and report the fastest\n"
@@ -211,7 +214,7 @@ bench_edmd (int argc, char **argv)
     }
   const double phis[] = { 0.3, 0.5 };
   const size_t sizes[] = { 1000, 10000, 100000 };
-  int rc = 0;
+  int rc = bench_memory (quick);
   for (int p = 0; p < 2; p++)
     for (int s = 0; s < (quick ? 2 : 3); s++)
       rc |= bench_fluid (phis[p], sizes[s], quick ? 5 : 20, repeat);

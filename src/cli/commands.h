@@ -13,6 +13,9 @@ int cmd_bench (int argc, char **argv);
 
 /* Benchmarks, each printing `bench CASE key=value ...` lines. */
 int bench_edmd (int argc, char **argv);
+/* The cost of a dependent random load over 1 to 64 MiB; QUICK: fewer
+ * loads. */
+int bench_memory (int quick);
 int bench_kinetic (int argc, char **argv);
 int bench_dem (int argc, char **argv);
 int bench_dem_speed_error (int argc, char **argv);
