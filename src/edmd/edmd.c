@@ -220,13 +220,22 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
   best_event best = { INFINITY, p, cand.aux };
   if (p >= 0)
     {
-      /* the partner's nearest image: it lies in the cells around I */
+      /* the partner's nearest image: it lies in the cells around I, and
+       * both lie within one box length of each other */
       double dtp = sim->t - s->m[p].t, ox = -xi, oy = -yi;
       double dx = s->m[p].x + s->m[p].vx * dtp - xi;
       double dy = s->m[p].y + s->m[p].vy * dtp - yi;
-      ox -= sim->lx * nearbyint (dx / sim->lx);
+      if (dx > 0.5 * sim->lx)
+        ox -= sim->lx;
+      else if (dx < -0.5 * sim->lx)
+        ox += sim->lx;
       if (c->periodic_y)
-        oy -= sim->ly * nearbyint (dy / sim->ly);
+        {
+          if (dy > 0.5 * sim->ly)
+            oy -= sim->ly;
+          else if (dy < -0.5 * sim->ly)
+            oy += sim->ly;
+        }
       best.t = pair_time (&s->m[p], sim->t, ox, oy, vxi, vyi, sim->sigma2);
     }
   switch (dir)
@@ -649,8 +658,9 @@ edmd_rebuild (edmd_sim *sim)
  * block of the disk whose event most likely comes next are fetched, so
  * that the next turn finds them at hand.  Only a hint -- it changes no
  * result.  Measured at N = 1e5, phi = 0.3: 10-15% more collisions per
- * second than without, against 3% fewer at N = 1e4, where everything is
- * in the cache anyway.
+ * second than without.  With fewer than EDMD_PREFETCH_MIN disks the
+ * records fit in a 1 MiB second-level cache, and the prefetch would only
+ * cost time (3% at N = 1e4, 5% on the paper's cell).
  *
  * The helpers are forced inline: GCC 12 takes a function whose only
  * effects are prefetches for one without effects, and drops the call. */
@@ -700,7 +710,8 @@ edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
         }
       sim->t = te;
       sim->clock = sim->origin + te;
-      prefetch_ahead (sim);
+      if (sim->prefetch)
+        prefetch_ahead (sim);
       sim->tally.events++;
       sim->events_total++;
       const edmd_motion *m = &sim->s.m[i];
@@ -772,6 +783,7 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
   sim->rebase_every = scene->rebase_every > 0 ? scene->rebase_every : INFINITY;
   sim->count_sequences = scene->wall_sequences;
   sim->count_virial = scene->pressure;
+  sim->prefetch = n >= EDMD_PREFETCH_MIN;
   sim->history = sim->tc > 0 || sim->count_sequences
                  || contact_dissipates (&scene->gas, sim->rough)
                  || (scene->periodic != SCENE_PERIODIC_XY

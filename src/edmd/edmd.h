@@ -35,6 +35,10 @@
  * collisions.collapse_dt, that count as inelastic collapse. */
 #define EDMD_COLLAPSE_RUN 16
 
+/* Fewest disks for which the event loop prefetches (see edmd.c): their
+ * records then exceed a 1 MiB cache. */
+#define EDMD_PREFETCH_MIN 16384
+
 /* Sorting interval, in events per disk. */
 #define EDMD_SORT_EVENTS 32
 
@@ -59,6 +63,7 @@ typedef struct
   uint64_t next_sort;
   double collapse_dt, tc;
   int count_sequences, count_virial;
+  int prefetch;           /* N >= EDMD_PREFETCH_MIN */
   int history;            /* keep edmd_history up to date: for collapse
                              detection, which only a dissipative contact
                              needs, the TC model and the sequence counts;
