@@ -8,21 +8,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <gsl/gsl_rng.h>
+#include "clock.h"
 #include "io/h5.h"
 #include "observe/tally.h"
-
-static double
-cpu_seconds (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
-}
 
 int
 ensemble_wanted (const couette_scene *scene)
@@ -267,7 +259,7 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
              couette_status *status)
 {
   const couette_scene *s = e->scene;
-  double cpu0 = cpu_seconds ();
+  double cpu0 = clock_cpu_seconds ();
   int rc = 0;
   for (size_t m = first; m < end && !rc; m++)
     {
@@ -284,7 +276,7 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
         }
       sh->collisions_all += (double) tally->collisions;
       memset (tally, 0, sizeof *tally);
-      double c0 = cpu_seconds ();
+      double c0 = clock_cpu_seconds ();
       double end_t = now (e) + s->time, tol = 1e-9 * s->sample_every;
       for (;;)
         {
@@ -300,7 +292,7 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
         }
       if (!rc && now (e) < end_t)
         rc = advance (e, end_t, sh, status);
-      sh->cpu_measure += cpu_seconds () - c0;
+      sh->cpu_measure += clock_cpu_seconds () - c0;
       sh->collisions_all += (double) tally->collisions;
       tally_add (&sh->measure, tally);
       int rc2 = observe_next_member (obs, status);
@@ -313,7 +305,7 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
     }
   if (e->options->progress && first == 0)
     fputc ('\n', stderr);
-  sh->cpu_s += cpu_seconds () - cpu0;
+  sh->cpu_s += clock_cpu_seconds () - cpu0;
   return rc;
 }
 
@@ -533,7 +525,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   e.n = scene->n;
   share sh;
   memset (&sh, 0, sizeof sh);
-  double cpu0 = cpu_seconds ();
+  double cpu0 = clock_cpu_seconds ();
   int rc;
 
   size_t M = (size_t) (scene->ensemble > 1 ? scene->ensemble : 1);
@@ -552,7 +544,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   sh.collisions_all += (double) engine->ops->tally (engine->impl)->collisions;
   if ((rc = save_base (&e, status)))
     goto done;
-  sh.cpu_s += cpu_seconds () - cpu0;
+  sh.cpu_s += clock_cpu_seconds () - cpu0;
 
   /* 3. the members */
   if (jobs == 1)

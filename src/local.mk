@@ -1,7 +1,7 @@
 # The internal library and the program.  Each module adds its sources to
 # src_libcouette_a_SOURCES from its own fragment.
 noinst_LIBRARIES += src/libcouette.a
-src_libcouette_a_SOURCES = src/status.c src/status.h
+src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h
 
 include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h

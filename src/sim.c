@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <hdf5.h>
 #include <gsl/gsl_rng.h>
 #include "sim.h"
@@ -12,6 +11,7 @@
 #include "ensemble.h"
 #include "io/h5.h"
 #include "observe/observe.h"
+#include "clock.h"
 
 typedef struct
 {
@@ -30,22 +30,6 @@ typedef struct
   char *checkpoint_path;
   ensemble_result *ensemble; /* the ensemble protocol ran (ensemble.h) */
 } run;
-
-static double
-cpu_seconds (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static double
-wall_seconds (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static double
 now (const run *r)
@@ -373,7 +357,7 @@ sample (run *r, couette_status *status)
 static void
 progress (const run *r, double *last_wall)
 {
-  double w = wall_seconds ();
+  double w = clock_wall_seconds ();
   if (!r->options->progress || w - *last_wall < 0.5)
     return;
   *last_wall = w;
@@ -391,7 +375,7 @@ loop (run *r, couette_status *status)
 {
   const couette_scene *s = r->scene;
   const double end = s->relax + s->time, every = s->checkpoint_every;
-  double last_wall = wall_seconds (), cpu_mark = cpu_seconds ();
+  double last_wall = clock_wall_seconds (), cpu_mark = clock_cpu_seconds ();
   int checkpoint_due = 0, rc;
   for (;;)
     {
@@ -402,7 +386,7 @@ loop (run *r, couette_status *status)
           memset (r->engine->ops->tally (r->engine->impl), 0, sizeof (couette_tally));
           r->measuring = 1;
           observe_start (r->obs, s->relax);
-          cpu_mark = cpu_seconds ();
+          cpu_mark = clock_cpu_seconds ();
         }
       /* a sample due by the end is taken even when a time-step engine has
        * stepped just past it */
@@ -428,7 +412,7 @@ loop (run *r, couette_status *status)
       rc = r->engine->ops->advance (r->engine->impl, stop, status);
       if (r->measuring)
         {
-          double c = cpu_seconds ();
+          double c = clock_cpu_seconds ();
           r->cpu_measure += c - cpu_mark;
           cpu_mark = c;
         }

@@ -21,6 +21,25 @@
  * to ~1e6 collisions (see above), with a factor 100 of margin. */
 #define CONSERVED 1e-11
 
+/* Run an elastic smooth fluid to T_END: at least MIN_COLLISIONS
+ * collisions, energy and momentum conserved to round-off, nothing
+ * dissipated, no overlap. */
+static void
+run_elastic (edmd_sim *sim, double t_end, uint64_t min_collisions)
+{
+  double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
+  momentum (sim, p0);
+  advance_ok (sim, t_end);
+  momentum (sim, p1);
+  ck_assert_uint_gt (sim->tally.collisions, min_collisions);
+  ck_assert_double_eq_tol (edmd_kinetic_energy (sim), e0, CONSERVED * e0);
+  double pscale = sqrt (2 * e0 * sim->mass * sim->s.n);
+  ck_assert_double_eq_tol (p1[0], p0[0], CONSERVED * pscale);
+  ck_assert_double_eq_tol (p1[1], p0[1], CONSERVED * pscale);
+  ck_assert_double_lt (edmd_max_overlap (sim, NULL), 1e-9);
+  ck_assert_double_eq (sim->tally.dissipated, 0);
+}
+
 START_TEST (elastic_smooth_periodic)
 {
   couette_scene *sc = test_scene ("[box]\nLx = 30\nLy = 30\nperiodic = xy\n"
@@ -28,25 +47,12 @@ START_TEST (elastic_smooth_periodic)
                                   "[collisions]\nmodel = smooth\ne_n = 1\n"
                                   "[run]\ntime = 1\nrebase_every = 7\n");
   edmd_sim *sim = test_engine (sc, 1);
-  double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
-  momentum (sim, p0);
-  advance_ok (sim, 200);
-  momentum (sim, p1);
-  ck_assert_uint_gt (sim->tally.collisions, 150000);
-  ck_assert_double_eq_tol (edmd_kinetic_energy (sim), e0, CONSERVED * e0);
-  double pscale = sqrt (2 * e0 * sim->mass * sim->s.n);
-  ck_assert_double_eq_tol (p1[0], p0[0], CONSERVED * pscale);
-  ck_assert_double_eq_tol (p1[1], p0[1], CONSERVED * pscale);
-  size_t outside;
-  ck_assert_double_lt (edmd_max_overlap (sim, &outside), 1e-9);
-  ck_assert_double_eq (sim->tally.dissipated, 0);
+  run_elastic (sim, 200, 150000);
   edmd_free (sim);
   scene_free (sc);
 }
 END_TEST
 
-/* Perfectly rough elastic disks (e_t = -1, never sliding): translational
- * plus rotational energy conserved, and energy flows into the spins. */
 /* The smallest periodic boxes: 3 cells a side, where a disk and its
  * image can both lie in the cells around another (the engine then
  * predicts afresh after every crossing, cells.narrow), and 5 cells, the
@@ -66,22 +72,15 @@ START_TEST (narrow_periodic_boxes)
       couette_scene *sc = test_scene (text);
       edmd_sim *sim = test_engine (sc, 3);
       ck_assert_int_eq (sim->cells.narrow, b == 0);
-      double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
-      momentum (sim, p0);
-      advance_ok (sim, 2000);
-      momentum (sim, p1);
-      ck_assert_uint_gt (sim->tally.collisions, 10000);
-      ck_assert_double_eq_tol (edmd_kinetic_energy (sim), e0, CONSERVED * e0);
-      double pscale = sqrt (2 * e0 * sim->mass * sim->s.n);
-      ck_assert_double_eq_tol (p1[0], p0[0], CONSERVED * pscale);
-      ck_assert_double_eq_tol (p1[1], p0[1], CONSERVED * pscale);
-      ck_assert_double_lt (edmd_max_overlap (sim, NULL), 1e-9);
+      run_elastic (sim, 2000, 10000);
       edmd_free (sim);
       scene_free (sc);
     }
 }
 END_TEST
 
+/* Perfectly rough elastic disks (e_t = -1, never sliding): translational
+ * plus rotational energy conserved, and energy flows into the spins. */
 START_TEST (elastic_rough_periodic)
 {
   couette_scene *sc = test_scene ("[box]\nLx = 30\nLy = 30\nperiodic = xy\n"

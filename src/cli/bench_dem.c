@@ -9,24 +9,16 @@
 #include "io/h5.h"
 #include "observe/observe.h"
 #include "scene.h"
+#include "clock.h"
 
 #include <gsl/gsl_rng.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 #include <sys/types.h>
 #include <sys/wait.h>
-
-static double
-cpu_seconds (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
-}
 
 /* The paper's cell (Sec. II): N = 240, Lx = Ly = 40, r = 1, U = 5,
  * e_t = -0.3, mu = 0.2, with E_N, the collision MODEL, the engine and its
@@ -154,14 +146,14 @@ bench_dem (int argc, char **argv)
       goto done;
     }
   steps = (double) engine->ops->tally (engine->impl)->events;
-  t0 = cpu_seconds ();
+  t0 = clock_cpu_seconds ();
   if (engine->ops->advance (engine->impl, relax + time, &status))
     {
       cli_error ("bench", "%s", status.msg);
       rc = couette_exit_code (status.code);
       goto done;
     }
-  cpu = cpu_seconds () - t0;
+  cpu = clock_cpu_seconds () - t0;
   steps = (double) engine->ops->tally (engine->impl)->events - steps;
   {
     couette_tally *tally = engine->ops->tally (engine->impl);
@@ -279,7 +271,7 @@ run_scene (const couette_scene *scene, run_profiles *out, couette_status *status
   if (!rng)
     return couette_fail (status, COUETTE_ENOMEM, "bench: no memory for the RNG");
   gsl_rng_set (rng, scene->seed);
-  cpu0 = cpu_seconds ();
+  cpu0 = clock_cpu_seconds ();
   if (!(engine = engine_alloc (scene, rng, status))
       || (rc = engine->ops->advance (engine->impl, scene->relax, status))
       || !(obs = observe_alloc (scene, scene->time, status)))
@@ -296,7 +288,7 @@ run_scene (const couette_scene *scene, run_profiles *out, couette_status *status
       if ((rc = engine->ops->advance (engine->impl, t, status)))
         goto done;
     }
-  out->cpu = cpu_seconds () - cpu0;
+  out->cpu = clock_cpu_seconds () - cpu0;
   out->cpu_per_time = out->cpu / (scene->relax + scene->time);
 
   fd = mkstemp (path);

@@ -8,13 +8,13 @@
 #include "init.h"
 #include "scene.h"
 #include "status.h"
+#include "clock.h"
 
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 static void
 bench_edmd_usage (FILE *out)
@@ -37,14 +37,6 @@ bench_edmd_usage (FILE *out)
     "      --repeat=K     time each case K times and report the fastest\n"
     "                     (default 1)\n"
     "  -h, --help         display this help and exit\n");
-}
-
-static double
-cpu_seconds (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 static edmd_sim *
@@ -79,7 +71,7 @@ run_collisions (edmd_sim *sim, uint64_t count, couette_status *status, int *rc)
   uint64_t start = sim->tally.collisions;
   /* steps of about a tenth of the work, from the rate seen so far */
   double rate = 0;
-  double c0 = cpu_seconds ();
+  double c0 = clock_cpu_seconds ();
   while (sim->tally.collisions - start < count && !*rc)
     {
       double dt = rate > 0 ? 0.1 * count / rate : 0.01;
@@ -91,7 +83,7 @@ run_collisions (edmd_sim *sim, uint64_t count, couette_status *status, int *rc)
       else if (!(rate > 0))
         rate = 0;
     }
-  return cpu_seconds () - c0;
+  return clock_cpu_seconds () - c0;
 }
 
 static int
@@ -155,10 +147,10 @@ bench_paper_cell (double relax, double measure, int repeat)
       edmd_sim *sim = make_engine (text, &status, &scene);
       int rc = sim ? edmd_advance (sim, relax, &status) : status.code;
       uint64_t before = sim ? sim->tally.collisions : 0;
-      double c0 = cpu_seconds ();
+      double c0 = clock_cpu_seconds ();
       if (!rc)
         rc = edmd_advance (sim, relax + measure, &status);
-      double cpu = cpu_seconds () - c0;
+      double cpu = clock_cpu_seconds () - c0;
       if (rc)
         {
           cli_error ("bench", "paper-cell: %s", status.msg);

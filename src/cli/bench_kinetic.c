@@ -4,13 +4,13 @@
 #include "cli/commands.h"
 #include "kinetic/scan.h"
 #include "status.h"
+#include "clock.h"
 
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #define BENCH_REF_POINTS 256
 
@@ -35,14 +35,6 @@ bench_kinetic_usage (FILE *out)
     "\n"
     "  -r, --repeat=N   time each case as the best of N runs (default 5)\n"
     "  -h, --help       display this help and exit\n");
-}
-
-static double
-now (void)
-{
-  struct timespec t;
-  clock_gettime (CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 static jr_params
@@ -75,9 +67,9 @@ bench_quadrature (double e_n, int repeat, couette_status *st)
         }
       for (r = 0; r < repeat && !rc; r++)
         {
-          double t0 = now ();
+          double t0 = clock_wall_seconds ();
           rc = jr_solve (w, &p, &s, st);
-          best = fmin (best, now () - t0);
+          best = fmin (best, clock_wall_seconds () - t0);
         }
       /* the particle number this solution really holds */
       if (!rc)
@@ -165,10 +157,10 @@ bench_scans (int repeat, couette_status *st)
     return st->code;
   for (r = 0; r < repeat && !rc; r++)
     {
-      double t0 = now ();
+      double t0 = clock_wall_seconds ();
       for (i = 0; i < 6 && !rc; i++)
         rc = figure_scan (w, figs[i].e_n, figs[i].kind, st);
-      best = fmin (best, now () - t0);
+      best = fmin (best, clock_wall_seconds () - t0);
     }
   if (!rc)
     printf ("bench scans figures=6 wave_vectors=%d seconds=%.3e "
@@ -176,10 +168,10 @@ bench_scans (int repeat, couette_status *st)
   for (r = 0; r < repeat && !rc; r++)
     {
       jr_params p = paper (0.9);
-      double t0 = now ();
+      double t0 = clock_wall_seconds ();
       rc = scan_critical_en (w, &p, 0.0, M_PI / 4, 2 * M_PI / p.width, 0.9,
                              0.999999, &ec, st);
-      bestc = fmin (bestc, now () - t0);
+      bestc = fmin (bestc, clock_wall_seconds () - t0);
     }
   if (!rc)
     printf ("bench critical alpha=pi/4 critical_e_n=%.12f seconds=%.3e\n", ec,

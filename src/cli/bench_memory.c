@@ -11,22 +11,14 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "edmd/hot.h"
+#include "clock.h"
 
 #include <gsl/gsl_rng.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #define LINE 64
-
-static double
-cpu_seconds (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* Nanoseconds per load over BYTES, chasing LOADS times; negative when
  * out of memory. */
@@ -58,10 +50,10 @@ chase (size_t bytes, long loads, gsl_rng *rng)
   size_t at = 0;
   for (size_t k = 0; k < lines; k++)   /* touch every page once */
     at = next[at];
-  double c0 = cpu_seconds ();
+  double c0 = clock_cpu_seconds ();
   for (long k = 0; k < loads; k++)
     at = next[at];
-  double ns = 1e9 * (cpu_seconds () - c0) / loads;
+  double ns = 1e9 * (clock_cpu_seconds () - c0) / loads;
   /* use the chase's end, so that the loop is not optimised away */
   if (at == (size_t) -1)
     ns = -ns;
