@@ -38,6 +38,7 @@ run_elastic (edmd_sim *sim, double t_end, uint64_t min_collisions)
   ck_assert_double_eq_tol (p1[1], p0[1], CONSERVED * pscale);
   ck_assert_double_lt (edmd_max_overlap (sim, NULL), 1e-9);
   ck_assert_double_eq (sim->tally.dissipated, 0);
+  cells_consistent (sim, 1e-9);
 }
 
 START_TEST (elastic_smooth_periodic)
@@ -145,6 +146,7 @@ START_TEST (dense_inelastic_couette)
   size_t outside;
   ck_assert_double_lt (edmd_max_overlap (sim, &outside), 1e-9);
   ck_assert_uint_eq (outside, 0);
+  cells_consistent (sim, 1e-9);
   double work = sim->tally.wall_work[0] + sim->tally.wall_work[1];
   double e1 = edmd_kinetic_energy (sim);
   ck_assert_double_eq_tol (e1 - e0, work - sim->tally.dissipated,

@@ -4,6 +4,7 @@
 #define COUETTE_TESTS_EDMD_TESTLIB_H
 
 #include <check.h>
+#include <stdlib.h>
 #include <gsl/gsl_rng.h>
 #include "scene.h"
 #include "status.h"
@@ -59,6 +60,41 @@ advance_ok (edmd_sim *sim, double t)
   int rc = edmd_advance (sim, t, &st);
   ck_assert_msg (rc == 0, "advance: %s", st.msg);
   return rc;
+}
+
+/* The cell lists hold every disk exactly once, each in the list of the
+ * cell its record names, and each disk lies in that cell (moved to the
+ * present; TOL allows for round-off at a crossing). */
+static inline void
+cells_consistent (edmd_sim *sim, double tol)
+{
+  const edmd_cells *c = &sim->cells;
+  size_t n = sim->s.n, found = 0;
+  char *seen = calloc (n ? n : 1, 1);
+  edmd_sync (sim);
+  for (int cy = 0; cy < c->ncy; cy++)
+    for (int cx = 0; cx < c->ncx; cx++)
+      for (int32_t j = c->head[edmd_cells_slot (c, cx, cy)]; j >= 0;
+           j = sim->s.m[j].next)
+        {
+          const edmd_motion *m = &sim->s.m[j];
+          ck_assert_int_lt (j, (int32_t) n);
+          ck_assert_msg (!seen[j], "disk %d in two lists", (int) j);
+          seen[j] = 1;
+          found++;
+          ck_assert_int_eq (m->cx, cx);
+          ck_assert_int_eq (m->cy, cy);
+          ck_assert_double_ge (m->x, cx * c->width - tol);
+          ck_assert_double_le (m->x, (cx + 1) * c->width + tol);
+          /* the first and last rows of a channel reach to its walls */
+          if (c->periodic_y || (cy > 0 && cy < c->ncy - 1))
+            {
+              ck_assert_double_ge (m->y, c->y0 + cy * c->height - tol);
+              ck_assert_double_le (m->y, c->y0 + (cy + 1) * c->height + tol);
+            }
+        }
+  ck_assert_uint_eq (found, n);
+  free (seen);
 }
 
 #endif
