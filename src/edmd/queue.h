@@ -61,7 +61,8 @@ edmd_queue_next_time (const edmd_queue *q)
  * the siblings of the next event's path through the tree's top
  * EDMD_QUEUE_LOOKAHEAD levels.  It is the true runner-up unless that
  * lies deeper in its subtree (about 1 in 2^EDMD_QUEUE_LOOKAHEAD); the
- * event loop uses it only to prefetch.  -1 when the tree is too small. */
+ * event loop uses it only to prefetch.  -1 when those levels hold no
+ * other event. */
 #define EDMD_QUEUE_LOOKAHEAD 4
 static inline int32_t
 edmd_queue_runner_up (const edmd_queue *q)
