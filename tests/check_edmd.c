@@ -21,17 +21,15 @@
  * to ~1e6 collisions (see above), with a factor 100 of margin. */
 #define CONSERVED 1e-11
 
-/* Run an elastic smooth fluid to T_END: at least MIN_COLLISIONS
- * collisions, energy and momentum conserved to round-off, nothing
- * dissipated, no overlap. */
+/* Run an elastic smooth fluid to T_END: energy and momentum conserved to
+ * round-off, nothing dissipated, no overlap, the cell lists intact. */
 static void
-run_elastic (edmd_sim *sim, double t_end, uint64_t min_collisions)
+run_elastic (edmd_sim *sim, double t_end)
 {
   double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
   momentum (sim, p0);
   advance_ok (sim, t_end);
   momentum (sim, p1);
-  ck_assert_uint_gt (sim->tally.collisions, min_collisions);
   ck_assert_double_eq_tol (edmd_kinetic_energy (sim), e0, CONSERVED * e0);
   double pscale = sqrt (2 * e0 * sim->mass * sim->s.n);
   ck_assert_double_eq_tol (p1[0], p0[0], CONSERVED * pscale);
@@ -48,7 +46,8 @@ START_TEST (elastic_smooth_periodic)
                                   "[collisions]\nmodel = smooth\ne_n = 1\n"
                                   "[run]\ntime = 1\nrebase_every = 7\n");
   edmd_sim *sim = test_engine (sc, 1);
-  run_elastic (sim, 200, 150000);
+  run_elastic (sim, 200);
+  ck_assert_uint_gt (sim->tally.collisions, 150000);
   edmd_free (sim);
   scene_free (sc);
 }
@@ -73,7 +72,8 @@ START_TEST (narrow_periodic_boxes)
       couette_scene *sc = test_scene (text);
       edmd_sim *sim = test_engine (sc, 3);
       ck_assert_int_eq (sim->cells.narrow, b == 0);
-      run_elastic (sim, 2000, 10000);
+      run_elastic (sim, 2000);
+      ck_assert_uint_gt (sim->tally.collisions, 10000);
       edmd_free (sim);
       scene_free (sc);
     }
