@@ -20,6 +20,14 @@ typedef struct
   uint32_t aux;
 } best_event;
 
+/* What to add to a displacement D along a periodic side of length L,
+ * |D| < L, to make it the nearest image's: -L, 0 or L. */
+static inline double
+image_shift (double d, double l)
+{
+  return d > 0.5 * l ? -l : d < -0.5 * l ? l : 0;
+}
+
 /* Time from T until disk J collides with a disk at (-OX, -OY) moving with
  * (VXI, VYI) at time T. */
 static inline double
@@ -225,17 +233,9 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
       double dtp = sim->t - s->m[p].t, ox = -xi, oy = -yi;
       double dx = s->m[p].x + s->m[p].vx * dtp - xi;
       double dy = s->m[p].y + s->m[p].vy * dtp - yi;
-      if (dx > 0.5 * sim->lx)
-        ox -= sim->lx;
-      else if (dx < -0.5 * sim->lx)
-        ox += sim->lx;
+      ox += image_shift (dx, sim->lx);
       if (c->periodic_y)
-        {
-          if (dy > 0.5 * sim->ly)
-            oy -= sim->ly;
-          else if (dy < -0.5 * sim->ly)
-            oy += sim->ly;
-        }
+        oy += image_shift (dy, sim->ly);
       best.t = pair_time (&s->m[p], sim->t, ox, oy, vxi, vyi, sim->sigma2);
     }
   switch (dir)
@@ -311,9 +311,9 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
   edmd_state_move (s, i, t);
   edmd_state_move (s, j, t);
   double dx = s->m[j].x - s->m[i].x, dy = s->m[j].y - s->m[i].y;
-  dx -= sim->lx * nearbyint (dx / sim->lx);
+  dx += image_shift (dx, sim->lx);
   if (sim->cells.periodic_y)
-    dy -= sim->ly * nearbyint (dy / sim->ly);
+    dy += image_shift (dy, sim->ly);
   double d2 = dx * dx + dy * dy;
   if (d2 < sim->sigma2 * (1 - OVERLAP_COUNTED))
     sim->tally.overlaps_fixed++;
