@@ -30,27 +30,20 @@ hydro_d2G (double complex nu)
   return (25.0 + 2.0 * nu) / (8.0 * s * s * s * s);
 }
 
-/* p = 2 rho G T and kappa, with their partial derivatives in rho and T */
-typedef struct
+void
+hydro_coeffs (const hydro_model *m, double complex rho, double complex T,
+              constitutive_coeffs *c)
 {
-  double complex p, p_rho, p_T;
-  double complex kappa, kappa_rho, kappa_T;
-} hydro_coeffs;
+  m->law->coeffs (m->sigma, m->mass, m->e_n, hydro_nu_per_rho (m) * rho, T,
+                  c);
+}
 
-static void
-coeffs (const hydro_model *m, double complex rho, double complex T,
-        hydro_coeffs *c)
+/* The gradient of a coefficient from those of rho and T */
+static double complex
+grad_of (const constitutive_value *v, double vartheta, double complex rho_d,
+         double complex T_d)
 {
-  double vartheta = hydro_nu_per_rho (m);
-  double complex nu = vartheta * rho, G = hydro_G (nu),
-                 G_rho = G + rho * vartheta * hydro_dG (nu),   /* d(rho G) */
-                 sT = csqrt (T), ks = 2.0 * m->sigma / sqrt (M_PI);
-  c->p = 2.0 * rho * G * T;
-  c->p_rho = 2.0 * G_rho * T;
-  c->p_T = 2.0 * rho * G;
-  c->kappa = ks * rho * G * sT;
-  c->kappa_rho = ks * G_rho * sT;
-  c->kappa_T = ks * rho * G / (2.0 * sT);
+  return v->v_nu * vartheta * rho_d + v->v_T * T_d;
 }
 
 void
@@ -59,43 +52,74 @@ hydro_rhs (const hydro_model *m, const hydro_jet *j,
 {
   const double complex *q = j->q, *qx = j->qx, *qy = j->qy, *qxx = j->qxx,
                        *qxy = j->qxy, *qyy = j->qyy;
+  const double vt = hydro_nu_per_rho (m);
   double complex rho = q[HYDRO_RHO], ux = q[HYDRO_UX], uy = q[HYDRO_UY],
                  T = q[HYDRO_T];
   double complex ux_x = qx[HYDRO_UX], ux_y = qy[HYDRO_UX],
                  uy_x = qx[HYDRO_UY], uy_y = qy[HYDRO_UY];
-  hydro_coeffs c;
-  double complex p_x, p_y, k_x, k_y, shear, pxx, pyy, pxy, dpxx_x, dpxy_x,
-                 dpxy_y, dpyy_y, heat, work, gamma;
+  constitutive_coeffs c;
+  double complex eta, lb, p_x, p_y, eta_x, eta_y, lb_x, lb_y, lam_x, lam_y,
+                 div, div_x, div_y, shear, pxx, pyy, pxy, dpxx_x, dpxy_x,
+                 dpxy_y, dpyy_y, heat, work;
 
-  coeffs (m, rho, T, &c);
-  p_x = c.p_rho * qx[HYDRO_RHO] + c.p_T * qx[HYDRO_T];
-  p_y = c.p_rho * qy[HYDRO_RHO] + c.p_T * qy[HYDRO_T];
-  k_x = c.kappa_rho * qx[HYDRO_RHO] + c.kappa_T * qx[HYDRO_T];
-  k_y = c.kappa_rho * qy[HYDRO_RHO] + c.kappa_T * qy[HYDRO_T];
+  hydro_coeffs (m, rho, T, &c);
+  /* P = (p - lb div u) I - 2 eta D with lb = zeta - eta */
+  eta = c.shear_viscosity.v;
+  lb = c.bulk_viscosity.v - eta;
+  p_x = grad_of (&c.pressure, vt, qx[HYDRO_RHO], qx[HYDRO_T]);
+  p_y = grad_of (&c.pressure, vt, qy[HYDRO_RHO], qy[HYDRO_T]);
+  eta_x = grad_of (&c.shear_viscosity, vt, qx[HYDRO_RHO], qx[HYDRO_T]);
+  eta_y = grad_of (&c.shear_viscosity, vt, qy[HYDRO_RHO], qy[HYDRO_T]);
+  lb_x = grad_of (&c.bulk_viscosity, vt, qx[HYDRO_RHO], qx[HYDRO_T]) - eta_x;
+  lb_y = grad_of (&c.bulk_viscosity, vt, qy[HYDRO_RHO], qy[HYDRO_T]) - eta_y;
+  lam_x = grad_of (&c.conductivity, vt, qx[HYDRO_RHO], qx[HYDRO_T]);
+  lam_y = grad_of (&c.conductivity, vt, qy[HYDRO_RHO], qy[HYDRO_T]);
 
-  /* P = (p - kappa div u / 2) I - kappa D, D = (grad u + grad u^T) / 2 */
+  div = ux_x + uy_y;
+  div_x = qxx[HYDRO_UX] + qxy[HYDRO_UY];
+  div_y = qxy[HYDRO_UX] + qyy[HYDRO_UY];
   shear = ux_y + uy_x;                               /* 2 D_xy */
-  pxx = c.p - c.kappa * (1.5 * ux_x + 0.5 * uy_y);
-  pyy = c.p - c.kappa * (0.5 * ux_x + 1.5 * uy_y);
-  pxy = -0.5 * c.kappa * shear;
-  dpxx_x = p_x - k_x * (1.5 * ux_x + 0.5 * uy_y)
-           - c.kappa * (1.5 * qxx[HYDRO_UX] + 0.5 * qxy[HYDRO_UY]);
-  dpyy_y = p_y - k_y * (0.5 * ux_x + 1.5 * uy_y)
-           - c.kappa * (0.5 * qxy[HYDRO_UX] + 1.5 * qyy[HYDRO_UY]);
-  dpxy_x = -0.5 * k_x * shear
-           - 0.5 * c.kappa * (qxy[HYDRO_UX] + qxx[HYDRO_UY]);
-  dpxy_y = -0.5 * k_y * shear
-           - 0.5 * c.kappa * (qyy[HYDRO_UX] + qxy[HYDRO_UY]);
+  pxx = c.pressure.v - lb * div - 2.0 * eta * ux_x;
+  pyy = c.pressure.v - lb * div - 2.0 * eta * uy_y;
+  pxy = -eta * shear;
+  dpxx_x = p_x - lb_x * div - lb * div_x - 2.0 * (eta_x * ux_x
+                                                  + eta * qxx[HYDRO_UX]);
+  dpyy_y = p_y - lb_y * div - lb * div_y - 2.0 * (eta_y * uy_y
+                                                  + eta * qyy[HYDRO_UY]);
+  dpxy_x = -eta_x * shear - eta * (qxy[HYDRO_UX] + qxx[HYDRO_UY]);
+  dpxy_y = -eta_y * shear - eta * (qyy[HYDRO_UX] + qxy[HYDRO_UY]);
 
-  heat = k_x * qx[HYDRO_T] + k_y * qy[HYDRO_T]
-         + c.kappa * (qxx[HYDRO_T] + qyy[HYDRO_T]);     /* div(kappa grad T) */
+  heat = lam_x * qx[HYDRO_T] + lam_y * qy[HYDRO_T]
+         + c.conductivity.v * (qxx[HYDRO_T] + qyy[HYDRO_T]);
   work = pxx * ux_x + pxy * shear + pyy * uy_y;         /* P : grad u */
-  gamma = 4.0 * (1.0 - m->e_n) * c.kappa * T / (m->sigma * m->sigma);
 
   dqdt[HYDRO_RHO] = -(qx[HYDRO_RHO] * ux + rho * ux_x
                       + qy[HYDRO_RHO] * uy + rho * uy_y);
   dqdt[HYDRO_UX] = -(ux * ux_x + uy * ux_y) - (dpxx_x + dpxy_y) / rho;
   dqdt[HYDRO_UY] = -(ux * uy_x + uy * uy_y) - (dpxy_x + dpyy_y) / rho;
   dqdt[HYDRO_T] = -(ux * qx[HYDRO_T] + uy * qy[HYDRO_T])
-                  + (heat - work - gamma) / rho;
+                  + (heat - work - c.dissipation.v) / rho;
+}
+
+/* Complex-step size: far below the round-off of the inputs, so the step
+   itself leaves no truncation error (there is no cancellation to fear). */
+#define HYDRO_STEP 1e-60
+
+void
+hydro_linearise (const hydro_model *m, const hydro_jet *base,
+                 double j[HYDRO_NSLOTS][HYDRO_NFIELDS][HYDRO_NFIELDS])
+{
+  int s, f, k;
+  for (s = 0; s < HYDRO_NSLOTS; s++)
+    for (f = 0; f < HYDRO_NFIELDS; f++)
+      {
+        hydro_jet jet = *base;
+        double complex *slot[HYDRO_NSLOTS] = { jet.q, jet.qx, jet.qy,
+                                               jet.qxx, jet.qxy, jet.qyy };
+        double complex r[HYDRO_NFIELDS];
+        slot[s][f] += I * HYDRO_STEP;
+        hydro_rhs (m, &jet, r);
+        for (k = 0; k < HYDRO_NFIELDS; k++)
+          j[s][k][f] = cimag (r[k]) / HYDRO_STEP;
+      }
 }

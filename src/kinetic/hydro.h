@@ -1,14 +1,16 @@
-/* couette: the Jenkins-Richman hydrodynamic right-hand side, written once.
+/* couette: the hydrodynamic right-hand side of a smooth inelastic disk
+ * gas, written once.
  *
  * Fields q = (rho, u_x, u_y, T): mass density, flow velocity, granular
  * temperature.  hydro_rhs evaluates dq/dt from the fields and their first
  * and second derivatives at one point:
  *   d rho/dt = -div(rho u)
  *   rho (du/dt + u.grad u) = -div P
- *   rho (dT/dt + u.grad T) = div(kappa grad T) - P : grad u - gamma
- * with P = (p - kappa div(u) / 2) I - kappa D, p = 2 rho G T, G = nu g0(nu),
- * nu = (pi sigma^2 / (4 m)) rho, kappa = 2 rho sigma G sqrt(T) / sqrt(pi),
- * gamma = 4 (1 - e_n) kappa T / sigma^2 (Sasvari et al., Sec. III A).
+ *   rho (dT/dt + u.grad T) = div(lambda grad T) - P : grad u - gamma
+ * with P = (p - (zeta - eta) div u) I - 2 eta D and the pressure p, the
+ * viscosities eta, zeta, the conductivity lambda and the dissipation gamma
+ * of one row of the constitutive table (constitutive.h; the paper's
+ * Sec. III A is the row "dense"), nu = (pi sigma^2 / (4 m)) rho.
  *
  * Everything is complex (C99) and holomorphic in its inputs, so a
  * complex-step derivative of hydro_rhs is exact to round-off; this is how
@@ -17,6 +19,7 @@
 #define COUETTE_KINETIC_HYDRO_H
 
 #include <complex.h>
+#include "kinetic/constitutive.h"
 
 enum { HYDRO_RHO = 0, HYDRO_UX = 1, HYDRO_UY = 2, HYDRO_T = 3,
        HYDRO_NFIELDS = 4 };
@@ -26,6 +29,7 @@ typedef struct
   double sigma;   /* disk diameter */
   double mass;    /* disk mass */
   double e_n;     /* normal restitution */
+  const constitutive_type *law;   /* the constitutive relations */
 } hydro_model;
 
 /* The fields and their derivatives at one point, indexed by HYDRO_*. */
@@ -44,8 +48,22 @@ double complex hydro_G (double complex nu);
 double complex hydro_dG (double complex nu);
 double complex hydro_d2G (double complex nu);
 
+/* The constitutive coefficients at density RHO and temperature T. */
+void hydro_coeffs (const hydro_model *m, double complex rho, double complex T,
+                   constitutive_coeffs *c);
+
 /* dq/dt at the point described by JET. */
 void hydro_rhs (const hydro_model *m, const hydro_jet *jet,
                 double complex dqdt[HYDRO_NFIELDS]);
+
+/* The slots of a jet, in the order of hydro_linearise. */
+enum { HYDRO_SLOT_Q = 0, HYDRO_SLOT_QX, HYDRO_SLOT_QY, HYDRO_SLOT_QXX,
+       HYDRO_SLOT_QXY, HYDRO_SLOT_QYY, HYDRO_NSLOTS };
+
+/* The partial derivatives of dq/dt at the real jet BASE:
+ * j[s][k][f] = d (dq_k/dt) / d (slot s of field f), by complex steps,
+ * exact to round-off. */
+void hydro_linearise (const hydro_model *m, const hydro_jet *base,
+                      double j[HYDRO_NSLOTS][HYDRO_NFIELDS][HYDRO_NFIELDS]);
 
 #endif

@@ -15,6 +15,7 @@ stability_model (const jr_solution *sol, hydro_model *m)
   m->sigma = sol->par.sigma;
   m->mass = sol->par.mass;
   m->e_n = sol->par.e_n;
+  m->law = &constitutive_dense;
 }
 
 void
