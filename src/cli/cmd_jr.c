@@ -1,7 +1,8 @@
 /* couette jr: the symmetric Jenkins-Richman steady state of a scene. */
 #include <config.h>
 #include "cli/commands.h"
-#include "io/h5.h"
+#include "io/h5group.h"
+#include "cli/jr_modes.h"
 #include "kinetic/input.h"
 #include "kinetic/jr.h"
 #include "status.h"
@@ -12,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD };
+enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD, OPT_STEADY };
 
 static void
 jr_usage (FILE *out)
@@ -36,8 +37,17 @@ jr_usage (FILE *out)
     "                            LY - 1.5 R, the width the area fraction\n"
     "                            refers to)\n"
     "      --theta=RAD           bumpiness angle (overrides --spacing)\n"
+    "      --constitutive=NAME   constitutive relations: dense (the paper's,\n"
+    "                            default) or enskog (kinetic and collisional\n"
+    "                            parts); the analytic state needs dense\n"
+    "Mode:\n"
+    "      --steady              the exact steady state of the discretised\n"
+    "                            equations (Chebyshev collocation, Newton from\n"
+    "                            the analytic state), written to /steady\n"
     "Numerics:\n"
-    "      --points=N            profile points written, >= 2 (default 201)\n"
+    "      --points=N            profile points written, >= 2 (default 201);\n"
+    "                            with --steady the Chebyshev points, 5..1025\n"
+    "                            (default 65)\n"
     "      --quad=N              Gauss-Legendre points for the mean area\n"
     "                            fraction on the half width (default 32)\n"
     "Output:\n"
@@ -52,6 +62,13 @@ jr_usage (FILE *out)
     "conditions (resid_normal, resid_tangential, resid_energy), which the\n"
     "leading-order theory leaves at O(1 - e_n) and O(sigma/L).\n"
     "Datasets: y, nu, rho, T, w, u, shear_rate (du/dy).\n"
+    "\n"
+    "--steady prints constitutive, S_over_N, slip, T_center, T_wall,\n"
+    "nu_center, nu_wall, shear_rate_center, normal_stress, shear_stress,\n"
+    "mean_nu, asymmetry (<y>/(L/2), weighted by nu), residual_max (the\n"
+    "largest residual of the discretised equations relative to its terms),\n"
+    "rcond (of the Newton matrix), points, iterations and the inputs; its\n"
+    "datasets are y, nu, rho, T, u, shear_rate on the Chebyshev points.\n"
     "\n"
     "At least one of --output and --print must be given.\n"
     "Exit status: 0 on success, 2 on bad input, 1 on numerical failure.\n");
@@ -105,10 +122,11 @@ jr_write (const char *path, int argc, char **argv, const couette_scene *sc,
           jr_workspace *w, size_t points, couette_status *status)
 {
   h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
-  const char *names[] = { "y", "nu", "rho", "T", "w", "u", "shear_rate" };
+  static const char *names[] = { "y", "nu", "rho", "T", "w", "u",
+                                 "shear_rate" };
+  h5_column cols[7];
+  h5_scalar scal[32];
   double *col[7];
-  h5out *out;
-  hid_t g;
   size_t i, k;
   int rc = 0;
 
@@ -132,26 +150,22 @@ jr_write (const char *path, int argc, char **argv, const couette_scene *sc,
       col[5][i] = f.u;
       col[6][i] = f.du;
     }
-  out = rc ? NULL : h5out_create (path, &prov, status);
-  if (!out)
-    rc = rc ? rc : status->code;
-  else if ((g = h5out_group (out, "/jr", status)) < 0)
-    rc = status->code;
-  else
+  for (k = 0; k < 7; k++)
     {
-      for (k = 0; k < 7 && !rc; k++)
-        rc = h5_write_vector (g, names[k], col[k], points, status);
-      for (k = 0; k < n_scalars && !rc; k++)
-        rc = h5_write_scalar (g, sc_list[k].name, sc_list[k].value, status);
-      H5Gclose (g);
+      cols[k].name = names[k];
+      cols[k].data = col[k];
+      cols[k].rows = points;
+      cols[k].cols = 1;
     }
-  if (out)
+  for (k = 0; k < n_scalars; k++)
     {
-      if (rc)
-        h5out_abort (out);
-      else
-        rc = h5out_commit (out, status);
+      scal[k].name = sc_list[k].name;
+      scal[k].value = sc_list[k].value;
+      scal[k].text = NULL;
     }
+  if (!rc)
+    rc = h5_write_group_file (path, &prov, "/jr", cols, 7, scal, n_scalars,
+                              status);
   for (k = 0; k < 7; k++)
     free (col[k]);
   return rc;
@@ -164,6 +178,7 @@ cmd_jr (int argc, char **argv)
     JR_INPUT_OPTIONS (OPT_INPUT),
     { "points", required_argument, NULL, OPT_POINTS },
     { "quad", required_argument, NULL, OPT_QUAD },
+    { "steady", no_argument, NULL, OPT_STEADY },
     { "output", required_argument, NULL, 'o' },
     { "print", no_argument, NULL, 'p' },
     { "help", no_argument, NULL, 'h' },
@@ -179,8 +194,8 @@ cmd_jr (int argc, char **argv)
   jr_workspace *w = NULL;
   const char *output = NULL;
   double num;
-  size_t points = 201, quad = 32, n, i;
-  int c, idx, known, print = 0, rc;
+  size_t points = 0, quad = 32, n, i;
+  int c, idx, known, print = 0, steady = 0, rc;
 
   couette_gsl_quiet ();
   couette_status_clear (&status);
@@ -210,6 +225,9 @@ cmd_jr (int argc, char **argv)
         else
           quad = (size_t) num;
         break;
+      case OPT_STEADY:
+        steady = 1;
+        break;
       case 'o':
         output = optarg;
         break;
@@ -236,7 +254,22 @@ cmd_jr (int argc, char **argv)
       return cli_usage_error ("jr");
     }
 
+  if (steady && points && (points < 5 || points > 1025))
+    {
+      cli_error ("jr", "--points = %zu: allowed 5..1025 with --steady",
+                 points);
+      return cli_usage_error ("jr");
+    }
   rc = jr_input_params (&in, &par, &scene, &status);
+  if (!rc && steady)
+    {
+      h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
+      rc = jr_steady (&par, points ? points : 65, print, output, &prov,
+                      &status);
+      goto done;
+    }
+  if (!points)
+    points = 201;
   if (!rc)
     w = jr_alloc (quad, &status);
   if (!rc && !w)
@@ -253,6 +286,7 @@ cmd_jr (int argc, char **argv)
         rc = jr_write (output, argc, argv, scene, &sol, scalars, n, w, points,
                        &status);
     }
+done:
   if (rc)
     cli_error ("jr", "%s", status.msg);
   jr_free (w);

@@ -2,6 +2,7 @@
  * state, at one wave vector or along the scans of the paper's Figs 4-9. */
 #include <config.h>
 #include "cli/commands.h"
+#include "cli/stability_modes.h"
 #include "io/h5.h"
 #include "kinetic/input.h"
 #include "kinetic/scan.h"
@@ -14,7 +15,8 @@
 #include <string.h>
 
 enum { OPT_INPUT = 256, OPT_Y, OPT_KX, OPT_KY, OPT_ALPHA, OPT_KABS, OPT_FROM,
-       OPT_TO, OPT_POINTS, OPT_SCAN, OPT_TABLE, OPT_EN_MIN, OPT_EN_MAX };
+       OPT_TO, OPT_POINTS, OPT_SCAN, OPT_TABLE, OPT_EN_MIN, OPT_EN_MAX,
+       OPT_MODES, OPT_GLOBAL };
 
 typedef enum { SCAN_POINT, SCAN_K, SCAN_KY, SCAN_ANGLE, SCAN_EDGE,
                SCAN_CRITICAL } scan_kind;
@@ -54,6 +56,21 @@ stability_usage (FILE *out)
     "      --from=X --to=X       scan range in units of pi/L\n"
     "      --points=N            points of a scan (default 201; edge 41)\n"
     "      --en-min=E --en-max=E e_n range (default 0.9 .. 0.999999)\n"
+    "      --constitutive=NAME   dense (the paper's, default) or enskog; with\n"
+    "                            enskog the base state is the steady state of\n"
+    "                            the discretised equations (couette jr\n"
+    "                            --steady)\n"
+    "Global analysis of the whole channel, walls included:\n"
+    "      --global              the spectrum of perturbations f(y)\n"
+    "                            exp(i kx x + s t) of the steady state, with\n"
+    "                            the linearised wall conditions; eigenvalues\n"
+    "                            lambda = -s in the same convention (Re < 0\n"
+    "                            unstable), least stable first; only those\n"
+    "                            that agree between N and 3N/2 points\n"
+    "      --kx=KX               wave number along the flow (default 0: the\n"
+    "                            shear-banding mode)\n"
+    "      --points=N            Chebyshev points, 9..683 (default 65)\n"
+    "      --modes=M             eigenvalue lines printed (default 8)\n"
     "Output:\n"
     "  -o, --output=FILE         HDF5 file to write (group /stability)\n"
     "  -p, --print               print `eigenvalue = RE IM` lines (point) and\n"
@@ -69,6 +86,14 @@ stability_usage (FILE *out)
     "upper_zero, upper_zero_L_over_pi.  Scalars: e_n, y, alpha, L, k_system\n"
     "(2pi/L), upper_zero, upper_zero_L_over_pi, alpha_most_unstable,\n"
     "re_most_unstable, critical_e_n, as computed.\n"
+    "--global prints `eigenvalue = RE IM` lines, then parity (odd: the\n"
+    "density perturbation of the least stable mode is antisymmetric, a\n"
+    "band at one wall; even; mixed) and least_stable_re, least_stable_im,\n"
+    "convergence, kx, modes and the discarded modes by cause (infinite,\n"
+    "spurious, mass); /global holds re, im, parity (-1 odd, 1 even, 0\n"
+    "mixed), convergence, the base state y, nu, u, T and the eigenfunctions\n"
+    "drho, dux, duy, dT (_re, _im; one row per mode) of the least stable\n"
+    "modes.\n"
     "Exit status: 0 on success, 2 on bad input, 1 on numerical failure.\n");
 }
 
@@ -264,6 +289,8 @@ cmd_stability (int argc, char **argv)
     { "en-min", required_argument, NULL, OPT_EN_MIN },
     { "en-max", required_argument, NULL, OPT_EN_MAX },
     { "scan", required_argument, NULL, OPT_SCAN },
+    { "global", no_argument, NULL, OPT_GLOBAL },
+    { "modes", required_argument, NULL, OPT_MODES },
     { "output", required_argument, NULL, 'o' },
     { "print", no_argument, NULL, 'p' },
     { "table", no_argument, NULL, 't' },
@@ -284,7 +311,7 @@ cmd_stability (int argc, char **argv)
   scan_base b;
   const char *output = NULL;
   double num, L, ksys;
-  int c, idx, known, print = 0, table = 0, rc;
+  int c, idx, known, print = 0, table = 0, global = 0, modes = 8, rc;
 
   couette_gsl_quiet ();
   couette_status_clear (&status);
@@ -315,6 +342,14 @@ cmd_stability (int argc, char **argv)
           continue;
         case 't':
           table = 1;
+          continue;
+        case OPT_GLOBAL:
+          global = 1;
+          continue;
+        case OPT_MODES:
+          if (!cli_parse_int ("stability", "modes", optarg, 1, 100000,
+                              &modes))
+            return cli_usage_error ("stability");
           continue;
         case 'h':
           stability_usage (stdout);
@@ -366,10 +401,30 @@ cmd_stability (int argc, char **argv)
                  "or --table");
       return cli_usage_error ("stability");
     }
+  if (global && (o.kind != SCAN_POINT || table))
+    {
+      cli_error ("stability", "--global computes one spectrum: --scan and "
+                 "--table are for the local analysis");
+      return cli_usage_error ("stability");
+    }
+  if (global && o.points && (o.points < 9 || o.points > 683))
+    {
+      cli_error ("stability", "--points = %zu: allowed 9..683 with --global",
+                 o.points);
+      return cli_usage_error ("stability");
+    }
+  rc = jr_input_params (&in, &par, &scene, &status);
+  if (!rc && global)
+    {
+      h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
+      rc = stability_global (&par, isnan (o.kx) ? 0 : o.kx,
+                             o.points ? o.points : 65, (size_t) modes, print,
+                             output, &prov, &status);
+      goto done;
+    }
   if (o.points == 0)
     o.points = o.kind == SCAN_EDGE ? 41 : 201;
 
-  rc = jr_input_params (&in, &par, &scene, &status);
   if (!rc && !(w = jr_alloc (32, &status)))
     rc = status.code;
   if (rc)

@@ -12,6 +12,7 @@ void
 jr_input_init (jr_input *in)
 {
   in->scene_path = NULL;
+  in->constitutive = NULL;
   in->e_n = in->area_fraction = in->ly = in->radius = in->mass = NAN;
   in->spacing = in->wall_u = in->width = in->theta = NAN;
 }
@@ -55,6 +56,13 @@ jr_input_set (jr_input *in, const char *name, const char *text, int *known,
   if (!strcmp (name, "scene"))
     {
       in->scene_path = text;
+      return 0;
+    }
+  if (!strcmp (name, "constitutive"))
+    {
+      if (!constitutive_find (text, status))
+        return couette_context (status, "--constitutive: ");
+      in->constitutive = text;
       return 0;
     }
   for (i = 0; i < sizeof keys / sizeof keys[0]; i++)
@@ -119,6 +127,8 @@ jr_input_params (const jr_input *in, jr_params *par, couette_scene **scene,
     par->theta = in->theta;
   if (!isnan (in->width))
     par->width = in->width;
+  par->law = in->constitutive ? constitutive_find (in->constitutive, status)
+                              : constitutive_types[0];
   if ((rc = jr_params_check (par, status)))
     {
       scene_free (sc);

@@ -12,6 +12,7 @@
 typedef struct
 {
   const char *scene_path;   /* NULL: the default scene */
+  const char *constitutive; /* a row of constitutive.h; NULL: the first */
   double e_n, area_fraction, ly, radius, mass, spacing, wall_u;
   double width;             /* L; default Ly - 1.5 r */
   double theta;             /* radians; default asin(spacing / (2 sigma)) */
@@ -31,10 +32,12 @@ void jr_input_init (jr_input *in);
   { "spacing", required_argument, NULL, (code) }, \
   { "wall-speed", required_argument, NULL, (code) }, \
   { "width", required_argument, NULL, (code) }, \
-  { "theta", required_argument, NULL, (code) }
+  { "theta", required_argument, NULL, (code) }, \
+  { "constitutive", required_argument, NULL, (code) }
 
 /* Set the input named NAME (an option name without "--": scene, e-n,
- * area-fraction, ly, radius, mass, spacing, wall-speed, width, theta) from
+ * area-fraction, ly, radius, mass, spacing, wall-speed, width, theta,
+ * constitutive) from
  * TEXT.  Returns 1 (not 0) in *KNOWN when NAME is one of these. */
 int jr_input_set (jr_input *in, const char *name, const char *text,
                   int *known, couette_status *status);

@@ -173,6 +173,7 @@ jr_params_from_scene (const couette_scene *sc, jr_params *p,
   p->e_n = sc->gas.e_n;
   p->area_fraction = sc->area_fraction;
   p->wall_u = sc->wall_u;
+  p->law = NULL;
   return 0;
 }
 
@@ -465,6 +466,12 @@ jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
   int rc;
   if ((rc = jr_params_check (par, status)))
     return rc;
+  if (par->law && par->law != &constitutive_dense)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "jr: the analytic JR state exists for the dense "
+                         "relations only (constitutive = %s): use the steady "
+                         "state of the discretised equations (--steady)",
+                         par->law->name);
   sol->par = *par;
   if ((rc = solve_lambda (w, par, sol, status)))
     return rc;

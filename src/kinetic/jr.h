@@ -28,6 +28,7 @@
 #define COUETTE_KINETIC_JR_H
 
 #include <stddef.h>
+#include "kinetic/constitutive.h"
 #include "scene.h"
 #include "status.h"
 
@@ -43,6 +44,10 @@ typedef struct
   double e_n;            /* normal restitution, 0 < e_n < 1 */
   double area_fraction;  /* mean of nu over the width */
   double wall_u;         /* U */
+  /* the constitutive relations of everything built on these parameters;
+     NULL stands for the paper's, constitutive_dense, the only ones for
+     which jr_solve's analytic state exists */
+  const constitutive_type *law;
 } jr_params;
 
 typedef struct

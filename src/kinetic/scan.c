@@ -15,13 +15,28 @@ int
 scan_base_init (jr_workspace *w, const jr_params *par, double y,
                 scan_base *b, couette_status *status)
 {
+  jr_solution sol;
   int rc;
-  if ((rc = jr_solve (w, par, &b->sol, status)))
+  b->par = *par;
+  stability_model (par, &b->model);
+  if (b->model.law == &constitutive_dense)
+    {
+      if ((rc = jr_solve (w, par, &sol, status)))
+        return rc;
+      return jr_fields_at (w, &sol, y, &b->base, status);
+    }
+  {
+    steady_problem p;
+    steady_workspace *sw = steady_alloc (SCAN_STEADY_POINTS, status);
+    steady_state *s = steady_state_alloc (SCAN_STEADY_POINTS, status);
+    steady_problem_from_jr (par, b->model.law, &p);
+    rc = !sw || !s ? COUETTE_ENOMEM : steady_find (sw, &p, s, status);
+    if (!rc)
+      rc = steady_fields_at (sw, &p, s, y, &b->base, status);
+    steady_state_free (s);
+    steady_free (sw);
     return rc;
-  if ((rc = jr_fields_at (w, &b->sol, y, &b->base, status)))
-    return rc;
-  stability_model (&b->sol, &b->model);
-  return 0;
+  }
 }
 
 int
@@ -90,7 +105,7 @@ int
 scan_upper_zero (const scan_base *b, double alpha, double *k0,
                  couette_status *status)
 {
-  const jr_params *p = &b->sol.par;
+  const jr_params *p = &b->par;
   double klo = SCAN_KMIN_PI * M_PI / p->width, khi = M_PI / p->sigma,
          ratio = pow (khi / klo, 1.0 / (SCAN_GRID - 1)), k, kprev, f;
   dir_ctx d = { b, cos (alpha), sin (alpha), 0, status };

@@ -14,15 +14,21 @@
 
 #include <complex.h>
 #include "kinetic/jr.h"
+#include "kinetic/steady.h"
 #include "kinetic/hydro.h"
 #include "kinetic/stability.h"
 
+/* The base state at one y: the analytic JR state for the dense relations
+ * (par.law NULL or constitutive_dense), the steady state of the
+ * discretised equations on SCAN_STEADY_POINTS points otherwise. */
 typedef struct
 {
-  jr_solution sol;
+  jr_params par;
   jr_fields base;
   hydro_model model;
 } scan_base;
+
+#define SCAN_STEADY_POINTS 65
 
 /* Grid of the search for the upper zero: log-spaced |k| from
  * SCAN_KMIN_PI pi/L up to pi/sigma (a wavelength of two diameters, the

@@ -10,12 +10,12 @@
 #define STABILITY_STEP 1e-60
 
 void
-stability_model (const jr_solution *sol, hydro_model *m)
+stability_model (const jr_params *par, hydro_model *m)
 {
-  m->sigma = sol->par.sigma;
-  m->mass = sol->par.mass;
-  m->e_n = sol->par.e_n;
-  m->law = &constitutive_dense;
+  m->sigma = par->sigma;
+  m->mass = par->mass;
+  m->e_n = par->e_n;
+  m->law = par->law ? par->law : &constitutive_dense;
 }
 
 void

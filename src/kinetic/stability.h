@@ -21,8 +21,8 @@
 
 #define STABILITY_N 4
 
-/* The hydro model of a JR state: sigma, mass, e_n. */
-void stability_model (const jr_solution *sol, hydro_model *m);
+/* The hydro model of a parameter set: sigma, mass, e_n, relations. */
+void stability_model (const jr_params *par, hydro_model *m);
 
 /* The base state at one point as a jet (x-derivatives and u_y vanish). */
 void stability_base_jet (const jr_fields *f, hydro_jet *jet);

@@ -156,7 +156,7 @@ int
 steady_problem_check (const steady_problem *p, couette_status *status)
 {
   jr_params par = { p->model.sigma, p->model.mass, p->width, p->theta,
-                    p->model.e_n, p->area_fraction, p->wall_u };
+                    p->model.e_n, p->area_fraction, p->wall_u, NULL };
   if (!p->model.law)
     return couette_fail (status, COUETTE_EINVAL,
                          "steady: no constitutive relations: allowed %s",
@@ -604,7 +604,7 @@ steady_guess_jr (steady_workspace *w, const steady_problem *p,
                  steady_state *s, couette_status *status)
 {
   jr_params par = { p->model.sigma, p->model.mass, p->width, p->theta,
-                    p->model.e_n, p->area_fraction, p->wall_u };
+                    p->model.e_n, p->area_fraction, p->wall_u, NULL };
   jr_workspace *jw;
   jr_solution sol;
   size_t j;

@@ -57,7 +57,8 @@ steady_state *steady_state_alloc (size_t points, couette_status *status);
 void steady_state_free (steady_state *s);
 void steady_state_copy (steady_state *dst, const steady_state *src);
 
-/* The problem of a JR parameter set, with constitutive relations LAW. */
+/* The problem of a JR parameter set, with constitutive relations LAW
+ * (PAR's own law is not read). */
 void steady_problem_from_jr (const jr_params *par,
                              const constitutive_type *law,
                              steady_problem *p);

@@ -1,0 +1,21 @@
+/* couette jr: the modes beyond the analytic state, --steady and
+ * --continue. */
+#ifndef COUETTE_CLI_JR_MODES_H
+#define COUETTE_CLI_JR_MODES_H
+
+#include <stddef.h>
+#include "io/h5group.h"
+#include "kinetic/jr.h"
+#include "status.h"
+
+/* The steady state of PAR on POINTS Chebyshev points: its scalars printed
+ * as `name = value` lines when PRINT, group /steady written to OUTPUT when
+ * not NULL. */
+int jr_steady (const jr_params *par, size_t points, int print,
+               const char *output, const h5_provenance *prov,
+               couette_status *status);
+
+/* `name = value` lines (string scalars unquoted). */
+void jr_print_scalars (const h5_scalar *s, size_t n);
+
+#endif

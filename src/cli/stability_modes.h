@@ -1,0 +1,21 @@
+/* couette stability: the global analysis (--global). */
+#ifndef COUETTE_CLI_STABILITY_MODES_H
+#define COUETTE_CLI_STABILITY_MODES_H
+
+#include <stddef.h>
+#include "io/h5group.h"
+#include "kinetic/global.h"
+#include "kinetic/jr.h"
+#include "status.h"
+
+/* The global spectrum at KX of PAR's steady state on POINTS Chebyshev
+ * points: the MODES least stable eigenvalues and the scalars printed when
+ * PRINT, group /global written to OUTPUT when not NULL. */
+int stability_global (const jr_params *par, double kx, size_t points,
+                      size_t modes, int print, const char *output,
+                      const h5_provenance *prov, couette_status *status);
+
+/* "odd", "even" or "mixed". */
+const char *global_parity_name (global_parity p);
+
+#endif
