@@ -13,7 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD, OPT_STEADY };
+enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD, OPT_STEADY, OPT_CONTINUE,
+       OPT_EN_MIN, OPT_EN_MAX, OPT_CONTINUE_IN, OPT_FROM, OPT_TO,
+       OPT_NO_SPECTRUM };
 
 static void
 jr_usage (FILE *out)
@@ -44,10 +46,26 @@ jr_usage (FILE *out)
     "      --steady              the exact steady state of the discretised\n"
     "                            equations (Chebyshev collocation, Newton from\n"
     "                            the analytic state), written to /steady\n"
+    "      --continue            follow the steady branches by pseudo-\n"
+    "                            arclength continuation from the symmetric\n"
+    "                            branch: every bifurcation on it is located\n"
+    "                            and the branch leaving it followed too\n"
+    "      --en-min=E --en-max=E the e_n range, from --en-max down (default\n"
+    "                            0.5 .. 0.9999)\n"
+    "      --continue-in=NAME    e-n (default), area-fraction or L-over-sigma\n"
+    "      --from=X --to=X       the range of area-fraction or L-over-sigma\n"
+    "      --no-spectrum         skip the global k_x = 0 spectrum at each\n"
+    "                            point (faster)\n"
+    "  -t, --table               with --continue: one row per point, as it is\n"
+    "                            found: e_n, branch (0 symmetric), asymmetry,\n"
+    "                            least_re, least_im (the least stable global\n"
+    "                            eigenvalue at k_x = 0), parity, kind\n"
+    "                            (regular, bifurcation, fold, end), parameter\n"
     "Numerics:\n"
     "      --points=N            profile points written, >= 2 (default 201);\n"
     "                            with --steady the Chebyshev points, 5..1025\n"
-    "                            (default 65)\n"
+    "                            (default 65); with --continue 9..683\n"
+    "                            (default 33)\n"
     "      --quad=N              Gauss-Legendre points for the mean area\n"
     "                            fraction on the half width (default 32)\n"
     "Output:\n"
@@ -179,6 +197,14 @@ cmd_jr (int argc, char **argv)
     { "points", required_argument, NULL, OPT_POINTS },
     { "quad", required_argument, NULL, OPT_QUAD },
     { "steady", no_argument, NULL, OPT_STEADY },
+    { "continue", no_argument, NULL, OPT_CONTINUE },
+    { "en-min", required_argument, NULL, OPT_EN_MIN },
+    { "en-max", required_argument, NULL, OPT_EN_MAX },
+    { "continue-in", required_argument, NULL, OPT_CONTINUE_IN },
+    { "from", required_argument, NULL, OPT_FROM },
+    { "to", required_argument, NULL, OPT_TO },
+    { "no-spectrum", no_argument, NULL, OPT_NO_SPECTRUM },
+    { "table", no_argument, NULL, 't' },
     { "output", required_argument, NULL, 'o' },
     { "print", no_argument, NULL, 'p' },
     { "help", no_argument, NULL, 'h' },
@@ -195,13 +221,16 @@ cmd_jr (int argc, char **argv)
   const char *output = NULL;
   double num;
   size_t points = 0, quad = 32, n, i;
-  int c, idx, known, print = 0, steady = 0, rc;
+  int c, idx, known, print = 0, steady = 0, cont = 0, table = 0, rc;
+  branch_options bo;
+  double en_min = 0.5, en_max = 0.9999, from = NAN, to = NAN;
 
   couette_gsl_quiet ();
   couette_status_clear (&status);
   jr_input_init (&in);
+  branch_options_default (&bo);
   optind = 1;
-  while ((c = getopt_long (argc, argv, "o:phV", longopts, &idx)) != -1)
+  while ((c = getopt_long (argc, argv, "o:tphV", longopts, &idx)) != -1)
     switch (c)
       {
       case OPT_INPUT:
@@ -228,6 +257,41 @@ cmd_jr (int argc, char **argv)
       case OPT_STEADY:
         steady = 1;
         break;
+      case OPT_CONTINUE:
+        cont = 1;
+        break;
+      case OPT_NO_SPECTRUM:
+        bo.spectrum = 0;
+        break;
+      case 't':
+        table = 1;
+        break;
+      case OPT_CONTINUE_IN:
+        if (!strcmp (optarg, "e-n"))
+          bo.parameter = BRANCH_EN;
+        else if (!strcmp (optarg, "area-fraction"))
+          bo.parameter = BRANCH_AREA;
+        else if (!strcmp (optarg, "L-over-sigma"))
+          bo.parameter = BRANCH_WIDTH;
+        else
+          {
+            cli_error ("jr", "--continue-in = '%s': allowed e-n, "
+                       "area-fraction, L-over-sigma", optarg);
+            return cli_usage_error ("jr");
+          }
+        break;
+      case OPT_EN_MIN:
+      case OPT_EN_MAX:
+      case OPT_FROM:
+      case OPT_TO:
+        if (jr_input_number (longopts[idx].name, optarg, &num, &status))
+          {
+            cli_error ("jr", "%s", status.msg);
+            return cli_usage_error ("jr");
+          }
+        *(c == OPT_EN_MIN ? &en_min : c == OPT_EN_MAX ? &en_max
+          : c == OPT_FROM ? &from : &to) = num;
+        break;
       case 'o':
         output = optarg;
         break;
@@ -248,16 +312,53 @@ cmd_jr (int argc, char **argv)
       cli_error ("jr", "unexpected argument '%s'", argv[optind]);
       return cli_usage_error ("jr");
     }
-  if (!output && !print)
+  if (!output && !print && !(cont && table))
     {
-      cli_error ("jr", "nothing to do: give --output=FILE or --print");
+      cli_error ("jr", "nothing to do: give --output=FILE or --print%s",
+                 cont ? " or --table" : "");
       return cli_usage_error ("jr");
     }
-
-  if (steady && points && (points < 5 || points > 1025))
+  if (steady && cont)
     {
-      cli_error ("jr", "--points = %zu: allowed 5..1025 with --steady",
-                 points);
+      cli_error ("jr", "--steady and --continue: give one");
+      return cli_usage_error ("jr");
+    }
+  if (table && !cont)
+    {
+      cli_error ("jr", "--table is for --continue");
+      return cli_usage_error ("jr");
+    }
+  if (bo.parameter == BRANCH_EN)
+    {
+      bo.from = en_max;
+      bo.to = en_min;
+      if (!isnan (from) || !isnan (to))
+        {
+          cli_error ("jr", "--from and --to are for --continue-in="
+                     "area-fraction or L-over-sigma; e_n takes --en-min and "
+                     "--en-max");
+          return cli_usage_error ("jr");
+        }
+    }
+  else if (isnan (from) || isnan (to))
+    {
+      cli_error ("jr", "--continue-in=%s needs --from and --to",
+                 bo.parameter == BRANCH_AREA ? "area-fraction"
+                                             : "L-over-sigma");
+      return cli_usage_error ("jr");
+    }
+  else
+    {
+      bo.from = from;
+      bo.to = to;
+    }
+
+  if ((steady && points && (points < 5 || points > 1025))
+      || (cont && points && (points < 9 || points > 683)))
+    {
+      cli_error ("jr", "--points = %zu: allowed %s with --%s", points,
+                 steady ? "5..1025" : "9..683", steady ? "steady"
+                                                       : "continue");
       return cli_usage_error ("jr");
     }
   rc = jr_input_params (&in, &par, &scene, &status);
@@ -266,6 +367,13 @@ cmd_jr (int argc, char **argv)
       h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
       rc = jr_steady (&par, points ? points : 65, print, output, &prov,
                       &status);
+      goto done;
+    }
+  if (!rc && cont)
+    {
+      h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
+      rc = jr_continue (&par, &bo, points ? points : 33, print, table,
+                        output, &prov, &status);
       goto done;
     }
   if (!points)

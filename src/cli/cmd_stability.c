@@ -90,7 +90,7 @@ stability_usage (FILE *out)
     "density perturbation of the least stable mode is antisymmetric, a\n"
     "band at one wall; even; mixed) and least_stable_re, least_stable_im,\n"
     "convergence, kx, modes and the discarded modes by cause (infinite,\n"
-    "spurious, mass); /global holds re, im, parity (-1 odd, 1 even, 0\n"
+    "spurious, neutral at kx = 0); /global holds re, im, parity (-1 odd, 1 even, 0\n"
     "mixed), convergence, the base state y, nu, u, T and the eigenfunctions\n"
     "drho, dux, duy, dT (_re, _im; one row per mode) of the least stable\n"
     "modes.\n"

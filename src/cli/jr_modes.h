@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 #include "io/h5group.h"
+#include "kinetic/branch.h"
 #include "kinetic/jr.h"
 #include "status.h"
 
@@ -14,6 +15,14 @@
 int jr_steady (const jr_params *par, size_t points, int print,
                const char *output, const h5_provenance *prov,
                couette_status *status);
+
+/* The steady branches of PAR under the options O on POINTS Chebyshev
+ * points: a row per point as it is found when TABLE, the bifurcations,
+ * folds and ends as `name = value` lines when PRINT, /continuation written
+ * to OUTPUT when not NULL. */
+int jr_continue (const jr_params *par, const branch_options *o,
+                 size_t points, int print, int table, const char *output,
+                 const h5_provenance *prov, couette_status *status);
 
 /* `name = value` lines (string scalars unquoted). */
 void jr_print_scalars (const h5_scalar *s, size_t n);

@@ -12,12 +12,6 @@
 /* eigenfunctions written: the least stable few */
 #define GLOBAL_FUNCTIONS 4
 
-const char *
-global_parity_name (global_parity p)
-{
-  return p == GLOBAL_ODD ? "odd" : p == GLOBAL_EVEN ? "even" : "mixed";
-}
-
 /* the spectrum, the eigenfunctions and the base state as datasets */
 static int
 write_global (const char *output, const h5_provenance *prov,
@@ -118,7 +112,7 @@ stability_global (const jr_params *par, double kx, size_t points,
   PUT ("modes", (double) sp.count);
   PUT ("discarded_infinite", (double) sp.infinite);
   PUT ("discarded_spurious", (double) sp.spurious);
-  PUT ("discarded_mass", (double) sp.mass);
+  PUT ("discarded_neutral", (double) sp.neutral);
   PUT ("rate_scale", sp.rate_scale);
   PUT ("steady_residual_max", s->residual_max);
   PUT ("steady_rcond", s->rcond);

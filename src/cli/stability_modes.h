@@ -15,7 +15,4 @@ int stability_global (const jr_params *par, double kx, size_t points,
                       size_t modes, int print, const char *output,
                       const h5_provenance *prov, couette_status *status);
 
-/* "odd", "even" or "mixed". */
-const char *global_parity_name (global_parity p);
-
 #endif

@@ -14,9 +14,6 @@
    |s| is about |A| / eps; finite eigenvalues of the pencil are bounded by
    a modest multiple of |A|.  The gap between is 1e16: cut in its middle */
 #define GLOBAL_INFINITE 1e6
-/* a mode adding mass: its mean drho is O(1) of its size (a real mode's is
-   the product-rule error of the collocation, spectrally small) */
-#define GLOBAL_MASS_MEAN 1e-2
 /* parity: the defect of the reflected vector, relative to the vector */
 #define GLOBAL_PARITY_TOL 1e-6
 
@@ -355,20 +352,6 @@ parity_of (const lapack_complex_double *v, size_t n)
   return GLOBAL_MIXED;
 }
 
-static int
-adds_mass (const lapack_complex_double *v, const cheb_grid *g)
-{
-  double complex mean = 0;
-  double size = 0;
-  size_t j;
-  for (j = 0; j < g->n; j++)
-    {
-      mean += g->weights[j] * v[j];
-      size += g->weights[j] * cabs (v[j]);
-    }
-  return cabs (mean) > GLOBAL_MASS_MEAN * size;
-}
-
 /* eta / (rho L^2) at the centre point */
 static double
 rate_scale (const steady_problem *p, const steady_state *s)
@@ -429,10 +412,9 @@ global_solve (global_workspace *w, const steady_problem *p,
           out->spurious++;
           continue;
         }
-      if (kx == 0 && cabs (evc[i]) <= GLOBAL_MATCH * scale
-          && adds_mass (v, w->coarse.grid))
+      if (kx == 0 && cabs (evc[i]) <= GLOBAL_NEUTRAL * scale)
         {
-          out->mass++;
+          out->neutral++;
           continue;
         }
       cand[kept].ev = evc[i];
@@ -481,4 +463,10 @@ done:
   free (idx);
   free (cand);
   return rc;
+}
+
+const char *
+global_parity_name (global_parity p)
+{
+  return p == GLOBAL_ODD ? "odd" : p == GLOBAL_EVEN ? "even" : "mixed";
 }

@@ -22,10 +22,15 @@
  * N + N/2 points (the steady state solved afresh on the finer grid); an
  * eigenvalue is kept only when the finer spectrum has one within
  * GLOBAL_MATCH of it (relative to max(|lambda|, the diffusive rate of the
- * channel eta / (rho L^2))).  At k_x = 0 a perturbation that adds mass is
- * neutral (a neighbouring steady state with more particles, s = 0); it is
- * filtered out by its nonzero mean of drho (every mode with s != 0 has a
- * zero mean: the discrete mass balance is exact).
+ * channel eta / (rho L^2))).  At k_x = 0 two modes are neutral, s = 0 to
+ * round-off at every resolution, and are filtered out: the perturbation
+ * that adds mass (a neighbouring steady state with more particles), and a
+ * spurious one of the collocation, du_y = 0 with a normal stress whose
+ * derivative vanishes at the interior points only (y-momentum is
+ * collocated there, as u_y has wall conditions) but not at the walls.
+ * A physical mode crosses s = 0 only at a bifurcation, where it is
+ * filtered with them; the continuation (branch.h) finds those points from
+ * the sign of the Jacobian's determinant instead.
  *
  * Parity (exact at k_x = 0, where the problem commutes with the reflection
  * y -> -y, u -> -u): a mode is odd when drho(-y) = -drho(y) (a band at
@@ -39,6 +44,8 @@
 #include "status.h"
 
 #define GLOBAL_MATCH 1e-6
+/* |lambda| below this times rate_scale at k_x = 0: a neutral mode */
+#define GLOBAL_NEUTRAL 1e-7
 
 typedef enum { GLOBAL_EVEN = 1, GLOBAL_ODD = -1, GLOBAL_MIXED = 0 }
   global_parity;
@@ -55,7 +62,7 @@ typedef struct
   size_t count;               /* converged finite modes, sorted */
   global_mode *modes;
   size_t points;              /* N */
-  size_t infinite, spurious, mass;   /* discarded modes, by cause */
+  size_t infinite, spurious, neutral;   /* discarded modes, by cause */
   double rate_scale;          /* eta / (rho L^2) at the centre */
   /* eigenfunctions of the first min(count, functions) modes, each
      4 x points: drho, du_x, du_y, dT on the grid (steady.h's y), scaled
@@ -79,6 +86,9 @@ int global_solve (global_workspace *w, const steady_problem *p,
                   global_spectrum *out, couette_status *status);
 
 void global_spectrum_free (global_spectrum *out);
+
+/* "odd", "even" or "mixed". */
+const char *global_parity_name (global_parity p);
 
 /* The raw spectrum at one resolution: every finite eigenvalue lambda of
  * the pencil (unsorted) into EV (4 POINTS entries), their number in *COUNT.

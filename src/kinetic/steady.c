@@ -14,6 +14,9 @@
 /* Newton has converged when a step moves no unknown by more than this
    relative amount: the next step would be its square, below round-off */
 #define STEADY_XTOL 1e-11
+/* or when the residual is this small and the steps no longer shrink: the
+   round-off floor of an ill-conditioned state (a cold dense centre) */
+#define STEADY_FLOOR 1e-9
 
 struct steady_workspace
 {
@@ -514,7 +517,7 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
               couette_status *status)
 {
   size_t m = w->m, i;
-  double fnorm, rcond = 0;
+  double fnorm, rcond = 0, last_step = HUGE_VAL;
   int it, rc, converged = 0;
 
   if (s->n != w->n)
@@ -567,7 +570,10 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
           w->x[i] = w->xt[i];
         }
       fnorm = fnew;
-      converged = alpha == 1.0 && step < STEADY_XTOL;
+      converged = alpha == 1.0
+                  && (step < STEADY_XTOL
+                      || (fnorm < STEADY_FLOOR && step > 0.25 * last_step));
+      last_step = step;
     }
   if (!converged)
     return couette_fail (status, COUETTE_ENUMERIC,
