@@ -1,7 +1,9 @@
 # Tests of the kinetic module: the JR state, the stability matrix, and the
 # quick checks of the paper's Figs 4-9.
-check_PROGRAMS += tests/check_jr tests/check_stability
-TESTS += tests/check_jr tests/check_stability tests/reproduce-kinetic.sh \
+check_PROGRAMS += tests/check_jr tests/check_stability \
+  tests/check_constitutive tests/check_cheb_steady tests/check_global
+TESTS += tests/check_jr tests/check_stability tests/check_constitutive \
+  tests/check_cheb_steady tests/check_global tests/reproduce-kinetic.sh \
   tests/kinetic-cli.sh
 tests_check_jr_SOURCES = tests/check_jr.c
 tests_check_jr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
@@ -9,4 +11,13 @@ tests_check_jr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_stability_SOURCES = tests/check_stability.c
 tests_check_stability_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_stability_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_constitutive_SOURCES = tests/check_constitutive.c
+tests_check_constitutive_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_constitutive_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_cheb_steady_SOURCES = tests/check_cheb_steady.c
+tests_check_cheb_steady_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_cheb_steady_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_global_SOURCES = tests/check_global.c
+tests_check_global_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_global_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 EXTRA_DIST += tests/reproduce-kinetic.sh tests/kinetic-cli.sh

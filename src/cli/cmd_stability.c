@@ -71,6 +71,9 @@ stability_usage (FILE *out)
     "                            shear-banding mode)\n"
     "      --points=N            Chebyshev points, 9..683 (default 65)\n"
     "      --modes=M             eigenvalue lines printed (default 8)\n"
+    "      --scan=critical       the largest e_n in [--en-min, --en-max] at\n"
+    "                            which the least stable mode at --kx becomes\n"
+    "                            unstable (default 33 points), and its parity\n"
     "Output:\n"
     "  -o, --output=FILE         HDF5 file to write (group /stability)\n"
     "  -p, --print               print `eigenvalue = RE IM` lines (point) and\n"
@@ -401,9 +404,11 @@ cmd_stability (int argc, char **argv)
                  "or --table");
       return cli_usage_error ("stability");
     }
-  if (global && (o.kind != SCAN_POINT || table))
+  if (global && ((o.kind != SCAN_POINT && o.kind != SCAN_CRITICAL)
+                 || table))
     {
-      cli_error ("stability", "--global computes one spectrum: --scan and "
+      cli_error ("stability", "--global computes one spectrum, or with "
+                 "--scan=critical the critical e_n: the other scans and "
                  "--table are for the local analysis");
       return cli_usage_error ("stability");
     }
@@ -417,9 +422,15 @@ cmd_stability (int argc, char **argv)
   if (!rc && global)
     {
       h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
-      rc = stability_global (&par, isnan (o.kx) ? 0 : o.kx,
-                             o.points ? o.points : 65, (size_t) modes, print,
-                             output, &prov, &status);
+      if (o.kind == SCAN_CRITICAL)
+        rc = stability_global_critical (&par, isnan (o.kx) ? 0 : o.kx,
+                                        o.points ? o.points : 33, o.en_min,
+                                        o.en_max, print, output, &prov,
+                                        &status);
+      else
+        rc = stability_global (&par, isnan (o.kx) ? 0 : o.kx,
+                               o.points ? o.points : 65, (size_t) modes,
+                               print, output, &prov, &status);
       goto done;
     }
   if (o.points == 0)

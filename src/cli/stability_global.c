@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include "io/h5group.h"
 #include "kinetic/global.h"
+#include "kinetic/global_scan.h"
 
 /* eigenfunctions written: the least stable few */
 #define GLOBAL_FUNCTIONS 4
@@ -136,5 +137,49 @@ done:
   global_free (gw);
   steady_state_free (s);
   steady_free (sw);
+  return rc;
+}
+
+int
+stability_global_critical (const jr_params *par, double kx, size_t points,
+                           double en_min, double en_max, int print,
+                           const char *output, const h5_provenance *prov,
+                           couette_status *status)
+{
+  steady_problem p;
+  global_mode mode;
+  double ec = NAN;
+  int found = 0, rc;
+  h5_scalar sc[8];
+  size_t ns = 0, i;
+
+  steady_problem_from_jr (par, par->law ? par->law : &constitutive_dense, &p);
+  if ((rc = global_critical_en (&p, points, kx, en_min, en_max, &ec, &found,
+                                &mode, status)))
+    return rc;
+#define PUT(nm, v) (sc[ns].name = (nm), sc[ns].value = (v), \
+                    sc[ns].text = NULL, ns++)
+  sc[ns].name = "constitutive";
+  sc[ns].value = NAN;
+  sc[ns++].text = p.model.law->name;
+  sc[ns].name = "parity";
+  sc[ns].value = NAN;
+  sc[ns++].text = global_parity_name (mode.parity);
+  PUT ("critical_e_n", found ? ec : NAN);
+  PUT ("found", found);
+  PUT ("kx", kx);
+  PUT ("L", par->width);
+  PUT ("points", (double) points);
+  PUT ("least_stable_im", cimag (mode.eigenvalue));
+#undef PUT
+  if (print)
+    for (i = 0; i < ns; i++)
+      if (sc[i].text)
+        printf ("%s = %s\n", sc[i].name, sc[i].text);
+      else
+        printf ("%s = %.17g\n", sc[i].name, sc[i].value);
+  if (output)
+    rc = h5_write_group_file (output, prov, "/global", NULL, 0, sc, ns,
+                              status);
   return rc;
 }

@@ -15,4 +15,13 @@ int stability_global (const jr_params *par, double kx, size_t points,
                       size_t modes, int print, const char *output,
                       const h5_provenance *prov, couette_status *status);
 
+/* The critical e_n of the global analysis at KX in [EN_MIN, EN_MAX]:
+ * critical_e_n (NaN and found = 0 when the sign of the least stable real
+ * part does not change), the parity of the mode that becomes unstable. */
+int stability_global_critical (const jr_params *par, double kx,
+                               size_t points, double en_min, double en_max,
+                               int print, const char *output,
+                               const h5_provenance *prov,
+                               couette_status *status);
+
 #endif

@@ -7,6 +7,7 @@ src_libcouette_a_SOURCES += src/kinetic/jr.c src/kinetic/jr.h \
   src/kinetic/wall.c src/kinetic/wall.h \
   src/kinetic/steady.c src/kinetic/steady.h \
   src/kinetic/global.c src/kinetic/global.h \
+  src/kinetic/global_scan.c src/kinetic/global_scan.h \
   src/kinetic/branch.c src/kinetic/branch.h \
   src/kinetic/stability.c src/kinetic/stability.h \
   src/kinetic/eigen.c src/kinetic/eigen.h \

@@ -14,9 +14,10 @@
 /* Newton has converged when a step moves no unknown by more than this
    relative amount: the next step would be its square, below round-off */
 #define STEADY_XTOL 1e-11
-/* or when the residual is this small and the steps no longer shrink: the
-   round-off floor of an ill-conditioned state (a cold dense centre) */
-#define STEADY_FLOOR 1e-9
+/* or when every residual is this small relative to the sizes of the terms
+   of its row (relative_residual): round-off, whatever the amplification
+   of the differentiation matrices (as N^4) does to the residual itself */
+#define STEADY_RTOL 1e-12
 
 struct steady_workspace
 {
@@ -463,6 +464,21 @@ norm_inf (const double *v, size_t m)
   return r;
 }
 
+/* the largest |dx_i| relative to its unknown (u relative to U) */
+static double
+relative_step (const steady_workspace *w, const steady_problem *p)
+{
+  double step = 0;
+  size_t i;
+  for (i = 0; i < w->m; i++)
+    {
+      double scale = fmax (fabs (w->x[i]), i >= w->n && i < 2 * w->n
+                                             ? p->wall_u : 0.0);
+      step = fmax (step, fabs (w->dx[i]) / scale);
+    }
+  return step;
+}
+
 /* one linear solve J dx = -f with equilibration; rcond out */
 static int
 newton_step (steady_workspace *w, double *rcond, couette_status *status)
@@ -517,7 +533,7 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
               couette_status *status)
 {
   size_t m = w->m, i;
-  double fnorm, rcond = 0, last_step = HUGE_VAL;
+  double fnorm, rcond = 0;
   int it, rc, converged = 0;
 
   if (s->n != w->n)
@@ -536,10 +552,16 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
   fnorm = norm_inf (w->f, m);
   for (it = 1; it <= STEADY_MAX_ITER && !converged; it++)
     {
-      double alpha = 1.0, step = 0, fnew = 0;
+      double alpha = 1.0, step, fnew = 0;
       jacobian_of (w, p, w->x);
+      if (it > 1 && relative_residual (w) < STEADY_RTOL)
+        {
+          converged = 1;
+          break;
+        }
       if ((rc = newton_step (w, &rcond, status)))
         return rc;
+      step = relative_step (w, p);
       for (;;)
         {
           for (i = 0; i < m; i++)
@@ -548,11 +570,8 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
             {
               residual_of (w, p, w->xt, w->f);
               fnew = norm_inf (w->f, m);
-              /* accept a full step near the solution even when round-off
-                 keeps the residual from falling */
-              if (fnew <= (1.0 - 0.25 * alpha) * fnorm || alpha == 1.0)
-                if (fnew <= fnorm || fnorm < 1e-9)
-                  break;
+              if (fnew <= (1.0 - 0.25 * alpha) * fnorm)
+                break;
             }
           alpha *= 0.5;
           if (alpha < 1.0 / 4096)
@@ -562,18 +581,9 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
                                  "closer to the solution, or continuation)",
                                  it, fnorm, p->model.e_n);
         }
-      for (i = 0; i < m; i++)
-        {
-          double scale = fmax (fabs (w->x[i]), i >= w->n && i < 2 * w->n
-                                                 ? p->wall_u : 0.0);
-          step = fmax (step, fabs (alpha * w->dx[i]) / scale);
-          w->x[i] = w->xt[i];
-        }
+      memcpy (w->x, w->xt, m * sizeof *w->x);
       fnorm = fnew;
-      converged = alpha == 1.0
-                  && (step < STEADY_XTOL
-                      || (fnorm < STEADY_FLOOR && step > 0.25 * last_step));
-      last_step = step;
+      converged = alpha == 1.0 && step < STEADY_XTOL;
     }
   if (!converged)
     return couette_fail (status, COUETTE_ENUMERIC,

@@ -89,7 +89,11 @@ int steady_residual (steady_workspace *w, const steady_problem *p,
                      const steady_state *s, double *f,
                      couette_status *status);
 
-/* The Jacobian d(residual)/d(nu, u, T, P_yy), (3n+1)^2 row-major. */
+/* The Jacobian d(residual)/d(nu, u, T, P_yy), (3n+1)^2 row-major.  The
+ * residual's rows are scaled by the normal stress and temperature of the
+ * state they are evaluated at, and this Jacobian holds those scales fixed:
+ * it is the exact derivative wherever the residual vanishes, and Newton's
+ * iteration matrix elsewhere. */
 int steady_jacobian (steady_workspace *w, const steady_problem *p,
                      const steady_state *s, double *jac,
                      couette_status *status);

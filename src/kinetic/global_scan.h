@@ -1,0 +1,32 @@
+/* couette: the global analysis along a parameter: the least stable mode
+ * of the symmetric steady state at one e_n, and the critical e_n where its
+ * real part changes sign (the symmetric state becomes unstable at that
+ * k_x, in the convention of global.h: Re lambda < 0 unstable). */
+#ifndef COUETTE_KINETIC_GLOBAL_SCAN_H
+#define COUETTE_KINETIC_GLOBAL_SCAN_H
+
+#include <complex.h>
+#include <stddef.h>
+#include "kinetic/global.h"
+#include "kinetic/steady.h"
+#include "status.h"
+
+/* e_n scanned from the top of the range in this many steps of log(1 - e_n)
+ * before the sign change is bisected */
+#define GLOBAL_SCAN_STEPS 24
+
+/* The least stable converged mode at KX of P's symmetric steady state
+ * (steady_find) on POINTS points. */
+int global_least_stable (const steady_problem *p, size_t points, double kx,
+                         global_mode *mode, couette_status *status);
+
+/* The largest e_n in [E_LO, E_HI] at which the least stable real part at
+ * KX changes sign, to 1e-10 in log(1 - e_n); *FOUND = 0 (and return 0)
+ * when it keeps one sign over the scan.  *MODE is the least stable mode
+ * at the first scan point past the crossing (its parity and imaginary part
+ * tell the instability's kind: odd and real, a steady band at one wall). */
+int global_critical_en (const steady_problem *p, size_t points, double kx,
+                        double e_lo, double e_hi, double *e_c, int *found,
+                        global_mode *mode, couette_status *status);
+
+#endif
