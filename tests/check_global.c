@@ -98,9 +98,12 @@ START_TEST (least_stable_converges)
   for (i = 0; i < a.sp.count; i++)
     {
       ck_assert_double_le (a.sp.modes[i].convergence, GLOBAL_MATCH);
-      if (i)   /* sorted by ascending real part */
+      /* sorted by ascending real part; real parts within GLOBAL_TIE of
+         each other are a tie (a conjugate pair), ordered by imaginary part */
+      if (i)
         ck_assert_double_le (creal (a.sp.modes[i - 1].eigenvalue),
-                             creal (a.sp.modes[i].eigenvalue));
+                             creal (a.sp.modes[i].eigenvalue)
+                               + GLOBAL_TIE * cabs (a.sp.modes[i].eigenvalue));
     }
   for (i = 0; i < b.sp.count; i++)
     ck_assert_double_le (b.sp.modes[i].convergence, GLOBAL_MATCH);

@@ -4,7 +4,7 @@ check_PROGRAMS += tests/check_jr tests/check_stability \
   tests/check_constitutive tests/check_cheb_steady tests/check_global
 TESTS += tests/check_jr tests/check_stability tests/check_constitutive \
   tests/check_cheb_steady tests/check_global tests/reproduce-kinetic.sh \
-  tests/kinetic-cli.sh
+  tests/reproduce-global.sh tests/kinetic-cli.sh
 tests_check_jr_SOURCES = tests/check_jr.c
 tests_check_jr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_jr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
@@ -20,4 +20,5 @@ tests_check_cheb_steady_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_global_SOURCES = tests/check_global.c
 tests_check_global_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_global_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-EXTRA_DIST += tests/reproduce-kinetic.sh tests/kinetic-cli.sh
+EXTRA_DIST += tests/reproduce-kinetic.sh tests/reproduce-global.sh \
+  tests/kinetic-cli.sh

@@ -2,6 +2,8 @@
  * stability scans.  One line per case: `bench CASE key=value ...`. */
 #include <config.h>
 #include "cli/commands.h"
+#include "kinetic/branch.h"
+#include "kinetic/global.h"
 #include "kinetic/scan.h"
 #include "status.h"
 #include "clock.h"
@@ -32,6 +34,13 @@ bench_kinetic_usage (FILE *out)
     "  bench scans: the six figure scans of reproduce/fig04..09 (241 wave\n"
     "    vectors each, with the upper zero or the most unstable angle)\n"
     "  bench critical: the critical e_n along pi/4\n"
+    "  bench global: for each number of Chebyshev points, the time of the\n"
+    "    steady state (steady_find), of one spectrum (zggev on the pencil,\n"
+    "    eigenvalues only) and of the checked spectrum (two grids, vectors),\n"
+    "    and the relative error of the least stable eigenvalue at k_x = 0\n"
+    "    and 2 pi/40 against 257 points (e_n = 0.9, dense and enskog)\n"
+    "  bench continuation: the branches over e_n in 0.5 .. 0.9999 on 33\n"
+    "    points, with and without the spectrum at each point\n"
     "\n"
     "  -r, --repeat=N   time each case as the best of N runs (default 5)\n"
     "  -h, --help       display this help and exit\n");
@@ -180,6 +189,137 @@ bench_scans (int repeat, couette_status *st)
   return rc;
 }
 
+/* the times of the steady state, of one raw spectrum and of the checked
+   one (CHECKED = 0: skipped), and the least stable eigenvalue: of the
+   checked spectrum, or the raw eigenvalue nearest to NEAR */
+static int
+global_case (const steady_problem *p, size_t n, double kx, int repeat,
+             int checked, double complex near, double complex *least,
+             double t[3], couette_status *st)
+{
+  steady_workspace *sw = steady_alloc (n, st);
+  steady_state *s = steady_state_alloc (n, st);
+  global_workspace *gw = global_alloc (n, st);
+  double complex *ev = malloc (4 * n * sizeof *ev);
+  global_spectrum sp;
+  size_t count, i;
+  int r, rc = !sw || !s || !gw || !ev ? COUETTE_ENOMEM : 0;
+  t[0] = t[1] = t[2] = NAN;
+  *least = NAN;
+  for (r = 0; r < repeat && !rc; r++)
+    {
+      double t0 = clock_wall_seconds (), t1, t2;
+      if ((rc = steady_find (sw, p, s, st)))
+        break;
+      t1 = clock_wall_seconds ();
+      if ((rc = global_raw (gw, p, s, kx, ev, &count, st)))
+        break;
+      t2 = clock_wall_seconds ();
+      t[0] = r ? fmin (t[0], t1 - t0) : t1 - t0;
+      t[1] = r ? fmin (t[1], t2 - t1) : t2 - t1;
+      if (checked)
+        {
+          if ((rc = global_solve (gw, p, s, kx, 1, &sp, st)))
+            break;
+          t[2] = r ? fmin (t[2], clock_wall_seconds () - t2)
+                   : clock_wall_seconds () - t2;
+          *least = sp.count ? sp.modes[0].eigenvalue : NAN;
+          global_spectrum_free (&sp);
+        }
+      else
+        for (i = 0; i < count; i++)
+          if (isnan (creal (*least)) || cabs (ev[i] - near)
+                                          < cabs (*least - near))
+            *least = ev[i];
+    }
+  free (ev);
+  global_free (gw);
+  steady_state_free (s);
+  steady_free (sw);
+  return rc;
+}
+
+/* Error against points against time: each resolution's least stable
+   eigenvalue against the next finer one (257 points: the raw eigenvalue
+   nearest to the 129-point one, as the checked spectrum would need a
+   385-point check grid) */
+static int
+bench_global (int repeat, couette_status *st)
+{
+  static const size_t counts[] = { 17, 33, 49, 65, 97, 129, 257 };
+  static const double kxs[] = { 0.0, 2 * M_PI / 40 };
+  enum { NC = sizeof counts / sizeof counts[0] };
+  size_t l, k, i;
+  int rc = 0;
+  for (l = 0; constitutive_types[l] && !rc; l++)
+    for (k = 0; k < 2 && !rc; k++)
+      {
+        jr_params par = paper (0.9);
+        steady_problem p;
+        double complex least[NC];
+        double t[NC][3];
+        steady_problem_from_jr (&par, constitutive_types[l], &p);
+        for (i = 0; i < NC && !rc; i++)
+          rc = global_case (&p, counts[i], kxs[k], counts[i] > 65 ? 1 : repeat,
+                            i + 1 < NC, i ? least[i - 1] : 0, &least[i], t[i],
+                            st);
+        for (i = 0; i < NC && !rc; i++)
+          {
+            printf ("bench global law=%s e_n=0.9 kx=%.6g points=%zu "
+                    "least_re=%.12e least_im=%.6e ", constitutive_types[l]->name,
+                    kxs[k], counts[i], creal (least[i]), cimag (least[i]));
+            if (i + 1 < NC)
+              printf ("diff_to_next=%.2e ", cabs (least[i] - least[i + 1])
+                                            / cabs (least[i + 1]));
+            printf ("steady_s=%.3e spectrum_s=%.3e checked_s=%.3e%s\n",
+                    t[i][0], t[i][1], t[i][2],
+                    counts[i] == 65 ? (t[i][1] < 0.05
+                                       ? " spectrum_under_50ms=yes"
+                                       : " spectrum_under_50ms=no") : "");
+          }
+      }
+  return rc;
+}
+
+static int
+count_point (const branch_point *pt, const steady_problem *p,
+             const steady_state *s, void *data)
+{
+  (void) pt;
+  (void) p;
+  (void) s;
+  ++*(size_t *) data;
+  return 0;
+}
+
+static int
+bench_continuation (couette_status *st)
+{
+  size_t l;
+  int spectrum, rc = 0;
+  for (l = 0; constitutive_types[l] && !rc; l++)
+    for (spectrum = 0; spectrum < 2 && !rc; spectrum++)
+      {
+        jr_params par = paper (0.9);
+        steady_problem p;
+        branch_options o;
+        size_t points = 0;
+        double t0;
+        steady_problem_from_jr (&par, constitutive_types[l], &p);
+        branch_options_default (&o);
+        o.spectrum = spectrum;
+        t0 = clock_wall_seconds ();
+        rc = branch_continue (&p, 33, &o, count_point, &points, st);
+        t0 = clock_wall_seconds () - t0;
+        if (!rc)
+          printf ("bench continuation law=%s e_n=0.5..0.9999 points=33 "
+                  "spectrum=%s states=%zu seconds=%.3e under_10s=%s\n",
+                  constitutive_types[l]->name, spectrum ? "yes" : "no",
+                  points, t0, t0 < 10 ? "yes" : "no");
+      }
+  return rc;
+}
+
 int
 bench_kinetic (int argc, char **argv)
 {
@@ -217,6 +357,10 @@ bench_kinetic (int argc, char **argv)
     rc = bench_quadrature (0.999, repeat, &st);
   if (!rc)
     rc = bench_scans (repeat, &st);
+  if (!rc)
+    rc = bench_global (repeat, &st);
+  if (!rc)
+    rc = bench_continuation (&st);
   if (rc)
     {
       cli_error ("bench", "kinetic: %s", st.msg);

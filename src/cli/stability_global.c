@@ -173,11 +173,13 @@ stability_global_critical (const jr_params *par, double kx, size_t points,
   PUT ("least_stable_im", cimag (mode.eigenvalue));
 #undef PUT
   if (print)
-    for (i = 0; i < ns; i++)
-      if (sc[i].text)
-        printf ("%s = %s\n", sc[i].name, sc[i].text);
-      else
-        printf ("%s = %.17g\n", sc[i].name, sc[i].value);
+    {
+      for (i = 0; i < ns; i++)
+        if (sc[i].text)
+          printf ("%s = %s\n", sc[i].name, sc[i].text);
+        else
+          printf ("%s = %.17g\n", sc[i].name, sc[i].value);
+    }
   if (output)
     rc = h5_write_group_file (output, prov, "/global", NULL, 0, sc, ns,
                               status);

@@ -10,7 +10,7 @@
 #include "kinetic/wall.h"
 
 #define GLOBAL_STEP 1e-60   /* complex step (hydro.c) */
-/* zggev returns beta of round-off size for the wall rows, so their
+/* zggevx returns beta of round-off size for the wall rows, so their
    |s| is about |A| / eps; finite eigenvalues of the pencil are bounded by
    a modest multiple of |A|.  The gap between is 1e16: cut in its middle */
 #define GLOBAL_INFINITE 1e6
@@ -232,7 +232,66 @@ norm_inf (const lapack_complex_double *a, size_t m)
   return worst;
 }
 
-/* zggev on the pencil; finite lambda = -alpha/beta into EV, their column
+/* At k_x = 0 the pencil is real: LAPACKE_dggevx, cheaper than zggevx, on
+   the real parts, stored in the complex arrays' own memory
+   (A's holds A and the vectors, B's holds B); the results are turned into
+   the complex alpha, beta and vectors that zggevx would give (a complex
+   pair j, j+1 has the vectors vr_j +- i vr_{j+1}). */
+static int
+real_pencil (pencil *pc, int vectors, couette_status *status)
+{
+  size_t m = pc->m, i, j;
+  double *ra = (double *) pc->a, *rb = (double *) pc->b, *rvr = ra + m * m,
+         *ab = malloc (5 * m * sizeof *ab), *sc = ab + 3 * m;
+  lapack_int info, ilo, ihi;
+  double anorm, bnorm;
+  if (!ab)
+    return couette_fail (status, COUETTE_ENOMEM, "global: out of memory");
+  /* in place, forward: real i lies below complex i */
+  for (i = 0; i < m * m; i++)
+    {
+      ra[i] = creal (pc->a[i]);
+      rb[i] = creal (pc->b[i]);
+    }
+  info = LAPACKE_dggevx (LAPACK_COL_MAJOR, 'B', 'N', vectors ? 'V' : 'N',
+                         'N', (lapack_int) m, ra, (lapack_int) m, rb,
+                         (lapack_int) m, ab, ab + m, ab + 2 * m, NULL, 1, rvr,
+                         (lapack_int) m, &ilo, &ihi, sc, sc + m, &anorm,
+                         &bnorm, NULL, NULL);
+  if (info != 0)
+    {
+      free (ab);
+      return couette_fail (status, COUETTE_ENUMERIC,
+                           "global: dggevx failed (info = %d)", (int) info);
+    }
+  for (j = 0; j < m; j++)
+    {
+      pc->alpha[j] = ab[j] + I * ab[m + j];
+      pc->beta[j] = ab[2 * m + j];
+    }
+  if (vectors)
+    for (j = 0; j < m; j++)
+      {
+        const double *re = rvr + j * m;
+        if (ab[m + j] == 0)
+          for (i = 0; i < m; i++)
+            pc->vr[j * m + i] = re[i];
+        else if (j + 1 < m)
+          {
+            const double *im = rvr + (j + 1) * m;
+            for (i = 0; i < m; i++)
+              {
+                pc->vr[j * m + i] = re[i] + I * im[i];
+                pc->vr[(j + 1) * m + i] = re[i] - I * im[i];
+              }
+            j++;
+          }
+      }
+  free (ab);
+  return 0;
+}
+
+/* zggevx (dggevx at k_x = 0) on the pencil; finite lambda = -alpha/beta into EV, their column
    indices into IDX (may be NULL) */
 static int
 solve_pencil (pencil *pc, const steady_problem *p, const double *nu,
@@ -253,11 +312,26 @@ solve_pencil (pencil *pc, const steady_problem *p, const double *nu,
                            "global: the linearised operator is not finite "
                            "(is the steady state physical?)");
   bound = GLOBAL_INFINITE * norm_inf (pc->a, pc->m);
-  info = LAPACKE_zggev (LAPACK_COL_MAJOR, 'N', vectors ? 'V' : 'N', m, pc->a,
-                        m, pc->b, m, pc->alpha, pc->beta, NULL, 1, pc->vr, m);
-  if (info != 0)
-    return couette_fail (status, COUETTE_ENUMERIC,
-                         "global: zggev failed (info = %d)", (int) info);
+  if (kx == 0)
+    {
+      if ((rc = real_pencil (pc, vectors, status)))
+        return rc;
+    }
+  else
+    {
+      lapack_int ilo, ihi;
+      double anorm, bnorm, *sc = malloc (2 * pc->m * sizeof *sc);
+      if (!sc)
+        return couette_fail (status, COUETTE_ENOMEM, "global: out of memory");
+      info = LAPACKE_zggevx (LAPACK_COL_MAJOR, 'B', 'N', vectors ? 'V' : 'N',
+                             'N', m, pc->a, m, pc->b, m, pc->alpha, pc->beta,
+                             NULL, 1, pc->vr, m, &ilo, &ihi, sc, sc + pc->m,
+                             &anorm, &bnorm, NULL, NULL);
+      free (sc);
+      if (info != 0)
+        return couette_fail (status, COUETTE_ENUMERIC,
+                             "global: zggevx failed (info = %d)", (int) info);
+    }
   for (i = 0; i < pc->m; i++)
     if (cabs (pc->alpha[i]) < bound * cabs (pc->beta[i]))
       {
@@ -328,6 +402,26 @@ by_real_part (const void *pa, const void *pb)
   if (cimag (a->ev) != cimag (b->ev))
     return cimag (a->ev) < cimag (b->ev) ? -1 : 1;
   return 0;
+}
+
+/* a pair whose real parts agree to the spectrum's round-off (a complex
+   conjugate pair: at k_x = 0 the operator is real, and otherwise the
+   symmetry (x, y) -> (-x, -y) with complex conjugation pairs the modes)
+   is a tie, ordered by ascending imaginary part so that round-off does
+   not decide which comes first */
+static void
+order_ties (candidate *c, size_t n)
+{
+  size_t i;
+  for (i = 0; i + 1 < n; i++)
+    if (fabs (creal (c[i + 1].ev) - creal (c[i].ev))
+          <= GLOBAL_TIE * fmax (cabs (c[i].ev), cabs (c[i + 1].ev))
+        && cimag (c[i].ev) > cimag (c[i + 1].ev))
+      {
+        candidate t = c[i];
+        c[i] = c[i + 1];
+        c[i + 1] = t;
+      }
 }
 
 /* odd when drho, dT are odd and du_x, du_y even in y; even the reverse */
@@ -425,6 +519,7 @@ global_solve (global_workspace *w, const steady_problem *p,
       kept++;
     }
   qsort (cand, kept, sizeof *cand, by_real_part);
+  order_ties (cand, kept);
   out->count = kept;
   out->functions = functions < kept ? functions : kept;
   out->modes = malloc ((kept ? kept : 1) * sizeof *out->modes);

@@ -9,14 +9,17 @@
  * and energy conditions (wall.h), whose rows of B are zero.  The mass
  * equation holds at every point, walls included: it is first order in
  * u_y and has no derivative of drho, so it needs no wall condition.  B is
- * singular; LAPACKE_zggev gives alpha, beta with s = alpha / beta, and the
- * infinite eigenvalues (beta = 0 up to round-off) of the wall rows are
- * discarded, never shifted.
+ * singular; LAPACKE_zggevx (balanced: the rows of the wall conditions and
+ * of the four fields differ in scale by orders of magnitude) gives alpha,
+ * beta with s = alpha / beta, and the infinite eigenvalues (beta = 0 up to
+ * round-off) of the wall rows are discarded, never shifted.
  *
  * Sign convention, as in the local analysis (stability.h): the reported
  * eigenvalue is lambda = -s, so d/dt f = -lambda f and Re lambda < 0 is an
  * unstable mode.  Modes are sorted by ascending Re lambda (least stable
- * first).
+ * first; a conjugate pair, equal real parts to GLOBAL_TIE, by ascending
+ * imaginary part).  At k_x = 0 the pencil is real and LAPACKE_dggevx
+ * solves it.
  *
  * Spurious modes: every eigenvalue is computed at two resolutions, N and
  * N + N/2 points (the steady state solved afresh on the finer grid); an
@@ -44,6 +47,10 @@
 #include "status.h"
 
 #define GLOBAL_MATCH 1e-6
+/* real parts this close (relative to the modulus) are a tie, ordered by
+   ascending imaginary part: the spread of a converged eigenvalue between
+   resolutions is about 1e-9 */
+#define GLOBAL_TIE 1e-8
 /* |lambda| below this times rate_scale at k_x = 0: a neutral mode */
 #define GLOBAL_NEUTRAL 1e-7
 
