@@ -112,7 +112,11 @@ START_TEST (least_stable_converges)
       ck_assert_int_eq (a.sp.modes[0].parity, GLOBAL_ODD);
       ck_assert_int_eq (b.sp.modes[0].parity, GLOBAL_ODD);
       ck_assert_double_le (fabs (creal (lb) / 6.1585581e-05 - 1), 1e-8);
-      ck_assert_double_le (fabs (cimag (lb)), 1e-12 * cabs (lb));
+      /* real: the pencil is real at k_x = 0, so the imaginary part is the
+         QZ's round-off, of the size of eps times the rates of the
+         operator (rate_scale = 6e-4 here), not of |lambda| = 6e-5:
+         measured 9e-17; asserted 1e-12 of the rate scale */
+      ck_assert_double_le (fabs (cimag (lb)), 1e-12 * b.sp.rate_scale);
       /* stable: the paper's cell at 0.9 has no unstable k_x = 0 mode */
       ck_assert_double_gt (creal (lb), 0);
     }

@@ -11,7 +11,7 @@ out=$(mktemp -d "${TMPDIR:-/tmp}/couette-global.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 srcdir=$(cd "$top_srcdir" && pwd)
 export COUETTE srcdir
-REPRODUCE_OUT=$out GNUPLOT= REPRODUCE_MODE=quick
+REPRODUCE_OUT=$out GNUPLOT='' REPRODUCE_MODE=quick
 export REPRODUCE_OUT GNUPLOT REPRODUCE_MODE
 . "$srcdir/reproduce/lib.sh"
 . "$srcdir/reproduce/global/global.sh"

@@ -14,6 +14,10 @@
    |s| is about |A| / eps; finite eigenvalues of the pencil are bounded by
    a modest multiple of |A|.  The gap between is 1e16: cut in its middle */
 #define GLOBAL_INFINITE 1e6
+/* a base state this close to symmetric (relative to each field) splits
+   into the parity subspaces at k_x = 0; Newton leaves the symmetric branch
+   symmetric to 1e-12 */
+#define GLOBAL_SYMMETRIC 1e-9
 /* parity: the defect of the reflected vector, relative to the vector */
 #define GLOBAL_PARITY_TOL 1e-6
 
@@ -232,66 +236,157 @@ norm_inf (const lapack_complex_double *a, size_t m)
   return worst;
 }
 
-/* At k_x = 0 the pencil is real: LAPACKE_dggevx, cheaper than zggevx, on
-   the real parts, stored in the complex arrays' own memory
-   (A's holds A and the vectors, B's holds B); the results are turned into
-   the complex alpha, beta and vectors that zggevx would give (a complex
-   pair j, j+1 has the vectors vr_j +- i vr_{j+1}). */
+/* Balanced QZ on the K x K pencil (A, B), column-major: alpha, beta and
+   (VECTORS) the right eigenvectors into VR */
 static int
-real_pencil (pencil *pc, int vectors, couette_status *status)
+qz (size_t k, lapack_complex_double *a, lapack_complex_double *b,
+    lapack_complex_double *alpha, lapack_complex_double *beta,
+    lapack_complex_double *vr, int vectors, couette_status *status)
 {
-  size_t m = pc->m, i, j;
-  double *ra = (double *) pc->a, *rb = (double *) pc->b, *rvr = ra + m * m,
-         *ab = malloc (5 * m * sizeof *ab), *sc = ab + 3 * m;
   lapack_int info, ilo, ihi;
-  double anorm, bnorm;
-  if (!ab)
+  double anorm, bnorm, *sc = malloc (2 * k * sizeof *sc);
+  if (!sc)
     return couette_fail (status, COUETTE_ENOMEM, "global: out of memory");
-  /* in place, forward: real i lies below complex i */
-  for (i = 0; i < m * m; i++)
-    {
-      ra[i] = creal (pc->a[i]);
-      rb[i] = creal (pc->b[i]);
-    }
-  info = LAPACKE_dggevx (LAPACK_COL_MAJOR, 'B', 'N', vectors ? 'V' : 'N',
-                         'N', (lapack_int) m, ra, (lapack_int) m, rb,
-                         (lapack_int) m, ab, ab + m, ab + 2 * m, NULL, 1, rvr,
-                         (lapack_int) m, &ilo, &ihi, sc, sc + m, &anorm,
+  info = LAPACKE_zggevx (LAPACK_COL_MAJOR, 'B', 'N', vectors ? 'V' : 'N',
+                         'N', (lapack_int) k, a, (lapack_int) k, b,
+                         (lapack_int) k, alpha, beta, NULL, 1, vr,
+                         (lapack_int) k, &ilo, &ihi, sc, sc + k, &anorm,
                          &bnorm, NULL, NULL);
+  free (sc);
   if (info != 0)
-    {
-      free (ab);
-      return couette_fail (status, COUETTE_ENUMERIC,
-                           "global: dggevx failed (info = %d)", (int) info);
-    }
-  for (j = 0; j < m; j++)
-    {
-      pc->alpha[j] = ab[j] + I * ab[m + j];
-      pc->beta[j] = ab[2 * m + j];
-    }
-  if (vectors)
-    for (j = 0; j < m; j++)
-      {
-        const double *re = rvr + j * m;
-        if (ab[m + j] == 0)
-          for (i = 0; i < m; i++)
-            pc->vr[j * m + i] = re[i];
-        else if (j + 1 < m)
-          {
-            const double *im = rvr + (j + 1) * m;
-            for (i = 0; i < m; i++)
-              {
-                pc->vr[j * m + i] = re[i] + I * im[i];
-                pc->vr[(j + 1) * m + i] = re[i] - I * im[i];
-              }
-            j++;
-          }
-      }
-  free (ab);
+    return couette_fail (status, COUETTE_ENUMERIC,
+                         "global: zggevx failed (info = %d)", (int) info);
   return 0;
 }
 
-/* zggevx (dggevx at k_x = 0) on the pencil; finite lambda = -alpha/beta into EV, their column
+/* The reflection y -> -y maps point j to N - j (cheb.h) and the fields
+   rho, u_x, u_y, T to themselves with the signs +, -, -, +.  At k_x = 0 on
+   a symmetric base state the pencil commutes with it and splits into the
+   subspace of even density perturbations (PARITY = +1) and that of odd
+   ones (-1): two problems of half the size, a quarter of the work.  Basis
+   vector b of a subspace is (e_first + sign e_second) / sqrt 2, or
+   e_first alone at the centre point. */
+typedef struct
+{
+  size_t first, second;   /* second == first: the centre point */
+  double sign;
+} mirror_basis;
+
+static size_t
+mirror_subspace (size_t n, double parity, mirror_basis *q)
+{
+  static const double field_sign[HYDRO_NFIELDS] = { 1, -1, -1, 1 };
+  size_t f, j, k = 0;
+  for (f = 0; f < HYDRO_NFIELDS; f++)
+    {
+      for (j = 0; j < n / 2; j++)
+        {
+          q[k].first = f * n + j;
+          q[k].second = f * n + n - 1 - j;
+          q[k++].sign = parity * field_sign[f];
+        }
+      if (n % 2 && parity * field_sign[f] > 0)
+        {
+          q[k].first = q[k].second = f * n + n / 2;
+          q[k++].sign = 1;
+        }
+    }
+  return k;
+}
+
+/* Q^T M Q for the m x m column-major M */
+static void
+project (const lapack_complex_double *mat, size_t m, const mirror_basis *q,
+         size_t k, lapack_complex_double *out)
+{
+  size_t a, b;
+  for (b = 0; b < k; b++)
+    for (a = 0; a < k; a++)
+      {
+        const mirror_basis *qa = q + a, *qb = q + b;
+        int pa = qa->second != qa->first, pb = qb->second != qb->first;
+        double complex v = mat[qb->first * m + qa->first];
+        if (pb)
+          v += qb->sign * mat[qb->second * m + qa->first];
+        if (pa)
+          v += qa->sign * (mat[qb->first * m + qa->second]
+                           + (pb ? qb->sign * mat[qb->second * m
+                                                  + qa->second] : 0));
+        out[b * k + a] = v * (pa && pb ? 0.5 : pa || pb ? M_SQRT1_2 : 1.0);
+      }
+}
+
+/* the pencil split by parity: eigenvalues and vectors (mapped back by Q)
+   into the pencil's arrays */
+static int
+split_pencil (pencil *pc, int vectors, couette_status *status)
+{
+  size_t m = pc->m, half = m / 2 + HYDRO_NFIELDS, offset = 0, k, i, j;
+  mirror_basis *q = malloc (half * sizeof *q);
+  lapack_complex_double *pa = malloc (half * half * sizeof *pa),
+                        *pb = malloc (half * half * sizeof *pb),
+                        *pv = malloc (half * half * sizeof *pv);
+  int p, rc = 0;
+  if (!q || !pa || !pb || !pv)
+    rc = couette_fail (status, COUETTE_ENOMEM, "global: out of memory");
+  for (p = 1; p >= -1 && !rc; p -= 2)
+    {
+      k = mirror_subspace (pc->n, p, q);
+      project (pc->a, m, q, k, pa);
+      project (pc->b, m, q, k, pb);
+      if ((rc = qz (k, pa, pb, pc->alpha + offset, pc->beta + offset, pv,
+                    vectors, status)))
+        break;
+      if (vectors)
+        for (j = 0; j < k; j++)
+          {
+            lapack_complex_double *out = pc->vr + (offset + j) * m;
+            for (i = 0; i < m; i++)
+              out[i] = 0;
+            for (i = 0; i < k; i++)
+              {
+                double complex c = pv[j * k + i];
+                if (q[i].second == q[i].first)
+                  out[q[i].first] = c;
+                else
+                  {
+                    out[q[i].first] = M_SQRT1_2 * c;
+                    out[q[i].second] = M_SQRT1_2 * q[i].sign * c;
+                  }
+              }
+          }
+      offset += k;
+    }
+  free (q);
+  free (pa);
+  free (pb);
+  free (pv);
+  return rc;
+}
+
+/* symmetric to round-off: nu, T even and u odd in y */
+static int
+is_symmetric (size_t n, const double *nu, const double *u, const double *T)
+{
+  double size_nu = 0, size_u = 0, size_t_ = 0, defect_nu = 0, defect_u = 0,
+         defect_t = 0;
+  size_t j;
+  for (j = 0; j < n; j++)
+    {
+      size_t k = n - 1 - j;
+      size_nu = fmax (size_nu, fabs (nu[j]));
+      size_u = fmax (size_u, fabs (u[j]));
+      size_t_ = fmax (size_t_, fabs (T[j]));
+      defect_nu = fmax (defect_nu, fabs (nu[j] - nu[k]));
+      defect_u = fmax (defect_u, fabs (u[j] + u[k]));
+      defect_t = fmax (defect_t, fabs (T[j] - T[k]));
+    }
+  return defect_nu <= GLOBAL_SYMMETRIC * size_nu
+         && defect_u <= GLOBAL_SYMMETRIC * size_u
+         && defect_t <= GLOBAL_SYMMETRIC * size_t_;
+}
+
+/* QZ on the pencil (split by parity where it can be); finite lambda = -alpha/beta into EV, their column
    indices into IDX (may be NULL) */
 static int
 solve_pencil (pencil *pc, const steady_problem *p, const double *nu,
@@ -299,7 +394,6 @@ solve_pencil (pencil *pc, const steady_problem *p, const double *nu,
               double complex *ev, size_t *idx, size_t *count,
               couette_status *status)
 {
-  lapack_int m = (lapack_int) pc->m, info;
   double bound;
   size_t i, k = 0;
   int rc;
@@ -312,26 +406,12 @@ solve_pencil (pencil *pc, const steady_problem *p, const double *nu,
                            "global: the linearised operator is not finite "
                            "(is the steady state physical?)");
   bound = GLOBAL_INFINITE * norm_inf (pc->a, pc->m);
-  if (kx == 0)
-    {
-      if ((rc = real_pencil (pc, vectors, status)))
-        return rc;
-    }
-  else
-    {
-      lapack_int ilo, ihi;
-      double anorm, bnorm, *sc = malloc (2 * pc->m * sizeof *sc);
-      if (!sc)
-        return couette_fail (status, COUETTE_ENOMEM, "global: out of memory");
-      info = LAPACKE_zggevx (LAPACK_COL_MAJOR, 'B', 'N', vectors ? 'V' : 'N',
-                             'N', m, pc->a, m, pc->b, m, pc->alpha, pc->beta,
-                             NULL, 1, pc->vr, m, &ilo, &ihi, sc, sc + pc->m,
-                             &anorm, &bnorm, NULL, NULL);
-      free (sc);
-      if (info != 0)
-        return couette_fail (status, COUETTE_ENUMERIC,
-                             "global: zggevx failed (info = %d)", (int) info);
-    }
+  rc = kx == 0 && is_symmetric (pc->n, nu, u, T)
+         ? split_pencil (pc, vectors, status)
+         : qz (pc->m, pc->a, pc->b, pc->alpha, pc->beta, pc->vr, vectors,
+               status);
+  if (rc)
+    return rc;
   for (i = 0; i < pc->m; i++)
     if (cabs (pc->alpha[i]) < bound * cabs (pc->beta[i]))
       {

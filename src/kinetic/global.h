@@ -18,8 +18,11 @@
  * eigenvalue is lambda = -s, so d/dt f = -lambda f and Re lambda < 0 is an
  * unstable mode.  Modes are sorted by ascending Re lambda (least stable
  * first; a conjugate pair, equal real parts to GLOBAL_TIE, by ascending
- * imaginary part).  At k_x = 0 the pencil is real and LAPACKE_dggevx
- * solves it.
+ * imaginary part).  At k_x = 0 on a symmetric base state the pencil
+ * splits into the two parity subspaces, solved apart (a quarter of the
+ * work; the real QZ of dggevx would be cheaper still but loses up to 1e-7
+ * relative on small eigenvalues of the elastic limit, where zggevx keeps
+ * 1e-12).
  *
  * Spurious modes: every eigenvalue is computed at two resolutions, N and
  * N + N/2 points (the steady state solved afresh on the finer grid); an
