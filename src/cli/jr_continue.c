@@ -11,7 +11,7 @@
 #include "kinetic/branch.h"
 
 static const char *const kind_names[] = { "regular", "bifurcation", "fold",
-                                          "end" };
+                                          "end", "unresolved" };
 
 /* the columns of /continuation, one row per point */
 enum { COL_PARAMETER, COL_EN, COL_BRANCH, COL_KIND, COL_ASYM, COL_RE,

@@ -12,9 +12,9 @@
 /* the corrector has converged when a Newton step moves nothing by more
    than this, in relative units */
 #define BRANCH_TOL 1e-10
-/* or when the residual is this small and the steps no longer shrink: the
-   round-off floor of an ill-conditioned state (steady.c) */
-#define BRANCH_FLOOR 1e-9
+/* or when every residual is this small relative to the terms of its row:
+   round-off, whatever the differentiation matrices amplify (steady.c) */
+#define BRANCH_RTOL 1e-12
 /* the step of the central difference dF/dmu, relative to max(1, |mu|):
    its truncation error h^2 ~ 1e-12 is below the corrector's tolerance */
 #define BRANCH_FD 1e-6
@@ -30,9 +30,9 @@ typedef struct
   steady_problem p;
   branch_options o;
   size_t n, m, M;        /* points, unknowns 3n+1, with the parameter */
-  steady_workspace *sw;
+  steady_workspace *sw, *fine;   /* N and N + N/2 points */
   global_workspace *gw;
-  steady_state *s;
+  steady_state *s, *fine_s;
   double *jac, *fmu, *f, *fp, *fm, *a, *af, *rhs, *sol, *r, *c, *ferr,
          *berr, *w, *z, *zp, *t, *zb, *tb, *null;
   lapack_int *ipiv;
@@ -249,17 +249,16 @@ static int
 corrector (cont *c, const double *zp, const double *t, double *z,
            couette_status *status)
 {
-  size_t i, M = c->M;
+  size_t i, j, M = c->M;
   int it;
-  double *row = c->zb + M,   /* second half of the scratch */
-         last_step = HUGE_VAL;
+  double *row = c->zb + M;   /* second half of the scratch */
   memcpy (z, zp, M * sizeof *z);
   weights (c, zp);
   for (i = 0; i < M; i++)
     row[i] = c->w[i] * c->w[i] * t[i];
   for (it = 0; it < BRANCH_NEWTON_MAX; it++)
     {
-      double g = 0, step = 0, fnorm = 0;
+      double g = 0, step = 0, rel = 0;
       int rc;
       if (!admissible (c, z))
         return couette_fail (status, COUETTE_ENUMERIC,
@@ -272,9 +271,16 @@ corrector (cont *c, const double *zp, const double *t, double *z,
         g += row[i] * (z[i] - zp[i]);
       for (i = 0; i < c->m; i++)
         {
-          fnorm = fmax (fnorm, fabs (c->f[i]));
+          double size = 0;
+          for (j = 0; j < c->m; j++)
+            size += fabs (c->jac[i * c->m + j] * z[j]);
+          if (size > 0)
+            rel = fmax (rel, fabs (c->f[i]) / size);
           c->f[i] = -c->f[i];
         }
+      if (it > 0 && rel < BRANCH_RTOL && fabs (g) < BRANCH_TOL
+          && admissible (c, z))
+        return 0;
       if ((rc = bordered (c, row, c->f, -g, c->sol, status)))
         return rc;
       for (i = 0; i < M; i++)
@@ -283,11 +289,8 @@ corrector (cont *c, const double *zp, const double *t, double *z,
           step = fmax (step, fabs (c->sol[i]) * c->w[i]
                              * (i < c->m ? sqrt ((double) c->m) : 1.0));
         }
-      if ((step < BRANCH_TOL
-           || (fnorm < BRANCH_FLOOR && step > 0.25 * last_step))
-          && admissible (c, z))
+      if (step < BRANCH_TOL && admissible (c, z))
         return 0;
-      last_step = step;
     }
   return couette_fail (status, COUETTE_ENUMERIC,
                        "branch: the corrector did not converge in %d "
@@ -314,6 +317,53 @@ det_sign (cont *c)
       else if (c->af[i * m + i] == 0)
         return 0;
     }
+  return sign;
+}
+
+/* The sign of det(dF/dZ) of the state Z solved afresh on the check grid
+   (from Z interpolated): 0 where it cannot be solved there */
+static int
+fine_det_sign (cont *c, const double *z, couette_status *status)
+{
+  steady_state *f = c->fine_s;
+  const cheb_grid *g = steady_grid (c->sw), *gf;
+  size_t nf = f->n, mf = 3 * nf + 1, j, i;
+  double *jac = malloc (mf * mf * sizeof *jac);
+  lapack_int *piv = malloc (mf * sizeof *piv), info;
+  int sign = 0;
+  to_state (c, z);
+  if (!jac || !piv)
+    goto done;
+  if (!(gf = steady_grid_for (c->fine, &c->p, status)))
+    goto done;
+  for (j = 0; j < nf; j++)
+    {
+      f->nu[j] = cheb_interpolate (g, z, gf->y[j]);
+      f->u[j] = cheb_interpolate (g, z + c->n, gf->y[j]);
+      f->T[j] = cheb_interpolate (g, z + 2 * c->n, gf->y[j]);
+    }
+  f->normal_stress = z[3 * c->n];
+  if (steady_solve (c->fine, &c->p, f, status)
+      || steady_jacobian (c->fine, &c->p, f, jac, status))
+    goto done;
+  info = LAPACKE_dgetrf (LAPACK_ROW_MAJOR, (lapack_int) mf, (lapack_int) mf,
+                         jac, (lapack_int) mf, piv);
+  if (info < 0)
+    goto done;
+  sign = 1;
+  for (i = 0; i < mf; i++)
+    {
+      if (piv[i] != (lapack_int) (i + 1))
+        sign = -sign;
+      if (jac[i * mf + i] < 0)
+        sign = -sign;
+      else if (jac[i * mf + i] == 0)
+        sign = 0;
+    }
+done:
+  couette_status_clear (status);
+  free (jac);
+  free (piv);
   return sign;
 }
 
@@ -531,8 +581,16 @@ follow (cont *c, double *z, double *t, int branch, double *bif,
       s1 = det_sign (c);
       if (s1 != sign && s1 != 0 && sign != 0)
         {
-          int fold = (tnew[c->m] > 0) != (t[c->m] > 0);
-          if (!fold && bif && *n_bif < BRANCH_MAX_EVENTS)
+          int fold = (tnew[c->m] > 0) != (t[c->m] > 0),
+              fine_a = fine_det_sign (c, z, status),
+              fine_b = fine_det_sign (c, znew, status);
+          if (!(fine_a != fine_b && fine_a && fine_b))
+            {
+              if ((rc = report (c, znew, branch, BRANCH_POINT_UNRESOLVED, s1,
+                                status)))
+                goto done;
+            }
+          else if (!fold && bif && *n_bif < BRANCH_MAX_EVENTS)
             {
               double *zs = bif + *n_bif * c->M;
               if ((rc = locate (c, z, znew, sign, zs, status))
@@ -567,6 +625,8 @@ done:
 static void
 cont_free (cont *c)
 {
+  steady_free (c->fine);
+  steady_state_free (c->fine_s);
   steady_free (c->sw);
   global_free (c->gw);
   steady_state_free (c->s);
@@ -606,6 +666,8 @@ cont_init (cont *c, const steady_problem *p, size_t points,
   c->M = M;
   if (!(c->sw = steady_alloc (points, status))
       || !(c->s = steady_state_alloc (points, status))
+      || !(c->fine = steady_alloc (2 * points - 1, status))
+      || !(c->fine_s = steady_state_alloc (2 * points - 1, status))
       || (o->spectrum && !(c->gw = global_alloc (points, status))))
     return status->code;
   c->jac = malloc (m * m * sizeof (double));

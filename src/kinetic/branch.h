@@ -15,7 +15,9 @@
  * component changes sign with it the point is a fold; otherwise it is a
  * branch point, located by bisection to round-off, where the branch that
  * leaves it is entered along the Jacobian's null vector (its right
- * singular vector of the smallest singular value) and followed too.  The
+ * singular vector of the smallest singular value) and followed too.  A
+ * sign change counts only when the steady states of the same bracket on
+ * 2N - 1 points show it too.  The
  * mirror image y -> -y of an asymmetric branch is a branch as well and is
  * not followed twice. */
 #ifndef COUETTE_KINETIC_BRANCH_H
@@ -31,9 +33,13 @@ typedef enum { BRANCH_EN = 0, BRANCH_AREA, BRANCH_WIDTH } branch_parameter;
 
 /* END: the last point of a branch that stops inside the range, where no
  * corrector converges however short the step (the states beyond are not
- * physical, e.g. nu reaches close packing) */
+ * physical, e.g. nu reaches close packing).  UNRESOLVED: a sign change of
+ * det(dF/dZ) that the check grid of 2N - 1 points does not show on the
+ * same bracket: an artefact of too few points (a cold dense centre), not
+ * followed; raise the points. */
 typedef enum { BRANCH_POINT_REGULAR = 0, BRANCH_POINT_BIFURCATION,
-               BRANCH_POINT_FOLD, BRANCH_POINT_END } branch_point_kind;
+               BRANCH_POINT_FOLD, BRANCH_POINT_END,
+               BRANCH_POINT_UNRESOLVED } branch_point_kind;
 
 typedef struct
 {

@@ -87,8 +87,16 @@ global_critical_en (const steady_problem *p, size_t points, double kx,
   while (qb - qa > GLOBAL_SCAN_TOL)
     {
       q = 0.5 * (qa + qb);
+      /* at a steady bifurcation the Jacobian is singular and the check
+         grid's Newton may fail right next to it: the bracket is then as
+         good as the states allow */
       if ((rc = re_at (p, points, kx, q, &f, &mq, status)))
-        return rc;
+        {
+          if (rc != COUETTE_ENUMERIC)
+            return rc;
+          couette_status_clear (status);
+          break;
+        }
       if ((f > 0) == (fa > 0))
         qa = q;
       else

@@ -21,8 +21,10 @@ int global_least_stable (const steady_problem *p, size_t points, double kx,
                          global_mode *mode, couette_status *status);
 
 /* The largest e_n in [E_LO, E_HI] at which the least stable real part at
- * KX changes sign, to 1e-10 in log(1 - e_n); *FOUND = 0 (and return 0)
- * when it keeps one sign over the scan.  *MODE is the least stable mode
+ * KX changes sign, to 1e-8 in log(1 - e_n) (less where the states next to
+ * a steady bifurcation, whose Jacobian is singular, cannot be solved on
+ * the check grid); *FOUND = 0 (and return 0) when it keeps one sign over
+ * the scan.  *MODE is the least stable mode
  * at the first scan point past the crossing (its parity and imaginary part
  * tell the instability's kind: odd and real, a steady band at one wall). */
 int global_critical_en (const steady_problem *p, size_t points, double kx,

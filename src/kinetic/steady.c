@@ -180,6 +180,13 @@ grid_for (steady_workspace *w, const steady_problem *p,
   return w->grid ? 0 : status->code;
 }
 
+const cheb_grid *
+steady_grid_for (steady_workspace *w, const steady_problem *p,
+                 couette_status *status)
+{
+  return grid_for (w, p, status) ? NULL : w->grid;
+}
+
 static void
 pack (const steady_state *s, double *x)
 {

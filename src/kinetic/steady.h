@@ -53,6 +53,10 @@ void steady_free (steady_workspace *w);
 /* The grid of the last problem solved or guessed (NULL before). */
 const cheb_grid *steady_grid (const steady_workspace *w);
 
+/* The grid for P's width (made when it changes); NULL on failure. */
+const cheb_grid *steady_grid_for (steady_workspace *w, const steady_problem *p,
+                                  couette_status *status);
+
 steady_state *steady_state_alloc (size_t points, couette_status *status);
 void steady_state_free (steady_state *s);
 void steady_state_copy (steady_state *dst, const steady_state *src);
