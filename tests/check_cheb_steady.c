@@ -601,6 +601,41 @@ START_TEST (steady_many_points)
 }
 END_TEST
 
+START_TEST (steady_cold_centre)
+{
+  /* e_n = 0.5, the paper's relations, area fraction 0.2: a cold dense
+     centre (T there 5e4 times below the wall's, nu 0.60 against 0.006 at
+     the walls).  With the dense relations every coefficient is
+     proportional to rho G, so T(y) does not depend on the amount of gas.
+     The profile's layers need about 100 points: 97 and 129 agree in T at
+     the centre to 1e-11 and in nu to 1e-12 (measured; asserted 1e-9), at
+     the wall in T to 1.4e-6 (asserted 1e-5: the wall value carries the
+     steep layer's error); 65 points reach a different state (T(0) =
+     4e-4), so the test does not go below 97.  residual_max stays at
+     round-off (measured 1.6e-14; asserted 1e-12). */
+  solver a = solver_new (97), b = solver_new (129);
+  steady_problem p = problem (&constitutive_dense, 0.5, WIDTH);
+  couette_status st;
+  double ta, tb;
+  p.area_fraction = 0.2;
+  ck_assert_msg (steady_find (a.w, &p, a.s, &st) == 0, "%s", st.msg);
+  ck_assert_msg (steady_find (b.w, &p, b.s, &st) == 0, "%s", st.msg);
+  ta = a.s->T[48];
+  tb = b.s->T[64];
+  if (VERBOSE)
+    printf ("cold: T0 %.12g %.12g nu0 %.12g %.12g Tw %.12g %.12g\n", ta, tb,
+            a.s->nu[48], b.s->nu[64], a.s->T[0], b.s->T[0]);
+  ck_assert_double_lt (ta, 1e-4 * a.s->T[0]);
+  ck_assert_double_le (fabs (ta / tb - 1), 1e-9);
+  ck_assert_double_le (fabs (a.s->nu[48] / b.s->nu[64] - 1), 1e-9);
+  ck_assert_double_le (fabs (a.s->T[0] / b.s->T[0] - 1), 1e-5);
+  ck_assert_double_le (a.s->residual_max, 1e-12);
+  ck_assert_double_le (b.s->residual_max, 1e-12);
+  solver_free (&a);
+  solver_free (&b);
+}
+END_TEST
+
 START_TEST (steady_bad_input)
 {
   couette_status st;
@@ -667,6 +702,7 @@ main (void)
   tcase_add_test (ts, steady_jr_limit);
   tcase_add_test (ts, steady_find_hard);
   tcase_add_test (ts, steady_many_points);
+  tcase_add_test (ts, steady_cold_centre);
   tcase_add_test (ts, steady_bad_input);
   suite_add_tcase (su, ts);
   return check_run (su);
