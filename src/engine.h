@@ -1,8 +1,11 @@
-/* couette: what the simulation driver needs of an engine.
+/* couette: the engine types, in the style of GSL's solver types.
  *
- * `couette simulate` runs either the event-driven engine (edmd) or the
- * soft-sphere engine (dem) through this table, so relaxation, sampling,
- * checkpoints and output are written once.  */
+ * One row of couette_engine_types[] per engine (the event-driven hard-disk
+ * engine, the soft-sphere engine); everything above an engine -- the
+ * measuring loop, checkpoints, ensembles, output -- goes through a row, so
+ * a new engine is one file and one row.  engine_alloc places the initial
+ * condition the scene asks for once, for every engine, and hands it to the
+ * row's alloc.  */
 #ifndef COUETTE_ENGINE_H
 #define COUETTE_ENGINE_H
 
@@ -10,39 +13,64 @@
 #include <gsl/gsl_rng.h>
 #include "scene.h"
 #include "status.h"
-#include "observe/frame.h"
-
-typedef struct couette_engine couette_engine;
+#include "frame.h"
+#include "tally.h"
+#include "init.h"
 
 typedef struct
 {
-  const char *name;
-  /* Advance to simulated time T_END.  Returns 0, or COUETTE_ECOLLAPSE
-   * (with the place and time in the status) when inelastic collapse stops
-   * the run, or another code. */
-  int (*advance) (void *impl, double t_end, couette_status *status);
+  const char *name;         /* the scene's run.engine word */
+  void *(*alloc) (const couette_scene *scene, const couette_initial *initial,
+                  couette_status *status);
+  /* Advance to simulated time T_END; a time-step engine may pass it by
+   * less than one step.  0, or COUETTE_ECOLLAPSE (with the place and time
+   * in the status) when inelastic collapse stops the run, or another
+   * code. */
+  int (*step) (void *state, double t_end, couette_status *status);
   /* Bring every disk to the current time and describe it. */
-  void (*frame) (void *impl, couette_frame *frame);
-  /* Running totals since the start (or the last tally_reset). */
-  couette_tally *(*tally) (void *impl);
-  double (*time) (void *impl);
-  /* Full state for a checkpoint or the final /state group; load_state
-   * continues from one bit for bit. */
-  int (*save_state) (void *impl, hid_t group, couette_status *status);
-  int (*load_state) (void *impl, hid_t group, couette_status *status);
-  void (*free) (void *impl);
-} couette_engine_ops;
+  void (*frame) (void *state, couette_frame *frame);
+  /* Running totals since the start or the last engine_tally_reset. */
+  couette_tally *(*tally) (void *state);
+  double (*time) (const void *state);
+  /* Full state for a checkpoint or the final /state group; load
+   * continues from it bit for bit. */
+  int (*save) (void *state, hid_t group, couette_status *status);
+  int (*load) (void *state, hid_t group, couette_status *status);
+  void (*free) (void *state);
+} couette_engine_type;
 
-struct couette_engine
+extern const couette_engine_type couette_engine_edmd, couette_engine_dem;
+/* Indexed by scene_engine, NULL-terminated. */
+extern const couette_engine_type *const couette_engine_types[];
+
+typedef struct
 {
-  const couette_engine_ops *ops;
-  void *impl;
-};
+  const couette_engine_type *type;
+  void *state;
+} couette_engine;
 
-/* Make the engine the scene asks for ([run] engine), with initial
- * conditions from the scene ([init]) drawn with RNG.  NULL on failure. */
+/* The engine the scene asks for ([run] engine), with initial conditions
+ * from the scene ([init]) drawn with RNG.  NULL on failure. */
 couette_engine *engine_alloc (const couette_scene *scene, gsl_rng *rng,
                               couette_status *status);
+/* The same from given initial conditions. */
+couette_engine *engine_alloc_at (const couette_scene *scene,
+                                 const couette_initial *initial,
+                                 couette_status *status);
 void engine_free (couette_engine *engine);
+
+int engine_step (couette_engine *engine, double t_end, couette_status *status);
+void engine_frame (couette_engine *engine, couette_frame *frame);
+couette_tally *engine_tally (couette_engine *engine);
+/* The totals count from now on (the end of a relaxation). */
+void engine_tally_reset (couette_engine *engine);
+double engine_time (const couette_engine *engine);
+int engine_save (couette_engine *engine, hid_t group, couette_status *status);
+int engine_load (couette_engine *engine, hid_t group, couette_status *status);
+
+/* The name of scene engine E ("edmd", "dem"); the engine named NAME
+ * into *E (0 if there is none). */
+const char *engine_name (scene_engine e);
+int engine_find (const char *name, scene_engine *e);
 
 #endif

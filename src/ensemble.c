@@ -13,8 +13,9 @@
 #include <unistd.h>
 #include <gsl/gsl_rng.h>
 #include "clock.h"
+#include "measure.h"
 #include "io/h5.h"
-#include "observe/tally.h"
+#include "tally.h"
 
 int
 ensemble_wanted (const couette_scene *scene)
@@ -57,7 +58,7 @@ typedef struct
 static double
 now (const ens *e)
 {
-  return e->engine->ops->time (e->engine->impl);
+  return engine_time (e->engine);
 }
 
 static size_t
@@ -82,16 +83,20 @@ typedef struct
   char collapse_message[COUETTE_STATUS_MSG_MAX];
 } share;
 
+static void
+record_collapse (const ens *e, share *sh, const couette_status *status)
+{
+  sh->collapsed = 1;
+  sh->collapse_time = now (e);
+  snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
+}
+
 static int
 advance (ens *e, double t, share *sh, couette_status *status)
 {
-  int rc = e->engine->ops->advance (e->engine->impl, t, status);
+  int rc = engine_step (e->engine, t, status);
   if (rc == COUETTE_ECOLLAPSE)
-    {
-      sh->collapsed = 1;
-      sh->collapse_time = now (e);
-      snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
-    }
+    record_collapse (e, sh, status);
   return rc;
 }
 
@@ -125,7 +130,7 @@ measure_temperature (ens *e, share *sh, couette_status *status)
           return rc;
         }
       couette_frame f;
-      e->engine->ops->frame (e->engine->impl, &f);
+      engine_frame (e->engine, &f);
       mass = f.mass;
       for (size_t i = 0; i < f.n; i++)
         {
@@ -184,7 +189,7 @@ save_base (ens *e, couette_status *status)
   e->base = H5Gcreate2 (e->base_file, "base", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (e->base < 0)
     return couette_fail (status, COUETTE_EIO, "ensemble: cannot make the base group");
-  int rc = e->engine->ops->save_state (e->engine->impl, e->base, status);
+  int rc = engine_save (e->engine, e->base, status);
   if (rc)
     return couette_context (status, "ensemble: saving the base state: ");
   size_t rows, cols;
@@ -247,9 +252,9 @@ load_member (ens *e, size_t m, couette_status *status)
            || overwrite (e->base, "vy", vy, status);
   if (rc)
     return status->code;
-  if ((rc = e->engine->ops->load_state (e->engine->impl, e->base, status)))
+  if ((rc = engine_load (e->engine, e->base, status)))
     return couette_context (status, "ensemble: loading member %zu: ", m);
-  memset (e->engine->ops->tally (e->engine->impl), 0, sizeof (couette_tally));
+  engine_tally_reset (e->engine);
   return 0;
 }
 
@@ -268,30 +273,18 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
                  m + 1, end);
       if ((rc = load_member (e, m, status)))
         break;
-      couette_tally *tally = e->engine->ops->tally (e->engine->impl);
+      couette_tally *tally = engine_tally (e->engine);
       if ((rc = advance (e, now (e) + s->ensemble_relax, sh, status)))
         {
           sh->collisions_all += (double) tally->collisions;
           break;
         }
       sh->collisions_all += (double) tally->collisions;
-      memset (tally, 0, sizeof *tally);
-      double c0 = clock_cpu_seconds ();
-      double end_t = now (e) + s->time, tol = 1e-9 * s->sample_every;
-      for (;;)
-        {
-          double next = observe_next_time (obs);
-          if (!(next <= end_t + tol))
-            break;
-          if (next > now (e) && (rc = advance (e, next, sh, status)))
-            break;
-          couette_frame f;
-          e->engine->ops->frame (e->engine->impl, &f);
-          if ((rc = observe_sample (obs, &f, tally, status)))
-            break;
-        }
-      if (!rc && now (e) < end_t)
-        rc = advance (e, end_t, sh, status);
+      engine_tally_reset (e->engine);
+      double c0 = clock_cpu_seconds (), end_t = now (e) + s->time;
+      if ((rc = measure_until (s, e->engine, obs, end_t, end_t, status))
+          == COUETTE_ECOLLAPSE)
+        record_collapse (e, sh, status);
       sh->cpu_measure += clock_cpu_seconds () - c0;
       sh->collisions_all += (double) tally->collisions;
       tally_add (&sh->measure, tally);
@@ -541,7 +534,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
     goto collapsed_early;
   if ((rc = measure_temperature (&e, &sh, status)))
     goto collapsed_early;
-  sh.collisions_all += (double) engine->ops->tally (engine->impl)->collisions;
+  sh.collisions_all += (double) engine_tally (engine)->collisions;
   if ((rc = save_base (&e, status)))
     goto done;
   sh.cpu_s += clock_cpu_seconds () - cpu0;
@@ -567,7 +560,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
       rc = st.code;
       goto done;
     }
-  *engine->ops->tally (engine->impl) = sh.measure;
+  *engine_tally (engine) = sh.measure;
   goto done;
 
 collapsed_early:

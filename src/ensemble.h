@@ -10,8 +10,8 @@
  *      each variance about the stripe's own mean (the local flow); a
  *      stripe no disk visited takes the mean over all disks.  The state
  *      at the end of this pass is the base state of every member;
- *   3. members m = 0 .. M-1: from the base state (saved once with the
- *      engine's save_state, loaded with load_state), every velocity
+ *   3. members m = 0 .. M-1: from the base state (saved once with
+ *      engine_save, loaded with engine_load), every velocity
  *      component of every disk is perturbed by an independent uniform
  *      variate on [-sqrt(T(y)/m), +sqrt(T(y)/m)], y the disk's position
  *      (the paper's "uniformly distributed velocity, the support being

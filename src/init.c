@@ -295,3 +295,37 @@ init_place (const couette_scene *scene, gsl_rng *rng, double *x, double *y,
       return 0;
     }
 }
+
+couette_initial *
+init_alloc (const couette_scene *scene, gsl_rng *rng, couette_status *status)
+{
+  size_t n = scene->n, m = n ? n : 1;
+  int smooth = scene->model == SCENE_MODEL_SMOOTH;
+  couette_initial *initial = malloc (sizeof *initial);
+  double *buf = malloc (5 * m * sizeof (double));
+  if (!initial || !buf)
+    {
+      free (initial);
+      free (buf);
+      couette_fail (status, COUETTE_ENOMEM, "init: out of memory for %zu disks", n);
+      return NULL;
+    }
+  double *omega = smooth ? NULL : buf + 4 * m;
+  if (init_place (scene, rng, buf, buf + m, buf + 2 * m, buf + 3 * m, omega, status))
+    {
+      free (initial);
+      free (buf);
+      return NULL;
+    }
+  *initial = (couette_initial) { n, buf, buf + m, buf + 2 * m, buf + 3 * m, omega, 0.0 };
+  return initial;
+}
+
+void
+init_free (couette_initial *initial)
+{
+  if (!initial)
+    return;
+  free ((double *) initial->x);
+  free (initial);
+}

@@ -17,6 +17,22 @@
 #include "scene.h"
 #include "status.h"
 
+/* The disks at the start, in the scene's numbering. */
+typedef struct
+{
+  size_t n;
+  const double *x, *y;      /* 0 <= x < Lx, -Ly/2 < y < Ly/2 */
+  const double *vx, *vy;
+  const double *omega;      /* NULL: zero spins (or smooth disks) */
+  double t0;                /* simulated time of the start */
+} couette_initial;
+
+/* The initial condition SCENE asks for, drawn with RNG, at time 0 (OMEGA
+ * NULL for smooth disks); NULL on failure.  Release with init_free. */
+couette_initial *init_alloc (const couette_scene *scene, gsl_rng *rng,
+                             couette_status *status);
+void init_free (couette_initial *initial);
+
 /* Arrays hold scene->n values; OMEGA may be NULL (smooth disks).
  * Returns COUETTE_EINVAL when the disks do not fit (random placement gives
  * up after a bounded number of tries and says so). */

@@ -1,10 +1,13 @@
 # The internal library and the program.  Each module adds its sources to
 # src_libcouette_a_SOURCES from its own fragment.
 noinst_LIBRARIES += src/libcouette.a
-src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h
+src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h \
+  src/frame.h src/tally.c src/tally.h
 
 include src/io/local.mk
-src_libcouette_a_SOURCES += src/scene.c src/scene.h
+src_libcouette_a_SOURCES += src/scene.c src/scene.h \
+  src/init.c src/init.h src/engine.c src/engine.h \
+  src/measure.c src/measure.h src/sim.c src/sim.h
 include src/edmd/local.mk
 include src/dem/local.mk
 include src/observe/local.mk

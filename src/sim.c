@@ -9,6 +9,7 @@
 #include "sim.h"
 #include "engine.h"
 #include "ensemble.h"
+#include "measure.h"
 #include "io/h5.h"
 #include "observe/observe.h"
 #include "clock.h"
@@ -34,7 +35,7 @@ typedef struct
 static double
 now (const run *r)
 {
-  return r->engine->ops->time (r->engine->impl);
+  return engine_time (r->engine);
 }
 
 /* ---- output -------------------------------------------------------- */
@@ -46,7 +47,6 @@ write_scene_group (hid_t g, const couette_scene *s, couette_status *status)
   static const char *const model[] = { "walton", "smooth" };
   static const char *const frame[] = { "symmetric", "lower_at_rest" };
   static const char *const placement[] = { "random", "stripe", "restart" };
-  static const char *const engine[] = { "edmd", "dem" };
   const struct { const char *name; double value; } v[] = {
     { "Lx", s->lx }, { "Ly", s->ly }, { "N", (double) s->n },
     { "area_fraction", s->area_fraction }, { "radius", s->radius },
@@ -68,7 +68,7 @@ write_scene_group (hid_t g, const couette_scene *s, couette_status *status)
       || h5_write_attr_string (g, "model", model[s->model], status)
       || h5_write_attr_string (g, "frame", frame[s->frame], status)
       || h5_write_attr_string (g, "placement", placement[s->placement], status)
-      || h5_write_attr_string (g, "engine", engine[s->engine], status)
+      || h5_write_attr_string (g, "engine", engine_name (s->engine), status)
       || h5_write_attr_int (g, "seed", (long long) s->seed, status))
     return status->code;
   return 0;
@@ -79,7 +79,7 @@ write_scene_group (hid_t g, const couette_scene *s, couette_status *status)
 static int
 write_results (hid_t root, const run *r, couette_status *status)
 {
-  const couette_tally *t = r->engine->ops->tally (r->engine->impl);
+  const couette_tally *t = engine_tally (r->engine);
   double length = r->ensemble ? r->ensemble->measured_time
                               : now (r) - r->scene->relax;
   double per = length > 0 ? 1 / length : NAN;
@@ -142,7 +142,7 @@ fill_scene (const run *r, hid_t g, couette_status *status)
 static int
 fill_state (const run *r, hid_t g, couette_status *status)
 {
-  return r->engine->ops->save_state (r->engine->impl, g, status);
+  return engine_save (r->engine, g, status);
 }
 
 static int
@@ -174,8 +174,8 @@ fill_checkpoint (const run *r, hid_t g, couette_status *status)
       || h5_write_attr_double (g, "checkpoint_every", r->scene->checkpoint_every,
                                status)
       /* options that override the scene text (--engine, --seed) */
-      || h5_write_attr_string (g, "engine", r->scene->engine == SCENE_ENGINE_DEM
-                                            ? "dem" : "edmd", status)
+      || h5_write_attr_string (g, "engine", engine_name (r->scene->engine),
+                               status)
       || h5_write_attr_int (g, "seed", (long long) r->scene->seed, status))
     return status->code;
   return 0;
@@ -270,7 +270,13 @@ sim_checkpoint_scene (const char *path, couette_status *status)
   scene->time = time;
   scene->relax = relax;
   scene->checkpoint_every = every;
-  scene->engine = strcmp (engine, "dem") ? SCENE_ENGINE_EDMD : SCENE_ENGINE_DEM;
+  if (!engine_find (engine, &scene->engine))
+    {
+      couette_fail (status, COUETTE_EFORMAT, "%s: engine %s: unknown", path, engine);
+      scene_free (scene);
+      scene = NULL;
+      goto done;
+    }
   scene->seed = (uint64_t) seed;
 done:
   free (text);
@@ -317,7 +323,7 @@ load_checkpoint (run *r, couette_status *status)
       rc = couette_fail (status, COUETTE_EFORMAT, "no /state group");
       goto done;
     }
-  rc = r->engine->ops->load_state (r->engine->impl, g, status);
+  rc = engine_load (r->engine, g, status);
   H5Gclose (g);
   g = -1;
   if (rc)
@@ -345,15 +351,6 @@ done:
 
 /* ---- the run ------------------------------------------------------- */
 
-static int
-sample (run *r, couette_status *status)
-{
-  couette_frame frame;
-  r->engine->ops->frame (r->engine->impl, &frame);
-  return observe_sample (r->obs, &frame, r->engine->ops->tally (r->engine->impl),
-                         status);
-}
-
 static void
 progress (const run *r, double *last_wall)
 {
@@ -361,7 +358,7 @@ progress (const run *r, double *last_wall)
   if (!r->options->progress || w - *last_wall < 0.5)
     return;
   *last_wall = w;
-  const couette_tally *t = r->engine->ops->tally (r->engine->impl);
+  const couette_tally *t = engine_tally (r->engine);
   fprintf (stderr, "\rcouette simulate: %s t = %.6g of %.6g, %llu collisions   ",
            r->measuring ? "measuring" : "relaxing", now (r),
            r->scene->relax + r->scene->time, (unsigned long long) t->collisions);
@@ -375,7 +372,7 @@ loop (run *r, couette_status *status)
 {
   const couette_scene *s = r->scene;
   const double end = s->relax + s->time, every = s->checkpoint_every;
-  double last_wall = clock_wall_seconds (), cpu_mark = clock_cpu_seconds ();
+  double last_wall = clock_wall_seconds ();
   int checkpoint_due = 0, rc;
   for (;;)
     {
@@ -383,39 +380,31 @@ loop (run *r, couette_status *status)
       if (!r->measuring && t >= s->relax)
         {
           /* relaxation over: the tallies count the measurement only */
-          memset (r->engine->ops->tally (r->engine->impl), 0, sizeof (couette_tally));
+          engine_tally_reset (r->engine);
           r->measuring = 1;
           observe_start (r->obs, s->relax);
-          cpu_mark = clock_cpu_seconds ();
         }
-      /* a sample due by the end is taken even when a time-step engine has
-       * stepped just past it */
-      while (r->measuring && observe_next_time (r->obs) <= fmin (t, end))
-        if ((rc = sample (r, status)))
-          return rc;
+      if (r->measuring && (rc = measure_until (s, r->engine, r->obs, t, end, status)))
+        return rc;
       if (checkpoint_due && t < end && (rc = write_checkpoint (r, status)))
         return rc;
       checkpoint_due = 0;
       if (r->measuring && t >= end)
         break;
-      double target = r->measuring ? end : s->relax;
       double next_ck = every > 0 ? every * (floor (t / every) + 1) : INFINITY;
-      double stop = target;
-      if (next_ck < stop)
-        stop = next_ck;
-      if (r->measuring && observe_next_time (r->obs) < stop)
-        stop = observe_next_time (r->obs);
+      double stop = fmin (r->measuring ? end : s->relax, next_ck);
       /* progress reports cut the stretch further; that changes no
        * arithmetic (the engine moves no disk when it stops) */
       if (r->options->progress && stop - t > end / 200)
         stop = t + end / 200;
-      rc = r->engine->ops->advance (r->engine->impl, stop, status);
+      double cpu_mark = clock_cpu_seconds ();
       if (r->measuring)
         {
-          double c = clock_cpu_seconds ();
-          r->cpu_measure += c - cpu_mark;
-          cpu_mark = c;
+          rc = measure_until (s, r->engine, r->obs, stop, end, status);
+          r->cpu_measure += clock_cpu_seconds () - cpu_mark;
         }
+      else
+        rc = engine_step (r->engine, stop, status);
       if (rc == COUETTE_ECOLLAPSE)
         {
           r->collapsed = 1;

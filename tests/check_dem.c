@@ -13,6 +13,7 @@
 #include <hdf5.h>
 
 #include "dem/sim.h"
+#include "engine.h"
 #include "io/h5.h"
 
 /* A scene from the text of its sections after [box] Lx = Ly = 40. */
@@ -572,7 +573,7 @@ START_TEST (test_checkpoint)
 {
   dem_sim *sim = paper_cell ("[collisions]\ne_n = 0.8\ne_t = -0.3\nmu = 0.2", 0);
   couette_status status;
-  couette_engine *engine = dem_engine_wrap (sim, &status);
+  const couette_engine_type *engine = &couette_engine_dem;
   char path[] = "/tmp/check_dem_XXXXXX";
   int fd = mkstemp (path);
   double x_first[240], w_first[240], t_first, t_stop;
@@ -581,29 +582,27 @@ START_TEST (test_checkpoint)
   ck_assert (fd >= 0);
   close (fd);
   h5_quiet ();
-  ck_assert (engine != NULL);
-  ck_assert (engine->ops->advance (engine->impl, 0.3, &status) == 0);
+    ck_assert (engine->step (sim, 0.3, &status) == 0);
   file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   group = H5Gcreate2 (file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_msg (engine->ops->save_state (engine->impl, group, &status) == 0,
+  ck_assert_msg (engine->save (sim, group, &status) == 0,
                  "save: %s", status.msg);
-  t_stop = engine->ops->time (engine->impl);
-  ck_assert (engine->ops->advance (engine->impl, 0.6, &status) == 0);
+  t_stop = engine->time (sim);
+  ck_assert (engine->step (sim, 0.6, &status) == 0);
   memcpy (x_first, sim->x, sizeof x_first);
   memcpy (w_first, sim->omega, sizeof w_first);
-  t_first = engine->ops->time (engine->impl);
-  ck_assert_msg (engine->ops->load_state (engine->impl, group, &status) == 0,
+  t_first = engine->time (sim);
+  ck_assert_msg (engine->load (sim, group, &status) == 0,
                  "load: %s", status.msg);
-  ck_assert_double_eq (engine->ops->time (engine->impl), t_stop);
-  ck_assert (engine->ops->advance (engine->impl, 0.6, &status) == 0);
-  ck_assert_double_eq (engine->ops->time (engine->impl), t_first);
+  ck_assert_double_eq (engine->time (sim), t_stop);
+  ck_assert (engine->step (sim, 0.6, &status) == 0);
+  ck_assert_double_eq (engine->time (sim), t_first);
   ck_assert (memcmp (x_first, sim->x, sizeof x_first) == 0);
   ck_assert (memcmp (w_first, sim->omega, sizeof w_first) == 0);
   H5Gclose (group);
   H5Fclose (file);
   unlink (path);
-  engine->ops->free (engine->impl);
-  free (engine);
+  engine->free (sim);
 }
 END_TEST
 

@@ -75,7 +75,7 @@ START_TEST (equation_of_state)
       couette_scene *sc = test_scene (fluid_scene (phi, n, "model = smooth\ne_n = 1"));
       edmd_sim *sim = test_engine (sc, 10 + k);
       advance_ok (sim, 10);                      /* equilibrate */
-      memset (&sim->tally, 0, sizeof sim->tally);
+      tally_reset (&sim->tally);
       double t0 = edmd_time (sim), tau = 200;
       advance_ok (sim, t0 + tau);
       double T = temperature (sim), area = sc->lx * sc->ly;

@@ -78,7 +78,7 @@ run_ensemble (const char *ini, int jobs, run_out *o)
   ck_assert_int_eq (ensemble_write (&o->res, s, h5out_root (out), g, &st), 0);
   H5Gclose (g);
   g = h5out_group (out, "/state", &st);
-  ck_assert_int_eq (e->ops->save_state (e->impl, g, &st), 0);
+  ck_assert_int_eq (engine_save (e, g, &st), 0);
   H5Gclose (g);
   ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
   ck_assert_int_eq (h5out_commit (out, &st), 0);
@@ -273,8 +273,8 @@ START_TEST (merge_refuses_a_running_member)
   gsl_rng *r = gsl_rng_alloc (gsl_rng_mt19937);
   couette_engine *e = engine_alloc (s, r, &st);
   couette_frame f;
-  e->ops->frame (e->impl, &f);
-  ck_assert_int_eq (observe_sample (b, &f, e->ops->tally (e->impl), &st), 0);
+  engine_frame (e, &f);
+  ck_assert_int_eq (observe_sample (b, &f, engine_tally (e), &st), 0);
   ck_assert_int_ne (observe_merge (a, b, &st), 0);
   ck_assert_int_ne (observe_first_member (b, 3, &st), 0);
   ck_assert_int_eq (observe_next_member (b, &st), 0);
@@ -312,7 +312,7 @@ ou_member (couette_observers *obs, const couette_scene *s, int m)
   couette_frame f = { .n = OU_N, .lx = s->lx, .ly = s->ly, .x = x, .y = y,
                       .vx = vx, .vy = vy, .mass = 1, .inertia = 0.4, .radius = 1 };
   couette_tally tally;
-  memset (&tally, 0, sizeof tally);
+  tally_reset (&tally);
   gsl_rng *r = gsl_rng_alloc (gsl_rng_mt19937);
   gsl_rng_set (r, 1000 + (unsigned long) m);
   double dt = s->sample_every, q = exp (-dt / OU_TAU), kick = sqrt (OU_T * (1 - q * q));

@@ -18,6 +18,7 @@
 
 #include "engine.h"
 #include "io/h5.h"
+#include "measure.h"
 #include "observe/blocks.h"
 #include "observe/observe.h"
 #include "observe/profiles.h"
@@ -510,7 +511,7 @@ fake_state (test_frame *t, couette_tally *tally, gsl_rng *r, double time)
       t->vy[i] = gsl_ran_gaussian (r, 1.0);
       t->omega[i] = gsl_ran_gaussian (r, 1.0);
     }
-  memset (tally, 0, sizeof *tally);
+  tally_reset (tally);
   tally->collisions = (uint64_t) llround (40.0 * time);
   tally->wall_collisions[0] = (uint64_t) llround (7.0 * time);
   tally->wall_sequences[1] = (uint64_t) llround (2.0 * time);
@@ -771,16 +772,10 @@ START_TEST (elastic_hard_disks)
   gsl_rng *r = seeded (s->seed);
   couette_engine *e = engine_alloc (s, r, &st);
   ck_assert_msg (e != NULL, "%s", st.msg);
-  ck_assert_int_eq (e->ops->advance (e->impl, e->ops->time (e->impl) + s->relax, &st), 0);
+  ck_assert_int_eq (engine_step (e, engine_time (e) + s->relax, &st), 0);
   couette_observers *obs = observe_alloc (s, s->time, &st);
-  couette_frame f;
-  for (double next = -INFINITY; !(isinf (next) && next > 0); next = observe_next_time (obs))
-    {
-      if (next > e->ops->time (e->impl))
-        ck_assert_int_eq (e->ops->advance (e->impl, next, &st), 0);
-      e->ops->frame (e->impl, &f);
-      ck_assert_int_eq (observe_sample (obs, &f, e->ops->tally (e->impl), &st), 0);
-    }
+  double end = engine_time (e) + s->time;
+  ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
   char path[] = "/tmp/check_observe_gas.XXXXXX";
   close (mkstemp (path));
   char *argv[] = { "check_observe", NULL };

@@ -9,6 +9,7 @@
 #include "scene.h"
 #include "status.h"
 #include "edmd/edmd.h"
+#include "engine.h"
 
 static inline couette_scene *
 test_scene (const char *text)
@@ -26,17 +27,13 @@ test_engine (const couette_scene *scene, unsigned long seed)
 {
   couette_status st;
   couette_status_clear (&st);
-  size_t n = scene->n;
-  double *buf = malloc (5 * n * sizeof (double));
   gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
   gsl_rng_set (rng, seed);
-  int rc = init_place (scene, rng, buf, buf + n, buf + 2 * n, buf + 3 * n,
-                       buf + 4 * n, &st);
-  ck_assert_msg (rc == 0, "init: %s", st.msg);
-  edmd_sim *sim = edmd_alloc (scene, buf, buf + n, buf + 2 * n, buf + 3 * n,
-                              buf + 4 * n, 0, &st);
+  couette_initial *initial = init_alloc (scene, rng, &st);
+  ck_assert_msg (initial != NULL, "init: %s", st.msg);
+  edmd_sim *sim = couette_engine_edmd.alloc (scene, initial, &st);
   ck_assert_msg (sim != NULL, "edmd: %s", st.msg);
-  free (buf);
+  init_free (initial);
   gsl_rng_free (rng);
   return sim;
 }

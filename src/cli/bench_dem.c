@@ -5,8 +5,8 @@
 #include "cli/commands.h"
 #include "dem/dem.h"
 #include "engine.h"
-#include "init.h"
 #include "io/h5.h"
+#include "measure.h"
 #include "observe/observe.h"
 #include "scene.h"
 #include "clock.h"
@@ -138,29 +138,29 @@ bench_dem (int argc, char **argv)
     }
   rng = gsl_rng_alloc (gsl_rng_mt19937);
   gsl_rng_set (rng, scene->seed);
-  engine = dem_engine_alloc (scene, rng, &status);
-  if (!engine || engine->ops->advance (engine->impl, relax, &status))
+  engine = engine_alloc (scene, rng, &status);
+  if (!engine || engine_step (engine, relax, &status))
     {
       cli_error ("bench", "%s", status.msg);
       rc = couette_exit_code (status.code);
       goto done;
     }
-  steps = (double) engine->ops->tally (engine->impl)->events;
+  steps = (double) engine_tally (engine)->events;
   t0 = clock_cpu_seconds ();
-  if (engine->ops->advance (engine->impl, relax + time, &status))
+  if (engine_step (engine, relax + time, &status))
     {
       cli_error ("bench", "%s", status.msg);
       rc = couette_exit_code (status.code);
       goto done;
     }
   cpu = clock_cpu_seconds () - t0;
-  steps = (double) engine->ops->tally (engine->impl)->events - steps;
+  steps = (double) engine_tally (engine)->events - steps;
   {
-    couette_tally *tally = engine->ops->tally (engine->impl);
+    couette_tally *tally = engine_tally (engine);
     couette_frame frame;
     double kinetic = 0;
     size_t i;
-    engine->ops->frame (engine->impl, &frame);
+    engine_frame (engine, &frame);
     for (i = 0; i < frame.n; i++)
       kinetic += 0.5 * frame.mass * (frame.vx[i] * frame.vx[i] + frame.vy[i] * frame.vy[i]);
     printf ("bench dem-cell N=%zu steps=%.0f cpu_s=%.3f particle_steps_per_s=%.4g "
@@ -174,9 +174,7 @@ bench_dem (int argc, char **argv)
   rc = 0;
 
 done:
-  if (engine)
-    engine->ops->free (engine->impl);
-  free (engine);
+  engine_free (engine);
   gsl_rng_free (rng);
   scene_free (scene);
   return rc;
@@ -263,7 +261,6 @@ run_scene (const couette_scene *scene, run_profiles *out, couette_status *status
   char path[] = "/tmp/couette-speed-error-XXXXXX";
   char target[64];
   h5_provenance prov = { 0, NULL, scene->seed, scene->text, scene->path };
-  couette_frame frame;
   double cpu0;
   int fd, rc = 0;
 
@@ -273,21 +270,13 @@ run_scene (const couette_scene *scene, run_profiles *out, couette_status *status
   gsl_rng_set (rng, scene->seed);
   cpu0 = clock_cpu_seconds ();
   if (!(engine = engine_alloc (scene, rng, status))
-      || (rc = engine->ops->advance (engine->impl, scene->relax, status))
+      || (rc = engine_step (engine, scene->relax, status))
       || !(obs = observe_alloc (scene, scene->time, status)))
     goto done;
-  for (;;)
-    {
-      double t;
-      engine->ops->frame (engine->impl, &frame);
-      if ((rc = observe_sample (obs, &frame, engine->ops->tally (engine->impl), status)))
-        goto done;
-      t = observe_next_time (obs);
-      if (isinf (t) || t > scene->relax + scene->time * (1 + 1e-12))
-        break;
-      if ((rc = engine->ops->advance (engine->impl, t, status)))
-        goto done;
-    }
+  observe_start (obs, scene->relax);
+  if ((rc = measure_until (scene, engine, obs, scene->relax + scene->time,
+                           scene->relax + scene->time, status)))
+    goto done;
   out->cpu = clock_cpu_seconds () - cpu0;
   out->cpu_per_time = out->cpu / (scene->relax + scene->time);
 

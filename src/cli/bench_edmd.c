@@ -5,7 +5,7 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "edmd/edmd.h"
-#include "init.h"
+#include "engine.h"
 #include "scene.h"
 #include "status.h"
 #include "clock.h"
@@ -39,29 +39,30 @@ bench_edmd_usage (FILE *out)
     "  -h, --help         display this help and exit\n");
 }
 
+/* The engine of scene TEXT (an edmd scene), timed through the engine it
+ * runs in; *ENGINE_OUT frees it. */
 static edmd_sim *
-make_engine (const char *text, couette_status *status, couette_scene **scene_out)
+make_engine (const char *text, couette_status *status, couette_scene **scene_out,
+             couette_engine **engine_out)
 {
   couette_scene *scene = scene_parse (text, "(benchmark)", status);
   if (!scene)
     return NULL;
-  size_t n = scene->n;
-  double *buf = malloc (5 * n * sizeof (double));
   gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
-  edmd_sim *sim = NULL;
-  if (!buf || !rng)
+  couette_engine *engine = NULL;
+  if (!rng)
     couette_fail (status, COUETTE_ENOMEM, "out of memory");
-  else if (!init_place (scene, rng, buf, buf + n, buf + 2 * n, buf + 3 * n,
-                        buf + 4 * n, status))
-    sim = edmd_alloc (scene, buf, buf + n, buf + 2 * n, buf + 3 * n,
-                      buf + 4 * n, 0, status);
-  free (buf);
-  gsl_rng_free (rng);
-  if (!sim)
-    scene_free (scene);
   else
-    *scene_out = scene;
-  return sim;
+    engine = engine_alloc (scene, rng, status);
+  gsl_rng_free (rng);
+  if (!engine)
+    {
+      scene_free (scene);
+      return NULL;
+    }
+  *scene_out = scene;
+  *engine_out = engine;
+  return engine->state;
 }
 
 /* Advance until COUNT more collisions have happened; the CPU seconds. */
@@ -100,7 +101,8 @@ bench_fluid (double phi, size_t n, double per_disk, int repeat)
   couette_status status;
   couette_status_clear (&status);
   couette_scene *scene = NULL;
-  edmd_sim *sim = make_engine (text, &status, &scene);
+  couette_engine *engine = NULL;
+  edmd_sim *sim = make_engine (text, &status, &scene, &engine);
   if (!sim)
     {
       cli_error ("bench", "fluid phi=%g N=%zu: %s", phi, n, status.msg);
@@ -125,7 +127,7 @@ bench_fluid (double phi, size_t n, double per_disk, int repeat)
   else
     cli_error ("bench", "fluid phi=%g N=%zu: %s", phi, n, status.msg);
   fflush (stdout);
-  edmd_free (sim);
+  engine_free (engine);
   scene_free (scene);
   return rc ? 1 : 0;
 }
@@ -144,7 +146,8 @@ bench_paper_cell (double relax, double measure, int repeat)
       couette_status status;
       couette_status_clear (&status);
       couette_scene *scene = NULL;
-      edmd_sim *sim = make_engine (text, &status, &scene);
+      couette_engine *engine = NULL;
+      edmd_sim *sim = make_engine (text, &status, &scene, &engine);
       int rc = sim ? edmd_advance (sim, relax, &status) : status.code;
       uint64_t before = sim ? sim->tally.collisions : 0;
       double c0 = clock_cpu_seconds ();
@@ -154,14 +157,14 @@ bench_paper_cell (double relax, double measure, int repeat)
       if (rc)
         {
           cli_error ("bench", "paper-cell: %s", status.msg);
-          edmd_free (sim);
+          engine_free (engine);
           scene_free (scene);
           return 1;
         }
       done = sim->tally.collisions - before;
       if (cpu / done < best)
         best = cpu / done;
-      edmd_free (sim);
+      engine_free (engine);
       scene_free (scene);
     }
   printf ("bench paper-cell N=240 phi=0.49 collisions=%llu cpu_s=%.3f "

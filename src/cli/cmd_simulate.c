@@ -3,6 +3,7 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "scene.h"
+#include "engine.h"
 #include "sim.h"
 #include "status.h"
 #include "io/h5.h"
@@ -84,6 +85,7 @@ cmd_simulate (int argc, char **argv)
   };
   sim_options opt = { NULL, NULL, NULL, 0, 0 };
   const char *engine = NULL;
+  scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
   unsigned long long seed = 0;
   int have_seed = 0, quiet = 0, c;
@@ -104,7 +106,7 @@ cmd_simulate (int argc, char **argv)
         opt.checkpoint = optarg;
         break;
       case OPT_ENGINE:
-        if (strcmp (optarg, "edmd") && strcmp (optarg, "dem"))
+        if (!engine_find (optarg, &engine_kind))
           {
             cli_error ("simulate", "--engine=%s: allowed edmd or dem", optarg);
             return cli_usage_error ("simulate");
@@ -178,7 +180,7 @@ cmd_simulate (int argc, char **argv)
     }
   if (engine)
     {
-      scene_engine e = strcmp (engine, "dem") ? SCENE_ENGINE_EDMD : SCENE_ENGINE_DEM;
+      scene_engine e = engine_kind;
       if (opt.resume && e != scene->engine)
         {
           cli_error ("simulate", "--engine=%s: the checkpoint was made by the other engine",

@@ -231,7 +231,7 @@ dem_set_state (dem_sim *sim, const double *x, const double *y,
       for (i = 0; i < sim->n; i++)
         sim->last_wall[i] = DEM_NO_WALL_DISK;
     }
-  memset (&sim->tally, 0, sizeof sim->tally);
+  tally_reset (&sim->tally);
   if ((rc = dem_contacts_rebuild (sim)))
     return couette_fail (status, rc, "dem: no memory for the neighbour list");
   /* Forces at the start, for the first half kick.  Contacts open now are

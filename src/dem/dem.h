@@ -21,11 +21,10 @@
 #define COUETTE_DEM_DEM_H
 
 #include <stdint.h>
-#include <gsl/gsl_rng.h>
 #include "scene.h"
 #include "status.h"
-#include "engine.h"
-#include "observe/frame.h"
+#include "frame.h"
+#include "tally.h"
 #include "dem/law.h"
 
 typedef struct dem_sim dem_sim;
@@ -73,12 +72,5 @@ couette_tally *dem_tally (dem_sim *sim);
 /* Neighbour-list rebuilds so far (for benchmarks). */
 uint64_t dem_rebuilds (const dem_sim *sim);
 void dem_free (dem_sim *sim);
-
-/* The engine-table face: initial conditions from init_place. */
-couette_engine *dem_engine_alloc (const couette_scene *scene, gsl_rng *rng,
-                                  couette_status *status);
-/* The same around a simulation whose state is set already; the engine
- * owns SIM from then on.  NULL (and SIM freed) on failure. */
-couette_engine *dem_engine_wrap (dem_sim *sim, couette_status *status);
 
 #endif

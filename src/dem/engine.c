@@ -1,26 +1,41 @@
-/* couette dem: the soft-sphere engine behind the engine table (engine.h).
+/* couette dem: the soft-sphere engine's row of the engine types
+ * (engine.h).
  *
- * advance() steps until the engine time reaches the requested time, so it
- * may pass it by less than one time step.  save_state writes the state
+ * Its step goes on until the engine time reaches the requested time, so it
+ * may pass it by less than one time step.  save writes the state
  * as every engine does (x, y wrapped into the box, vx, vy, omega,
  * image_x, image_y) and, for continuing, everything
  * the next step depends on -- including the neighbour list in its order,
  * since the order of the force sums decides the round-off -- so that
- * load_state continues bit for bit. */
+ * load continues bit for bit. */
 #include <config.h>
+#include "engine.h"
 #include "dem/sim.h"
-#include "init.h"
 #include "io/h5.h"
-#include "observe/tally.h"
+#include "tally.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static int
-engine_advance (void *impl, double t_end, couette_status *status)
+static void *
+engine_alloc_state (const couette_scene *scene, const couette_initial *initial,
+                    couette_status *status)
 {
-  dem_sim *sim = impl;
+  dem_sim *sim = dem_alloc (scene, status);
+  if (sim && dem_set_state (sim, initial->x, initial->y, initial->vx, initial->vy,
+                            initial->omega, initial->t0, status))
+    {
+      dem_free (sim);
+      return NULL;
+    }
+  return sim;
+}
+
+static int
+engine_step_state (void *state, double t_end, couette_status *status)
+{
+  dem_sim *sim = state;
   double ahead = (t_end - dem_time (sim)) / sim->dt;
   if (ahead > 0)
     dem_step (sim, (uint64_t) ceil (ahead - 1e-9));
@@ -32,21 +47,21 @@ engine_advance (void *impl, double t_end, couette_status *status)
 }
 
 static void
-engine_frame (void *impl, couette_frame *frame)
+engine_frame_state (void *state, couette_frame *frame)
 {
-  dem_frame (impl, frame);
+  dem_frame (state, frame);
 }
 
 static couette_tally *
-engine_tally (void *impl)
+engine_tally_state (void *state)
 {
-  return dem_tally (impl);
+  return dem_tally (state);
 }
 
 static double
-engine_time (void *impl)
+engine_time_state (const void *state)
 {
-  return dem_time (impl);
+  return dem_time (state);
 }
 
 static int
@@ -66,9 +81,9 @@ write_ints (hid_t group, const char *name, const int32_t *data, size_t n,
 }
 
 static int
-engine_save_state (void *impl, hid_t group, couette_status *status)
+engine_save_state (void *state, hid_t group, couette_status *status)
 {
-  dem_sim *sim = impl;
+  dem_sim *sim = state;
   size_t n = sim->n, p;
   double tally[TALLY_PACKED];
   double *pairs;
@@ -195,9 +210,9 @@ read_ints (hid_t group, const char *name, int32_t *out, size_t count,
 }
 
 static int
-engine_load_state (void *impl, hid_t group, couette_status *status)
+engine_load_state (void *state, hid_t group, couette_status *status)
 {
-  dem_sim *sim = impl;
+  dem_sim *sim = state;
   size_t n = sim->n, p, n_pairs;
   double tally[TALLY_PACKED], *pairs;
   double dt;
@@ -308,79 +323,13 @@ engine_load_state (void *impl, hid_t group, couette_status *status)
 }
 
 static void
-engine_free_impl (void *impl)
+engine_free_state (void *state)
 {
-  dem_free (impl);
+  dem_free (state);
 }
 
-static const couette_engine_ops dem_ops = {
-  "dem",
-  engine_advance,
-  engine_frame,
-  engine_tally,
-  engine_time,
-  engine_save_state,
-  engine_load_state,
-  engine_free_impl
+const couette_engine_type couette_engine_dem = {
+  "dem", engine_alloc_state, engine_step_state, engine_frame_state,
+  engine_tally_state, engine_time_state, engine_save_state, engine_load_state,
+  engine_free_state
 };
-
-couette_engine *
-dem_engine_wrap (dem_sim *sim, couette_status *status)
-{
-  couette_engine *engine = malloc (sizeof *engine);
-  if (!engine)
-    {
-      dem_free (sim);
-      couette_fail (status, COUETTE_ENOMEM, "dem: no memory for the engine");
-      return NULL;
-    }
-  engine->ops = &dem_ops;
-  engine->impl = sim;
-  return engine;
-}
-
-couette_engine *
-dem_engine_alloc (const couette_scene *scene, gsl_rng *rng,
-                  couette_status *status)
-{
-  couette_engine *engine = NULL;
-  dem_sim *sim = dem_alloc (scene, status);
-  size_t n = scene->n;
-  double *x = NULL, *y = NULL, *vx = NULL, *vy = NULL, *omega = NULL;
-
-  if (!sim)
-    return NULL;
-  x = malloc (n * sizeof *x);
-  y = malloc (n * sizeof *y);
-  vx = malloc (n * sizeof *vx);
-  vy = malloc (n * sizeof *vy);
-  omega = calloc (n, sizeof *omega);
-  engine = malloc (sizeof *engine);
-  if (!x || !y || !vx || !vy || !omega || !engine)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "dem: no memory for %zu disks", n);
-      goto fail;
-    }
-  if (init_place (scene, rng, x, y, vx, vy,
-                  scene->model == SCENE_MODEL_SMOOTH ? NULL : omega, status)
-      || dem_set_state (sim, x, y, vx, vy, omega, 0.0, status))
-    goto fail;
-  engine->ops = &dem_ops;
-  engine->impl = sim;
-  free (x);
-  free (y);
-  free (vx);
-  free (vy);
-  free (omega);
-  return engine;
-
-fail:
-  free (engine);
-  free (x);
-  free (y);
-  free (vx);
-  free (vy);
-  free (omega);
-  dem_free (sim);
-  return NULL;
-}

@@ -24,7 +24,8 @@
 #include <stdint.h>
 #include "scene.h"
 #include "status.h"
-#include "observe/frame.h"
+#include "frame.h"
+#include "tally.h"
 #include "edmd/state.h"
 #include "edmd/cells.h"
 #include "edmd/queue.h"

@@ -1,5 +1,5 @@
-# edmd: the event-driven engine for hard disks, its initial conditions and
-# the engine table.
+# edmd: the event-driven engine for hard disks and its row of the engine
+# types.
 src_libcouette_a_SOURCES += \
   src/edmd/hot.c src/edmd/hot.h \
   src/edmd/state.c src/edmd/state.h \
@@ -9,6 +9,4 @@ src_libcouette_a_SOURCES += \
   src/edmd/collide.c src/edmd/collide.h \
   src/edmd/walls.c src/edmd/walls.h \
   src/edmd/edmd.c src/edmd/edmd.h \
-  src/edmd/engine_ops.c src/edmd/engine_ops.h \
-  src/init.c src/init.h src/engine.c src/engine.h \
-  src/sim.c src/sim.h
+  src/edmd/engine.c

@@ -12,7 +12,8 @@
 #include "scene.h"
 #include "status.h"
 #include "io/h5.h"
-#include "observe/frame.h"
+#include "frame.h"
+#include "tally.h"
 
 typedef struct couette_observers couette_observers;
 

@@ -24,7 +24,8 @@
 #include <hdf5.h>
 #include "status.h"
 #include "observe/blocks.h"
-#include "observe/frame.h"
+#include "frame.h"
+#include "tally.h"
 
 typedef struct pressure pressure;
 

@@ -21,7 +21,7 @@
 #include <hdf5.h>
 #include "status.h"
 #include "observe/blocks.h"
-#include "observe/frame.h"
+#include "frame.h"
 
 typedef struct profiles profiles;
 

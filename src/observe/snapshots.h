@@ -11,7 +11,7 @@
 #include <hdf5.h>
 #include "status.h"
 #include "io/h5.h"
-#include "observe/frame.h"
+#include "frame.h"
 
 typedef struct snapshots snapshots;
 

@@ -21,7 +21,8 @@
 #include <stddef.h>
 #include <hdf5.h>
 #include "status.h"
-#include "observe/frame.h"
+#include "frame.h"
+#include "tally.h"
 
 typedef struct timeseries timeseries;
 

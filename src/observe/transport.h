@@ -30,7 +30,7 @@
 #include <stddef.h>
 #include <hdf5.h>
 #include "status.h"
-#include "observe/frame.h"
+#include "frame.h"
 
 typedef struct transport transport;
 

@@ -14,7 +14,8 @@
 
 #include <hdf5.h>
 #include "status.h"
-#include "observe/frame.h"
+#include "frame.h"
+#include "tally.h"
 
 typedef struct walls walls;
 

@@ -1,31 +1,11 @@
-/* couette: what an engine shows the observers.
- *
- * A frame is the state of every disk at one instant, all brought up to the
- * same time (an event-driven engine synchronises its lazily updated disks
- * before making one).  A tally is what only the engine can see: the
- * collisions themselves.  Both engines (event-driven and soft-sphere) fill
- * the same structures, so every observable works with either.  */
-#ifndef COUETTE_OBSERVE_FRAME_H
-#define COUETTE_OBSERVE_FRAME_H
+/* couette: a tally, the running totals of what only an engine sees (the
+ * collisions), and its form as a flat vector of doubles, the form
+ * checkpoints, saved states and ensemble workers store it in.  Counts are
+ * exact in a double up to 2^53. */
+#ifndef COUETTE_TALLY_H
+#define COUETTE_TALLY_H
 
-#include <stddef.h>
 #include <stdint.h>
-
-typedef struct
-{
-  size_t n;
-  double t;                 /* simulated time, continuous across rebasing */
-  double lx, ly;
-  const double *x, *y;      /* 0 <= x < lx; -ly/2 < y < ly/2 */
-  const double *vx, *vy;
-  const double *omega;      /* spins; NULL for smooth disks */
-  const int32_t *image_x;   /* periodic images crossed in x: unwrapped
-                               x = x + image_x * lx */
-  const int32_t *image_y;   /* the same in y (fully periodic box); NULL
-                               when the box has walls */
-  double mass, inertia;     /* m and I = q m r^2 */
-  double radius;
-} couette_frame;
 
 /* Index 0 is the lower wall (y = -Ly/2), 1 the upper wall. */
 enum { TALLY_LOWER = 0, TALLY_UPPER = 1 };
@@ -50,5 +30,17 @@ typedef struct
    * scene asks for the pressure tensor. */
   double virial[4];
 } couette_tally;
+
+
+/* events, collisions; per wall: collisions, backstop collisions,
+ * sequences, work, impulse x, y; overlaps fixed; dissipated; virial[4] */
+#define TALLY_PACKED 20
+
+void tally_pack (const couette_tally *t, double v[TALLY_PACKED]);
+void tally_unpack (couette_tally *t, const double v[TALLY_PACKED]);
+/* Every total back to zero (the start of a measurement). */
+void tally_reset (couette_tally *t);
+/* DST += SRC, field by field. */
+void tally_add (couette_tally *dst, const couette_tally *src);
 
 #endif

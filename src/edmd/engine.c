@@ -1,5 +1,5 @@
-/* edmd: the engine table for the event-driven engine, and its /state
- * group.
+/* edmd: the event-driven engine's row of the engine types (engine.h),
+ * and its /state group.
  *
  * /state holds, in the scene's numbering: t (attribute), x, y, vx, vy,
  * omega (rough disks), image_x, image_y; and for an exact continuation
@@ -10,40 +10,47 @@
 #include <config.h>
 #include <stdlib.h>
 #include <string.h>
-#include "edmd/engine_ops.h"
+#include "engine.h"
 #include "edmd/edmd.h"
-#include "init.h"
 #include "io/h5.h"
-#include "observe/tally.h"
+#include "tally.h"
+
+static void *
+engine_alloc_state (const couette_scene *scene, const couette_initial *initial,
+                    couette_status *status)
+{
+  return edmd_alloc (scene, initial->x, initial->y, initial->vx, initial->vy,
+                     initial->omega, initial->t0, status);
+}
 
 static int
-ops_advance (void *impl, double t_end, couette_status *status)
+engine_step_state (void *state, double t_end, couette_status *status)
 {
-  return edmd_advance (impl, t_end, status);
+  return edmd_advance (state, t_end, status);
 }
 
 static void
-ops_frame (void *impl, couette_frame *frame)
+engine_frame_state (void *state, couette_frame *frame)
 {
-  edmd_frame (impl, frame);
+  edmd_frame (state, frame);
 }
 
 static couette_tally *
-ops_tally (void *impl)
+engine_tally_state (void *state)
 {
-  return &((edmd_sim *) impl)->tally;
+  return &((edmd_sim *) state)->tally;
 }
 
 static double
-ops_time (void *impl)
+engine_time_state (const void *state)
 {
-  return edmd_time (impl);
+  return edmd_time (state);
 }
 
 static int
-ops_save_state (void *impl, hid_t group, couette_status *status)
+engine_save_state (void *state, hid_t group, couette_status *status)
 {
-  edmd_sim *sim = impl;
+  edmd_sim *sim = state;
   size_t n = sim->s.n;
   edmd_rebuild (sim);
   /* After the rebuild the disks stand in the scene's numbering within
@@ -105,9 +112,9 @@ read_attr (hid_t group, const char *name, double *value, couette_status *status)
 
 
 static int
-ops_load_state (void *impl, hid_t group, couette_status *status)
+engine_load_state (void *state, hid_t group, couette_status *status)
 {
-  edmd_sim *sim = impl;
+  edmd_sim *sim = state;
   size_t n = sim->s.n;
   double *d = malloc ((n ? n : 1) * 10 * sizeof (double));
   if (!d)
@@ -164,43 +171,13 @@ ops_load_state (void *impl, hid_t group, couette_status *status)
 }
 
 static void
-ops_free (void *impl)
+engine_free_state (void *state)
 {
-  edmd_free (impl);
+  edmd_free (state);
 }
 
-static const couette_engine_ops edmd_ops = {
-  "edmd", ops_advance, ops_frame, ops_tally, ops_time,
-  ops_save_state, ops_load_state, ops_free
+const couette_engine_type couette_engine_edmd = {
+  "edmd", engine_alloc_state, engine_step_state, engine_frame_state,
+  engine_tally_state, engine_time_state, engine_save_state, engine_load_state,
+  engine_free_state
 };
-
-couette_engine *
-edmd_engine_alloc (const couette_scene *scene, gsl_rng *rng,
-                   couette_status *status)
-{
-  size_t n = scene->n, m = n ? n : 1;
-  int rough = scene->model == SCENE_MODEL_WALTON;
-  couette_engine *engine = malloc (sizeof *engine);
-  double *buf = malloc (5 * m * sizeof (double));
-  edmd_sim *sim = NULL;
-  if (!engine || !buf)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory for %zu disks", n);
-      goto fail;
-    }
-  double *x = buf, *y = buf + m, *vx = buf + 2 * m, *vy = buf + 3 * m,
-         *w = buf + 4 * m;
-  if (init_place (scene, rng, x, y, vx, vy, rough ? w : NULL, status))
-    goto fail;
-  sim = edmd_alloc (scene, x, y, vx, vy, rough ? w : NULL, 0, status);
-  if (!sim)
-    goto fail;
-  free (buf);
-  engine->ops = &edmd_ops;
-  engine->impl = sim;
-  return engine;
-fail:
-  free (buf);
-  free (engine);
-  return NULL;
-}

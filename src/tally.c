@@ -1,6 +1,8 @@
 /* couette: a tally as a flat vector (see tally.h). */
 #include <config.h>
-#include "observe/tally.h"
+#include "tally.h"
+
+#include <string.h>
 
 void
 tally_pack (const couette_tally *t, double v[TALLY_PACKED])
@@ -53,4 +55,10 @@ tally_add (couette_tally *dst, const couette_tally *src)
   for (int k = 0; k < TALLY_PACKED; k++)
     a[k] += b[k];
   tally_unpack (dst, a);
+}
+
+void
+tally_reset (couette_tally *t)
+{
+  memset (t, 0, sizeof *t);
 }
