@@ -96,13 +96,15 @@ engine_time (const couette_engine *engine)
 }
 
 int
-engine_save (couette_engine *engine, hid_t group, couette_status *status)
+engine_save (couette_engine *engine, const couette_store *store,
+             couette_status *status)
 {
-  return engine->type->save (engine->state, group, status);
+  return engine->type->save (engine->state, store, status);
 }
 
 int
-engine_load (couette_engine *engine, hid_t group, couette_status *status)
+engine_load (couette_engine *engine, const couette_store *store,
+             couette_status *status)
 {
-  return engine->type->load (engine->state, group, status);
+  return engine->type->load (engine->state, store, status);
 }

@@ -9,13 +9,13 @@
 #ifndef COUETTE_ENGINE_H
 #define COUETTE_ENGINE_H
 
-#include <hdf5.h>
 #include <gsl/gsl_rng.h>
 #include "scene.h"
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
 #include "init.h"
+#include "field.h"
 
 typedef struct
 {
@@ -32,10 +32,10 @@ typedef struct
   /* Running totals since the start or the last engine_tally_reset. */
   couette_tally *(*tally) (void *state);
   double (*time) (const void *state);
-  /* Full state for a checkpoint or the final /state group; load
-   * continues from it bit for bit. */
-  int (*save) (void *state, hid_t group, couette_status *status);
-  int (*load) (void *state, hid_t group, couette_status *status);
+  /* The full state, as fields (field.h), into STORE (a checkpoint, the
+   * final /state group); load continues from it bit for bit. */
+  int (*save) (void *state, const couette_store *store, couette_status *status);
+  int (*load) (void *state, const couette_store *store, couette_status *status);
   void (*free) (void *state);
 } couette_engine_type;
 
@@ -65,8 +65,10 @@ couette_tally *engine_tally (couette_engine *engine);
 /* The totals count from now on (the end of a relaxation). */
 void engine_tally_reset (couette_engine *engine);
 double engine_time (const couette_engine *engine);
-int engine_save (couette_engine *engine, hid_t group, couette_status *status);
-int engine_load (couette_engine *engine, hid_t group, couette_status *status);
+int engine_save (couette_engine *engine, const couette_store *store,
+                 couette_status *status);
+int engine_load (couette_engine *engine, const couette_store *store,
+                 couette_status *status);
 
 /* The name of scene engine E ("edmd", "dem"); the engine named NAME
  * into *E (0 if there is none). */

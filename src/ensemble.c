@@ -15,6 +15,7 @@
 #include "clock.h"
 #include "measure.h"
 #include "io/h5.h"
+#include "io/state.h"
 #include "tally.h"
 
 int
@@ -189,7 +190,8 @@ save_base (ens *e, couette_status *status)
   e->base = H5Gcreate2 (e->base_file, "base", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (e->base < 0)
     return couette_fail (status, COUETTE_EIO, "ensemble: cannot make the base group");
-  int rc = engine_save (e->engine, e->base, status);
+  couette_store store = h5_store (&e->base);
+  int rc = engine_save (e->engine, &store, status);
   if (rc)
     return couette_context (status, "ensemble: saving the base state: ");
   size_t rows, cols;
@@ -252,7 +254,8 @@ load_member (ens *e, size_t m, couette_status *status)
            || overwrite (e->base, "vy", vy, status);
   if (rc)
     return status->code;
-  if ((rc = engine_load (e->engine, e->base, status)))
+  couette_store store = h5_store (&e->base);
+  if ((rc = engine_load (e->engine, &store, status)))
     return couette_context (status, "ensemble: loading member %zu: ", m);
   engine_tally_reset (e->engine);
   return 0;

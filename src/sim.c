@@ -11,6 +11,7 @@
 #include "ensemble.h"
 #include "measure.h"
 #include "io/h5.h"
+#include "io/state.h"
 #include "observe/observe.h"
 #include "clock.h"
 
@@ -142,7 +143,8 @@ fill_scene (const run *r, hid_t g, couette_status *status)
 static int
 fill_state (const run *r, hid_t g, couette_status *status)
 {
-  return engine_save (r->engine, g, status);
+  couette_store store = h5_store (&g);
+  return engine_save (r->engine, &store, status);
 }
 
 static int
@@ -323,7 +325,8 @@ load_checkpoint (run *r, couette_status *status)
       rc = couette_fail (status, COUETTE_EFORMAT, "no /state group");
       goto done;
     }
-  rc = engine_load (r->engine, g, status);
+  couette_store store = h5_store (&g);
+  rc = engine_load (r->engine, &store, status);
   H5Gclose (g);
   g = -1;
   if (rc)

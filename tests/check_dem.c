@@ -15,6 +15,7 @@
 #include "dem/sim.h"
 #include "engine.h"
 #include "io/h5.h"
+#include "io/state.h"
 
 /* A scene from the text of its sections after [box] Lx = Ly = 40. */
 static couette_scene *
@@ -585,14 +586,15 @@ START_TEST (test_checkpoint)
     ck_assert (engine->step (sim, 0.3, &status) == 0);
   file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   group = H5Gcreate2 (file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_msg (engine->save (sim, group, &status) == 0,
+  couette_store store = h5_store (&group);
+  ck_assert_msg (engine->save (sim, &store, &status) == 0,
                  "save: %s", status.msg);
   t_stop = engine->time (sim);
   ck_assert (engine->step (sim, 0.6, &status) == 0);
   memcpy (x_first, sim->x, sizeof x_first);
   memcpy (w_first, sim->omega, sizeof w_first);
   t_first = engine->time (sim);
-  ck_assert_msg (engine->load (sim, group, &status) == 0,
+  ck_assert_msg (engine->load (sim, &store, &status) == 0,
                  "load: %s", status.msg);
   ck_assert_double_eq (engine->time (sim), t_stop);
   ck_assert (engine->step (sim, 0.6, &status) == 0);

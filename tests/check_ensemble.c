@@ -26,6 +26,7 @@
 #include "engine.h"
 #include "ensemble.h"
 #include "io/h5.h"
+#include "io/state.h"
 #include "observe/observe.h"
 #include "scene.h"
 #include "status.h"
@@ -78,7 +79,8 @@ run_ensemble (const char *ini, int jobs, run_out *o)
   ck_assert_int_eq (ensemble_write (&o->res, s, h5out_root (out), g, &st), 0);
   H5Gclose (g);
   g = h5out_group (out, "/state", &st);
-  ck_assert_int_eq (engine_save (e, g, &st), 0);
+  couette_store store = h5_store (&g);
+  ck_assert_int_eq (engine_save (e, &store, &st), 0);
   H5Gclose (g);
   ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
   ck_assert_int_eq (h5out_commit (out, &st), 0);

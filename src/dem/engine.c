@@ -11,7 +11,6 @@
 #include <config.h>
 #include "engine.h"
 #include "dem/sim.h"
-#include "io/h5.h"
 #include "tally.h"
 
 #include <math.h>
@@ -64,63 +63,97 @@ engine_time_state (const void *state)
   return dem_time (state);
 }
 
-static int
-write_ints (hid_t group, const char *name, const int32_t *data, size_t n,
-            couette_status *status)
+/* The /state fields over SIM's own arrays; SCRATCH holds the scalars
+ * that are not kept as they are. */
+typedef struct
 {
-  int64_t *wide = malloc ((n ? n : 1) * sizeof *wide);
-  size_t i;
-  int rc;
-  if (!wide)
-    return couette_fail (status, COUETTE_ENOMEM, "dem: no memory to save %s", name);
-  for (i = 0; i < n; i++)
-    wide[i] = data[i];
-  rc = h5_write_ivector (group, name, wide, n, status);
-  free (wide);
-  return rc;
+  double dt, time, tally[TALLY_PACKED];
+  couette_field f[32];
+  size_t n_fields;
+} state_fields;
+
+static void
+fields_of (dem_sim *sim, state_fields *sf)
+{
+  size_t n = sim->n, slots = n * (size_t) sim->slots;
+  const couette_field common[] = {
+    { "engine", FIELD_TEXT, (void *) "dem", 1, 0 },
+    { "t0", FIELD_SCALAR, &sim->t0, 1, 0 },
+    { "steps", FIELD_COUNT, &sim->steps, 1, 0 },
+    { "dt", FIELD_SCALAR, &sf->dt, 1, 0 },
+    { "time", FIELD_SCALAR, &sf->time, 1, 0 },
+    /* as every engine gives them; loading reads them into the frame
+     * buffers, which the next frame overwrites */
+    { "x", FIELD_DOUBLE, sim->frame_x, n, 0 },
+    { "y", FIELD_DOUBLE, sim->frame_y, n, 0 },
+    { "image_x", FIELD_INT32, sim->frame_image_x, n, 0 },
+    { "image_y", FIELD_INT32, sim->frame_image_y, n, 0 },
+    /* what the next step depends on */
+    { "list_x", FIELD_DOUBLE, sim->x, n, 0 },
+    { "list_y", FIELD_DOUBLE, sim->y, n, 0 },
+    { "list_image_x", FIELD_INT32, sim->image_x, n, 0 },
+    { "list_image_y", FIELD_INT32, sim->image_y, n, 0 },
+    { "vx", FIELD_DOUBLE, sim->vx, n, 0 },
+    { "vy", FIELD_DOUBLE, sim->vy, n, 0 },
+    { "ax", FIELD_DOUBLE, sim->ax, n, 0 },
+    { "ay", FIELD_DOUBLE, sim->ay, n, 0 },
+    { "x_ref", FIELD_DOUBLE, sim->x_ref, n, 0 },
+    { "y_ref", FIELD_DOUBLE, sim->y_ref, n, 0 },
+    { "tally", FIELD_DOUBLE, sf->tally, TALLY_PACKED, 0 },
+  };
+  const couette_field rough[] = {
+    { "omega", FIELD_DOUBLE, sim->omega, n, 0 },
+    { "alpha", FIELD_DOUBLE, sim->alpha, n, 0 },
+  };
+  const couette_field walls[] = {
+    { "slot_disk", FIELD_INT32, sim->slot_disk, slots, 0 },
+    { "slot_xi", FIELD_DOUBLE, sim->slot_xi, slots, 0 },
+    { "back_touch", FIELD_INT32, sim->back_touch, n, 0 },
+    { "back_xi", FIELD_DOUBLE, sim->back_xi, n, 0 },
+    { "last_wall", FIELD_INT32, sim->last_wall, n, 0 },
+  };
+  size_t k = 0;
+  memcpy (sf->f + k, common, sizeof common);
+  k += sizeof common / sizeof *common;
+  if (sim->rough)
+    {
+      memcpy (sf->f + k, rough, sizeof rough);
+      k += sizeof rough / sizeof *rough;
+    }
+  if (sim->walls)
+    {
+      memcpy (sf->f + k, walls, sizeof walls);
+      k += sizeof walls / sizeof *walls;
+    }
+  sf->n_fields = k;
+}
+
+/* The contacts (pairs, N_PAIRS x 6) and the disks near a wall: fields
+ * whose length the state does not fix. */
+static void
+lists_of (dem_sim *sim, double *pairs, couette_field f[2], size_t *n_fields)
+{
+  f[0] = (couette_field) { "pairs", FIELD_DOUBLE, pairs, 6 * sim->n_pairs, 6 };
+  f[1] = (couette_field) { "near_wall", FIELD_INT32, sim->near_wall, sim->n_near, 0 };
+  *n_fields = sim->walls ? 2 : 1;
 }
 
 static int
-engine_save_state (void *state, hid_t group, couette_status *status)
+engine_save_state (void *state, const couette_store *store, couette_status *status)
 {
   dem_sim *sim = state;
-  size_t n = sim->n, p;
-  double tally[TALLY_PACKED];
-  double *pairs;
-  int rc = 0;
-
+  state_fields sf;
+  couette_field lists[2];
+  size_t n_lists;
   dem_wrap_copies (sim);
-  if ((rc = h5_write_attr_string (group, "engine", "dem", status))
-      || (rc = h5_write_attr_double (group, "t0", sim->t0, status))
-      || (rc = h5_write_attr_int (group, "steps", (long long) sim->steps, status))
-      || (rc = h5_write_attr_double (group, "dt", sim->dt, status))
-      || (rc = h5_write_attr_double (group, "time", dem_time (sim), status))
-      || (rc = h5_write_vector (group, "x", sim->frame_x, n, status))
-      || (rc = h5_write_vector (group, "y", sim->frame_y, n, status))
-      || (rc = write_ints (group, "image_x", sim->frame_image_x, n, status))
-      || (rc = write_ints (group, "image_y", sim->frame_image_y, n, status))
-      || (rc = h5_write_vector (group, "list_x", sim->x, n, status))
-      || (rc = h5_write_vector (group, "list_y", sim->y, n, status))
-      || (rc = write_ints (group, "list_image_x", sim->image_x, n, status))
-      || (rc = write_ints (group, "list_image_y", sim->image_y, n, status))
-      || (rc = h5_write_vector (group, "vx", sim->vx, n, status))
-      || (rc = h5_write_vector (group, "vy", sim->vy, n, status))
-      || (rc = h5_write_vector (group, "ax", sim->ax, n, status))
-      || (rc = h5_write_vector (group, "ay", sim->ay, n, status))
-      || (rc = h5_write_vector (group, "x_ref", sim->x_ref, n, status))
-      || (rc = h5_write_vector (group, "y_ref", sim->y_ref, n, status)))
-    return rc;
-  if (sim->rough
-      && ((rc = h5_write_vector (group, "omega", sim->omega, n, status))
-          || (rc = h5_write_vector (group, "alpha", sim->alpha, n, status))))
-    return rc;
-  tally_pack (&sim->tally, tally);
-  if ((rc = h5_write_vector (group, "tally", tally, TALLY_PACKED, status)))
-    return rc;
-  pairs = malloc ((sim->n_pairs ? sim->n_pairs : 1) * 6 * sizeof *pairs);
+  fields_of (sim, &sf);
+  sf.dt = sim->dt;
+  sf.time = dem_time (sim);
+  tally_pack (&sim->tally, sf.tally);
+  double *pairs = malloc ((sim->n_pairs ? sim->n_pairs : 1) * 6 * sizeof *pairs);
   if (!pairs)
     return couette_fail (status, COUETTE_ENOMEM, "dem: no memory to save the contacts");
-  for (p = 0; p < sim->n_pairs; p++)
+  for (size_t p = 0; p < sim->n_pairs; p++)
     {
       const dem_pair *pair = &sim->pairs[p];
       double *row = pairs + 6 * p;
@@ -131,141 +164,41 @@ engine_save_state (void *state, hid_t group, couette_status *status)
       row[4] = pair->sy;
       row[5] = pair->xi;
     }
-  rc = h5_write_matrix (group, "pairs", pairs, sim->n_pairs, 6, status);
+  lists_of (sim, pairs, lists, &n_lists);
+  int rc = store->put (store->ctx, sf.f, sf.n_fields, status)
+           || store->put (store->ctx, lists, n_lists, status);
   free (pairs);
-  if (rc || !sim->walls)
-    return rc;
-  if ((rc = write_ints (group, "near_wall", sim->near_wall, sim->n_near, status))
-      || (rc = write_ints (group, "slot_disk", sim->slot_disk,
-                           n * (size_t) sim->slots, status))
-      || (rc = h5_write_vector (group, "slot_xi", sim->slot_xi,
-                                n * (size_t) sim->slots, status))
-      || (rc = write_ints (group, "back_touch", sim->back_touch, n, status))
-      || (rc = h5_write_vector (group, "back_xi", sim->back_xi, n, status))
-      || (rc = write_ints (group, "last_wall", sim->last_wall, n, status)))
-    return rc;
-  return 0;
-}
-
-/* Read the COUNT values of dataset NAME of GROUP as TYPE into OUT. */
-static int
-read_exact (hid_t group, const char *name, hid_t type, void *out, size_t count,
-            couette_status *status)
-{
-  hid_t set = H5Dopen2 (group, name, H5P_DEFAULT);
-  hid_t space;
-  hssize_t have;
-  herr_t err = 0;
-
-  if (set < 0)
-    return couette_fail (status, COUETTE_EFORMAT, "dem state: no dataset %s", name);
-  space = H5Dget_space (set);
-  have = H5Sget_simple_extent_npoints (space);
-  H5Sclose (space);
-  if (have < 0 || (size_t) have != count)
-    {
-      H5Dclose (set);
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "dem state: %s holds %lld values, expected %zu",
-                           name, (long long) have, count);
-    }
-  if (count)
-    err = H5Dread (set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out);
-  H5Dclose (set);
-  if (err < 0)
-    return couette_fail (status, COUETTE_EFORMAT, "dem state: cannot read %s", name);
-  return 0;
+  return rc ? status->code : 0;
 }
 
 static int
-read_doubles (hid_t group, const char *name, double *out, size_t count,
-              couette_status *status)
-{
-  return read_exact (group, name, H5T_NATIVE_DOUBLE, out, count, status);
-}
-
-static int
-read_attr (hid_t group, const char *name, hid_t type, void *out,
-           couette_status *status)
-{
-  hid_t attr;
-  herr_t err;
-  if (H5Aexists (group, name) <= 0)
-    return couette_fail (status, COUETTE_EFORMAT, "dem state: no attribute %s", name);
-  attr = H5Aopen (group, name, H5P_DEFAULT);
-  if (attr < 0)
-    return couette_fail (status, COUETTE_EFORMAT, "dem state: cannot open %s", name);
-  err = H5Aread (attr, type, out);
-  H5Aclose (attr);
-  if (err < 0)
-    return couette_fail (status, COUETTE_EFORMAT, "dem state: cannot read %s", name);
-  return 0;
-}
-
-static int
-read_ints (hid_t group, const char *name, int32_t *out, size_t count,
-           couette_status *status)
-{
-  return read_exact (group, name, H5T_NATIVE_INT32, out, count, status);
-}
-
-static int
-engine_load_state (void *state, hid_t group, couette_status *status)
+engine_load_state (void *state, const couette_store *store, couette_status *status)
 {
   dem_sim *sim = state;
-  size_t n = sim->n, p, n_pairs;
-  double tally[TALLY_PACKED], *pairs;
-  double dt;
-  unsigned long long steps;
-  hid_t set, space;
-  hsize_t dims[2] = { 0, 0 };
-  int rc;
-
-  if ((rc = read_attr (group, "dt", H5T_NATIVE_DOUBLE, &dt, status))
-      || (rc = read_attr (group, "t0", H5T_NATIVE_DOUBLE, &sim->t0, status))
-      || (rc = read_attr (group, "steps", H5T_NATIVE_ULLONG, &steps, status)))
-    return rc;
-  if (dt != sim->dt)
+  size_t n = sim->n;
+  state_fields sf;
+  couette_field lists[2];
+  size_t n_lists;
+  fields_of (sim, &sf);
+  if (store->get (store->ctx, sf.f, sf.n_fields, status))
+    return couette_context (status, "dem state: ");
+  if (sf.dt != sim->dt)
     return couette_fail (status, COUETTE_EINVAL,
                          "dem state: saved with run.dt = %.17g, the scene now gives "
-                         "%.17g; continue with the same scene", dt, sim->dt);
-  sim->steps = (uint64_t) steps;
-  if ((rc = read_doubles (group, "list_x", sim->x, n, status))
-      || (rc = read_doubles (group, "list_y", sim->y, n, status))
-      || (rc = read_doubles (group, "vx", sim->vx, n, status))
-      || (rc = read_doubles (group, "vy", sim->vy, n, status))
-      || (rc = read_doubles (group, "ax", sim->ax, n, status))
-      || (rc = read_doubles (group, "ay", sim->ay, n, status))
-      || (rc = read_doubles (group, "x_ref", sim->x_ref, n, status))
-      || (rc = read_doubles (group, "y_ref", sim->y_ref, n, status))
-      || (rc = read_ints (group, "list_image_x", sim->image_x, n, status))
-      || (rc = read_ints (group, "list_image_y", sim->image_y, n, status))
-      || (rc = read_doubles (group, "tally", tally, TALLY_PACKED, status)))
-    return rc;
-  if (sim->rough
-      && ((rc = read_doubles (group, "omega", sim->omega, n, status))
-          || (rc = read_doubles (group, "alpha", sim->alpha, n, status))))
-    return rc;
-  tally_unpack (&sim->tally, tally);
-  set = H5Dopen2 (group, "pairs", H5P_DEFAULT);
-  if (set < 0)
-    return couette_fail (status, COUETTE_EFORMAT, "dem state: no dataset pairs");
-  space = H5Dget_space (set);
-  if (H5Sget_simple_extent_ndims (space) == 2)
-    H5Sget_simple_extent_dims (space, dims, NULL);
-  H5Sclose (space);
-  H5Dclose (set);
-  if (dims[1] != 6 && dims[0] != 0)
+                         "%.17g; continue with the same scene", sf.dt, sim->dt);
+  tally_unpack (&sim->tally, sf.tally);
+  long values = store->count (store->ctx, "pairs", status);
+  long near = sim->walls ? store->count (store->ctx, "near_wall", status) : 0;
+  if (values < 0 || near < 0)
+    return couette_context (status, "dem state: ");
+  if (values % 6)
     return couette_fail (status, COUETTE_EFORMAT, "dem state: pairs is not N x 6");
-  n_pairs = (size_t) dims[0];
-  pairs = malloc ((n_pairs ? n_pairs : 1) * 6 * sizeof *pairs);
+  if ((size_t) near > n)
+    return couette_fail (status, COUETTE_EFORMAT, "dem state: near_wall too long");
+  size_t n_pairs = (size_t) values / 6;
+  double *pairs = malloc ((n_pairs ? n_pairs : 1) * 6 * sizeof *pairs);
   if (!pairs)
     return couette_fail (status, COUETTE_ENOMEM, "dem state: no memory for the contacts");
-  if ((rc = read_doubles (group, "pairs", pairs, 6 * n_pairs, status)))
-    {
-      free (pairs);
-      return rc;
-    }
   if (n_pairs > sim->cap_pairs)
     {
       dem_pair *grown = realloc (sim->pairs, n_pairs * sizeof *grown);
@@ -277,7 +210,15 @@ engine_load_state (void *state, hid_t group, couette_status *status)
       sim->pairs = grown;
       sim->cap_pairs = n_pairs;
     }
-  for (p = 0; p < n_pairs; p++)
+  sim->n_pairs = n_pairs;
+  sim->n_near = (size_t) near;
+  lists_of (sim, pairs, lists, &n_lists);
+  if (store->get (store->ctx, lists, n_lists, status))
+    {
+      free (pairs);
+      return couette_context (status, "dem state: ");
+    }
+  for (size_t p = 0; p < n_pairs; p++)
     {
       const double *row = pairs + 6 * p;
       dem_pair *pair = &sim->pairs[p];
@@ -294,29 +235,7 @@ engine_load_state (void *state, hid_t group, couette_status *status)
                                "dem state: pair %zu names a disk out of range", p);
         }
     }
-  sim->n_pairs = n_pairs;
   free (pairs);
-  if (sim->walls)
-    {
-      set = H5Dopen2 (group, "near_wall", H5P_DEFAULT);
-      if (set < 0)
-        return couette_fail (status, COUETTE_EFORMAT, "dem state: no dataset near_wall");
-      space = H5Dget_space (set);
-      sim->n_near = (size_t) H5Sget_simple_extent_npoints (space);
-      H5Sclose (space);
-      H5Dclose (set);
-      if (sim->n_near > n)
-        return couette_fail (status, COUETTE_EFORMAT, "dem state: near_wall too long");
-      if ((rc = read_ints (group, "near_wall", sim->near_wall, sim->n_near, status))
-          || (rc = read_ints (group, "slot_disk", sim->slot_disk,
-                              n * (size_t) sim->slots, status))
-          || (rc = read_doubles (group, "slot_xi", sim->slot_xi,
-                                 n * (size_t) sim->slots, status))
-          || (rc = read_ints (group, "back_touch", sim->back_touch, n, status))
-          || (rc = read_doubles (group, "back_xi", sim->back_xi, n, status))
-          || (rc = read_ints (group, "last_wall", sim->last_wall, n, status)))
-        return rc;
-    }
   sim->need_rebuild = 0;
   sim->failed = 0;
   return 0;

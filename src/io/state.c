@@ -1,0 +1,134 @@
+/* couette io: fields in an HDF5 group (see state.h).  Scalars are double
+ * attributes, counts integer attributes, vectors and matrices datasets;
+ * 32-bit integers are stored as 64-bit ones. */
+#include <config.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include "io/state.h"
+#include "io/h5.h"
+
+static int
+put_ints (hid_t group, const couette_field *f, couette_status *status)
+{
+  const int32_t *v = f->pointer;
+  int64_t *wide = malloc ((f->count ? f->count : 1) * sizeof *wide);
+  if (!wide)
+    return couette_fail (status, COUETTE_ENOMEM, "state: no memory to save %s", f->name);
+  for (size_t i = 0; i < f->count; i++)
+    wide[i] = v[i];
+  int rc = h5_write_ivector (group, f->name, wide, f->count, status);
+  free (wide);
+  return rc;
+}
+
+static int
+store_put (void *ctx, const couette_field *fields, size_t n, couette_status *status)
+{
+  hid_t group = *(hid_t *) ctx;
+  for (size_t k = 0; k < n; k++)
+    {
+      const couette_field *f = &fields[k];
+      int rc = 0;
+      switch (f->type)
+        {
+        case FIELD_SCALAR:
+          rc = h5_write_attr_double (group, f->name, *(const double *) f->pointer, status);
+          break;
+        case FIELD_COUNT:
+          rc = h5_write_attr_int (group, f->name,
+                                  (long long) *(const uint64_t *) f->pointer, status);
+          break;
+        case FIELD_TEXT:
+          rc = h5_write_attr_string (group, f->name, f->pointer, status);
+          break;
+        case FIELD_DOUBLE:
+          rc = f->cols ? h5_write_matrix (group, f->name, f->pointer,
+                                          f->count / f->cols, f->cols, status)
+                       : h5_write_vector (group, f->name, f->pointer, f->count, status);
+          break;
+        case FIELD_INT32:
+          rc = put_ints (group, f, status);
+          break;
+        }
+      if (rc)
+        return status->code;
+    }
+  return 0;
+}
+
+static long
+store_count (void *ctx, const char *name, couette_status *status)
+{
+  hid_t set = H5Dopen2 (*(hid_t *) ctx, name, H5P_DEFAULT);
+  if (set < 0)
+    {
+      couette_fail (status, COUETTE_EFORMAT, "state: no dataset %s", name);
+      return -1;
+    }
+  hid_t space = H5Dget_space (set);
+  hssize_t have = H5Sget_simple_extent_npoints (space);
+  H5Sclose (space);
+  H5Dclose (set);
+  return (long) have;
+}
+
+/* Dataset F->name, which must hold F->count values, into F->pointer. */
+static int
+get_dataset (hid_t group, const couette_field *f, hid_t type, couette_status *status)
+{
+  long have = store_count (&group, f->name, status);
+  if (have < 0)
+    return status->code;
+  if ((size_t) have != f->count)
+    return couette_fail (status, COUETTE_EFORMAT, "state: %s holds %ld values, expected %zu",
+                         f->name, have, f->count);
+  if (!f->count)
+    return 0;
+  hid_t set = H5Dopen2 (group, f->name, H5P_DEFAULT);
+  herr_t err = H5Dread (set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, f->pointer);
+  H5Dclose (set);
+  if (err < 0)
+    return couette_fail (status, COUETTE_EFORMAT, "state: cannot read %s", f->name);
+  return 0;
+}
+
+static int
+store_get (void *ctx, const couette_field *fields, size_t n, couette_status *status)
+{
+  hid_t group = *(hid_t *) ctx;
+  for (size_t k = 0; k < n; k++)
+    {
+      const couette_field *f = &fields[k];
+      double v;
+      int rc = 0;
+      switch (f->type)
+        {
+        case FIELD_SCALAR:
+          rc = h5_read_attr_double (group, ".", f->name, f->pointer, status);
+          break;
+        case FIELD_COUNT:
+          /* exact: counts stay below 2^53 */
+          if (!(rc = h5_read_attr_double (group, ".", f->name, &v, status)))
+            *(uint64_t *) f->pointer = (uint64_t) v;
+          break;
+        case FIELD_TEXT:
+          break;
+        case FIELD_DOUBLE:
+          rc = get_dataset (group, f, H5T_NATIVE_DOUBLE, status);
+          break;
+        case FIELD_INT32:
+          rc = get_dataset (group, f, H5T_NATIVE_INT32, status);
+          break;
+        }
+      if (rc)
+        return status->code;
+    }
+  return 0;
+}
+
+couette_store
+h5_store (hid_t *group)
+{
+  couette_store store = { group, store_put, store_get, store_count };
+  return store;
+}
