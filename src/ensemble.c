@@ -14,8 +14,8 @@
 #include <gsl/gsl_rng.h>
 #include "clock.h"
 #include "measure.h"
+#include "memstore.h"
 #include "io/h5.h"
-#include "io/state.h"
 #include "tally.h"
 
 int
@@ -49,10 +49,9 @@ typedef struct
   couette_engine *engine;
   const ensemble_options *options;
   ensemble_result *res;
-  hid_t base_file, base;    /* in-memory HDF5 file and the /base group */
+  memstore *base;           /* the base state */
   size_t n;
   double *y, *vx, *vy;      /* the base state (scene numbering) */
-  double *pvx, *pvy;        /* a member's perturbed velocities */
   double width;             /* of the T(y) stripes */
 } ens;
 
@@ -174,55 +173,26 @@ measure_temperature (ens *e, share *sh, couette_status *status)
 static int
 save_base (ens *e, couette_status *status)
 {
-  char name[64];
-  snprintf (name, sizeof name, "couette-ensemble-base-%ld", (long) getpid ());
-  hid_t fapl = H5Pcreate (H5P_FILE_ACCESS);
-  if (fapl < 0 || H5Pset_fapl_core (fapl, 1 << 16, 0) < 0)
-    {
-      if (fapl >= 0)
-        H5Pclose (fapl);
-      return couette_fail (status, COUETTE_EIO, "ensemble: no in-memory HDF5 file");
-    }
-  e->base_file = H5Fcreate (name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose (fapl);
-  if (e->base_file < 0)
-    return couette_fail (status, COUETTE_EIO, "ensemble: no in-memory HDF5 file");
-  e->base = H5Gcreate2 (e->base_file, "base", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (e->base < 0)
-    return couette_fail (status, COUETTE_EIO, "ensemble: cannot make the base group");
-  couette_store store = h5_store (&e->base);
+  if (!(e->base = memstore_alloc (status)))
+    return status->code;
+  couette_store store = memstore_store (e->base);
   int rc = engine_save (e->engine, &store, status);
   if (rc)
     return couette_context (status, "ensemble: saving the base state: ");
-  size_t rows, cols;
-  double **arrays[3] = { &e->y, &e->vx, &e->vy };
+  double **copies[3] = { &e->y, &e->vx, &e->vy };
   const char *names[3] = { "y", "vx", "vy" };
   for (int k = 0; k < 3; k++)
     {
-      if ((rc = h5_read_dataset (e->base, names[k], arrays[k], &rows, &cols, status)))
-        return couette_context (status, "ensemble: the base state: ");
-      if (rows * cols != e->n)
+      size_t n = 0;
+      const double *kept = memstore_doubles (e->base, names[k], &n);
+      if (!kept || n != e->n)
         return couette_fail (status, COUETTE_EFORMAT,
-                             "ensemble: base state %s of %zu values, expected %zu",
-                             names[k], rows * cols, e->n);
+                             "ensemble: the base state has no %s of %zu values",
+                             names[k], e->n);
+      if (!(*copies[k] = malloc ((n ? n : 1) * sizeof (double))))
+        return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+      memcpy (*copies[k], kept, n * sizeof (double));
     }
-  e->pvx = malloc ((e->n ? e->n : 1) * sizeof *e->pvx);
-  e->pvy = malloc ((e->n ? e->n : 1) * sizeof *e->pvy);
-  if (!e->pvx || !e->pvy)
-    return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
-  return 0;
-}
-
-static int
-overwrite (hid_t group, const char *name, const double *data, couette_status *status)
-{
-  hid_t ds = H5Dopen2 (group, name, H5P_DEFAULT);
-  herr_t err = ds < 0 ? -1 : H5Dwrite (ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                                       H5P_DEFAULT, data);
-  if (ds >= 0)
-    H5Dclose (ds);
-  if (err < 0)
-    return couette_fail (status, COUETTE_EIO, "ensemble: cannot write %s", name);
   return 0;
 }
 
@@ -231,7 +201,11 @@ overwrite (hid_t group, const char *name, const double *data, couette_status *st
 static int
 load_member (ens *e, size_t m, couette_status *status)
 {
-  const double *vx = e->vx, *vy = e->vy;
+  size_t n;
+  double *vx = memstore_doubles (e->base, "vx", &n);
+  double *vy = memstore_doubles (e->base, "vy", &n);
+  memcpy (vx, e->vx, e->n * sizeof *vx);
+  memcpy (vy, e->vy, e->n * sizeof *vy);
   if (m != SIZE_MAX)
     {
       gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
@@ -243,19 +217,14 @@ load_member (ens *e, size_t m, couette_status *status)
         {
           double T = e->res->T[stripe_of (e, e->y[i])];
           double a = T > 0 ? sqrt (T / mass) : 0.0;
-          e->pvx[i] = e->vx[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
-          e->pvy[i] = e->vy[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
+          vx[i] = e->vx[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
+          vy[i] = e->vy[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
         }
       gsl_rng_free (rng);
-      vx = e->pvx;
-      vy = e->pvy;
     }
-  int rc = overwrite (e->base, "vx", vx, status)
-           || overwrite (e->base, "vy", vy, status);
+  couette_store store = memstore_store (e->base);
+  int rc = engine_load (e->engine, &store, status);
   if (rc)
-    return status->code;
-  couette_store store = h5_store (&e->base);
-  if ((rc = engine_load (e->engine, &store, status)))
     return couette_context (status, "ensemble: loading member %zu: ", m);
   engine_tally_reset (e->engine);
   return 0;
@@ -517,7 +486,6 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   e.engine = engine;
   e.options = options;
   e.res = res;
-  e.base_file = e.base = -1;
   e.n = scene->n;
   share sh;
   memset (&sh, 0, sizeof sh);
@@ -581,15 +549,10 @@ done:
   res->collapsed = sh.collapsed;
   res->collapse_time = sh.collapse_time;
   memcpy (res->collapse_message, sh.collapse_message, sizeof res->collapse_message);
-  if (e.base >= 0)
-    H5Gclose (e.base);
-  if (e.base_file >= 0)
-    H5Fclose (e.base_file);
+  memstore_free (e.base);
   free (e.y);
   free (e.vx);
   free (e.vy);
-  free (e.pvx);
-  free (e.pvy);
   return rc;
 }
 

@@ -15,9 +15,11 @@ typedef enum
 {
   FIELD_SCALAR,   /* one double (an HDF5 attribute) */
   FIELD_COUNT,    /* one uint64_t (an HDF5 integer attribute) */
-  FIELD_TEXT,     /* a NUL-terminated string (saved only) */
+  FIELD_TEXT,     /* a NUL-terminated string; COUNT: the buffer's size
+                     when loading (a longer one is cut), 0: saved only */
   FIELD_DOUBLE,   /* COUNT doubles */
-  FIELD_INT32     /* COUNT int32_t (stored as 64-bit integers) */
+  FIELD_INT32,    /* COUNT int32_t (stored as 64-bit integers) */
+  FIELD_BYTES     /* COUNT raw bytes (an RNG's state) */
 } field_type;
 
 typedef struct

@@ -3,9 +3,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <hdf5.h>
 #include "init.h"
-#include "io/h5.h"
+#include "io/state.h"
 
 /* Random sequential placement gives up after this many tries per disk
  * (plus a floor): enough to reach area fractions of about 0.5, where
@@ -253,21 +252,23 @@ place_restart (const couette_scene *s, double *x, double *y, double *vx,
   if (!s->restart_file)
     return couette_fail (status, COUETTE_EINVAL,
                          "init.placement = restart needs init.restart_file");
-  hid_t file = h5in_open (s->restart_file, status);
-  if (file < 0)
-    return status->code;
-  int rc = h5_read_exact (file, "/state/x", s->n, x, status)
-           || h5_read_exact (file, "/state/y", s->n, y, status)
-           || h5_read_exact (file, "/state/vx", s->n, vx, status)
-           || h5_read_exact (file, "/state/vy", s->n, vy, status);
-  if (!rc && omega)
-    {
-      if (h5_has (file, "/state/omega"))
-        rc = h5_read_exact (file, "/state/omega", s->n, omega, status);
-      else
-        memset (omega, 0, s->n * sizeof (double));
-    }
-  h5in_close (file);
+  couette_store *store = h5_store_open (s->restart_file, "/state", status);
+  if (!store)
+    return couette_context (status, "init.restart_file: ");
+  const couette_field f[] = {
+    { "x", FIELD_DOUBLE, x, s->n, 0 },
+    { "y", FIELD_DOUBLE, y, s->n, 0 },
+    { "vx", FIELD_DOUBLE, vx, s->n, 0 },
+    { "vy", FIELD_DOUBLE, vy, s->n, 0 },
+    { "omega", FIELD_DOUBLE, omega, s->n, 0 },
+  };
+  /* spins only where the scene has them and the file gives them (a
+   * smooth run saves none) */
+  int spins = omega && store->count (store->ctx, "omega", NULL) >= 0;
+  int rc = store->get (store->ctx, f, spins ? 5 : 4, status);
+  if (!rc && omega && !spins)
+    memset (omega, 0, s->n * sizeof (double));
+  h5_store_close (store);
   if (rc)
     return couette_context (status, "init.restart_file %s: ", s->restart_file);
   return 0;

@@ -7,7 +7,8 @@ src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h src/field.h \
 include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h \
   src/init.c src/init.h src/engine.c src/engine.h \
-  src/measure.c src/measure.h src/sim.c src/sim.h
+  src/measure.c src/measure.h src/memstore.c src/memstore.h \
+  src/sim.c src/sim.h
 include src/edmd/local.mk
 include src/dem/local.mk
 include src/observe/local.mk

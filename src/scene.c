@@ -818,6 +818,57 @@ scene_free (couette_scene *scene)
   free (scene);
 }
 
+void
+scene_fields (const couette_scene *s, scene_field_table *t)
+{
+  t->n = 0;
+  for (size_t k = 0; k < N_KEYS && t->n < SCENE_FIELDS_MAX; k++)
+    {
+      const scene_key *key = &scene_keys[k];
+      const char *field = (const char *) s + key->offset;
+      couette_field *f = &t->f[t->n];
+      double *v = &t->value[t->n];
+      int repeated = 0;
+      for (size_t j = 0; j < k; j++)
+        repeated |= !strcmp (scene_keys[j].name, key->name);
+      if (repeated)
+        snprintf (t->name[t->n], sizeof t->name[t->n], "%s_%s", key->section, key->name);
+      else
+        snprintf (t->name[t->n], sizeof t->name[t->n], "%s", key->name);
+      *f = (couette_field) { t->name[t->n], FIELD_SCALAR, v, 1, 0 };
+      switch (key->type)
+        {
+        case KEY_DOUBLE:
+          *v = *(const double *) field;
+          break;
+        case KEY_SIZE:
+          *v = key->offset == OFF (ensemble) ? *(const int *) field
+                                             : (double) *(const size_t *) field;
+          break;
+        case KEY_BOOL:
+          *v = *(const int *) field;
+          break;
+        case KEY_UINT64:
+          f->type = FIELD_COUNT;
+          f->pointer = (void *) field;
+          break;
+        case KEY_ENUM:
+          f->type = FIELD_TEXT;
+          f->pointer = (void *) key->words[*(const int *) field];
+          f->count = 0;
+          break;
+        case KEY_STRING:
+          if (!*(char *const *) field)
+            continue;
+          f->type = FIELD_TEXT;
+          f->pointer = *(char *const *) field;
+          f->count = 0;
+          break;
+        }
+      t->n++;
+    }
+}
+
 double
 scene_sigma (const couette_scene *scene)
 {

@@ -19,6 +19,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "status.h"
+#include "field.h"
 
 typedef enum { SCENE_PERIODIC_X, SCENE_PERIODIC_XY } scene_periodic;
 typedef enum { SCENE_MODEL_WALTON, SCENE_MODEL_SMOOTH } scene_model;
@@ -121,6 +122,21 @@ couette_scene *scene_default (couette_status *status);
 int scene_validate (couette_scene *scene, couette_status *status);
 
 void scene_free (couette_scene *scene);
+
+/* The scene's keys as fields (field.h), one per row of the schema: named
+ * by the key, or SECTION_KEY where an earlier section has the key too;
+ * numbers and yes/no as scalars, words and file names as text, the seed
+ * as a count.  A string not given is left out. */
+#define SCENE_FIELDS_MAX 64
+typedef struct
+{
+  couette_field f[SCENE_FIELDS_MAX];
+  double value[SCENE_FIELDS_MAX];
+  char name[SCENE_FIELDS_MAX][48];
+  size_t n;
+} scene_field_table;
+
+void scene_fields (const couette_scene *scene, scene_field_table *table);
 
 /* Derived quantities. */
 double scene_sigma (const couette_scene *scene);       /* 2 r */

@@ -12,6 +12,7 @@
 #include "measure.h"
 #include "io/h5.h"
 #include "io/state.h"
+#include "field.h"
 #include "observe/observe.h"
 #include "clock.h"
 
@@ -40,40 +41,6 @@ now (const run *r)
 }
 
 /* ---- output -------------------------------------------------------- */
-
-static int
-write_scene_group (hid_t g, const couette_scene *s, couette_status *status)
-{
-  static const char *const periodic[] = { "x", "xy" };
-  static const char *const model[] = { "walton", "smooth" };
-  static const char *const frame[] = { "symmetric", "lower_at_rest" };
-  static const char *const placement[] = { "random", "stripe", "restart" };
-  const struct { const char *name; double value; } v[] = {
-    { "Lx", s->lx }, { "Ly", s->ly }, { "N", (double) s->n },
-    { "area_fraction", s->area_fraction }, { "radius", s->radius },
-    { "mass", s->mass }, { "inertia_q", s->inertia_q },
-    { "e_n", s->gas.e_n }, { "e_t", s->gas.e_t }, { "mu", s->gas.mu },
-    { "tc", s->tc }, { "collapse_dt", s->collapse_dt },
-    { "wall_spacing", s->wall_spacing }, { "U", s->wall_u },
-    { "wall_e_n", s->wall.e_n }, { "wall_e_t", s->wall.e_t },
-    { "wall_mu", s->wall.mu }, { "backstop", s->has_backstop },
-    { "v_d", s->v_d }, { "temperature", s->temperature },
-    { "time", s->time }, { "relax", s->relax },
-    { "checkpoint_every", s->checkpoint_every },
-    { "rebase_every", s->rebase_every },
-  };
-  for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
-    if (h5_write_attr_double (g, v[k].name, v[k].value, status))
-      return status->code;
-  if (h5_write_attr_string (g, "periodic", periodic[s->periodic], status)
-      || h5_write_attr_string (g, "model", model[s->model], status)
-      || h5_write_attr_string (g, "frame", frame[s->frame], status)
-      || h5_write_attr_string (g, "placement", placement[s->placement], status)
-      || h5_write_attr_string (g, "engine", engine_name (s->engine), status)
-      || h5_write_attr_int (g, "seed", (long long) s->seed, status))
-    return status->code;
-  return 0;
-}
 
 /* The run's scalar results, on the root group (`couette info` prints
  * them). */
@@ -135,52 +102,79 @@ write_group (h5out *out, const char *path,
 }
 
 static int
-fill_scene (const run *r, hid_t g, couette_status *status)
-{
-  return write_scene_group (g, r->scene, status);
-}
-
-static int
-fill_state (const run *r, hid_t g, couette_status *status)
-{
-  couette_store store = h5_store (&g);
-  return engine_save (r->engine, &store, status);
-}
-
-static int
 fill_observers (const run *r, hid_t g, couette_status *status)
 {
   return observe_save (r->obs, g, status);
 }
 
-/* The RNG's type and state bytes, and where the run stands. */
-static int
-fill_checkpoint (const run *r, hid_t g, couette_status *status)
+/* Where the run stands: the RNG's type and state bytes and the phase,
+ * and the run lengths and options that override the scene text
+ * (--engine, --seed).  RNG_TYPE and ENGINE are saved, not loaded. */
+typedef struct
 {
-  hsize_t size = gsl_rng_size (r->rng);
-  hid_t space = H5Screate_simple (1, &size, NULL);
-  hid_t ds = H5Dcreate2 (g, "rng_state", H5T_NATIVE_UINT8, space,
-                         H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  herr_t err = ds < 0 ? -1 : H5Dwrite (ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL,
-                                       H5P_DEFAULT, gsl_rng_state (r->rng));
-  if (ds >= 0)
-    H5Dclose (ds);
-  H5Sclose (space);
-  if (err < 0)
-    return couette_fail (status, COUETTE_EIO, "cannot write the RNG state");
-  if (h5_write_attr_string (g, "rng_type", gsl_rng_name (r->rng), status)
-      || h5_write_attr_double (g, "measuring", r->measuring, status)
-      || h5_write_attr_double (g, "cpu_measure", r->cpu_measure, status)
-      || h5_write_attr_double (g, "time", r->scene->time, status)
-      || h5_write_attr_double (g, "relax", r->scene->relax, status)
-      || h5_write_attr_double (g, "checkpoint_every", r->scene->checkpoint_every,
-                               status)
-      /* options that override the scene text (--engine, --seed) */
-      || h5_write_attr_string (g, "engine", engine_name (r->scene->engine),
-                               status)
-      || h5_write_attr_int (g, "seed", (long long) r->scene->seed, status))
-    return status->code;
-  return 0;
+  double measuring, cpu_measure, time, relax, checkpoint_every;
+  uint64_t seed;
+  char rng_type[64], engine[16];
+  couette_field f[9];
+} checkpoint_fields;
+
+static void
+checkpoint_fields_of (run *r, checkpoint_fields *c)
+{
+  const couette_scene *s = r->scene;
+  c->measuring = r->measuring;
+  c->cpu_measure = r->cpu_measure;
+  c->time = s->time;
+  c->relax = s->relax;
+  c->checkpoint_every = s->checkpoint_every;
+  c->seed = s->seed;
+  snprintf (c->rng_type, sizeof c->rng_type, "%s", gsl_rng_name (r->rng));
+  snprintf (c->engine, sizeof c->engine, "%s", engine_name (s->engine));
+  const couette_field f[] = {
+    { "rng_type", FIELD_TEXT, c->rng_type, sizeof c->rng_type, 0 },
+    { "rng_state", FIELD_BYTES, gsl_rng_state (r->rng), gsl_rng_size (r->rng), 0 },
+    { "measuring", FIELD_SCALAR, &c->measuring, 1, 0 },
+    { "cpu_measure", FIELD_SCALAR, &c->cpu_measure, 1, 0 },
+    { "time", FIELD_SCALAR, &c->time, 1, 0 },
+    { "relax", FIELD_SCALAR, &c->relax, 1, 0 },
+    { "checkpoint_every", FIELD_SCALAR, &c->checkpoint_every, 1, 0 },
+    { "seed", FIELD_COUNT, &c->seed, 1, 0 },
+    { "engine", FIELD_TEXT, c->engine, sizeof c->engine, 0 },
+  };
+  memcpy (c->f, f, sizeof f);
+}
+
+/* The scene's keys (scene_fields) as attributes of /scene. */
+static int
+write_scene (run *r, h5out *out, couette_status *status)
+{
+  scene_field_table t;
+  scene_fields (r->scene, &t);
+  couette_store *store = h5_store_create (out, "/scene", status);
+  int rc = store ? store->put (store->ctx, t.f, t.n, status) : status->code;
+  h5_store_close (store);
+  return rc;
+}
+
+/* The engine's state into group PATH of OUT. */
+static int
+write_state (run *r, h5out *out, const char *path, couette_status *status)
+{
+  couette_store *store = h5_store_create (out, path, status);
+  int rc = store ? engine_save (r->engine, store, status) : status->code;
+  h5_store_close (store);
+  return rc;
+}
+
+static int
+write_checkpoint_group (run *r, h5out *out, couette_status *status)
+{
+  checkpoint_fields c;
+  checkpoint_fields_of (r, &c);
+  couette_store *store = h5_store_create (out, "/checkpoint", status);
+  int rc = store ? store->put (store->ctx, c.f, 9, status) : status->code;
+  h5_store_close (store);
+  return rc;
 }
 
 static h5out *
@@ -197,8 +191,8 @@ write_checkpoint (run *r, couette_status *status)
   h5out *out = create (r, r->checkpoint_path, status);
   if (!out)
     return status->code;
-  if (write_group (out, "/state", fill_state, r, status)
-      || write_group (out, "/checkpoint", fill_checkpoint, r, status)
+  if (write_state (r, out, "/state", status)
+      || write_checkpoint_group (r, out, status)
       || write_group (out, "/observe", fill_observers, r, status)
       || h5out_commit (out, status))
     {
@@ -226,8 +220,8 @@ write_output (run *r, couette_status *status)
   h5out *out = create (r, r->options->output, status);
   if (!out)
     return status->code;
-  if (write_group (out, "/scene", fill_scene, r, status)
-      || write_group (out, "/state", fill_state, r, status)
+  if (write_scene (r, out, status)
+      || write_state (r, out, "/state", status)
       || write_results (h5out_root (out), r, status)
       || (r->ensemble && write_ensemble (out, r, status))
       || observe_write (r->obs, out, status)
@@ -292,61 +286,43 @@ static int
 load_checkpoint (run *r, couette_status *status)
 {
   const char *path = r->options->resume;
-  hid_t file = h5in_open (path, status), g = -1, ds = -1;
-  if (file < 0)
-    return status->code;
-  char *type = NULL;
-  double measuring, cpu;
-  int rc = h5_read_attr_string (file, "/checkpoint", "rng_type", &type, status)
-           || h5_read_attr_double (file, "/checkpoint", "measuring", &measuring,
-                                   status)
-           || h5_read_attr_double (file, "/checkpoint", "cpu_measure", &cpu,
-                                   status);
+  couette_store *ck = h5_store_open (path, "/checkpoint", status);
+  couette_store *state = ck ? h5_store_open (path, "/state", status) : NULL;
+  hid_t file = -1, g = -1;
+  checkpoint_fields c;
+  checkpoint_fields_of (r, &c);
+  int rc = !state;
   if (rc)
     goto done;
-  if (strcmp (type, gsl_rng_name (r->rng)) != 0)
+  /* the type first: another RNG's state has another size */
+  if ((rc = ck->get (ck->ctx, c.f, 1, status)))
+    goto done;
+  if (strcmp (c.rng_type, gsl_rng_name (r->rng)) != 0)
     {
-      rc = couette_fail (status, COUETTE_EFORMAT, "RNG %s, expected %s", type,
+      rc = couette_fail (status, COUETTE_EFORMAT, "RNG %s, expected %s", c.rng_type,
                          gsl_rng_name (r->rng));
       goto done;
     }
-  ds = H5Dopen2 (file, "/checkpoint/rng_state", H5P_DEFAULT);
-  if (ds < 0 || H5Sget_simple_extent_npoints (H5Dget_space (ds))
-                  != (hssize_t) gsl_rng_size (r->rng)
-      || H5Dread (ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                  gsl_rng_state (r->rng)) < 0)
-    {
-      rc = couette_fail (status, COUETTE_EFORMAT, "no readable RNG state");
-      goto done;
-    }
-  g = H5Gopen2 (file, "/state", H5P_DEFAULT);
-  if (g < 0)
-    {
-      rc = couette_fail (status, COUETTE_EFORMAT, "no /state group");
-      goto done;
-    }
-  couette_store store = h5_store (&g);
-  rc = engine_load (r->engine, &store, status);
-  H5Gclose (g);
-  g = -1;
-  if (rc)
+  if ((rc = ck->get (ck->ctx, c.f + 1, 3, status))
+      || (rc = engine_load (r->engine, state, status)))
     goto done;
-  g = H5Gopen2 (file, "/observe", H5P_DEFAULT);
+  file = h5in_open (path, status);
+  g = file < 0 ? -1 : H5Gopen2 (file, "/observe", H5P_DEFAULT);
   if (g < 0)
     {
       rc = couette_fail (status, COUETTE_EFORMAT, "no /observe group");
       goto done;
     }
   rc = observe_load (r->obs, g, status);
-  r->measuring = measuring != 0;
-  r->cpu_measure = cpu;
+  r->measuring = c.measuring != 0;
+  r->cpu_measure = c.cpu_measure;
 done:
   if (g >= 0)
     H5Gclose (g);
-  if (ds >= 0)
-    H5Dclose (ds);
-  free (type);
-  h5in_close (file);
+  if (file >= 0)
+    h5in_close (file);
+  h5_store_close (state);
+  h5_store_close (ck);
   if (rc)
     return couette_context (status, "resuming from %s: ", path);
   return 0;

@@ -10,7 +10,7 @@
  *     power_dissipated (tally totals over the measurement divided by its
  *     length), collapsed (0 or 1), and on collapse collapse_time and
  *     collapse_message;
- *   /scene: the scene's parameters as attributes;
+ *   /scene: the scene's keys as attributes (scene_fields);
  *   /state: the engine's final state (positions, velocities, spins, ...);
  *   whatever the observers write (/profiles, /timeseries, /results, ...).
  * Inelastic collapse ends the run early: the file is still written, with

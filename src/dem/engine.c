@@ -77,7 +77,7 @@ fields_of (dem_sim *sim, state_fields *sf)
 {
   size_t n = sim->n, slots = n * (size_t) sim->slots;
   const couette_field common[] = {
-    { "engine", FIELD_TEXT, (void *) "dem", 1, 0 },
+    { "engine", FIELD_TEXT, (void *) "dem", 0, 0 },
     { "t0", FIELD_SCALAR, &sim->t0, 1, 0 },
     { "steps", FIELD_COUNT, &sim->steps, 1, 0 },
     { "dt", FIELD_SCALAR, &sf->dt, 1, 0 },

@@ -73,7 +73,7 @@ fields_alloc (edmd_sim *sim, state_fields *sf, couette_status *status)
   sf->last = d + 5 * m;
   sf->ix = iv, sf->iy = iv + m, sf->lw = iv + 2 * m, sf->sr = iv + 3 * m;
   const couette_field f[] = {
-    { "engine", FIELD_TEXT, (void *) "edmd", 1, 0 },
+    { "engine", FIELD_TEXT, (void *) "edmd", 0, 0 },
     { "t", FIELD_SCALAR, &sf->t, 1, 0 },
     { "events_total", FIELD_SCALAR, &sf->events, 1, 0 },
     { "x", FIELD_DOUBLE, sf->x, n, 0 },

@@ -15,6 +15,7 @@
 #include <stdint.h>
 #include <hdf5.h>
 #include "status.h"
+#include "field.h"
 
 typedef struct h5out h5out;
 
@@ -78,6 +79,10 @@ int h5_read_attr_double (hid_t loc, const char *obj, const char *name,
 int h5_read_attr_string (hid_t loc, const char *obj, const char *name,
                          char **value, couette_status *status);
 int h5_has (hid_t file, const char *path);
+
+/* A store (field.h) that keeps fields in the open group *GROUP
+ * (io/state.c). */
+couette_store h5_store (hid_t *group);
 
 /* Silence HDF5's own error-stack printing (we report through status). */
 void h5_quiet (void);

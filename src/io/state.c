@@ -3,7 +3,9 @@
  * 32-bit integers are stored as 64-bit ones. */
 #include <config.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <hdf5.h>
 #include "io/state.h"
 #include "io/h5.h"
 
@@ -19,6 +21,24 @@ put_ints (hid_t group, const couette_field *f, couette_status *status)
   int rc = h5_write_ivector (group, f->name, wide, f->count, status);
   free (wide);
   return rc;
+}
+
+static int
+put_bytes (hid_t group, const couette_field *f, couette_status *status)
+{
+  hsize_t size = f->count;
+  hid_t space = H5Screate_simple (1, &size, NULL);
+  hid_t set = space < 0 ? -1 : H5Dcreate2 (group, f->name, H5T_NATIVE_UINT8, space,
+                                           H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t err = set < 0 ? -1 : H5Dwrite (set, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL,
+                                        H5P_DEFAULT, f->pointer);
+  if (set >= 0)
+    H5Dclose (set);
+  if (space >= 0)
+    H5Sclose (space);
+  if (err < 0)
+    return couette_fail (status, COUETTE_EIO, "state: cannot write %s", f->name);
+  return 0;
 }
 
 static int
@@ -48,6 +68,9 @@ store_put (void *ctx, const couette_field *fields, size_t n, couette_status *sta
           break;
         case FIELD_INT32:
           rc = put_ints (group, f, status);
+          break;
+        case FIELD_BYTES:
+          rc = put_bytes (group, f, status);
           break;
         }
       if (rc)
@@ -93,6 +116,19 @@ get_dataset (hid_t group, const couette_field *f, hid_t type, couette_status *st
 }
 
 static int
+get_text (hid_t group, const couette_field *f, couette_status *status)
+{
+  char *text = NULL;
+  if (!f->count)
+    return 0;
+  if (h5_read_attr_string (group, ".", f->name, &text, status))
+    return status->code;
+  snprintf (f->pointer, f->count, "%s", text);
+  free (text);
+  return 0;
+}
+
+static int
 store_get (void *ctx, const couette_field *fields, size_t n, couette_status *status)
 {
   hid_t group = *(hid_t *) ctx;
@@ -112,12 +148,16 @@ store_get (void *ctx, const couette_field *fields, size_t n, couette_status *sta
             *(uint64_t *) f->pointer = (uint64_t) v;
           break;
         case FIELD_TEXT:
+          rc = get_text (group, f, status);
           break;
         case FIELD_DOUBLE:
           rc = get_dataset (group, f, H5T_NATIVE_DOUBLE, status);
           break;
         case FIELD_INT32:
           rc = get_dataset (group, f, H5T_NATIVE_INT32, status);
+          break;
+        case FIELD_BYTES:
+          rc = get_dataset (group, f, H5T_NATIVE_UINT8, status);
           break;
         }
       if (rc)
@@ -131,4 +171,65 @@ h5_store (hid_t *group)
 {
   couette_store store = { group, store_put, store_get, store_count };
   return store;
+}
+
+/* A store with its own group (and file, when it opened one). */
+typedef struct
+{
+  couette_store store;
+  hid_t file, group;
+} owned_store;
+
+static couette_store *
+owned (hid_t file, hid_t group, const char *name, couette_status *status)
+{
+  owned_store *o = malloc (sizeof *o);
+  if (!o)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "state: out of memory for %s", name);
+      if (group >= 0)
+        H5Gclose (group);
+      if (file >= 0)
+        h5in_close (file);
+      return NULL;
+    }
+  o->file = file;
+  o->group = group;
+  o->store = h5_store (&o->group);
+  return &o->store;
+}
+
+couette_store *
+h5_store_create (h5out *out, const char *group, couette_status *status)
+{
+  hid_t g = h5out_group (out, group, status);
+  return g < 0 ? NULL : owned (-1, g, group, status);
+}
+
+couette_store *
+h5_store_open (const char *path, const char *group, couette_status *status)
+{
+  hid_t file = h5in_open (path, status);
+  if (file < 0)
+    return NULL;
+  hid_t g = H5Gopen2 (file, group, H5P_DEFAULT);
+  if (g < 0)
+    {
+      h5in_close (file);
+      couette_fail (status, COUETTE_EFORMAT, "%s: no %s group", path, group);
+      return NULL;
+    }
+  return owned (file, g, group, status);
+}
+
+void
+h5_store_close (couette_store *store)
+{
+  if (!store)
+    return;
+  owned_store *o = (owned_store *) store;
+  H5Gclose (o->group);
+  if (o->file >= 0)
+    h5in_close (o->file);
+  free (o);
 }

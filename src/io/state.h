@@ -3,10 +3,15 @@
 #ifndef COUETTE_IO_STATE_H
 #define COUETTE_IO_STATE_H
 
-#include <hdf5.h>
 #include "field.h"
 
-/* A store that keeps fields in the open group *GROUP. */
-couette_store h5_store (hid_t *group);
+typedef struct h5out h5out;
+
+/* A store over group GROUP of OUT (made if need be), or of the couette
+ * file PATH (for reading); NULL on failure.  h5_store_close releases it
+ * (NULL is fine). */
+couette_store *h5_store_create (h5out *out, const char *group, couette_status *status);
+couette_store *h5_store_open (const char *path, const char *group, couette_status *status);
+void h5_store_close (couette_store *store);
 
 #endif
