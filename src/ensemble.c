@@ -15,7 +15,7 @@
 #include "clock.h"
 #include "measure.h"
 #include "memstore.h"
-#include "io/h5.h"
+#include "io/state.h"
 #include "tally.h"
 
 int
@@ -287,6 +287,33 @@ worker_path (const ens *e, int k)
   return p;
 }
 
+/* A share as fields; MESSAGE and COLLAPSE_MESSAGE are text buffers. */
+typedef struct
+{
+  double rc, members, cpu_s, cpu_measure, collisions_all, collapsed, collapse_time;
+  double tally[TALLY_PACKED];
+  char message[COUETTE_STATUS_MSG_MAX], collapse_message[COUETTE_STATUS_MSG_MAX];
+  couette_field f[10];
+} share_fields;
+
+static void
+share_fields_of (share_fields *w)
+{
+  const couette_field f[] = {
+    { "rc", FIELD_SCALAR, &w->rc, 1, 0 },
+    { "members", FIELD_SCALAR, &w->members, 1, 0 },
+    { "cpu_s", FIELD_SCALAR, &w->cpu_s, 1, 0 },
+    { "cpu_measure", FIELD_SCALAR, &w->cpu_measure, 1, 0 },
+    { "collisions_all", FIELD_SCALAR, &w->collisions_all, 1, 0 },
+    { "collapsed", FIELD_SCALAR, &w->collapsed, 1, 0 },
+    { "collapse_time", FIELD_SCALAR, &w->collapse_time, 1, 0 },
+    { "tally", FIELD_DOUBLE, w->tally, TALLY_PACKED, 0 },
+    { "message", FIELD_TEXT, w->message, sizeof w->message, 0 },
+    { "collapse_message", FIELD_TEXT, w->collapse_message, sizeof w->collapse_message, 0 },
+  };
+  memcpy (w->f, f, sizeof f);
+}
+
 /* In the worker: its share and observers into its file. */
 static int
 worker_write (const ens *e, const char *path, couette_observers *obs,
@@ -299,26 +326,23 @@ worker_write (const ens *e, const char *path, couette_observers *obs,
   h5out *out = h5out_create (path, &prov, &st);
   if (!out)
     return 1;
-  hid_t root = h5out_root (out);
-  double tv[TALLY_PACKED];
-  tally_pack (&sh->measure, tv);
-  int bad = h5_write_attr_double (root, "rc", rc, &st)
-            || h5_write_attr_string (root, "message", rc ? run_status->msg : "", &st)
-            || h5_write_attr_double (root, "members", (double) sh->members, &st)
-            || h5_write_attr_double (root, "cpu_s", sh->cpu_s, &st)
-            || h5_write_attr_double (root, "cpu_measure", sh->cpu_measure, &st)
-            || h5_write_attr_double (root, "collisions_all", sh->collisions_all, &st)
-            || h5_write_attr_double (root, "collapsed", sh->collapsed, &st)
-            || h5_write_attr_double (root, "collapse_time", sh->collapse_time, &st)
-            || h5_write_attr_string (root, "collapse_message", sh->collapse_message, &st)
-            || h5_write_vector (root, "tally", tv, TALLY_PACKED, &st);
-  if (!bad)
-    {
-      hid_t g = h5out_group (out, "/observe", &st);
-      bad = g < 0 || observe_save (obs, g, &st);
-      if (g >= 0)
-        H5Gclose (g);
-    }
+  share_fields w;
+  share_fields_of (&w);
+  w.rc = rc;
+  w.members = (double) sh->members;
+  w.cpu_s = sh->cpu_s;
+  w.cpu_measure = sh->cpu_measure;
+  w.collisions_all = sh->collisions_all;
+  w.collapsed = sh->collapsed;
+  w.collapse_time = sh->collapse_time;
+  tally_pack (&sh->measure, w.tally);
+  snprintf (w.message, sizeof w.message, "%s", rc ? run_status->msg : "");
+  snprintf (w.collapse_message, sizeof w.collapse_message, "%s", sh->collapse_message);
+  couette_store *root = h5_store_create (out, "/", &st);
+  couette_store *g = root ? h5_store_create (out, "/observe", &st) : NULL;
+  int bad = !g || root->put (root->ctx, w.f, 10, &st) || observe_save (obs, g, &st);
+  h5_store_close (g);
+  h5_store_close (root);
   if (bad || h5out_commit (out, &st))
     {
       if (bad)
@@ -333,63 +357,44 @@ static int
 worker_merge (const ens *e, const char *path, couette_observers *obs, share *sh,
               couette_status *status)
 {
-  hid_t file = h5in_open (path, status);
-  if (file < 0)
-    return couette_context (status, "ensemble worker: ");
-  double rc = 0, members = 0, cpu = 0, cpum = 0, coll = 0, collapsed = 0, ct = 0;
-  char *message = NULL, *cmessage = NULL;
-  double *tv = NULL;
-  size_t rows, cols;
+  couette_store *root = h5_store_open (path, "/", status);
+  couette_store *g = root ? h5_store_open (path, "/observe", status) : NULL;
   couette_observers *tmp = NULL;
-  int err = h5_read_attr_double (file, "/", "rc", &rc, status)
-            || h5_read_attr_string (file, "/", "message", &message, status)
-            || h5_read_attr_double (file, "/", "members", &members, status)
-            || h5_read_attr_double (file, "/", "cpu_s", &cpu, status)
-            || h5_read_attr_double (file, "/", "cpu_measure", &cpum, status)
-            || h5_read_attr_double (file, "/", "collisions_all", &coll, status)
-            || h5_read_attr_double (file, "/", "collapsed", &collapsed, status)
-            || h5_read_attr_double (file, "/", "collapse_time", &ct, status)
-            || h5_read_attr_string (file, "/", "collapse_message", &cmessage, status)
-            || h5_read_dataset (file, "/tally", &tv, &rows, &cols, status);
-  if (!err && rows * cols != TALLY_PACKED)
-    err = couette_fail (status, COUETTE_EFORMAT, "%s: tally of %zu values", path,
-                        rows * cols);
-  if (!err && rc != 0 && rc != COUETTE_ECOLLAPSE)
-    err = couette_fail (status, (int) rc, "%s", message);
+  share_fields w;
+  share_fields_of (&w);
+  int err = !g || root->get (root->ctx, w.f, 10, status);
+  if (!err && w.rc != 0 && w.rc != COUETTE_ECOLLAPSE)
+    err = couette_fail (status, (int) w.rc, "%s", w.message);
   if (!err)
     {
       tmp = observe_alloc (e->scene, e->scene->time, status);
-      hid_t g = tmp ? H5Gopen2 (file, "/observe", H5P_DEFAULT) : -1;
-      err = !tmp || g < 0 || observe_load (tmp, g, status)
-            || observe_merge (obs, tmp, status);
-      if (g >= 0)
-        H5Gclose (g);
+      err = !tmp || observe_load (tmp, g, status) || observe_merge (obs, tmp, status);
       if (err && !status->code)
         couette_fail (status, COUETTE_EFORMAT, "%s: no observers", path);
     }
   if (!err)
     {
       couette_tally t;
-      tally_unpack (&t, tv);
+      tally_unpack (&t, w.tally);
       tally_add (&sh->measure, &t);
-      sh->members += (size_t) members;
-      sh->cpu_s += cpu;
-      sh->cpu_measure += cpum;
-      sh->collisions_all += coll;
-      if (collapsed && !sh->collapsed)
+      sh->members += (size_t) w.members;
+      sh->cpu_s += w.cpu_s;
+      sh->cpu_measure += w.cpu_measure;
+      sh->collisions_all += w.collisions_all;
+      if (w.collapsed && !sh->collapsed)
         {
           sh->collapsed = 1;
-          sh->collapse_time = ct;
+          sh->collapse_time = w.collapse_time;
           snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s",
-                    cmessage ? cmessage : "");
+                    w.collapse_message);
         }
     }
   observe_free (tmp);
-  free (message);
-  free (cmessage);
-  free (tv);
-  h5in_close (file);
-  return err ? status->code : 0;
+  h5_store_close (g);
+  h5_store_close (root);
+  if (err)
+    return couette_context (status, "ensemble worker: ");
+  return 0;
 }
 
 static int
@@ -557,8 +562,8 @@ done:
 }
 
 int
-ensemble_write (const ensemble_result *r, const couette_scene *scene, hid_t loc,
-                hid_t group, couette_status *status)
+ensemble_write (const ensemble_result *r, const couette_scene *scene, h5out *out,
+                couette_status *status)
 {
   const struct { const char *name; double value; } v[] = {
     { "ensemble_members", (double) r->members },
@@ -569,14 +574,17 @@ ensemble_write (const ensemble_result *r, const couette_scene *scene, hid_t loc,
     { "ensemble_relax", scene->ensemble_relax },
     { "ensemble_profile_time", scene->ensemble_profile_time },
   };
-  for (size_t k = 0; k < sizeof v / sizeof *v; k++)
-    if (h5_write_attr_double (loc, v[k].name, v[k].value, status))
-      return status->code;
-  if (group >= 0 && r->stripes
-      && (h5_write_vector (group, "y", r->y, r->stripes, status)
-          || h5_write_vector (group, "T", r->T, r->stripes, status)))
-    return status->code;
-  return 0;
+  couette_store *root = h5_store_create (out, "/", status);
+  couette_store *g = root ? h5_store_create (out, "/ensemble", status) : NULL;
+  int rc = !g;
+  for (size_t k = 0; k < sizeof v / sizeof *v && !rc; k++)
+    rc = store_scalar (root, v[k].name, v[k].value, status);
+  if (!rc && r->stripes)
+    rc = store_vector (g, "y", r->y, r->stripes, status)
+         || store_vector (g, "T", r->T, r->stripes, status);
+  h5_store_close (g);
+  h5_store_close (root);
+  return rc ? status->code : 0;
 }
 
 void

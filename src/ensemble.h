@@ -39,10 +39,10 @@
 #define COUETTE_ENSEMBLE_H
 
 #include <stddef.h>
-#include <hdf5.h>
 #include "engine.h"
 #include "scene.h"
 #include "status.h"
+#include "io/file.h"
 #include "observe/observe.h"
 
 typedef struct
@@ -83,12 +83,12 @@ int ensemble_run (const couette_scene *scene, couette_engine *engine,
                   couette_observers *obs, const ensemble_options *options,
                   ensemble_result *result, couette_status *status);
 
-/* RESULT's scalars as attributes of LOC (ensemble_members, ensemble_jobs,
- * ensemble_cpu_s, ensemble_collisions, ensemble_measured_time,
- * ensemble_relax, ensemble_profile_time) and the T(y) profile as datasets
- * /ensemble/y and /ensemble/T below GROUP (GROUP < 0: none). */
+/* RESULT's scalars as root attributes of OUT (ensemble_members,
+ * ensemble_jobs, ensemble_cpu_s, ensemble_collisions,
+ * ensemble_measured_time, ensemble_relax, ensemble_profile_time) and the
+ * T(y) profile as datasets /ensemble/y and /ensemble/T. */
 int ensemble_write (const ensemble_result *result, const couette_scene *scene,
-                    hid_t loc, hid_t group, couette_status *status);
+                    h5out *out, couette_status *status);
 
 void ensemble_result_free (ensemble_result *result);
 

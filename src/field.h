@@ -41,8 +41,21 @@ typedef struct
   int (*get) (void *ctx, const couette_field *fields, size_t n,
               couette_status *status);
   /* The number of values kept under NAME (for fields whose length the
-   * state does not fix), or -1 with STATUS filled. */
+   * state does not fix; for text, its bytes with the NUL), or -1 with
+   * STATUS filled. */
   long (*count) (void *ctx, const char *name, couette_status *status);
 } couette_store;
+
+/* One field into STORE: a scalar, a count, a vector of N doubles, a
+ * ROWS x COLS matrix (row-major). */
+int store_scalar (const couette_store *store, const char *name, double value,
+                  couette_status *status);
+int store_int (const couette_store *store, const char *name, long long value,
+               couette_status *status);
+int store_vector (const couette_store *store, const char *name,
+                  const double *data, size_t n, couette_status *status);
+int store_matrix (const couette_store *store, const char *name,
+                  const double *data, size_t rows, size_t cols,
+                  couette_status *status);
 
 #endif

@@ -1,7 +1,7 @@
 # The internal library and the program.  Each module adds its sources to
 # src_libcouette_a_SOURCES from its own fragment.
 noinst_LIBRARIES += src/libcouette.a
-src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h src/field.h \
+src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h src/field.c src/field.h \
   src/frame.h src/tally.c src/tally.h
 
 include src/io/local.mk

@@ -82,7 +82,7 @@ store_put (void *ctx, const couette_field *fields, size_t n, couette_status *sta
       memcpy (bytes, f->pointer, size);
       slot->bytes = bytes;
       slot->type = f->type;
-      slot->count = f->count;
+      slot->count = f->type == FIELD_TEXT ? size : f->count;
     }
   return 0;
 }

@@ -4,13 +4,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <hdf5.h>
 #include <gsl/gsl_rng.h>
 #include "sim.h"
 #include "engine.h"
 #include "ensemble.h"
 #include "measure.h"
-#include "io/h5.h"
 #include "io/state.h"
 #include "field.h"
 #include "observe/observe.h"
@@ -45,7 +43,7 @@ now (const run *r)
 /* The run's scalar results, on the root group (`couette info` prints
  * them). */
 static int
-write_results (hid_t root, const run *r, couette_status *status)
+write_results (const run *r, h5out *out, couette_status *status)
 {
   const couette_tally *t = engine_tally (r->engine);
   double length = r->ensemble ? r->ensemble->measured_time
@@ -69,42 +67,27 @@ write_results (hid_t root, const run *r, couette_status *status)
     { "power_in", work * per },
     { "power_dissipated", t->dissipated * per },
     { "collapsed", r->collapsed },
+    { "collapse_time", r->collapse_time },
   };
+  couette_store *root = h5_store_create (out, "/", status);
+  if (!root)
+    return status->code;
   /* With a time series the observers give the two powers, with their
    * errors, under the same names in /results: write them once. */
-  int powers_from_series = r->scene->timeseries > 0;
-  for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
+  int powers_from_series = r->scene->timeseries > 0, rc = 0;
+  for (size_t k = 0; k < sizeof v / sizeof v[0] && !rc; k++)
     {
-      if (powers_from_series && !strncmp (v[k].name, "power_", 6))
+      if ((powers_from_series && !strncmp (v[k].name, "power_", 6))
+          || (!r->collapsed && !strcmp (v[k].name, "collapse_time")))
         continue;
-      if (h5_write_attr_double (root, v[k].name, v[k].value, status))
-        return status->code;
+      rc = store_scalar (root, v[k].name, v[k].value, status);
     }
-  if (r->collapsed
-      && (h5_write_attr_double (root, "collapse_time", r->collapse_time, status)
-          || h5_write_attr_string (root, "collapse_message",
-                                   r->collapse_message, status)))
-    return status->code;
-  return 0;
-}
-
-static int
-write_group (h5out *out, const char *path,
-             int (*fill) (const run *, hid_t, couette_status *),
-             const run *r, couette_status *status)
-{
-  hid_t g = h5out_group (out, path, status);
-  if (g < 0)
-    return status->code;
-  int rc = fill (r, g, status);
-  H5Gclose (g);
+  couette_field message = { "collapse_message", FIELD_TEXT,
+                            (void *) r->collapse_message, 0, 0 };
+  if (!rc && r->collapsed)
+    rc = root->put (root->ctx, &message, 1, status);
+  h5_store_close (root);
   return rc;
-}
-
-static int
-fill_observers (const run *r, hid_t g, couette_status *status)
-{
-  return observe_save (r->obs, g, status);
 }
 
 /* Where the run stands: the RNG's type and state bytes and the phase,
@@ -166,6 +149,16 @@ write_state (run *r, h5out *out, const char *path, couette_status *status)
   return rc;
 }
 
+/* The observers' sums, for continuing. */
+static int
+write_observers (run *r, h5out *out, couette_status *status)
+{
+  couette_store *store = h5_store_create (out, "/observe", status);
+  int rc = store ? observe_save (r->obs, store, status) : status->code;
+  h5_store_close (store);
+  return rc;
+}
+
 static int
 write_checkpoint_group (run *r, h5out *out, couette_status *status)
 {
@@ -193,25 +186,13 @@ write_checkpoint (run *r, couette_status *status)
     return status->code;
   if (write_state (r, out, "/state", status)
       || write_checkpoint_group (r, out, status)
-      || write_group (out, "/observe", fill_observers, r, status)
+      || write_observers (r, out, status)
       || h5out_commit (out, status))
     {
       h5out_abort (out);
       return couette_context (status, "checkpoint %s: ", r->checkpoint_path);
     }
   return 0;
-}
-
-/* The ensemble protocol's scalars and T(y) profile (ensemble.h). */
-static int
-write_ensemble (h5out *out, const run *r, couette_status *status)
-{
-  hid_t g = h5out_group (out, "/ensemble", status);
-  if (g < 0)
-    return status->code;
-  int rc = ensemble_write (r->ensemble, r->scene, h5out_root (out), g, status);
-  H5Gclose (g);
-  return rc;
 }
 
 static int
@@ -222,8 +203,8 @@ write_output (run *r, couette_status *status)
     return status->code;
   if (write_scene (r, out, status)
       || write_state (r, out, "/state", status)
-      || write_results (h5out_root (out), r, status)
-      || (r->ensemble && write_ensemble (out, r, status))
+      || write_results (r, out, status)
+      || (r->ensemble && ensemble_write (r->ensemble, r->scene, out, status))
       || observe_write (r->obs, out, status)
       || h5out_commit (out, status))
     {
@@ -235,28 +216,44 @@ write_output (run *r, couette_status *status)
 
 /* ---- resuming ------------------------------------------------------ */
 
+/* Text attribute NAME of STORE; malloc'd, NULL on failure. */
+static char *
+read_text (const couette_store *store, const char *name, couette_status *status)
+{
+  long size = store->count (store->ctx, name, status);
+  char *text = size > 0 ? malloc ((size_t) size) : NULL;
+  couette_field f = { name, FIELD_TEXT, text, (size_t) size, 0 };
+  if (text && store->get (store->ctx, &f, 1, status))
+    {
+      free (text);
+      return NULL;
+    }
+  return text;
+}
+
 couette_scene *
 sim_checkpoint_scene (const char *path, couette_status *status)
 {
-  hid_t file = h5in_open (path, status);
-  if (file < 0)
-    return NULL;
-  char *text = NULL, *scene_path = NULL, *engine = NULL;
+  couette_store *root = h5_store_open (path, "/", status);
+  couette_store *ck = root ? h5_store_open (path, "/checkpoint", status) : NULL;
+  char *text = NULL, *scene_path = NULL, engine[16];
   couette_scene *scene = NULL;
-  double time, relax, every, seed;
-  if (h5_read_attr_string (file, "/", "scene_text", &text, status)
-      || h5_read_attr_double (file, "/checkpoint", "time", &time, status)
-      || h5_read_attr_double (file, "/checkpoint", "relax", &relax, status)
-      || h5_read_attr_double (file, "/checkpoint", "checkpoint_every", &every,
-                              status)
-      || h5_read_attr_string (file, "/checkpoint", "engine", &engine, status)
-      || h5_read_attr_double (file, "/checkpoint", "seed", &seed, status))
+  double time, relax, every;
+  uint64_t seed;
+  const couette_field f[] = {
+    { "time", FIELD_SCALAR, &time, 1, 0 },
+    { "relax", FIELD_SCALAR, &relax, 1, 0 },
+    { "checkpoint_every", FIELD_SCALAR, &every, 1, 0 },
+    { "seed", FIELD_COUNT, &seed, 1, 0 },
+    { "engine", FIELD_TEXT, engine, sizeof engine, 0 },
+  };
+  if (!ck || !(text = read_text (root, "scene_text", status))
+      || ck->get (ck->ctx, f, sizeof f / sizeof *f, status))
     {
       couette_context (status, "%s is not a couette checkpoint: ", path);
       goto done;
     }
-  if (h5_read_attr_string (file, "/", "scene_path", &scene_path, NULL))
-    scene_path = NULL;
+  scene_path = read_text (root, "scene_path", NULL);
   scene = scene_parse (text, scene_path ? scene_path : path, status);
   if (!scene)
     {
@@ -266,19 +263,18 @@ sim_checkpoint_scene (const char *path, couette_status *status)
   scene->time = time;
   scene->relax = relax;
   scene->checkpoint_every = every;
+  scene->seed = seed;
   if (!engine_find (engine, &scene->engine))
     {
       couette_fail (status, COUETTE_EFORMAT, "%s: engine %s: unknown", path, engine);
       scene_free (scene);
       scene = NULL;
-      goto done;
     }
-  scene->seed = (uint64_t) seed;
 done:
   free (text);
-  free (engine);
   free (scene_path);
-  h5in_close (file);
+  h5_store_close (ck);
+  h5_store_close (root);
   return scene;
 }
 
@@ -288,10 +284,10 @@ load_checkpoint (run *r, couette_status *status)
   const char *path = r->options->resume;
   couette_store *ck = h5_store_open (path, "/checkpoint", status);
   couette_store *state = ck ? h5_store_open (path, "/state", status) : NULL;
-  hid_t file = -1, g = -1;
+  couette_store *observers = state ? h5_store_open (path, "/observe", status) : NULL;
   checkpoint_fields c;
   checkpoint_fields_of (r, &c);
-  int rc = !state;
+  int rc = !observers;
   if (rc)
     goto done;
   /* the type first: another RNG's state has another size */
@@ -306,21 +302,11 @@ load_checkpoint (run *r, couette_status *status)
   if ((rc = ck->get (ck->ctx, c.f + 1, 3, status))
       || (rc = engine_load (r->engine, state, status)))
     goto done;
-  file = h5in_open (path, status);
-  g = file < 0 ? -1 : H5Gopen2 (file, "/observe", H5P_DEFAULT);
-  if (g < 0)
-    {
-      rc = couette_fail (status, COUETTE_EFORMAT, "no /observe group");
-      goto done;
-    }
-  rc = observe_load (r->obs, g, status);
+  rc = observe_load (r->obs, observers, status);
   r->measuring = c.measuring != 0;
   r->cpu_measure = c.cpu_measure;
 done:
-  if (g >= 0)
-    H5Gclose (g);
-  if (file >= 0)
-    h5in_close (file);
+  h5_store_close (observers);
   h5_store_close (state);
   h5_store_close (ck);
   if (rc)

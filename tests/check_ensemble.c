@@ -75,10 +75,8 @@ run_ensemble (const char *ini, int jobs, run_out *o)
   h5_provenance prov = { 1, argv, 1, NULL, NULL };
   h5out *out = h5out_create (o->path, &prov, &st);
   ck_assert_ptr_nonnull (out);
-  hid_t g = h5out_group (out, "/ensemble", &st);
-  ck_assert_int_eq (ensemble_write (&o->res, s, h5out_root (out), g, &st), 0);
-  H5Gclose (g);
-  g = h5out_group (out, "/state", &st);
+  ck_assert_int_eq (ensemble_write (&o->res, s, out, &st), 0);
+  hid_t g = h5out_group (out, "/state", &st);
   couette_store store = h5_store (&g);
   ck_assert_int_eq (engine_save (e, &store, &st), 0);
   H5Gclose (g);

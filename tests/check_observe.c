@@ -174,7 +174,8 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   int fd = mkstemp (path);
   close (fd);
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (profiles_write (p, file, &st), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (profiles_write (p, &fs, &st), 0);
   const char *fields[] = { "density", "u_x", "T_x", "T_y", "T_rot" };
   double *y, *v, *e, sum2 = 0.0, worst = 0.0;
   size_t rows, cols, pulls = 0;
@@ -204,7 +205,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   ck_assert_msg (worst < 4.5, "worst pull %g", worst);
   /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
   double tg, tg_err;
-  ck_assert_int_eq (profiles_results (p, file, &st), 0);
+  ck_assert_int_eq (profiles_results (p, &fs, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
   double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
@@ -231,7 +232,8 @@ START_TEST (profiles_without_spins_omit_T_rot)
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (profiles_write (p, file, NULL), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (profiles_write (p, &fs, NULL), 0);
   ck_assert (h5_has (file, "/T_y"));
   ck_assert (!h5_has (file, "/T_rot"));
   H5Fclose (file);
@@ -285,7 +287,8 @@ START_TEST (transport_of_ballistic_disks)
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (transport_write (tr, file, &st), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (transport_write (tr, &fs, &st), 0);
   double *time, *msdx, *msdy, *cx, drift;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "t", &time, &rows, &cols, &st), 0);
@@ -340,7 +343,8 @@ START_TEST (transport_stripes_match_definition)
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (transport_write (tr, file, NULL), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (transport_write (tr, &fs, NULL), 0);
   double *cx, *cy;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
@@ -423,7 +427,8 @@ START_TEST (transport_member_errors)
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (transport_write (tr, file, NULL), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (transport_write (tr, &fs, NULL), 0);
   double *msd_err, *vacf_err, v;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
@@ -542,12 +547,13 @@ run_observers (const couette_scene *s, double t0, double t_measure, double split
           char ck[] = "/tmp/check_observe_ck.XXXXXX";
           close (mkstemp (ck));
           hid_t f = H5Fcreate (ck, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-          ck_assert_int_eq (observe_save (obs, f, &st), 0);
+          couette_store fs = h5_store (&f);
+          ck_assert_int_eq (observe_save (obs, &fs, &st), 0);
           H5Fclose (f);
           observe_free (obs);
           obs = observe_alloc (s, t_measure, &st);
           f = H5Fopen (ck, H5F_ACC_RDONLY, H5P_DEFAULT);
-          ck_assert_msg (observe_load (obs, f, &st) == 0, "%s", st.msg);
+          ck_assert_msg (observe_load (obs, &fs, &st) == 0, "%s", st.msg);
           H5Fclose (f);
           unlink (ck);
           split_done = 1;

@@ -1,10 +1,5 @@
-/* couette: HDF5 output helpers.
- *
- * A file is written under a temporary name beside its target and renamed
- * over the target only when it is complete (h5out_commit), so an
- * interrupted command leaves either the old file or a complete new one.
- * Every file carries provenance attributes on its root group: package
- * version, command line, creation time, seed and the scene text.
+/* couette: HDF5 helpers on HDF5 ids, for io/ and the commands that write
+ * their own groups (files themselves: io/file.h).
  *
  * Reading: h5in_open refuses files that are not HDF5 or carry no couette
  * provenance, with a message naming the file, instead of crashing.  */
@@ -16,31 +11,13 @@
 #include <hdf5.h>
 #include "status.h"
 #include "field.h"
+#include "io/file.h"
 
-typedef struct h5out h5out;
-
-/* Provenance recorded on the root of every file. */
-typedef struct
-{
-  int argc;
-  char **argv;             /* command line */
-  uint64_t seed;           /* RNG seed, 0 if none */
-  const char *scene_text;  /* may be NULL */
-  const char *scene_path;  /* may be NULL */
-} h5_provenance;
-
-/* Create TARGET.tmp.XXXXXX beside TARGET and write provenance. */
-h5out *h5out_create (const char *target, const h5_provenance *prov,
-                     couette_status *status);
 /* Root group id, for writing. */
 hid_t h5out_root (h5out *out);
 /* Create (or open) a group by path, e.g. "/profiles"; parents made too.
  * The caller closes it with H5Gclose. Negative on failure. */
 hid_t h5out_group (h5out *out, const char *path, couette_status *status);
-/* Close the file and rename it over the target. */
-int h5out_commit (h5out *out, couette_status *status);
-/* Close and delete the temporary file (an error path). Accepts NULL. */
-void h5out_abort (h5out *out);
 
 /* Writers on any location (group or file id).  All return 0 or a status. */
 int h5_write_attr_double (hid_t loc, const char *name, double value,
@@ -84,7 +61,5 @@ int h5_has (hid_t file, const char *path);
  * (io/state.c). */
 couette_store h5_store (hid_t *group);
 
-/* Silence HDF5's own error-stack printing (we report through status). */
-void h5_quiet (void);
 
 #endif

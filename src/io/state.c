@@ -5,6 +5,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <hdf5.h>
 #include "io/state.h"
 #include "io/h5.h"
@@ -79,10 +80,23 @@ store_put (void *ctx, const couette_field *fields, size_t n, couette_status *sta
   return 0;
 }
 
+/* Values of dataset NAME, or the bytes (with the NUL) of text
+ * attribute NAME. */
 static long
 store_count (void *ctx, const char *name, couette_status *status)
 {
-  hid_t set = H5Dopen2 (*(hid_t *) ctx, name, H5P_DEFAULT);
+  hid_t group = *(hid_t *) ctx;
+  if (H5Aexists (group, name) > 0)
+    {
+      char *text = NULL;
+      if (h5_read_attr_string (group, ".", name, &text, status))
+        return -1;
+      long size = (long) strlen (text) + 1;
+      free (text);
+      return size;
+    }
+  hid_t set = H5Lexists (group, name, H5P_DEFAULT) > 0
+              ? H5Dopen2 (group, name, H5P_DEFAULT) : -1;
   if (set < 0)
     {
       couette_fail (status, COUETTE_EFORMAT, "state: no dataset %s", name);
@@ -99,6 +113,8 @@ store_count (void *ctx, const char *name, couette_status *status)
 static int
 get_dataset (hid_t group, const couette_field *f, hid_t type, couette_status *status)
 {
+  if (H5Aexists (group, f->name) > 0)
+    return couette_fail (status, COUETTE_EFORMAT, "state: %s is not a dataset", f->name);
   long have = store_count (&group, f->name, status);
   if (have < 0)
     return status->code;
@@ -202,7 +218,10 @@ owned (hid_t file, hid_t group, const char *name, couette_status *status)
 couette_store *
 h5_store_create (h5out *out, const char *group, couette_status *status)
 {
-  hid_t g = h5out_group (out, group, status);
+  hid_t g = strcmp (group, "/") ? h5out_group (out, group, status)
+                                : H5Gopen2 (h5out_root (out), "/", H5P_DEFAULT);
+  if (g < 0)
+    couette_fail (status, COUETTE_EIO, "cannot open group %s", group);
   return g < 0 ? NULL : owned (-1, g, group, status);
 }
 

@@ -4,8 +4,7 @@
 #define COUETTE_IO_STATE_H
 
 #include "field.h"
-
-typedef struct h5out h5out;
+#include "io/file.h"
 
 /* A store over group GROUP of OUT (made if need be), or of the couette
  * file PATH (for reading); NULL on failure.  h5_store_close releases it

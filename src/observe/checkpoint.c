@@ -4,34 +4,42 @@
 
 #include <stdlib.h>
 #include <string.h>
-#include "io/h5.h"
 
 int
-checkpoint_put (hid_t group, const char *name, const double *data, size_t n,
+checkpoint_put (const couette_store *store, const char *name, const double *data, size_t n,
                 couette_status *status)
 {
-  return h5_write_vector (group, name, data, n, status);
+  return store_vector (store, name, data, n, status);
 }
 
 int
-checkpoint_get_alloc (hid_t group, const char *name, double **data, size_t *n,
+checkpoint_get_alloc (const couette_store *store, const char *name, double **data, size_t *n,
                       couette_status *status)
 {
-  size_t rows, cols;
-  int rc = h5_read_dataset (group, name, data, &rows, &cols, status);
-  if (rc)
+  long count = store->count (store->ctx, name, status);
+  if (count < 0)
     return couette_context (status, "checkpoint of the observers: ");
-  *n = rows * cols;
+  *n = (size_t) count;
+  if (!(*data = malloc ((*n ? *n : 1) * sizeof **data)))
+    return couette_fail (status, COUETTE_ENOMEM, "checkpoint of the observers: "
+                         "no memory for %s", name);
+  couette_field f = { name, FIELD_DOUBLE, *data, *n, 0 };
+  if (store->get (store->ctx, &f, 1, status))
+    {
+      free (*data);
+      *data = NULL;
+      return couette_context (status, "checkpoint of the observers: ");
+    }
   return 0;
 }
 
 int
-checkpoint_get (hid_t group, const char *name, double *data, size_t n,
+checkpoint_get (const couette_store *store, const char *name, double *data, size_t n,
                 couette_status *status)
 {
   double *buf;
   size_t got = 0;
-  int rc = checkpoint_get_alloc (group, name, &buf, &got, status);
+  int rc = checkpoint_get_alloc (store, name, &buf, &got, status);
   if (rc)
     return rc;
   if (got != n)

@@ -7,17 +7,17 @@
 #define COUETTE_OBSERVE_CHECKPOINT_H
 
 #include <stddef.h>
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
 
-int checkpoint_put (hid_t group, const char *name, const double *data,
+int checkpoint_put (const couette_store *store, const char *name, const double *data,
                     size_t n, couette_status *status);
 /* Read exactly N values (a different length is a checkpoint of another
  * scene: COUETTE_EFORMAT). */
-int checkpoint_get (hid_t group, const char *name, double *data, size_t n,
+int checkpoint_get (const couette_store *store, const char *name, double *data, size_t n,
                     couette_status *status);
 /* Read a vector of any length; *DATA is malloc'd. */
-int checkpoint_get_alloc (hid_t group, const char *name, double **data,
+int checkpoint_get_alloc (const couette_store *store, const char *name, double **data,
                           size_t *n, couette_status *status);
 
 #endif

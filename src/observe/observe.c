@@ -168,14 +168,14 @@ observe_next_member (couette_observers *obs, couette_status *status)
   return rc;
 }
 
-/* Open group PATH of OUT, run WRITE on it and close it. */
+/* Open group PATH of OUT as a store, run WRITE on it and close it. */
 #define WRITE_GROUP(out, path, call)                               \
   do {                                                             \
-    hid_t g_ = h5out_group ((out), (path), status);                \
-    if (g_ < 0)                                                    \
+    couette_store *g_ = h5_store_create ((out), (path), status);   \
+    if (!g_)                                                       \
       return status ? status->code : COUETTE_EIO;                  \
     rc = (call);                                                   \
-    H5Gclose (g_);                                                 \
+    h5_store_close (g_);                                           \
     if (rc)                                                        \
       return rc;                                                   \
   } while (0)
@@ -197,17 +197,17 @@ observe_write (couette_observers *obs, h5out *out, couette_status *status)
   if (obs->transport)
     WRITE_GROUP (out, "/transport", transport_write (obs->transport, g_, status));
 
-  hid_t results = h5out_group (out, "/results", status);
-  if (results < 0)
+  couette_store *results = h5_store_create (out, "/results", status);
+  if (!results)
     return status ? status->code : COUETTE_EIO;
-  rc = h5_write_scalar (results, "samples", (double) obs->samples, status);
+  rc = store_scalar (results, "samples", (double) obs->samples, status);
   if (!rc && obs->profiles)
     rc = profiles_results (obs->profiles, results, status);
   if (!rc && obs->timeseries)
     rc = timeseries_results (obs->timeseries, results, status);
   if (!rc && obs->pressure)
     rc = pressure_results (obs->pressure, results, status);
-  H5Gclose (results);
+  h5_store_close (results);
   return rc;
 }
 
@@ -215,7 +215,8 @@ observe_write (couette_observers *obs, h5out *out, couette_status *status)
 enum { M_STARTED, M_SAMPLES, M_SCHEDULES, M_N = M_SCHEDULES + 6 };
 
 int
-observe_save (const couette_observers *obs, hid_t group, couette_status *status)
+observe_save (const couette_observers *obs, const couette_store *store,
+              couette_status *status)
 {
   const schedule *s[3] = { &obs->sample, &obs->series, &obs->snaps };
   double meta[M_N] = { obs->started, (double) obs->samples };
@@ -224,28 +225,29 @@ observe_save (const couette_observers *obs, hid_t group, couette_status *status)
       meta[M_SCHEDULES + 2 * k] = s[k]->t0;
       meta[M_SCHEDULES + 2 * k + 1] = (double) s[k]->next;
     }
-  int rc = checkpoint_put (group, "observe_meta", meta, M_N, status);
+  int rc = checkpoint_put (store, "observe_meta", meta, M_N, status);
   if (!rc && obs->profiles)
-    rc = profiles_save (obs->profiles, group, status);
+    rc = profiles_save (obs->profiles, store, status);
   if (!rc && obs->timeseries)
-    rc = timeseries_save (obs->timeseries, group, status);
+    rc = timeseries_save (obs->timeseries, store, status);
   if (!rc && obs->snapshots)
-    rc = snapshots_save (obs->snapshots, group, status);
+    rc = snapshots_save (obs->snapshots, store, status);
   if (!rc && obs->pressure)
-    rc = pressure_save (obs->pressure, group, status);
+    rc = pressure_save (obs->pressure, store, status);
   if (!rc && obs->walls)
-    rc = walls_save (obs->walls, group, status);
+    rc = walls_save (obs->walls, store, status);
   if (!rc && obs->transport)
-    rc = transport_save (obs->transport, group, status);
+    rc = transport_save (obs->transport, store, status);
   return rc;
 }
 
 int
-observe_load (couette_observers *obs, hid_t group, couette_status *status)
+observe_load (couette_observers *obs, const couette_store *store,
+              couette_status *status)
 {
   schedule *s[3] = { &obs->sample, &obs->series, &obs->snaps };
   double meta[M_N];
-  int rc = checkpoint_get (group, "observe_meta", meta, M_N, status);
+  int rc = checkpoint_get (store, "observe_meta", meta, M_N, status);
   if (rc)
     return rc;
   obs->started = (int) meta[M_STARTED];
@@ -256,17 +258,17 @@ observe_load (couette_observers *obs, hid_t group, couette_status *status)
       s[k]->next = (size_t) meta[M_SCHEDULES + 2 * k + 1];
     }
   if (!rc && obs->profiles)
-    rc = profiles_load (obs->profiles, group, status);
+    rc = profiles_load (obs->profiles, store, status);
   if (!rc && obs->timeseries)
-    rc = timeseries_load (obs->timeseries, group, status);
+    rc = timeseries_load (obs->timeseries, store, status);
   if (!rc && obs->snapshots)
-    rc = snapshots_load (obs->snapshots, group, status);
+    rc = snapshots_load (obs->snapshots, store, status);
   if (!rc && obs->pressure)
-    rc = pressure_load (obs->pressure, group, status);
+    rc = pressure_load (obs->pressure, store, status);
   if (!rc && obs->walls)
-    rc = walls_load (obs->walls, group, status);
+    rc = walls_load (obs->walls, store, status);
   if (!rc && obs->transport)
-    rc = transport_load (obs->transport, group, status);
+    rc = transport_load (obs->transport, store, status);
   return rc;
 }
 

@@ -11,7 +11,8 @@
 
 #include "scene.h"
 #include "status.h"
-#include "io/h5.h"
+#include "io/state.h"
+#include "field.h"
 #include "frame.h"
 #include "tally.h"
 
@@ -63,8 +64,10 @@ int observe_merge (couette_observers *dst, couette_observers *src,
  * (on /results as attributes) into OUT. */
 int observe_write (couette_observers *obs, h5out *out, couette_status *status);
 /* Save and restore the accumulated sums (checkpoints). */
-int observe_save (const couette_observers *obs, hid_t group, couette_status *status);
-int observe_load (couette_observers *obs, hid_t group, couette_status *status);
+int observe_save (const couette_observers *obs, const couette_store *store,
+                  couette_status *status);
+int observe_load (couette_observers *obs, const couette_store *store,
+                  couette_status *status);
 void observe_free (couette_observers *obs);
 
 #endif

@@ -4,7 +4,6 @@
 
 #include <math.h>
 #include <stdlib.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
 
 /* Sums per block: over samples (kinetic) and over the intervals between
@@ -133,24 +132,24 @@ estimates (const pressure *p, double *value, double *err)
 }
 
 int
-pressure_write (const pressure *p, hid_t group, couette_status *status)
+pressure_write (const pressure *p, const couette_store *store, couette_status *status)
 {
   double v[E_N], e[E_N];
   estimates (p, v, e);
-  int rc = h5_write_vector (group, "tensor", v + E_TENSOR, 4, status);
+  int rc = store_vector (store, "tensor", v + E_TENSOR, 4, status);
   if (!rc)
-    rc = h5_write_vector (group, "tensor_err", e + E_TENSOR, 4, status);
+    rc = store_vector (store, "tensor_err", e + E_TENSOR, 4, status);
   if (!rc)
-    rc = h5_write_vector (group, "kinetic", v + E_KIN, 4, status);
+    rc = store_vector (store, "kinetic", v + E_KIN, 4, status);
   if (!rc)
-    rc = h5_write_vector (group, "collisional", v + E_COLL, 4, status);
+    rc = store_vector (store, "collisional", v + E_COLL, 4, status);
   if (!rc)
-    rc = h5_write_attr_double (group, "area", p->area, status);
+    rc = store_scalar (store, "area", p->area, status);
   return rc;
 }
 
 int
-pressure_results (const pressure *p, hid_t results, couette_status *status)
+pressure_results (const pressure *p, const couette_store *results, couette_status *status)
 {
   static const struct { const char *name, *err; int k; } out[] = {
     { "pressure", "pressure_err", E_P },
@@ -168,34 +167,34 @@ pressure_results (const pressure *p, hid_t results, couette_status *status)
     {
       if (out[i].k == E_Z && !p->want_z)
         continue;
-      rc = h5_write_scalar (results, out[i].name, v[out[i].k], status);
+      rc = store_scalar (results, out[i].name, v[out[i].k], status);
       if (!rc)
-        rc = h5_write_scalar (results, out[i].err, e[out[i].k], status);
+        rc = store_scalar (results, out[i].err, e[out[i].k], status);
     }
   return rc;
 }
 
 int
-pressure_save (const pressure *p, hid_t group, couette_status *status)
+pressure_save (const pressure *p, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_put (group, "pressure_blocks", p->blocks,
+  int rc = checkpoint_put (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
-    rc = checkpoint_put (group, "pressure_prev", p->prev, P_N, status);
+    rc = checkpoint_put (store, "pressure_prev", p->prev, P_N, status);
   if (!rc)
-    rc = checkpoint_put (group, "pressure_disks", &p->n_disks, 1, status);
+    rc = checkpoint_put (store, "pressure_disks", &p->n_disks, 1, status);
   return rc;
 }
 
 int
-pressure_load (pressure *p, hid_t group, couette_status *status)
+pressure_load (pressure *p, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_get (group, "pressure_blocks", p->blocks,
+  int rc = checkpoint_get (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
-    rc = checkpoint_get (group, "pressure_prev", p->prev, P_N, status);
+    rc = checkpoint_get (store, "pressure_prev", p->prev, P_N, status);
   if (!rc)
-    rc = checkpoint_get (group, "pressure_disks", &p->n_disks, 1, status);
+    rc = checkpoint_get (store, "pressure_disks", &p->n_disks, 1, status);
   return rc;
 }
 

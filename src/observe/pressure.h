@@ -21,7 +21,7 @@
 #define COUETTE_OBSERVE_PRESSURE_H
 
 #include <stddef.h>
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
 #include "observe/blocks.h"
 #include "frame.h"
@@ -38,10 +38,10 @@ void pressure_sample (pressure *p, const couette_frame *frame,
 void pressure_restart (pressure *p);
 /* Datasets tensor, tensor_err, kinetic, collisional (xx, xy, yx, yy)
  * into GROUP. */
-int pressure_write (const pressure *p, hid_t group, couette_status *status);
-int pressure_results (const pressure *p, hid_t results, couette_status *status);
-int pressure_save (const pressure *p, hid_t group, couette_status *status);
-int pressure_load (pressure *p, hid_t group, couette_status *status);
+int pressure_write (const pressure *p, const couette_store *store, couette_status *status);
+int pressure_results (const pressure *p, const couette_store *results, couette_status *status);
+int pressure_save (const pressure *p, const couette_store *store, couette_status *status);
+int pressure_load (pressure *p, const couette_store *store, couette_status *status);
 void pressure_free (pressure *p);
 
 #endif

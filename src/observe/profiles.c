@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
 
 /* The sums kept per block and stripe. */
@@ -139,7 +138,7 @@ fields_of (const profiles *p, const double *s, double samples, double *out)
 }
 
 int
-profiles_write (const profiles *p, hid_t group, couette_status *status)
+profiles_write (const profiles *p, const couette_store *store, couette_status *status)
 {
   size_t ns = p->n_stripes, nb = p->layout.n_blocks;
   double *y = malloc (ns * sizeof *y);
@@ -177,7 +176,7 @@ profiles_write (const profiles *p, hid_t group, couette_status *status)
         err[i * F_N + k] = blocks_error (per_block + k, nb, F_N);
     }
 
-  if ((rc = h5_write_vector (group, "y", y, ns, status)))
+  if ((rc = store_vector (store, "y", y, ns, status)))
     goto done;
   int fields = p->meta[0] ? F_N : F_TROT;   /* no T_rot without spins */
   for (int k = 0; k < fields && !rc; k++)
@@ -185,17 +184,17 @@ profiles_write (const profiles *p, hid_t group, couette_status *status)
       char name[32];
       for (size_t i = 0; i < ns; i++)
         column[i] = total[i * F_N + k];
-      rc = h5_write_vector (group, field_names[k], column, ns, status);
+      rc = store_vector (store, field_names[k], column, ns, status);
       for (size_t i = 0; i < ns; i++)
         column[i] = err[i * F_N + k];
       snprintf (name, sizeof name, "%s_err", field_names[k]);
       if (!rc)
-        rc = h5_write_vector (group, name, column, ns, status);
+        rc = store_vector (store, name, column, ns, status);
     }
   if (!rc)
-    rc = h5_write_attr_double (group, "stripe_width", p->width, status);
+    rc = store_scalar (store, "stripe_width", p->width, status);
   if (!rc)
-    rc = h5_write_attr_int (group, "blocks", (long long) nb, status);
+    rc = store_int (store, "blocks", (long long) nb, status);
 
 done:
   free (y);
@@ -229,40 +228,40 @@ granular_temperature (const profiles *p, size_t block)
 }
 
 int
-profiles_results (const profiles *p, hid_t results, couette_status *status)
+profiles_results (const profiles *p, const couette_store *results, couette_status *status)
 {
   double per_block[BLOCKS_COUNT];
   for (size_t b = 0; b < p->layout.n_blocks; b++)
     per_block[b] = granular_temperature (p, b);
-  int rc = h5_write_scalar (results, "granular_temperature",
+  int rc = store_scalar (results, "granular_temperature",
                             granular_temperature (p, SIZE_MAX), status);
   if (!rc)
-    rc = h5_write_scalar (results, "granular_temperature_err",
+    rc = store_scalar (results, "granular_temperature_err",
                           blocks_error (per_block, p->layout.n_blocks, 1), status);
   return rc;
 }
 
 int
-profiles_save (const profiles *p, hid_t group, couette_status *status)
+profiles_save (const profiles *p, const couette_store *store, couette_status *status)
 {
   double frame[3] = { p->radius, p->mass, p->inertia };
-  int rc = checkpoint_put (group, "profiles_meta", p->meta, meta_len (p), status);
+  int rc = checkpoint_put (store, "profiles_meta", p->meta, meta_len (p), status);
   if (!rc)
-    rc = checkpoint_put (group, "profiles_sums", p->sums, sums_len (p), status);
+    rc = checkpoint_put (store, "profiles_sums", p->sums, sums_len (p), status);
   if (!rc)
-    rc = checkpoint_put (group, "profiles_frame", frame, 3, status);
+    rc = checkpoint_put (store, "profiles_frame", frame, 3, status);
   return rc;
 }
 
 int
-profiles_load (profiles *p, hid_t group, couette_status *status)
+profiles_load (profiles *p, const couette_store *store, couette_status *status)
 {
   double frame[3];
-  int rc = checkpoint_get (group, "profiles_meta", p->meta, meta_len (p), status);
+  int rc = checkpoint_get (store, "profiles_meta", p->meta, meta_len (p), status);
   if (!rc)
-    rc = checkpoint_get (group, "profiles_sums", p->sums, sums_len (p), status);
+    rc = checkpoint_get (store, "profiles_sums", p->sums, sums_len (p), status);
   if (!rc)
-    rc = checkpoint_get (group, "profiles_frame", frame, 3, status);
+    rc = checkpoint_get (store, "profiles_frame", frame, 3, status);
   if (!rc)
     {
       p->radius = frame[0];

@@ -18,7 +18,7 @@
 #define COUETTE_OBSERVE_PROFILES_H
 
 #include <stddef.h>
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
 #include "observe/blocks.h"
 #include "frame.h"
@@ -32,11 +32,11 @@ size_t profiles_stripes (const profiles *p);
 void profiles_sample (profiles *p, const couette_frame *frame, size_t sample);
 /* The datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and their
  * *_err into GROUP. */
-int profiles_write (const profiles *p, hid_t group, couette_status *status);
+int profiles_write (const profiles *p, const couette_store *store, couette_status *status);
 /* The result above as attributes of RESULTS. */
-int profiles_results (const profiles *p, hid_t results, couette_status *status);
-int profiles_save (const profiles *p, hid_t group, couette_status *status);
-int profiles_load (profiles *p, hid_t group, couette_status *status);
+int profiles_results (const profiles *p, const couette_store *results, couette_status *status);
+int profiles_save (const profiles *p, const couette_store *store, couette_status *status);
+int profiles_load (profiles *p, const couette_store *store, couette_status *status);
 void profiles_free (profiles *p);
 
 #endif

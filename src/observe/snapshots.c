@@ -78,35 +78,35 @@ snapshots_write (const snapshots *s, h5out *out, couette_status *status)
     {
       char path[32];
       snprintf (path, sizeof path, "/snapshots/%06zu", k);
-      hid_t g = h5out_group (out, path, status);
-      if (g < 0)
+      couette_store *g = h5_store_create (out, path, status);
+      if (!g)
         return status ? status->code : COUETTE_EIO;
       const double *d = s->data + k * F_N * s->n;
-      rc = h5_write_attr_double (g, "t", s->t[k], status);
+      rc = store_scalar (g, "t", s->t[k], status);
       for (int f = 0; f < fields && !rc; f++)
-        rc = h5_write_vector (g, field_names[f], d + f * s->n, s->n, status);
-      H5Gclose (g);
+        rc = store_vector (g, field_names[f], d + f * s->n, s->n, status);
+      h5_store_close (g);
     }
   return rc;
 }
 
 int
-snapshots_save (const snapshots *s, hid_t group, couette_status *status)
+snapshots_save (const snapshots *s, const couette_store *store, couette_status *status)
 {
   double meta[2] = { (double) s->taken, s->spins };
-  int rc = checkpoint_put (group, "snapshots_meta", meta, 2, status);
+  int rc = checkpoint_put (store, "snapshots_meta", meta, 2, status);
   if (!rc)
-    rc = checkpoint_put (group, "snapshots_t", s->t, s->taken, status);
+    rc = checkpoint_put (store, "snapshots_t", s->t, s->taken, status);
   if (!rc)
-    rc = checkpoint_put (group, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+    rc = checkpoint_put (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
   return rc;
 }
 
 int
-snapshots_load (snapshots *s, hid_t group, couette_status *status)
+snapshots_load (snapshots *s, const couette_store *store, couette_status *status)
 {
   double meta[2];
-  int rc = checkpoint_get (group, "snapshots_meta", meta, 2, status);
+  int rc = checkpoint_get (store, "snapshots_meta", meta, 2, status);
   if (rc)
     return rc;
   if (meta[0] > (double) s->count)
@@ -115,9 +115,9 @@ snapshots_load (snapshots *s, hid_t group, couette_status *status)
                          meta[0], s->count);
   s->taken = (size_t) meta[0];
   s->spins = meta[1];
-  rc = checkpoint_get (group, "snapshots_t", s->t, s->taken, status);
+  rc = checkpoint_get (store, "snapshots_t", s->t, s->taken, status);
   if (!rc)
-    rc = checkpoint_get (group, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+    rc = checkpoint_get (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
   return rc;
 }
 

@@ -8,9 +8,9 @@
 #define COUETTE_OBSERVE_SNAPSHOTS_H
 
 #include <stddef.h>
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
-#include "io/h5.h"
+#include "io/state.h"
 #include "frame.h"
 
 typedef struct snapshots snapshots;
@@ -21,8 +21,8 @@ int snapshots_take (snapshots *s, const couette_frame *frame, couette_status *st
 size_t snapshots_taken (const snapshots *s);
 /* /snapshots/NNNNNN groups in OUT. */
 int snapshots_write (const snapshots *s, h5out *out, couette_status *status);
-int snapshots_save (const snapshots *s, hid_t group, couette_status *status);
-int snapshots_load (snapshots *s, hid_t group, couette_status *status);
+int snapshots_save (const snapshots *s, const couette_store *store, couette_status *status);
+int snapshots_load (snapshots *s, const couette_store *store, couette_status *status);
 void snapshots_free (snapshots *s);
 
 #endif

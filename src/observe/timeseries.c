@@ -6,7 +6,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "io/h5.h"
 #include "observe/blocks.h"
 #include "observe/checkpoint.h"
 
@@ -122,7 +121,7 @@ timeseries_rows (const timeseries *ts)
 }
 
 int
-timeseries_write (const timeseries *ts, hid_t group, couette_status *status)
+timeseries_write (const timeseries *ts, const couette_store *store, couette_status *status)
 {
   double *column = malloc ((ts->rows ? ts->rows : 1) * sizeof *column);
   int rc = 0;
@@ -132,7 +131,7 @@ timeseries_write (const timeseries *ts, hid_t group, couette_status *status)
     {
       for (size_t r = 0; r < ts->rows; r++)
         column[r] = ts->data[r * C_N + c];
-      rc = h5_write_vector (group, column_names[c], column, ts->rows, status);
+      rc = store_vector (store, column_names[c], column, ts->rows, status);
     }
   free (column);
   return rc;
@@ -163,7 +162,7 @@ column_mean (const timeseries *ts, int c, double *mean, double *err)
 }
 
 int
-timeseries_results (const timeseries *ts, hid_t results, couette_status *status)
+timeseries_results (const timeseries *ts, const couette_store *results, couette_status *status)
 {
   static const int wanted[] = { C_ASYM, C_PIN, C_PDISS, C_ETRANS };
   int rc = 0;
@@ -172,29 +171,29 @@ timeseries_results (const timeseries *ts, hid_t results, couette_status *status)
       double mean, err;
       char name[48];
       column_mean (ts, wanted[k], &mean, &err);
-      rc = h5_write_scalar (results, column_names[wanted[k]], mean, status);
+      rc = store_scalar (results, column_names[wanted[k]], mean, status);
       snprintf (name, sizeof name, "%s_err", column_names[wanted[k]]);
       if (!rc)
-        rc = h5_write_scalar (results, name, err, status);
+        rc = store_scalar (results, name, err, status);
     }
   return rc;
 }
 
 int
-timeseries_save (const timeseries *ts, hid_t group, couette_status *status)
+timeseries_save (const timeseries *ts, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_put (group, "timeseries_rows", ts->data, ts->rows * C_N, status);
+  int rc = checkpoint_put (store, "timeseries_rows", ts->data, ts->rows * C_N, status);
   if (!rc)
-    rc = checkpoint_put (group, "timeseries_prev", ts->prev, P_N, status);
+    rc = checkpoint_put (store, "timeseries_prev", ts->prev, P_N, status);
   return rc;
 }
 
 int
-timeseries_load (timeseries *ts, hid_t group, couette_status *status)
+timeseries_load (timeseries *ts, const couette_store *store, couette_status *status)
 {
   double *data;
   size_t n;
-  int rc = checkpoint_get_alloc (group, "timeseries_rows", &data, &n, status);
+  int rc = checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status);
   if (rc)
     return rc;
   if (n % C_N || (rc = grow (ts, n / C_N, status)))
@@ -207,7 +206,7 @@ timeseries_load (timeseries *ts, hid_t group, couette_status *status)
   memcpy (ts->data, data, n * sizeof *data);
   ts->rows = n / C_N;
   free (data);
-  return checkpoint_get (group, "timeseries_prev", ts->prev, P_N, status);
+  return checkpoint_get (store, "timeseries_prev", ts->prev, P_N, status);
 }
 
 void

@@ -19,7 +19,7 @@
 #define COUETTE_OBSERVE_TIMESERIES_H
 
 #include <stddef.h>
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
@@ -36,11 +36,11 @@ void timeseries_restart (timeseries *ts);
 size_t timeseries_rows (const timeseries *ts);
 /* Datasets t, mean_y, asymmetry, dn, e_trans, e_rot, power_in,
  * power_dissipated, mean_vx into GROUP. */
-int timeseries_write (const timeseries *ts, hid_t group, couette_status *status);
+int timeseries_write (const timeseries *ts, const couette_store *store, couette_status *status);
 /* Scalar results as attributes of RESULTS. */
-int timeseries_results (const timeseries *ts, hid_t results, couette_status *status);
-int timeseries_save (const timeseries *ts, hid_t group, couette_status *status);
-int timeseries_load (timeseries *ts, hid_t group, couette_status *status);
+int timeseries_results (const timeseries *ts, const couette_store *results, couette_status *status);
+int timeseries_save (const timeseries *ts, const couette_store *store, couette_status *status);
+int timeseries_load (timeseries *ts, const couette_store *store, couette_status *status);
 void timeseries_free (timeseries *ts);
 
 #endif

@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_fit.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
 #include "transport/corr.h"
 #include "transport/msd.h"
@@ -311,7 +310,7 @@ done:
 }
 
 int
-transport_write (transport *tr, hid_t group, couette_status *status)
+transport_write (transport *tr, const couette_store *store, couette_status *status)
 {
   size_t L = tr->c.lags, ns = tr->n_stripes;
   int rc = transport_restart (tr, status);
@@ -334,11 +333,11 @@ transport_write (transport *tr, hid_t group, couette_status *status)
   const double *pairs = acc (tr, A_PAIRS);
   for (size_t l = 0; l < lags; l++)
     t[l] = (double) l * tr->c.dt;
-  rc = h5_write_vector (group, "t", t, lags, status);
+  rc = store_vector (store, "t", t, lags, status);
   if (!rc)
-    rc = h5_write_vector (group, "pairs", pairs, lags, status);
+    rc = store_vector (store, "pairs", pairs, lags, status);
   if (!rc)
-    rc = h5_write_attr_double (group, "members", tr->members, status);
+    rc = store_scalar (store, "members", tr->members, status);
 
   if (!rc && tr->c.msd)
     {
@@ -347,47 +346,47 @@ transport_write (transport *tr, hid_t group, couette_status *status)
         v[l] = acc (tr, A_DX)[l] / pairs[l];
       if (lags >= 3)
         gsl_fit_linear (t, 1, v, 1, lags, &c0, &drift, &c00, &c01, &c11, &sumsq);
-      rc = h5_write_vector (group, "mean_dx", v, lags, status);
+      rc = store_vector (store, "mean_dx", v, lags, status);
       for (size_t l = 0; l < lags; l++)
         w[l] = acc (tr, A_DX2)[l] / pairs[l] - 2.0 * drift * t[l] * v[l]
                + drift * drift * t[l] * t[l];
       if (!rc)
-        rc = h5_write_vector (group, "msd_x", w, lags, status);
+        rc = store_vector (store, "msd_x", w, lags, status);
       for (size_t l = 0; l < lags; l++)
         w[l] = member_error (tr, l, X_DX2, X_DX2_SQ, 1.0, X_DX, X_DX_SQ, X_DX2_DX,
                              -2.0 * drift * t[l]);
       if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "msd_x_err", w, lags, status);
+        rc = store_vector (store, "msd_x_err", w, lags, status);
       for (size_t l = 0; l < lags; l++)
         w[l] = acc (tr, A_DY2)[l] / pairs[l];
       if (!rc)
-        rc = h5_write_vector (group, "msd_y", w, lags, status);
+        rc = store_vector (store, "msd_y", w, lags, status);
       for (size_t l = 0; l < lags; l++)
         w[l] = member_error (tr, l, X_DY2, X_DY2_SQ, 1.0, 0, 0, 0, 0.0);
       if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "msd_y_err", w, lags, status);
+        rc = store_vector (store, "msd_y_err", w, lags, status);
       if (!rc)
-        rc = h5_write_attr_double (group, "v_drift", drift, status);
+        rc = store_scalar (store, "v_drift", drift, status);
       if (!rc)
-        rc = h5_write_attr_double (group, "v_drift_err", sqrt (c11), status);
+        rc = store_scalar (store, "v_drift_err", sqrt (c11), status);
     }
   if (!rc && tr->c.vacf)
     {
       for (size_t l = 0; l < lags; l++)
         v[l] = acc (tr, A_CX)[l] / pairs[l];
-      rc = h5_write_vector (group, "vacf_x", v, lags, status);
+      rc = store_vector (store, "vacf_x", v, lags, status);
       for (size_t l = 0; l < lags; l++)
         v[l] = acc (tr, A_CY)[l] / pairs[l];
       if (!rc)
-        rc = h5_write_vector (group, "vacf_y", v, lags, status);
+        rc = store_vector (store, "vacf_y", v, lags, status);
       for (size_t l = 0; l < lags; l++)
         v[l] = member_error (tr, l, X_CX, X_CX_SQ, 1.0, 0, 0, 0, 0.0);
       if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "vacf_x_err", v, lags, status);
+        rc = store_vector (store, "vacf_x_err", v, lags, status);
       for (size_t l = 0; l < lags; l++)
         v[l] = member_error (tr, l, X_CY, X_CY_SQ, 1.0, 0, 0, 0, 0.0);
       if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "vacf_y_err", v, lags, status);
+        rc = store_vector (store, "vacf_y_err", v, lags, status);
     }
   if (!rc && ns)
     {
@@ -403,13 +402,13 @@ transport_write (transport *tr, hid_t group, couette_status *status)
                 double s = stripe_acc (tr, out[o].k, g)[l];
                 m[g * lags + l] = out[o].k == SA_PAIRS ? s : (p > 0 ? s / p : NAN);
               }
-          rc = h5_write_matrix (group, out[o].name, m, ns, lags, status);
+          rc = store_matrix (store, out[o].name, m, ns, lags, status);
         }
       if (!rc)
         {
           for (size_t g = 0; g < ns; g++)
             m[g] = -tr->c.ly / 2.0 + ((double) g + 0.5) * tr->stripe_w;
-          rc = h5_write_vector (group, "stripe_y", m, ns, status);
+          rc = store_vector (store, "stripe_y", m, ns, status);
         }
     }
 
@@ -447,23 +446,23 @@ transport_buffers (const transport *tr, transport_buffer b[TB_N])
 }
 
 int
-transport_save (const transport *tr, hid_t group, couette_status *status)
+transport_save (const transport *tr, const couette_store *store, couette_status *status)
 {
   double meta[2] = { (double) tr->taken, tr->members };
   transport_buffer b[TB_N];
-  int rc = checkpoint_put (group, "transport_meta", meta, 2, status);
+  int rc = checkpoint_put (store, "transport_meta", meta, 2, status);
   transport_buffers (tr, b);
   for (int k = 0; k < TB_N && !rc; k++)
-    rc = checkpoint_put (group, b[k].name, b[k].data, b[k].n, status);
+    rc = checkpoint_put (store, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
 int
-transport_load (transport *tr, hid_t group, couette_status *status)
+transport_load (transport *tr, const couette_store *store, couette_status *status)
 {
   double meta[2];
   transport_buffer b[TB_N];
-  int rc = checkpoint_get (group, "transport_meta", meta, 2, status);
+  int rc = checkpoint_get (store, "transport_meta", meta, 2, status);
   if (rc)
     return rc;
   if (meta[0] > (double) tr->c.samples)
@@ -474,7 +473,7 @@ transport_load (transport *tr, hid_t group, couette_status *status)
   tr->members = meta[1];
   transport_buffers (tr, b);
   for (int k = 0; k < TB_N && !rc; k++)
-    rc = checkpoint_get (group, b[k].name, b[k].data, b[k].n, status);
+    rc = checkpoint_get (store, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 

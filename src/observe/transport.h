@@ -28,7 +28,7 @@
 #define COUETTE_OBSERVE_TRANSPORT_H
 
 #include <stddef.h>
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
 #include "frame.h"
 
@@ -50,9 +50,9 @@ int transport_sample (transport *tr, const couette_frame *frame, couette_status 
 /* End the ensemble member: fold its trajectories into the averages. */
 int transport_restart (transport *tr, couette_status *status);
 /* Datasets into GROUP (ends the current member first). */
-int transport_write (transport *tr, hid_t group, couette_status *status);
-int transport_save (const transport *tr, hid_t group, couette_status *status);
-int transport_load (transport *tr, hid_t group, couette_status *status);
+int transport_write (transport *tr, const couette_store *store, couette_status *status);
+int transport_save (const transport *tr, const couette_store *store, couette_status *status);
+int transport_load (transport *tr, const couette_store *store, couette_status *status);
 void transport_free (transport *tr);
 
 #endif

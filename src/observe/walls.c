@@ -3,7 +3,6 @@
 #include "observe/walls.h"
 
 #include <stdlib.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
 
 /* The tallied quantities, as doubles. */
@@ -64,27 +63,27 @@ walls_restart (walls *w)
 }
 
 int
-walls_write (const walls *w, hid_t group, couette_status *status)
+walls_write (const walls *w, const couette_store *store, couette_status *status)
 {
   double q[Q_N];
   for (int k = 0; k < Q_N; k++)
     q[k] = w->done[k] + (w->have ? w->last[k] - w->base[k] : 0.0);
-  int rc = h5_write_vector (group, "collisions", q + Q_COLL, 2, status);
+  int rc = store_vector (store, "collisions", q + Q_COLL, 2, status);
   if (!rc)
-    rc = h5_write_vector (group, "sequences", q + Q_SEQ, 2, status);
+    rc = store_vector (store, "sequences", q + Q_SEQ, 2, status);
   if (!rc)
-    rc = h5_write_vector (group, "backstop", q + Q_BACK, 2, status);
+    rc = store_vector (store, "backstop", q + Q_BACK, 2, status);
   if (!rc)
-    rc = h5_write_vector (group, "work", q + Q_WORK, 2, status);
+    rc = store_vector (store, "work", q + Q_WORK, 2, status);
   if (!rc)
-    rc = h5_write_matrix (group, "impulse", q + Q_IMP, 2, 2, status);
+    rc = store_matrix (store, "impulse", q + Q_IMP, 2, 2, status);
   if (!rc)
-    rc = h5_write_attr_double (group, "time", q[Q_TIME], status);
+    rc = store_scalar (store, "time", q[Q_TIME], status);
   return rc;
 }
 
 int
-walls_save (const walls *w, hid_t group, couette_status *status)
+walls_save (const walls *w, const couette_store *store, couette_status *status)
 {
   double all[1 + 3 * Q_N];
   all[0] = w->have;
@@ -94,14 +93,14 @@ walls_save (const walls *w, hid_t group, couette_status *status)
       all[1 + Q_N + k] = w->last[k];
       all[1 + 2 * Q_N + k] = w->done[k];
     }
-  return checkpoint_put (group, "walls_tally", all, 1 + 3 * Q_N, status);
+  return checkpoint_put (store, "walls_tally", all, 1 + 3 * Q_N, status);
 }
 
 int
-walls_load (walls *w, hid_t group, couette_status *status)
+walls_load (walls *w, const couette_store *store, couette_status *status)
 {
   double all[1 + 3 * Q_N];
-  int rc = checkpoint_get (group, "walls_tally", all, 1 + 3 * Q_N, status);
+  int rc = checkpoint_get (store, "walls_tally", all, 1 + 3 * Q_N, status);
   if (rc)
     return rc;
   w->have = all[0];

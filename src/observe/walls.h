@@ -12,7 +12,7 @@
 #ifndef COUETTE_OBSERVE_WALLS_H
 #define COUETTE_OBSERVE_WALLS_H
 
-#include <hdf5.h>
+#include "field.h"
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
@@ -23,9 +23,9 @@ walls *walls_alloc (couette_status *status);
 void walls_sample (walls *w, double t, const couette_tally *tally);
 /* The next sample opens a new measurement. */
 void walls_restart (walls *w);
-int walls_write (const walls *w, hid_t group, couette_status *status);
-int walls_save (const walls *w, hid_t group, couette_status *status);
-int walls_load (walls *w, hid_t group, couette_status *status);
+int walls_write (const walls *w, const couette_store *store, couette_status *status);
+int walls_save (const walls *w, const couette_store *store, couette_status *status);
+int walls_load (walls *w, const couette_store *store, couette_status *status);
 void walls_free (walls *w);
 
 #endif

@@ -1,0 +1,41 @@
+/* couette io: files written atomically, with provenance -- the part of
+ * the HDF5 layer that names no HDF5 type.
+ *
+ * A file is written under a temporary name beside its target and renamed
+ * over the target only when it is complete (h5out_commit), so an
+ * interrupted command leaves either the old file or a complete new one.
+ * Every file carries provenance attributes on its root group: package
+ * version, command line, creation time, seed and the scene text.  Its
+ * groups are written through stores (io/state.h); io/h5.h has the
+ * lower-level writers on HDF5 ids.  */
+#ifndef COUETTE_IO_FILE_H
+#define COUETTE_IO_FILE_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "status.h"
+
+typedef struct h5out h5out;
+
+/* Provenance recorded on the root of every file. */
+typedef struct
+{
+  int argc;
+  char **argv;             /* command line */
+  uint64_t seed;           /* RNG seed, 0 if none */
+  const char *scene_text;  /* may be NULL */
+  const char *scene_path;  /* may be NULL */
+} h5_provenance;
+
+/* Create TARGET.tmp.XXXXXX beside TARGET and write provenance. */
+h5out *h5out_create (const char *target, const h5_provenance *prov,
+                     couette_status *status);
+/* Close the file and rename it over the target. */
+int h5out_commit (h5out *out, couette_status *status);
+/* Close and delete the temporary file (an error path). Accepts NULL. */
+void h5out_abort (h5out *out);
+
+/* Silence HDF5's own error-stack printing (we report through status). */
+void h5_quiet (void);
+
+#endif
