@@ -5,7 +5,8 @@
 #include "cli/commands.h"
 #include "dem/dem.h"
 #include "engine.h"
-#include "io/h5.h"
+#include "io/read.h"
+#include "io/file.h"
 #include "measure.h"
 #include "observe/observe.h"
 #include "scene.h"
@@ -205,13 +206,13 @@ run_profiles_free (run_profiles *r)
 }
 
 static int
-read_column (hid_t file, const char *name, double **out, size_t *n,
+read_column (h5file *file, const char *name, double **out, size_t *n,
              couette_status *status)
 {
   size_t rows, cols;
   char path[64];
   snprintf (path, sizeof path, "/profiles/%s", name);
-  if (h5_read_dataset (file, path, out, &rows, &cols, status))
+  if (h5file_read (file, path, out, &rows, &cols, status))
     return status->code;
   *n = rows * cols;
   return 0;
@@ -221,12 +222,12 @@ read_column (hid_t file, const char *name, double **out, size_t *n,
 static int
 read_profiles (const char *path, run_profiles *r, couette_status *status)
 {
-  hid_t file = h5in_open (path, status);
+  h5file *file = h5file_open (path, status);
   double *t_y = NULL, *t_y_err = NULL;
   size_t n, k;
   int rc;
 
-  if (file < 0)
+  if (!file)
     return status->code;
   rc = read_column (file, "density", &r->density, &r->stripes, status);
   if (!rc) rc = read_column (file, "density_err", &r->density_err, &n, status);
@@ -236,7 +237,7 @@ read_profiles (const char *path, run_profiles *r, couette_status *status)
   if (!rc) rc = read_column (file, "T_x_err", &r->temp_err, &n, status);
   if (!rc) rc = read_column (file, "T_y", &t_y, &n, status);
   if (!rc) rc = read_column (file, "T_y_err", &t_y_err, &n, status);
-  h5in_close (file);
+  h5file_close (file);
   if (!rc)
     for (k = 0; k < r->stripes; k++)
       {

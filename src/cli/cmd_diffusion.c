@@ -2,7 +2,8 @@
  * report the diffusion coefficient both ways (Sec. IV of the paper). */
 #include <config.h>
 #include "cli/commands.h"
-#include "io/h5.h"
+#include "io/read.h"
+#include "io/state.h"
 #include "status.h"
 #include "transport/diffusion.h"
 
@@ -12,8 +13,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 static void
 diffusion_usage (FILE *out)
@@ -91,14 +90,14 @@ data_free (transport_data *d)
 
 /* Dataset PATH of FILE into *DATA if it exists, checked to have N values. */
 static int
-read_optional (hid_t file, const char *path, size_t n, double **data,
+read_optional (h5file *file, const char *path, size_t n, double **data,
                couette_status *status)
 {
   size_t rows, cols;
   int rc;
-  if (!h5_has (file, path))
+  if (!h5file_has (file, path))
     return 0;
-  if ((rc = h5_read_dataset (file, path, data, &rows, &cols, status)))
+  if ((rc = h5file_read (file, path, data, &rows, &cols, status)))
     return rc;
   if (rows * cols != n)
     return couette_fail (status, COUETTE_EFORMAT, "%s has %zu values, /transport/t has %zu",
@@ -108,7 +107,7 @@ read_optional (hid_t file, const char *path, size_t n, double **data,
 
 /* /transport/t and, where measured, msd_D, vacf_D and their errors. */
 static int
-read_transport (hid_t file, const char *path, char direction, transport_data *d,
+read_transport (h5file *file, const char *path, char direction, transport_data *d,
                 couette_status *status)
 {
   char name[4][64];
@@ -120,11 +119,11 @@ read_transport (hid_t file, const char *path, char direction, transport_data *d,
   snprintf (name[1], sizeof name[1], "/transport/msd_%c_err", direction);
   snprintf (name[2], sizeof name[2], "/transport/vacf_%c", direction);
   snprintf (name[3], sizeof name[3], "/transport/vacf_%c_err", direction);
-  if (!h5_has (file, "/transport/t") || (!h5_has (file, name[0]) && !h5_has (file, name[2])))
+  if (!h5file_has (file, "/transport/t") || (!h5file_has (file, name[0]) && !h5file_has (file, name[2])))
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: no %s or %s: run the scene with observe.msd = yes "
                          "and/or observe.vacf = yes", path, name[0], name[2]);
-  if ((rc = h5_read_dataset (file, "/transport/t", &d->t, &d->n, &cols, status)))
+  if ((rc = h5file_read (file, "/transport/t", &d->t, &d->n, &cols, status)))
     return rc;
   double **into[4] = { &d->msd, &d->msd_err, &d->vacf, &d->vacf_err };
   for (int k = 0; k < 4; k++)
@@ -174,9 +173,9 @@ collect (const diffusion_estimate *e, named_value *v)
   return k;
 }
 
-/* /fits in FILE (a previous one replaced). */
+/* /fits in OUT. */
 static int
-write_fits (hid_t file, const diffusion_estimate *e, const transport_data *d,
+write_fits (h5out *out, const diffusion_estimate *e, const transport_data *d,
             char direction, couette_status *status)
 {
   named_value v[32];
@@ -187,111 +186,56 @@ write_fits (hid_t file, const diffusion_estimate *e, const transport_data *d,
 
   if (!model)
     return couette_fail (status, COUETTE_ENOMEM, "out of memory");
-  if (H5Lexists (file, "/fits", H5P_DEFAULT) > 0 && H5Ldelete (file, "/fits", H5P_DEFAULT) < 0)
+  couette_store *g = h5_store_create (out, "/fits", status);
+  if (!g)
     {
       free (model);
-      return couette_fail (status, COUETTE_EIO, "cannot replace /fits");
-    }
-  hid_t g = H5Gcreate2 (file, "/fits", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (g < 0)
-    {
-      free (model);
-      return couette_fail (status, COUETTE_EIO, "cannot create /fits");
+      return status->code;
     }
   for (size_t i = 0; i < k && !rc; i++)
-    rc = h5_write_scalar (g, v[i].name, v[i].value, status);
+    rc = store_scalar (g, v[i].name, v[i].value, status);
   if (!rc)
-    rc = h5_write_attr_string (g, "direction", dir, status);
+    {
+      couette_field f = { "direction", FIELD_TEXT, dir, 0, 0 };
+      rc = g->put (g->ctx, &f, 1, status);
+    }
   if (!rc && e->have_msd)
     {
       double b = e->msd.diffusive ? 1.0 : e->msd.b;
       for (size_t i = 0; i < d->n; i++)
         model[i] = 2.0 * e->msd.D * pow (d->t[i], b);
-      rc = h5_write_vector (g, "msd_model", model, d->n, status);
+      rc = store_vector (g, "msd_model", model, d->n, status);
     }
   if (!rc && e->have_vacf)
     {
       for (size_t i = 0; i < d->n; i++)
         model[i] = e->vacf.A * exp (-d->t[i] / e->vacf.tau);
-      rc = h5_write_vector (g, "vacf_model", model, d->n, status);
+      rc = store_vector (g, "vacf_model", model, d->n, status);
     }
   if (!rc)
-    rc = h5_write_vector (g, "t", d->t, d->n, status);
-  H5Gclose (g);
+    rc = store_vector (g, "t", d->t, d->n, status);
+  h5_store_close (g);
   free (model);
   return rc;
 }
 
-/* Copy SRC byte for byte into the open descriptor FD. */
-static int
-copy_into (const char *src, int fd, couette_status *status)
-{
-  FILE *in = fopen (src, "rb");
-  FILE *out = fdopen (fd, "wb");
-  char buf[1 << 16];
-  size_t got;
-  int rc = 0;
-
-  if (!in || !out)
-    rc = couette_fail (status, COUETTE_EIO, "%s: cannot copy: %s", src, strerror (errno));
-  while (!rc && (got = fread (buf, 1, sizeof buf, in)) > 0)
-    if (fwrite (buf, 1, got, out) != got)
-      rc = couette_fail (status, COUETTE_EIO, "%s: cannot copy: %s", src, strerror (errno));
-  if (!rc && ferror (in))
-    rc = couette_fail (status, COUETTE_EIO, "%s: read error", src);
-  if (in)
-    fclose (in);
-  if (out ? fclose (out) : close (fd))
-    if (!rc)
-      rc = couette_fail (status, COUETTE_EIO, "%s: cannot write the copy: %s",
-                         src, strerror (errno));
-  return rc;
-}
-
-/* Add /fits to PATH: write a copy beside it, then rename it over PATH. */
+/* Add /fits to PATH (a previous one replaced): write a copy beside it,
+ * then rename it over PATH. */
 static int
 rewrite_with_fits (const char *path, const diffusion_estimate *e,
                    const transport_data *d, char direction, couette_status *status)
 {
-  size_t len = strlen (path) + 16;
-  char *tmp = malloc (len);
-  int rc;
-
-  if (!tmp)
-    return couette_fail (status, COUETTE_ENOMEM, "out of memory");
-  snprintf (tmp, len, "%s.tmp.XXXXXX", path);
-  int fd = mkstemp (tmp);
-  if (fd < 0)
-    {
-      rc = couette_fail (status, COUETTE_EIO, "%s: cannot create a file beside it: %s",
-                         path, strerror (errno));
-      free (tmp);
-      return rc;
-    }
-  /* mkstemp makes the copy private (0600): give it the original's mode */
-  struct stat st;
-  if (stat (path, &st) == 0)
-    fchmod (fd, st.st_mode & 07777);
-  rc = copy_into (path, fd, status);
-  if (!rc)
-    {
-      hid_t file = H5Fopen (tmp, H5F_ACC_RDWR, H5P_DEFAULT);
-      if (file < 0)
-        rc = couette_fail (status, COUETTE_EIO, "%s: cannot open the copy", tmp);
-      else
-        {
-          rc = write_fits (file, e, d, direction, status);
-          if (H5Fclose (file) < 0 && !rc)
-            rc = couette_fail (status, COUETTE_EIO, "%s: cannot close the copy", tmp);
-        }
-    }
-  if (!rc && rename (tmp, path) != 0)
-    rc = couette_fail (status, COUETTE_EIO, "cannot rename %s to %s: %s", tmp, path,
-                       strerror (errno));
+  h5out *out = h5out_amend (path, status);
+  if (!out)
+    return status->code;
+  int rc = h5out_remove (out, "/fits", status)
+           || write_fits (out, e, d, direction, status);
   if (rc)
-    unlink (tmp);
-  free (tmp);
-  return rc;
+    {
+      h5out_abort (out);
+      return status->code;
+    }
+  return h5out_commit (out, status);
 }
 
 /* A new file OUTPUT with provenance and /fits. */
@@ -303,7 +247,7 @@ write_new_file (const char *output, int argc, char **argv, const diffusion_estim
   h5out *out = h5out_create (output, &prov, status);
   if (!out)
     return status->code;
-  int rc = write_fits (h5out_root (out), e, d, direction, status);
+  int rc = write_fits (out, e, d, direction, status);
   if (rc)
     {
       h5out_abort (out);
@@ -389,15 +333,15 @@ cmd_diffusion (int argc, char **argv)
   couette_status_clear (&status);
   h5_quiet ();
   couette_gsl_quiet ();
-  hid_t file = h5in_open (path, &status);
-  if (file < 0)
+  h5file *file = h5file_open (path, &status);
+  if (!file)
     {
       cli_error ("diffusion", "%s", status.msg);
       return couette_exit_code (status.code);
     }
   transport_data d;
   int rc = read_transport (file, path, direction, &d, &status);
-  h5in_close (file);
+  h5file_close (file);
   diffusion_estimate e;
   if (!rc)
     rc = diffusion_fit (d.t, d.n, d.msd, d.msd_err, d.vacf, d.vacf_err, mw, vw, &e,

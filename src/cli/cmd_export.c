@@ -3,7 +3,7 @@
  * package's own output through this and nothing else. */
 #include <config.h>
 #include "cli/commands.h"
-#include "io/h5.h"
+#include "io/read.h"
 #include "status.h"
 
 #include <getopt.h>
@@ -42,7 +42,7 @@ cmd_export (int argc, char **argv)
   int header = 0, c, n, i, rc = 0;
   double **data;
   size_t *rows, *cols, r, k;
-  hid_t file;
+  h5file *file;
 
   optind = 1;
   while ((c = getopt_long (argc, argv, "Hh", longopts, NULL)) != -1)
@@ -63,8 +63,8 @@ cmd_export (int argc, char **argv)
       return cli_usage_error ("export");
     }
   couette_status_clear (&status);
-  file = h5in_open (argv[optind], &status);
-  if (file < 0)
+  file = h5file_open (argv[optind], &status);
+  if (!file)
     {
       cli_error ("export", "%s", status.msg);
       return couette_exit_code (status.code);
@@ -82,7 +82,7 @@ cmd_export (int argc, char **argv)
   for (i = 0; i < n; i++)
     {
       const char *name = argv[optind + 1 + i];
-      if (h5_read_dataset (file, name, &data[i], &rows[i], &cols[i], &status))
+      if (h5file_read (file, name, &data[i], &rows[i], &cols[i], &status))
         {
           cli_error ("export", "%s: %s", argv[optind], status.msg);
           rc = couette_exit_code (status.code);
@@ -133,6 +133,6 @@ done:
   free (data);
   free (rows);
   free (cols);
-  h5in_close (file);
+  h5file_close (file);
   return rc;
 }

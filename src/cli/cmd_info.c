@@ -1,7 +1,7 @@
 /* couette info: print a file's scalar results as `name = value` lines. */
 #include <config.h>
 #include "cli/commands.h"
-#include "io/h5.h"
+#include "io/read.h"
 #include "status.h"
 
 #include <getopt.h>
@@ -15,108 +15,26 @@
 static const char *const result_groups[] = { "/", "/results", "/jr",
                                              "/stability", "/fits" };
 
-typedef struct
-{
-  const char *prefix;
-  int provenance;
-} attr_walk;
-
+/* Print one scalar: results under their plain names, others under their
+ * group's path.  Snapshots and checkpoint states carry no scalar results;
+ * provenance lives on the root only. */
 static void
-print_number_attr (hid_t attr, const char *name, const char *prefix)
+print_scalar (void *ctx, const char *group, const char *name, const char *text)
 {
-  hid_t space = H5Aget_space (attr);
-  hid_t type = H5Aget_type (attr);
-  H5T_class_t cls = H5Tget_class (type);
-
-  if (H5Sget_simple_extent_npoints (space) == 1)
-    {
-      if (cls == H5T_INTEGER)
-        {
-          long long v;
-          if (H5Aread (attr, H5T_NATIVE_LLONG, &v) >= 0)
-            printf ("%s%s = %lld\n", prefix, name, v);
-        }
-      else if (cls == H5T_FLOAT)
-        {
-          double v;
-          if (H5Aread (attr, H5T_NATIVE_DOUBLE, &v) >= 0)
-            printf ("%s%s = %.17g\n", prefix, name, v);
-        }
-    }
-  H5Tclose (type);
-  H5Sclose (space);
-}
-
-static void
-print_string_attr (hid_t attr, const char *name, const char *prefix)
-{
-  hid_t type = H5Aget_type (attr);
-
-  if (H5Tget_class (type) == H5T_STRING && H5Tis_variable_str (type) <= 0)
-    {
-      size_t size = H5Tget_size (type);
-      char *s = calloc (size + 1, 1);
-      hid_t mem = H5Tcopy (H5T_C_S1);
-      H5Tset_size (mem, size);
-      if (s && H5Aread (attr, mem, s) >= 0 && !strchr (s, '\n'))
-        printf ("%s%s = %s\n", prefix, name, s);
-      H5Tclose (mem);
-      free (s);
-    }
-  H5Tclose (type);
-}
-
-static herr_t
-visit_attr (hid_t loc, const char *name, const H5A_info_t *info, void *data)
-{
-  const attr_walk *walk = data;
-  hid_t attr = H5Aopen (loc, name, H5P_DEFAULT);
-
-  if (attr < 0)
-    return 0;
-  if (walk->provenance)
-    print_string_attr (attr, name, walk->prefix);
-  else
-    print_number_attr (attr, name, walk->prefix);
-  H5Aclose (attr);
-  return 0;
-}
-
-static herr_t
-visit_group (hid_t obj, const char *name, const H5O_info_t *info, void *data)
-{
-  const int *provenance = data;
-  char path[1024], prefix[1024];
+  const int *provenance = ctx;
   size_t i;
-  attr_walk walk;
-
-  if (info->type != H5O_TYPE_GROUP)
-    return 0;
-  snprintf (path, sizeof path, "%s%s", strcmp (name, ".") ? "/" : "", name);
-  if (!strcmp (name, "."))
-    strcpy (path, "/");
-  /* Snapshots and checkpoint states carry no scalar results. */
-  if (!strncmp (path, "/snapshots", 10) || !strncmp (path, "/checkpoint", 11))
-    return 0;
-  if (*provenance && strcmp (path, "/"))
-    return 0;
-  prefix[0] = '\0';
+  if (!strncmp (group, "/snapshots", 10) || !strncmp (group, "/checkpoint", 11)
+      || strchr (text, '\n') || (*provenance && strcmp (group, "/")))
+    return;
   for (i = 0; i < sizeof result_groups / sizeof result_groups[0]; i++)
-    if (!strcmp (path, result_groups[i]))
-      break;
-  if (i == sizeof result_groups / sizeof result_groups[0])
-    {
-      char *p;
-      snprintf (prefix, sizeof prefix, "%s.", path + 1);
-      for (p = prefix; *p; p++)
-        if (*p == '/')
-          *p = '.';
-    }
-  walk.prefix = prefix;
-  walk.provenance = *provenance;
-  H5Aiterate_by_name (obj, name, H5_INDEX_NAME, H5_ITER_INC, NULL, visit_attr,
-                      &walk, H5P_DEFAULT);
-  return 0;
+    if (!strcmp (group, result_groups[i]))
+      {
+        printf ("%s = %s\n", name, text);
+        return;
+      }
+  for (const char *p = group + 1; *p; p++)
+    putchar (*p == '/' ? '.' : *p);
+  printf (".%s = %s\n", name, text);
 }
 
 static void
@@ -148,7 +66,7 @@ cmd_info (int argc, char **argv)
   };
   couette_status status;
   int provenance = 0, c;
-  hid_t file;
+  h5file *file;
 
   optind = 1;
   while ((c = getopt_long (argc, argv, "ph", longopts, NULL)) != -1)
@@ -169,19 +87,18 @@ cmd_info (int argc, char **argv)
       return cli_usage_error ("info");
     }
   couette_status_clear (&status);
-  file = h5in_open (argv[optind], &status);
-  if (file < 0)
+  file = h5file_open (argv[optind], &status);
+  if (!file)
     {
       cli_error ("info", "%s", status.msg);
       return couette_exit_code (status.code);
     }
-  if (H5Ovisit2 (file, H5_INDEX_NAME, H5_ITER_INC, visit_group, &provenance,
-                 H5O_INFO_BASIC) < 0)
+  int rc = h5file_scalars (file, provenance, print_scalar, &provenance, &status);
+  h5file_close (file);
+  if (rc)
     {
-      h5in_close (file);
-      cli_error ("info", "%s: cannot walk the file (damaged?)", argv[optind]);
+      cli_error ("info", "%s", status.msg);
       return 2;
     }
-  h5in_close (file);
   return 0;
 }

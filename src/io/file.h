@@ -30,6 +30,11 @@ typedef struct
 /* Create TARGET.tmp.XXXXXX beside TARGET and write provenance. */
 h5out *h5out_create (const char *target, const h5_provenance *prov,
                      couette_status *status);
+/* The existing couette file TARGET, to add groups to: a copy beside it
+ * (with its mode) that h5out_commit renames over it. */
+h5out *h5out_amend (const char *target, couette_status *status);
+/* Remove group or dataset PATH if it is there (to write it anew). */
+int h5out_remove (h5out *out, const char *path, couette_status *status);
 /* Close the file and rename it over the target. */
 int h5out_commit (h5out *out, couette_status *status);
 /* Close and delete the temporary file (an error path). Accepts NULL. */

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#include <sys/stat.h>
 
 /* The root attribute that marks a file as one of ours. */
 #define H5_MARK "couette_version"
@@ -136,6 +137,90 @@ h5out_create (const char *target, const h5_provenance *prov,
 fail:
   h5out_abort (out);
   return NULL;
+}
+
+/* Copy SRC byte for byte into the open descriptor FD (closed here). */
+static int
+copy_into (const char *src, int fd, couette_status *status)
+{
+  FILE *in = fopen (src, "rb");
+  FILE *out = fdopen (fd, "wb");
+  char buf[1 << 16];
+  size_t got;
+  int rc = 0;
+
+  if (!in || !out)
+    rc = couette_fail (status, COUETTE_EIO, "%s: cannot copy: %s", src, strerror (errno));
+  while (!rc && (got = fread (buf, 1, sizeof buf, in)) > 0)
+    if (fwrite (buf, 1, got, out) != got)
+      rc = couette_fail (status, COUETTE_EIO, "%s: cannot copy: %s", src, strerror (errno));
+  if (!rc && ferror (in))
+    rc = couette_fail (status, COUETTE_EIO, "%s: read error", src);
+  if (in)
+    fclose (in);
+  if (out ? fclose (out) : close (fd))
+    if (!rc)
+      rc = couette_fail (status, COUETTE_EIO, "%s: cannot write the copy: %s",
+                         src, strerror (errno));
+  return rc;
+}
+
+h5out *
+h5out_amend (const char *target, couette_status *status)
+{
+  h5out *out = calloc (1, sizeof *out);
+  size_t len = strlen (target);
+  int fd;
+
+  if (!out)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "out of memory");
+      return NULL;
+    }
+  out->file = H5I_INVALID_HID;
+  out->target = strdup (target);
+  out->tmp = malloc (len + 16);
+  if (!out->target || !out->tmp)
+    {
+      couette_fail (status, COUETTE_ENOMEM, "out of memory");
+      goto fail;
+    }
+  snprintf (out->tmp, len + 16, "%s.tmp.XXXXXX", target);
+  fd = mkstemp (out->tmp);
+  if (fd < 0)
+    {
+      couette_fail (status, COUETTE_EIO, "%s: cannot create a file beside it: %s",
+                    target, strerror (errno));
+      free (out->tmp);
+      out->tmp = NULL;
+      goto fail;
+    }
+  /* mkstemp makes the copy private (0600): give it the original's mode */
+  struct stat st;
+  if (stat (target, &st) == 0)
+    fchmod (fd, st.st_mode & 07777);
+  if (copy_into (target, fd, status))
+    goto fail;
+  out->file = H5Fopen (out->tmp, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (out->file < 0)
+    {
+      couette_fail (status, COUETTE_EIO, "%s: cannot open the copy", out->tmp);
+      goto fail;
+    }
+  return out;
+
+fail:
+  h5out_abort (out);
+  return NULL;
+}
+
+int
+h5out_remove (h5out *out, const char *path, couette_status *status)
+{
+  if (H5Lexists (out->file, path, H5P_DEFAULT) > 0
+      && H5Ldelete (out->file, path, H5P_DEFAULT) < 0)
+    return couette_fail (status, COUETTE_EIO, "%s: cannot remove %s", out->target, path);
+  return 0;
 }
 
 hid_t

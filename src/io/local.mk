@@ -1,3 +1,3 @@
 # HDF5 output and input helpers.
 src_libcouette_a_SOURCES += src/io/h5.c src/io/h5.h src/io/file.h \
-  src/io/state.c src/io/state.h
+  src/io/state.c src/io/state.h src/io/read.c src/io/read.h

@@ -1,0 +1,161 @@
+/* couette io: reading couette files (see read.h). */
+#include <config.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <hdf5.h>
+#include "io/read.h"
+#include "io/h5.h"
+
+struct h5file
+{
+  hid_t id;
+  char *path;
+};
+
+h5file *
+h5file_open (const char *path, couette_status *status)
+{
+  h5file *f = malloc (sizeof *f);
+  if (!f || !(f->path = strdup (path)))
+    {
+      free (f);
+      couette_fail (status, COUETTE_ENOMEM, "%s: out of memory", path);
+      return NULL;
+    }
+  if ((f->id = h5in_open (path, status)) < 0)
+    {
+      free (f->path);
+      free (f);
+      return NULL;
+    }
+  return f;
+}
+
+void
+h5file_close (h5file *f)
+{
+  if (!f)
+    return;
+  h5in_close (f->id);
+  free (f->path);
+  free (f);
+}
+
+int
+h5file_has (h5file *f, const char *path)
+{
+  return h5_has (f->id, path);
+}
+
+int
+h5file_read (h5file *f, const char *path, double **data, size_t *rows,
+             size_t *cols, couette_status *status)
+{
+  return h5_read_dataset (f->id, path, data, rows, cols, status);
+}
+
+typedef struct
+{
+  int strings;
+  h5file_visit visit;
+  void *ctx;
+  const char *group;
+} walk;
+
+/* A scalar number attribute as text; 0 if ATTR is none. */
+static int
+number_text (hid_t attr, char *text, size_t size)
+{
+  hid_t space = H5Aget_space (attr), type = H5Aget_type (attr);
+  H5T_class_t cls = H5Tget_class (type);
+  int ok = 0;
+  if (H5Sget_simple_extent_npoints (space) == 1)
+    {
+      long long i;
+      double d;
+      if (cls == H5T_INTEGER && H5Aread (attr, H5T_NATIVE_LLONG, &i) >= 0)
+        ok = snprintf (text, size, "%lld", i) > 0;
+      else if (cls == H5T_FLOAT && H5Aread (attr, H5T_NATIVE_DOUBLE, &d) >= 0)
+        ok = snprintf (text, size, "%.17g", d) > 0;
+    }
+  H5Tclose (type);
+  H5Sclose (space);
+  return ok;
+}
+
+/* A fixed-length string attribute; malloc'd, NULL if ATTR is none. */
+static char *
+string_text (hid_t attr)
+{
+  hid_t type = H5Aget_type (attr);
+  char *s = NULL;
+  if (H5Tget_class (type) == H5T_STRING && H5Tis_variable_str (type) <= 0)
+    {
+      size_t size = H5Tget_size (type);
+      hid_t mem = H5Tcopy (H5T_C_S1);
+      H5Tset_size (mem, size);
+      s = calloc (size + 1, 1);
+      if (s && H5Aread (attr, mem, s) < 0)
+        {
+          free (s);
+          s = NULL;
+        }
+      H5Tclose (mem);
+    }
+  H5Tclose (type);
+  return s;
+}
+
+static herr_t
+visit_attr (hid_t loc, const char *name, const H5A_info_t *info, void *data)
+{
+  const walk *w = data;
+  hid_t attr = H5Aopen (loc, name, H5P_DEFAULT);
+  if (attr < 0)
+    return 0;
+  if (w->strings)
+    {
+      char *s = string_text (attr);
+      if (s)
+        w->visit (w->ctx, w->group, name, s);
+      free (s);
+    }
+  else
+    {
+      char text[64];
+      if (number_text (attr, text, sizeof text))
+        w->visit (w->ctx, w->group, name, text);
+    }
+  H5Aclose (attr);
+  return 0;
+}
+
+static herr_t
+visit_group (hid_t obj, const char *name, const H5O_info_t *info, void *data)
+{
+  walk *w = data;
+  char path[1024];
+  if (info->type != H5O_TYPE_GROUP)
+    return 0;
+  if (!strcmp (name, "."))
+    strcpy (path, "/");
+  else
+    snprintf (path, sizeof path, "/%s", name);
+  w->group = path;
+  H5Aiterate_by_name (obj, name, H5_INDEX_NAME, H5_ITER_INC, NULL, visit_attr, w,
+                      H5P_DEFAULT);
+  return 0;
+}
+
+int
+h5file_scalars (h5file *f, int strings, h5file_visit visit, void *ctx,
+                couette_status *status)
+{
+  walk w = { strings, visit, ctx, "/" };
+  if (H5Ovisit2 (f->id, H5_INDEX_NAME, H5_ITER_INC, visit_group, &w,
+                 H5O_INFO_BASIC) < 0)
+    return couette_fail (status, COUETTE_EFORMAT, "%s: cannot walk the file (damaged?)",
+                         f->path);
+  return 0;
+}

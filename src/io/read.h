@@ -1,0 +1,32 @@
+/* couette io: reading a couette file by path, naming no HDF5 type -- for
+ * the commands that read files (info, export, diffusion) and the
+ * benchmarks.  */
+#ifndef COUETTE_IO_READ_H
+#define COUETTE_IO_READ_H
+
+#include <stddef.h>
+#include "status.h"
+
+typedef struct h5file h5file;
+
+/* Open PATH, refusing files that are not couette files; NULL with a
+ * message naming the file.  h5file_close accepts NULL. */
+h5file *h5file_open (const char *path, couette_status *status);
+void h5file_close (h5file *file);
+/* 1 if object PATH (e.g. "/transport/t") exists. */
+int h5file_has (h5file *file, const char *path);
+/* A 1-D or 2-D double dataset; *DATA is malloc'd, *ROWS x *COLS (COLS = 1
+ * for a vector). */
+int h5file_read (h5file *file, const char *path, double **data, size_t *rows,
+                 size_t *cols, couette_status *status);
+
+/* Each scalar attribute of each group, groups and names in name order:
+ * VISIT (CTX, GROUP, NAME, TEXT), GROUP "/" or "/a/b", numbers as text
+ * (%lld for integers, %.17g for doubles); STRINGS = 1: the fixed-length
+ * string attributes instead of the numbers. */
+typedef void (*h5file_visit) (void *ctx, const char *group, const char *name,
+                              const char *text);
+int h5file_scalars (h5file *file, int strings, h5file_visit visit, void *ctx,
+                    couette_status *status);
+
+#endif
