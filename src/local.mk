@@ -8,7 +8,7 @@ include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h \
   src/init.c src/init.h src/engine.c src/engine.h \
   src/measure.c src/measure.h src/memstore.c src/memstore.h \
-  src/sim.c src/sim.h
+  src/ensemble.c src/ensemble.h src/sim.c src/sim.h
 include src/edmd/local.mk
 include src/dem/local.mk
 include src/observe/local.mk
@@ -19,4 +19,3 @@ bin_PROGRAMS += src/couette
 src_couette_SOURCES =
 include src/cli/local.mk
 src_couette_LDADD = src/libcouette.a $(COUETTE_LIBS)
-include src/ensemble.mk

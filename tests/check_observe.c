@@ -72,11 +72,11 @@ seeded (unsigned long seed)
 static void
 block_estimate (const double *x, size_t n, double *mean, double *err)
 {
-  block_layout l = blocks_layout (n);
+  observe_block_layout l = observe_blocks_layout (n);
   double sum[BLOCKS_COUNT] = { 0 }, cnt[BLOCKS_COUNT] = { 0 }, total = 0.0;
   for (size_t i = 0; i < n; i++)
     {
-      size_t b = blocks_of (&l, i);
+      size_t b = observe_blocks_of (&l, i);
       sum[b] += x[i];
       cnt[b] += 1.0;
       total += x[i];
@@ -84,7 +84,7 @@ block_estimate (const double *x, size_t n, double *mean, double *err)
   for (size_t b = 0; b < l.n_blocks; b++)
     sum[b] /= cnt[b];
   *mean = total / (double) n;
-  *err = blocks_error (sum, l.n_blocks, 1);
+  *err = observe_blocks_error (sum, l.n_blocks, 1);
 }
 
 /* 32 blocks estimate an error to 1/sqrt(2 * 31) = 13 %; the bounds allow
@@ -129,11 +129,11 @@ END_TEST
 START_TEST (block_error_needs_two_blocks)
 {
   double one = 3.0, two[2] = { NAN, 1.0 };
-  ck_assert (isnan (blocks_error (&one, 1, 1)));
-  ck_assert (isnan (blocks_error (two, 2, 1)));
-  block_layout l = blocks_layout (10);
+  ck_assert (isnan (observe_blocks_error (&one, 1, 1)));
+  ck_assert (isnan (observe_blocks_error (two, 2, 1)));
+  observe_block_layout l = observe_blocks_layout (10);
   ck_assert_uint_eq (l.n_blocks, 10);
-  ck_assert_uint_eq (blocks_of (&l, 25), 9);
+  ck_assert_uint_eq (observe_blocks_of (&l, 25), 9);
 }
 END_TEST
 
@@ -154,9 +154,9 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   test_frame *t = frame_new (n, lx, ly);
   gsl_rng *r = seeded (31);
   couette_status st;
-  profiles *p = profiles_alloc (lx, ly, width, blocks_layout (samples), &st);
+  observe_profiles *p = observe_profiles_alloc (lx, ly, width, observe_blocks_layout (samples), &st);
   ck_assert_ptr_nonnull (p);
-  ck_assert_uint_eq (profiles_stripes (p), 10);
+  ck_assert_uint_eq (observe_profiles_stripes (p), 10);
   for (size_t s = 0; s < samples; s++)
     {
       for (size_t i = 0; i < n; i++)
@@ -167,7 +167,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
           t->vy[i] = gsl_ran_gaussian (r, sqrt (T / t->f.mass));
           t->omega[i] = gsl_ran_gaussian (r, sqrt (T / t->f.inertia));
         }
-      profiles_sample (p, &t->f, s);
+      observe_profiles_sample (p, &t->f, s);
     }
 
   char path[] = "/tmp/check_observe.XXXXXX";
@@ -175,7 +175,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   close (fd);
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (profiles_write (p, &fs, &st), 0);
+  ck_assert_int_eq (observe_profiles_write (p, &fs, &st), 0);
   const char *fields[] = { "density", "u_x", "T_x", "T_y", "T_rot" };
   double *y, *v, *e, sum2 = 0.0, worst = 0.0;
   size_t rows, cols, pulls = 0;
@@ -205,7 +205,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   ck_assert_msg (worst < 4.5, "worst pull %g", worst);
   /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
   double tg, tg_err;
-  ck_assert_int_eq (profiles_results (p, &fs, &st), 0);
+  ck_assert_int_eq (observe_profiles_results (p, &fs, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
   double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
@@ -213,7 +213,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   free (y);
   H5Fclose (file);
   unlink (path);
-  profiles_free (p);
+  observe_profiles_free (p);
   frame_free (t);
   gsl_rng_free (r);
 }
@@ -226,19 +226,19 @@ START_TEST (profiles_without_spins_omit_T_rot)
   t->f.omega = NULL;
   for (int i = 0; i < 4; i++)
     t->y[i] = -4.0 + 2.5 * i;
-  profiles *p = profiles_alloc (10, 10, 5, blocks_layout (2), NULL);
-  profiles_sample (p, &t->f, 0);
-  profiles_sample (p, &t->f, 1);
+  observe_profiles *p = observe_profiles_alloc (10, 10, 5, observe_blocks_layout (2), NULL);
+  observe_profiles_sample (p, &t->f, 0);
+  observe_profiles_sample (p, &t->f, 1);
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (profiles_write (p, &fs, NULL), 0);
+  ck_assert_int_eq (observe_profiles_write (p, &fs, NULL), 0);
   ck_assert (h5_has (file, "/T_y"));
   ck_assert (!h5_has (file, "/T_rot"));
   H5Fclose (file);
   unlink (path);
-  profiles_free (p);
+  observe_profiles_free (p);
   frame_free (t);
 }
 END_TEST
@@ -266,10 +266,10 @@ START_TEST (transport_of_ballistic_disks)
     }
   for (size_t i = 0; i < n; i++)
     var += (a[i] - abar) * (a[i] - abar) / (double) n;
-  transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = dt, .samples = m,
+  observe_transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = dt, .samples = m,
                          .lags = 41, .msd = 1, .vacf = 1, .stripe_width = 0 };
   couette_status st;
-  transport *tr = transport_alloc (&c, &st);
+  observe_transport *tr = observe_transport_alloc (&c, &st);
   ck_assert_ptr_nonnull (tr);
   for (size_t s = 0; s < m; s++)
     {
@@ -282,13 +282,13 @@ START_TEST (transport_of_ballistic_disks)
           t->image_x[i] = (int32_t) img;
           t->vx[i] = V + a[i];
         }
-      ck_assert_int_eq (transport_sample (tr, &t->f, &st), 0);
+      ck_assert_int_eq (observe_transport_sample (tr, &t->f, &st), 0);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (transport_write (tr, &fs, &st), 0);
+  ck_assert_int_eq (observe_transport_write (tr, &fs, &st), 0);
   double *time, *msdx, *msdy, *cx, drift;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "t", &time, &rows, &cols, &st), 0);
@@ -309,7 +309,7 @@ START_TEST (transport_of_ballistic_disks)
   free (time); free (msdx); free (msdy); free (cx);
   H5Fclose (file);
   unlink (path);
-  transport_free (tr);
+  observe_transport_free (tr);
   frame_free (t);
   free (x0); free (a);
   gsl_rng_free (r);
@@ -327,9 +327,9 @@ START_TEST (transport_stripes_match_definition)
   double *Y = malloc (m * n * sizeof *Y), *VX = malloc (m * n * sizeof *VX),
          *VY = malloc (m * n * sizeof *VY);
   test_frame *t = frame_new (n, lx, ly);
-  transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = 1.0, .samples = m,
+  observe_transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = 1.0, .samples = m,
                          .lags = lags, .msd = 0, .vacf = 1, .stripe_width = 2.0 };
-  transport *tr = transport_alloc (&c, NULL);
+  observe_transport *tr = observe_transport_alloc (&c, NULL);
   for (size_t s = 0; s < m; s++)
     {
       for (size_t i = 0; i < n; i++)
@@ -338,13 +338,13 @@ START_TEST (transport_stripes_match_definition)
           t->vx[i] = VX[s * n + i] = 1.0 + gsl_ran_gaussian (r, 1.0);
           t->vy[i] = VY[s * n + i] = gsl_ran_gaussian (r, 1.0);
         }
-      transport_sample (tr, &t->f, NULL);
+      observe_transport_sample (tr, &t->f, NULL);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (transport_write (tr, &fs, NULL), 0);
+  ck_assert_int_eq (observe_transport_write (tr, &fs, NULL), 0);
   double *cx, *cy;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
@@ -383,7 +383,7 @@ START_TEST (transport_stripes_match_definition)
   free (cx); free (cy);
   H5Fclose (file);
   unlink (path);
-  transport_free (tr);
+  observe_transport_free (tr);
   frame_free (t);
   free (Y); free (VX); free (VY);
   gsl_rng_free (r);
@@ -402,9 +402,9 @@ START_TEST (transport_member_errors)
   gsl_rng *r = seeded (43);
   test_frame *t = frame_new (N, lx, ly);
   t->f.image_x = NULL;
-  transport_config c = { .n = N, .lx = lx, .ly = ly, .dt = 1.0, .samples = M,
+  observe_transport_config c = { .n = N, .lx = lx, .ly = ly, .dt = 1.0, .samples = M,
                          .lags = LAGS, .msd = 1, .vacf = 1 };
-  transport *tr = transport_alloc (&c, NULL);
+  observe_transport *tr = observe_transport_alloc (&c, NULL);
   for (int e = 0; e < MEMBERS; e++)
     {
       for (int s = 0; s < M; s++)
@@ -420,15 +420,15 @@ START_TEST (transport_member_errors)
               t->x[i] = X[e][s][i];   /* unwrapped: image_x is NULL */
               t->vx[i] = VX[e][s][i];
             }
-          transport_sample (tr, &t->f, NULL);
+          observe_transport_sample (tr, &t->f, NULL);
         }
-      transport_restart (tr, NULL);
+      observe_transport_restart (tr, NULL);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (transport_write (tr, &fs, NULL), 0);
+  ck_assert_int_eq (observe_transport_write (tr, &fs, NULL), 0);
   double *msd_err, *vacf_err, v;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
@@ -468,7 +468,7 @@ START_TEST (transport_member_errors)
   free (vacf_err);
   H5Fclose (file);
   unlink (path);
-  transport_free (tr);
+  observe_transport_free (tr);
   frame_free (t);
   gsl_rng_free (r);
 }

@@ -4,10 +4,10 @@
 
 #include <math.h>
 
-block_layout
-blocks_layout (size_t expected)
+observe_block_layout
+observe_blocks_layout (size_t expected)
 {
-  block_layout l;
+  observe_block_layout l;
   if (expected < 1)
     expected = 1;
   l.n_blocks = expected < BLOCKS_COUNT ? expected : BLOCKS_COUNT;
@@ -16,14 +16,14 @@ blocks_layout (size_t expected)
 }
 
 size_t
-blocks_of (const block_layout *l, size_t sample)
+observe_blocks_of (const observe_block_layout *l, size_t sample)
 {
   size_t b = sample / l->block_len;
   return b < l->n_blocks ? b : l->n_blocks - 1;
 }
 
 double
-blocks_error (const double *values, size_t n, size_t stride)
+observe_blocks_error (const double *values, size_t n, size_t stride)
 {
   double sum = 0.0, sum2 = 0.0;
   size_t used = 0;

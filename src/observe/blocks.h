@@ -19,16 +19,16 @@ typedef struct
 {
   size_t n_blocks;    /* <= BLOCKS_COUNT (fewer if fewer samples) */
   size_t block_len;   /* samples per block */
-} block_layout;
+} observe_block_layout;
 
 /* Layout for EXPECTED samples (>= 1). */
-block_layout blocks_layout (size_t expected);
+observe_block_layout observe_blocks_layout (size_t expected);
 /* Block of sample number SAMPLE (samples past the expected number fall
  * into the last block). */
-size_t blocks_of (const block_layout *layout, size_t sample);
+size_t observe_blocks_of (const observe_block_layout *layout, size_t sample);
 /* Standard error of the mean from N block estimates VALUES[i*STRIDE]
  * that are finite (non-finite ones, e.g. a stripe empty in a block, are
  * left out): sd / sqrt(n).  NAN with fewer than 2 blocks. */
-double blocks_error (const double *values, size_t n, size_t stride);
+double observe_blocks_error (const double *values, size_t n, size_t stride);
 
 #endif

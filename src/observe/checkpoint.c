@@ -6,14 +6,14 @@
 #include <string.h>
 
 int
-checkpoint_put (const couette_store *store, const char *name, const double *data, size_t n,
+observe_checkpoint_put (const couette_store *store, const char *name, const double *data, size_t n,
                 couette_status *status)
 {
   return store_vector (store, name, data, n, status);
 }
 
 int
-checkpoint_get_alloc (const couette_store *store, const char *name, double **data, size_t *n,
+observe_checkpoint_get_alloc (const couette_store *store, const char *name, double **data, size_t *n,
                       couette_status *status)
 {
   long count = store->count (store->ctx, name, status);
@@ -34,12 +34,12 @@ checkpoint_get_alloc (const couette_store *store, const char *name, double **dat
 }
 
 int
-checkpoint_get (const couette_store *store, const char *name, double *data, size_t n,
+observe_checkpoint_get (const couette_store *store, const char *name, double *data, size_t n,
                 couette_status *status)
 {
   double *buf;
   size_t got = 0;
-  int rc = checkpoint_get_alloc (store, name, &buf, &got, status);
+  int rc = observe_checkpoint_get_alloc (store, name, &buf, &got, status);
   if (rc)
     return rc;
   if (got != n)

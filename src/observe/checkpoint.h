@@ -10,14 +10,14 @@
 #include "field.h"
 #include "status.h"
 
-int checkpoint_put (const couette_store *store, const char *name, const double *data,
+int observe_checkpoint_put (const couette_store *store, const char *name, const double *data,
                     size_t n, couette_status *status);
 /* Read exactly N values (a different length is a checkpoint of another
  * scene: COUETTE_EFORMAT). */
-int checkpoint_get (const couette_store *store, const char *name, double *data, size_t n,
+int observe_checkpoint_get (const couette_store *store, const char *name, double *data, size_t n,
                     couette_status *status);
 /* Read a vector of any length; *DATA is malloc'd. */
-int checkpoint_get_alloc (const couette_store *store, const char *name, double **data,
+int observe_checkpoint_get_alloc (const couette_store *store, const char *name, double **data,
                           size_t *n, couette_status *status);
 
 #endif

@@ -1,6 +1,6 @@
 # observe: the observables of a run, one concept per file.
 src_libcouette_a_SOURCES += \
-  src/observe/observe.h src/observe/observe.c \
+  src/observe/observe.h src/observe/observe.c src/observe/type.h \
   src/observe/schedule.c src/observe/schedule.h \
   src/observe/blocks.c src/observe/blocks.h \
   src/observe/checkpoint.c src/observe/checkpoint.h \

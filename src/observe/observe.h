@@ -3,9 +3,9 @@
  *
  * The driver calls observe_sample at every sampling instant of the
  * measurement phase (every observe.sample_every) with a frame and the
- * engine's tally, and observe_write once at the end.  Profiles carry a
- * block-averaged standard error; time series, snapshots, the pressure
- * tensor and wall-sequence counts are written as given in design.md.  */
+ * engine's tally, and observe_write once at the end.  Each observable is
+ * one row of operations (observe/type.h); the groups each one writes are
+ * described in the manual's chapter on observables.  */
 #ifndef COUETTE_OBSERVE_H
 #define COUETTE_OBSERVE_H
 
@@ -31,13 +31,13 @@ int observe_sample (couette_observers *obs, const couette_frame *frame,
                     const couette_tally *tally, couette_status *status);
 /* Time of the next wanted sample (the driver advances the engine to it);
  * +infinity when nothing more is wanted.
- * (observe author's note) The first observe_sample call of a measurement
+ * The first observe_sample call of a measurement
  * fixes its start t0; every schedule counts from there (samples at
  * t0 + k sample_every up to t0 + T_MEASURE, time-series rows likewise,
  * snapshots at t0 + k T_MEASURE / snapshots).  Before that first sample
  * this returns -infinity: "sample now, at the start of measurement". */
 double observe_next_time (const couette_observers *obs);
-/* (observe author's note) End one member of a transport ensemble
+/* End one member of a transport ensemble
  * (observe.ensemble > 1) before the next member's measurement: its
  * trajectories are folded into the MSD/VACF averages (no time origin
  * spans two members), no power or pressure interval spans the gap, and
@@ -45,7 +45,7 @@ double observe_next_time (const couette_observers *obs);
  * pressure and wall tallies keep accumulating over members; snapshots are
  * of the first member only.  A single run need not call it. */
 int observe_next_member (couette_observers *obs, couette_status *status);
-/* (ensemble author's note) Parallel ensembles: observers that ran
+/* Parallel ensembles: observers that ran
  * members FIRST, FIRST+1, ... of an ensemble (in a worker process, say)
  * are told so before their first sample with observe_first_member, so
  * that their samples fall into the blocks (of the block errors) that a
@@ -54,7 +54,7 @@ int observe_next_member (couette_observers *obs, couette_status *status);
  * both between members: after observe_next_member); merging the workers
  * in the order of their members into fresh observers gives what one
  * process running all members in turn gives, to round-off (the sums are
- * added in another order).  Details per observable: observe/merge.h. */
+ * added in another order).  Details per observable: observe/type.h. */
 int observe_first_member (couette_observers *obs, size_t first,
                           couette_status *status);
 int observe_merge (couette_observers *dst, couette_observers *src,

@@ -1,6 +1,7 @@
 /* couette: pressure tensor, temperature and collision rate (see pressure.h). */
 #include <config.h>
 #include "observe/pressure.h"
+#include "observe/type.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -13,26 +14,26 @@ enum { B_SAMPLES, B_K, B_KE = B_K + 4, B_DT, B_VIR, B_COLL = B_VIR + 4,
 /* The previous sample's time and tally. */
 enum { P_HAVE, P_T, P_VIR, P_COLL = P_VIR + 4, P_N };
 
-struct pressure
+struct observe_pressure
 {
   double area;
   int want_z;
-  block_layout layout;
+  observe_block_layout layout;
   double n_disks;
   double *blocks;   /* [block][B_N] */
   double prev[P_N];
 };
 
-pressure *
-pressure_alloc (double area, int want_z, block_layout layout,
+observe_pressure *
+observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
                 couette_status *status)
 {
-  pressure *p = calloc (1, sizeof *p);
+  observe_pressure *p = calloc (1, sizeof *p);
   if (p)
     p->blocks = calloc (layout.n_blocks * B_N, sizeof *p->blocks);
   if (!p || !p->blocks)
     {
-      pressure_free (p);
+      observe_pressure_free (p);
       couette_fail (status, COUETTE_ENOMEM, "pressure: out of memory");
       return NULL;
     }
@@ -43,10 +44,10 @@ pressure_alloc (double area, int want_z, block_layout layout,
 }
 
 void
-pressure_sample (pressure *p, const couette_frame *f, const couette_tally *tally,
+observe_pressure_sample (observe_pressure *p, const couette_frame *f, const couette_tally *tally,
                  size_t sample)
 {
-  double *b = p->blocks + blocks_of (&p->layout, sample) * B_N;
+  double *b = p->blocks + observe_blocks_of (&p->layout, sample) * B_N;
   double vx = 0.0, vy = 0.0, k[4] = { 0 };
   for (size_t i = 0; i < f->n; i++)
     {
@@ -84,7 +85,7 @@ pressure_sample (pressure *p, const couette_frame *f, const couette_tally *tally
 }
 
 void
-pressure_restart (pressure *p)
+observe_pressure_restart (observe_pressure *p)
 {
   p->prev[P_HAVE] = 0.0;
 }
@@ -94,7 +95,7 @@ enum { E_P, E_T, E_RATE, E_Z, E_TENSOR, E_KIN = E_TENSOR + 4,
        E_COLL = E_KIN + 4, E_N = E_COLL + 4 };
 
 static void
-estimate (const pressure *p, const double *s, double *e)
+estimate (const observe_pressure *p, const double *s, double *e)
 {
   double n = s[B_SAMPLES], dt = s[B_DT];
   for (int a = 0; a < 4; a++)
@@ -111,7 +112,7 @@ estimate (const pressure *p, const double *s, double *e)
 
 /* Whole-run estimates and their block errors. */
 static void
-estimates (const pressure *p, double *value, double *err)
+estimates (const observe_pressure *p, double *value, double *err)
 {
   size_t nb = p->layout.n_blocks;
   double total[B_N] = { 0 };
@@ -127,12 +128,12 @@ estimates (const pressure *p, double *value, double *err)
   for (size_t b = 0; b < nb; b++)
     estimate (p, p->blocks + b * B_N, per_block + b * E_N);
   for (int k = 0; k < E_N; k++)
-    err[k] = blocks_error (per_block + k, nb, E_N);
+    err[k] = observe_blocks_error (per_block + k, nb, E_N);
   free (per_block);
 }
 
 int
-pressure_write (const pressure *p, const couette_store *store, couette_status *status)
+observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status)
 {
   double v[E_N], e[E_N];
   estimates (p, v, e);
@@ -149,7 +150,7 @@ pressure_write (const pressure *p, const couette_store *store, couette_status *s
 }
 
 int
-pressure_results (const pressure *p, const couette_store *results, couette_status *status)
+observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status)
 {
   static const struct { const char *name, *err; int k; } out[] = {
     { "pressure", "pressure_err", E_P },
@@ -175,31 +176,31 @@ pressure_results (const pressure *p, const couette_store *results, couette_statu
 }
 
 int
-pressure_save (const pressure *p, const couette_store *store, couette_status *status)
+observe_pressure_save (const observe_pressure *p, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_put (store, "pressure_blocks", p->blocks,
+  int rc = observe_checkpoint_put (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
-    rc = checkpoint_put (store, "pressure_prev", p->prev, P_N, status);
+    rc = observe_checkpoint_put (store, "pressure_prev", p->prev, P_N, status);
   if (!rc)
-    rc = checkpoint_put (store, "pressure_disks", &p->n_disks, 1, status);
+    rc = observe_checkpoint_put (store, "pressure_disks", &p->n_disks, 1, status);
   return rc;
 }
 
 int
-pressure_load (pressure *p, const couette_store *store, couette_status *status)
+observe_pressure_load (observe_pressure *p, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_get (store, "pressure_blocks", p->blocks,
+  int rc = observe_checkpoint_get (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
-    rc = checkpoint_get (store, "pressure_prev", p->prev, P_N, status);
+    rc = observe_checkpoint_get (store, "pressure_prev", p->prev, P_N, status);
   if (!rc)
-    rc = checkpoint_get (store, "pressure_disks", &p->n_disks, 1, status);
+    rc = observe_checkpoint_get (store, "pressure_disks", &p->n_disks, 1, status);
   return rc;
 }
 
 void
-pressure_free (pressure *p)
+observe_pressure_free (observe_pressure *p)
 {
   if (!p)
     return;
@@ -207,12 +208,10 @@ pressure_free (pressure *p)
   free (p);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-pressure_merge (pressure *dst, const pressure *src, couette_status *status)
+static int
+merge (observe_pressure *dst, const observe_pressure *src, couette_status *status)
 {
   if (dst->layout.n_blocks != src->layout.n_blocks
       || dst->layout.block_len != src->layout.block_len)
@@ -226,3 +225,73 @@ pressure_merge (pressure *dst, const pressure *src, couette_status *status)
   dst->prev[P_HAVE] = 0.0;      /* no collision interval spans the join */
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  const couette_scene *s = setup->scene;
+  *o = NULL;
+  if (s->pressure
+      && !(*o = observe_pressure_alloc (scene_free_area (s), s->periodic == SCENE_PERIODIC_XY,
+                                        setup->layout, status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  observe_pressure_sample (o, frame, tally, sample);
+  return 0;
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  observe_pressure_restart (o);
+  return 0;
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_pressure_write (o, group, status);
+}
+
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
+{
+  return observe_pressure_results (o, results, status);
+}
+
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
+{
+  return observe_pressure_save (o, store, status);
+}
+
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
+{
+  return observe_pressure_load (o, store, status);
+}
+
+static int
+row_merge (void *dst, const void *src, couette_status *status)
+{
+  return merge (dst, src, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_pressure_free (o);
+}
+
+const observe_type observe_pressure_type = {
+  "pressure", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
+  row_results, row_save, row_load, row_merge, row_free
+};

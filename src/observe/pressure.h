@@ -27,21 +27,21 @@
 #include "frame.h"
 #include "tally.h"
 
-typedef struct pressure pressure;
+typedef struct observe_pressure observe_pressure;
 
 /* AREA as above; WANT_Z: also report Z. */
-pressure *pressure_alloc (double area, int want_z, block_layout layout,
+observe_pressure *observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
                           couette_status *status);
-void pressure_sample (pressure *p, const couette_frame *frame,
+void observe_pressure_sample (observe_pressure *p, const couette_frame *frame,
                       const couette_tally *tally, size_t sample);
 /* The next sample opens a new measurement: no interval across the gap. */
-void pressure_restart (pressure *p);
+void observe_pressure_restart (observe_pressure *p);
 /* Datasets tensor, tensor_err, kinetic, collisional (xx, xy, yx, yy)
  * into GROUP. */
-int pressure_write (const pressure *p, const couette_store *store, couette_status *status);
-int pressure_results (const pressure *p, const couette_store *results, couette_status *status);
-int pressure_save (const pressure *p, const couette_store *store, couette_status *status);
-int pressure_load (pressure *p, const couette_store *store, couette_status *status);
-void pressure_free (pressure *p);
+int observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status);
+int observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status);
+int observe_pressure_save (const observe_pressure *p, const couette_store *store, couette_status *status);
+int observe_pressure_load (observe_pressure *p, const couette_store *store, couette_status *status);
+void observe_pressure_free (observe_pressure *p);
 
 #endif

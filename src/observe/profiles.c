@@ -1,6 +1,7 @@
 /* couette: profiles across the channel (see profiles.h). */
 #include <config.h>
 #include "observe/profiles.h"
+#include "observe/type.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -12,11 +13,11 @@
 /* The sums kept per block and stripe. */
 enum { S_COUNT, S_VX, S_VX2, S_VY, S_VY2, S_W, S_W2, S_N };
 
-struct profiles
+struct observe_profiles
 {
   double lx, ly, width;
   size_t n_stripes;
-  block_layout layout;
+  observe_block_layout layout;
   /* meta: [0] has spins, [1 + b] samples in block b */
   double *meta;
   double *sums;     /* [block][stripe][S_N] */
@@ -24,19 +25,19 @@ struct profiles
 };
 
 static size_t
-meta_len (const profiles *p)
+meta_len (const observe_profiles *p)
 {
   return 1 + p->layout.n_blocks;
 }
 
 static size_t
-sums_len (const profiles *p)
+sums_len (const observe_profiles *p)
 {
   return p->layout.n_blocks * p->n_stripes * S_N;
 }
 
-profiles *
-profiles_alloc (double lx, double ly, double width, block_layout layout,
+observe_profiles *
+observe_profiles_alloc (double lx, double ly, double width, observe_block_layout layout,
                 couette_status *status)
 {
   if (!(width > 0.0) || !(ly > 0.0))
@@ -46,7 +47,7 @@ profiles_alloc (double lx, double ly, double width, block_layout layout,
                     width, ly);
       return NULL;
     }
-  profiles *p = calloc (1, sizeof *p);
+  observe_profiles *p = calloc (1, sizeof *p);
   if (!p)
     {
       couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
@@ -62,7 +63,7 @@ profiles_alloc (double lx, double ly, double width, block_layout layout,
   p->sums = calloc (sums_len (p), sizeof *p->sums);
   if (!p->meta || !p->sums)
     {
-      profiles_free (p);
+      observe_profiles_free (p);
       couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
       return NULL;
     }
@@ -70,13 +71,13 @@ profiles_alloc (double lx, double ly, double width, block_layout layout,
 }
 
 size_t
-profiles_stripes (const profiles *p)
+observe_profiles_stripes (const observe_profiles *p)
 {
   return p->n_stripes;
 }
 
 static size_t
-stripe_of (const profiles *p, double y)
+stripe_of (const observe_profiles *p, double y)
 {
   double s = floor ((y + p->ly / 2.0) / p->width);
   if (s < 0.0)
@@ -87,9 +88,9 @@ stripe_of (const profiles *p, double y)
 }
 
 void
-profiles_sample (profiles *p, const couette_frame *f, size_t sample)
+observe_profiles_sample (observe_profiles *p, const couette_frame *f, size_t sample)
 {
-  size_t b = blocks_of (&p->layout, sample);
+  size_t b = observe_blocks_of (&p->layout, sample);
   double *block = p->sums + b * p->n_stripes * S_N;
 
   p->meta[0] = f->omega != NULL;
@@ -120,7 +121,7 @@ static const char *const field_names[F_N] =
 /* The fields of one stripe from its sums over SAMPLES frames; NAN where
  * the stripe held no disk. */
 static void
-fields_of (const profiles *p, const double *s, double samples, double *out)
+fields_of (const observe_profiles *p, const double *s, double samples, double *out)
 {
   double n = s[S_COUNT];
   out[F_DENSITY] = samples > 0 ? n / (samples * p->lx * p->width) : NAN;
@@ -138,7 +139,7 @@ fields_of (const profiles *p, const double *s, double samples, double *out)
 }
 
 int
-profiles_write (const profiles *p, const couette_store *store, couette_status *status)
+observe_profiles_write (const observe_profiles *p, const couette_store *store, couette_status *status)
 {
   size_t ns = p->n_stripes, nb = p->layout.n_blocks;
   double *y = malloc (ns * sizeof *y);
@@ -173,7 +174,7 @@ profiles_write (const profiles *p, const couette_store *store, couette_status *s
         }
       fields_of (p, s, all_samples, total + i * F_N);
       for (int k = 0; k < F_N; k++)
-        err[i * F_N + k] = blocks_error (per_block + k, nb, F_N);
+        err[i * F_N + k] = observe_blocks_error (per_block + k, nb, F_N);
     }
 
   if ((rc = store_vector (store, "y", y, ns, status)))
@@ -208,7 +209,7 @@ done:
 /* Disk-weighted mean of (T_x + T_y)/2 over the stripes, from the sums of
  * one block (or, with BLOCK = SIZE_MAX, of all blocks). */
 static double
-granular_temperature (const profiles *p, size_t block)
+granular_temperature (const observe_profiles *p, size_t block)
 {
   double weighted = 0.0, disks = 0.0;
   for (size_t i = 0; i < p->n_stripes; i++)
@@ -228,7 +229,7 @@ granular_temperature (const profiles *p, size_t block)
 }
 
 int
-profiles_results (const profiles *p, const couette_store *results, couette_status *status)
+observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status)
 {
   double per_block[BLOCKS_COUNT];
   for (size_t b = 0; b < p->layout.n_blocks; b++)
@@ -237,31 +238,31 @@ profiles_results (const profiles *p, const couette_store *results, couette_statu
                             granular_temperature (p, SIZE_MAX), status);
   if (!rc)
     rc = store_scalar (results, "granular_temperature_err",
-                          blocks_error (per_block, p->layout.n_blocks, 1), status);
+                          observe_blocks_error (per_block, p->layout.n_blocks, 1), status);
   return rc;
 }
 
 int
-profiles_save (const profiles *p, const couette_store *store, couette_status *status)
+observe_profiles_save (const observe_profiles *p, const couette_store *store, couette_status *status)
 {
   double frame[3] = { p->radius, p->mass, p->inertia };
-  int rc = checkpoint_put (store, "profiles_meta", p->meta, meta_len (p), status);
+  int rc = observe_checkpoint_put (store, "profiles_meta", p->meta, meta_len (p), status);
   if (!rc)
-    rc = checkpoint_put (store, "profiles_sums", p->sums, sums_len (p), status);
+    rc = observe_checkpoint_put (store, "profiles_sums", p->sums, sums_len (p), status);
   if (!rc)
-    rc = checkpoint_put (store, "profiles_frame", frame, 3, status);
+    rc = observe_checkpoint_put (store, "profiles_frame", frame, 3, status);
   return rc;
 }
 
 int
-profiles_load (profiles *p, const couette_store *store, couette_status *status)
+observe_profiles_load (observe_profiles *p, const couette_store *store, couette_status *status)
 {
   double frame[3];
-  int rc = checkpoint_get (store, "profiles_meta", p->meta, meta_len (p), status);
+  int rc = observe_checkpoint_get (store, "profiles_meta", p->meta, meta_len (p), status);
   if (!rc)
-    rc = checkpoint_get (store, "profiles_sums", p->sums, sums_len (p), status);
+    rc = observe_checkpoint_get (store, "profiles_sums", p->sums, sums_len (p), status);
   if (!rc)
-    rc = checkpoint_get (store, "profiles_frame", frame, 3, status);
+    rc = observe_checkpoint_get (store, "profiles_frame", frame, 3, status);
   if (!rc)
     {
       p->radius = frame[0];
@@ -272,7 +273,7 @@ profiles_load (profiles *p, const couette_store *store, couette_status *status)
 }
 
 void
-profiles_free (profiles *p)
+observe_profiles_free (observe_profiles *p)
 {
   if (!p)
     return;
@@ -281,12 +282,10 @@ profiles_free (profiles *p)
   free (p);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-profiles_merge (profiles *dst, const profiles *src, couette_status *status)
+static int
+merge (observe_profiles *dst, const observe_profiles *src, couette_status *status)
 {
   if (dst->n_stripes != src->n_stripes
       || dst->layout.n_blocks != src->layout.n_blocks
@@ -311,3 +310,66 @@ profiles_merge (profiles *dst, const profiles *src, couette_status *status)
     dst->sums[k] += src->sums[k];
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  const couette_scene *s = setup->scene;
+  *o = NULL;
+  if (s->profiles
+      && !(*o = observe_profiles_alloc (s->lx, s->ly, s->stripe_width_obs, setup->layout,
+                                        status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  observe_profiles_sample (o, frame, sample);
+  return 0;
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_profiles_write (o, group, status);
+}
+
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
+{
+  return observe_profiles_results (o, results, status);
+}
+
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
+{
+  return observe_profiles_save (o, store, status);
+}
+
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
+{
+  return observe_profiles_load (o, store, status);
+}
+
+static int
+row_merge (void *dst, const void *src, couette_status *status)
+{
+  return merge (dst, src, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_profiles_free (o);
+}
+
+const observe_type observe_profiles_type = {
+  "profiles", OBSERVE_SAMPLE, row_alloc, row_sample, NULL, row_write,
+  row_results, row_save, row_load, row_merge, row_free
+};

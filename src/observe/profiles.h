@@ -23,20 +23,20 @@
 #include "observe/blocks.h"
 #include "frame.h"
 
-typedef struct profiles profiles;
+typedef struct observe_profiles observe_profiles;
 
-profiles *profiles_alloc (double lx, double ly, double width,
-                          block_layout layout, couette_status *status);
-size_t profiles_stripes (const profiles *p);
+observe_profiles *observe_profiles_alloc (double lx, double ly, double width,
+                          observe_block_layout layout, couette_status *status);
+size_t observe_profiles_stripes (const observe_profiles *p);
 /* SAMPLE counts the samples of the whole measurement from 0. */
-void profiles_sample (profiles *p, const couette_frame *frame, size_t sample);
+void observe_profiles_sample (observe_profiles *p, const couette_frame *frame, size_t sample);
 /* The datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and their
  * *_err into GROUP. */
-int profiles_write (const profiles *p, const couette_store *store, couette_status *status);
+int observe_profiles_write (const observe_profiles *p, const couette_store *store, couette_status *status);
 /* The result above as attributes of RESULTS. */
-int profiles_results (const profiles *p, const couette_store *results, couette_status *status);
-int profiles_save (const profiles *p, const couette_store *store, couette_status *status);
-int profiles_load (profiles *p, const couette_store *store, couette_status *status);
-void profiles_free (profiles *p);
+int observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status);
+int observe_profiles_save (const observe_profiles *p, const couette_store *store, couette_status *status);
+int observe_profiles_load (observe_profiles *p, const couette_store *store, couette_status *status);
+void observe_profiles_free (observe_profiles *p);
 
 #endif

@@ -5,7 +5,7 @@
 #include <math.h>
 
 void
-schedule_init (schedule *s, double dt, size_t count)
+observe_schedule_init (observe_schedule *s, double dt, size_t count)
 {
   s->t0 = 0.0;
   s->dt = dt;
@@ -14,20 +14,20 @@ schedule_init (schedule *s, double dt, size_t count)
 }
 
 size_t
-schedule_count_in (double t, double dt)
+observe_schedule_count_in (double t, double dt)
 {
   return (size_t) floor (t / dt + 1e-9) + 1;
 }
 
 void
-schedule_start (schedule *s, double t0)
+observe_schedule_start (observe_schedule *s, double t0)
 {
   s->t0 = t0;
   s->next = 0;
 }
 
 double
-schedule_next (const schedule *s)
+observe_schedule_next (const observe_schedule *s)
 {
   if (s->next >= s->count)
     return INFINITY;
@@ -35,15 +35,15 @@ schedule_next (const schedule *s)
 }
 
 int
-schedule_due (const schedule *s, double t)
+observe_schedule_due (const observe_schedule *s, double t)
 {
-  return s->next < s->count && t >= schedule_next (s) - 1e-9 * s->dt;
+  return s->next < s->count && t >= observe_schedule_next (s) - 1e-9 * s->dt;
 }
 
 void
-schedule_take (schedule *s, double t)
+observe_schedule_take (observe_schedule *s, double t)
 {
   /* Skip every instant up to T, so a late sample is taken once. */
-  while (s->next < s->count && schedule_next (s) <= t + 1e-9 * s->dt)
+  while (s->next < s->count && observe_schedule_next (s) <= t + 1e-9 * s->dt)
     s->next++;
 }

@@ -15,18 +15,18 @@ typedef struct
   double t0, dt;
   size_t count;   /* samples per measurement */
   size_t next;    /* index of the next sample */
-} schedule;
+} observe_schedule;
 
 /* DT > 0; COUNT samples from the start (0: never). */
-void schedule_init (schedule *s, double dt, size_t count);
+void observe_schedule_init (observe_schedule *s, double dt, size_t count);
 /* The number of samples in [0, T] at spacing DT, both ends included. */
-size_t schedule_count_in (double t, double dt);
+size_t observe_schedule_count_in (double t, double dt);
 /* Start (or restart, for the next ensemble member) at T0. */
-void schedule_start (schedule *s, double t0);
+void observe_schedule_start (observe_schedule *s, double t0);
 /* Time of the next sample, +infinity when all were taken. */
-double schedule_next (const schedule *s);
-/* 1 if the sample for time T is due; then schedule_take moves on past T. */
-int schedule_due (const schedule *s, double t);
-void schedule_take (schedule *s, double t);
+double observe_schedule_next (const observe_schedule *s);
+/* 1 if the sample for time T is due; then observe_schedule_take moves on past T. */
+int observe_schedule_due (const observe_schedule *s, double t);
+void observe_schedule_take (observe_schedule *s, double t);
 
 #endif

@@ -1,6 +1,7 @@
 /* couette: snapshots (see snapshots.h). */
 #include <config.h>
 #include "observe/snapshots.h"
+#include "observe/type.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +11,7 @@
 enum { F_X, F_Y, F_VX, F_VY, F_OMEGA, F_N };
 static const char *const field_names[F_N] = { "x", "y", "vx", "vy", "omega" };
 
-struct snapshots
+struct observe_snapshots
 {
   size_t count, n, taken;
   double spins;     /* 1 when the frames carry spins */
@@ -18,10 +19,10 @@ struct snapshots
   double *data;     /* [snapshot][field][disk] */
 };
 
-snapshots *
-snapshots_alloc (size_t count, size_t n, couette_status *status)
+observe_snapshots *
+observe_snapshots_alloc (size_t count, size_t n, couette_status *status)
 {
-  snapshots *s = calloc (1, sizeof *s);
+  observe_snapshots *s = calloc (1, sizeof *s);
   if (s)
     {
       s->count = count;
@@ -32,7 +33,7 @@ snapshots_alloc (size_t count, size_t n, couette_status *status)
     }
   if (!s || !s->t || !s->data)
     {
-      snapshots_free (s);
+      observe_snapshots_free (s);
       couette_fail (status, COUETTE_ENOMEM,
                     "snapshots: no memory for %zu snapshots of %zu disks", count, n);
       return NULL;
@@ -41,7 +42,7 @@ snapshots_alloc (size_t count, size_t n, couette_status *status)
 }
 
 int
-snapshots_take (snapshots *s, const couette_frame *f, couette_status *status)
+observe_snapshots_take (observe_snapshots *s, const couette_frame *f, couette_status *status)
 {
   if (s->taken >= s->count)
     return couette_fail (status, COUETTE_EINTERNAL,
@@ -64,13 +65,13 @@ snapshots_take (snapshots *s, const couette_frame *f, couette_status *status)
 }
 
 size_t
-snapshots_taken (const snapshots *s)
+observe_snapshots_taken (const observe_snapshots *s)
 {
   return s->taken;
 }
 
 int
-snapshots_write (const snapshots *s, h5out *out, couette_status *status)
+observe_snapshots_write (const observe_snapshots *s, h5out *out, couette_status *status)
 {
   int rc = 0;
   int fields = s->spins ? F_N : F_OMEGA;
@@ -91,22 +92,22 @@ snapshots_write (const snapshots *s, h5out *out, couette_status *status)
 }
 
 int
-snapshots_save (const snapshots *s, const couette_store *store, couette_status *status)
+observe_snapshots_save (const observe_snapshots *s, const couette_store *store, couette_status *status)
 {
   double meta[2] = { (double) s->taken, s->spins };
-  int rc = checkpoint_put (store, "snapshots_meta", meta, 2, status);
+  int rc = observe_checkpoint_put (store, "snapshots_meta", meta, 2, status);
   if (!rc)
-    rc = checkpoint_put (store, "snapshots_t", s->t, s->taken, status);
+    rc = observe_checkpoint_put (store, "snapshots_t", s->t, s->taken, status);
   if (!rc)
-    rc = checkpoint_put (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+    rc = observe_checkpoint_put (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
   return rc;
 }
 
 int
-snapshots_load (snapshots *s, const couette_store *store, couette_status *status)
+observe_snapshots_load (observe_snapshots *s, const couette_store *store, couette_status *status)
 {
   double meta[2];
-  int rc = checkpoint_get (store, "snapshots_meta", meta, 2, status);
+  int rc = observe_checkpoint_get (store, "snapshots_meta", meta, 2, status);
   if (rc)
     return rc;
   if (meta[0] > (double) s->count)
@@ -115,14 +116,14 @@ snapshots_load (snapshots *s, const couette_store *store, couette_status *status
                          meta[0], s->count);
   s->taken = (size_t) meta[0];
   s->spins = meta[1];
-  rc = checkpoint_get (store, "snapshots_t", s->t, s->taken, status);
+  rc = observe_checkpoint_get (store, "snapshots_t", s->t, s->taken, status);
   if (!rc)
-    rc = checkpoint_get (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+    rc = observe_checkpoint_get (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
   return rc;
 }
 
 void
-snapshots_free (snapshots *s)
+observe_snapshots_free (observe_snapshots *s)
 {
   if (!s)
     return;
@@ -131,12 +132,10 @@ snapshots_free (snapshots *s)
   free (s);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-snapshots_merge (snapshots *dst, const snapshots *src, couette_status *status)
+static int
+merge (observe_snapshots *dst, const observe_snapshots *src, couette_status *status)
 {
   if (dst->count != src->count || dst->n != src->n)
     return couette_fail (status, COUETTE_EINVAL,
@@ -150,3 +149,57 @@ snapshots_merge (snapshots *dst, const snapshots *src, couette_status *status)
   dst->spins = src->spins;
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  const couette_scene *s = setup->scene;
+  *o = NULL;
+  if (s->snapshots && !(*o = observe_snapshots_alloc (s->snapshots, s->n, status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  return observe_snapshots_take (o, frame, status);
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_snapshots_write (o, out, status);
+}
+
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
+{
+  return observe_snapshots_save (o, store, status);
+}
+
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
+{
+  return observe_snapshots_load (o, store, status);
+}
+
+static int
+row_merge (void *dst, const void *src, couette_status *status)
+{
+  return merge (dst, src, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_snapshots_free (o);
+}
+
+const observe_type observe_snapshots_type = {
+  "snapshots", OBSERVE_SNAPSHOT, row_alloc, row_sample, NULL, row_write,
+  NULL, row_save, row_load, row_merge, row_free
+};

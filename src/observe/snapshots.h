@@ -13,16 +13,16 @@
 #include "io/state.h"
 #include "frame.h"
 
-typedef struct snapshots snapshots;
+typedef struct observe_snapshots observe_snapshots;
 
 /* Room for COUNT snapshots of N disks. */
-snapshots *snapshots_alloc (size_t count, size_t n, couette_status *status);
-int snapshots_take (snapshots *s, const couette_frame *frame, couette_status *status);
-size_t snapshots_taken (const snapshots *s);
+observe_snapshots *observe_snapshots_alloc (size_t count, size_t n, couette_status *status);
+int observe_snapshots_take (observe_snapshots *s, const couette_frame *frame, couette_status *status);
+size_t observe_snapshots_taken (const observe_snapshots *s);
 /* /snapshots/NNNNNN groups in OUT. */
-int snapshots_write (const snapshots *s, h5out *out, couette_status *status);
-int snapshots_save (const snapshots *s, const couette_store *store, couette_status *status);
-int snapshots_load (snapshots *s, const couette_store *store, couette_status *status);
-void snapshots_free (snapshots *s);
+int observe_snapshots_write (const observe_snapshots *s, h5out *out, couette_status *status);
+int observe_snapshots_save (const observe_snapshots *s, const couette_store *store, couette_status *status);
+int observe_snapshots_load (observe_snapshots *s, const couette_store *store, couette_status *status);
+void observe_snapshots_free (observe_snapshots *s);
 
 #endif

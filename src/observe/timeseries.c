@@ -1,6 +1,7 @@
 /* couette: time series of the whole system (see timeseries.h). */
 #include <config.h>
 #include "observe/timeseries.h"
+#include "observe/type.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -18,7 +19,7 @@ static const char *const column_names[C_N] =
 /* The tally values a power is a difference of. */
 enum { P_HAVE, P_T, P_WORK, P_DISS, P_N };
 
-struct timeseries
+struct observe_timeseries
 {
   double ly;
   size_t expected;
@@ -27,10 +28,10 @@ struct timeseries
   double prev[P_N];      /* the previous row's time and tally */
 };
 
-timeseries *
-timeseries_alloc (double ly, size_t expected_rows, couette_status *status)
+observe_timeseries *
+observe_timeseries_alloc (double ly, size_t expected_rows, couette_status *status)
 {
-  timeseries *ts = calloc (1, sizeof *ts);
+  observe_timeseries *ts = calloc (1, sizeof *ts);
   if (!ts)
     {
       couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
@@ -42,7 +43,7 @@ timeseries_alloc (double ly, size_t expected_rows, couette_status *status)
   ts->data = malloc (ts->capacity * C_N * sizeof *ts->data);
   if (!ts->data)
     {
-      timeseries_free (ts);
+      observe_timeseries_free (ts);
       couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
       return NULL;
     }
@@ -50,7 +51,7 @@ timeseries_alloc (double ly, size_t expected_rows, couette_status *status)
 }
 
 static int
-grow (timeseries *ts, size_t rows, couette_status *status)
+grow (observe_timeseries *ts, size_t rows, couette_status *status)
 {
   if (rows <= ts->capacity)
     return 0;
@@ -66,7 +67,7 @@ grow (timeseries *ts, size_t rows, couette_status *status)
 }
 
 int
-timeseries_sample (timeseries *ts, const couette_frame *f,
+observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
                    const couette_tally *tally, couette_status *status)
 {
   int rc = grow (ts, ts->rows + 1, status);
@@ -109,19 +110,19 @@ timeseries_sample (timeseries *ts, const couette_frame *f,
 }
 
 void
-timeseries_restart (timeseries *ts)
+observe_timeseries_restart (observe_timeseries *ts)
 {
   ts->prev[P_HAVE] = 0.0;
 }
 
 size_t
-timeseries_rows (const timeseries *ts)
+observe_timeseries_rows (const observe_timeseries *ts)
 {
   return ts->rows;
 }
 
 int
-timeseries_write (const timeseries *ts, const couette_store *store, couette_status *status)
+observe_timeseries_write (const observe_timeseries *ts, const couette_store *store, couette_status *status)
 {
   double *column = malloc ((ts->rows ? ts->rows : 1) * sizeof *column);
   int rc = 0;
@@ -139,9 +140,9 @@ timeseries_write (const timeseries *ts, const couette_store *store, couette_stat
 
 /* Mean of column C over the rows where it is finite, and its block error. */
 static void
-column_mean (const timeseries *ts, int c, double *mean, double *err)
+column_mean (const observe_timeseries *ts, int c, double *mean, double *err)
 {
-  block_layout layout = blocks_layout (ts->expected > ts->rows ? ts->expected : ts->rows);
+  observe_block_layout layout = observe_blocks_layout (ts->expected > ts->rows ? ts->expected : ts->rows);
   double sum[BLOCKS_COUNT] = { 0 }, count[BLOCKS_COUNT] = { 0 }, block[BLOCKS_COUNT];
   double total = 0.0, n = 0.0;
   for (size_t r = 0; r < ts->rows; r++)
@@ -149,7 +150,7 @@ column_mean (const timeseries *ts, int c, double *mean, double *err)
       double v = ts->data[r * C_N + c];
       if (!isfinite (v))
         continue;
-      size_t b = blocks_of (&layout, r);
+      size_t b = observe_blocks_of (&layout, r);
       sum[b] += v;
       count[b] += 1.0;
       total += v;
@@ -158,11 +159,11 @@ column_mean (const timeseries *ts, int c, double *mean, double *err)
   for (size_t b = 0; b < layout.n_blocks; b++)
     block[b] = count[b] > 0 ? sum[b] / count[b] : NAN;
   *mean = n > 0 ? total / n : NAN;
-  *err = blocks_error (block, layout.n_blocks, 1);
+  *err = observe_blocks_error (block, layout.n_blocks, 1);
 }
 
 int
-timeseries_results (const timeseries *ts, const couette_store *results, couette_status *status)
+observe_timeseries_results (const observe_timeseries *ts, const couette_store *results, couette_status *status)
 {
   static const int wanted[] = { C_ASYM, C_PIN, C_PDISS, C_ETRANS };
   int rc = 0;
@@ -180,20 +181,20 @@ timeseries_results (const timeseries *ts, const couette_store *results, couette_
 }
 
 int
-timeseries_save (const timeseries *ts, const couette_store *store, couette_status *status)
+observe_timeseries_save (const observe_timeseries *ts, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_put (store, "timeseries_rows", ts->data, ts->rows * C_N, status);
+  int rc = observe_checkpoint_put (store, "timeseries_rows", ts->data, ts->rows * C_N, status);
   if (!rc)
-    rc = checkpoint_put (store, "timeseries_prev", ts->prev, P_N, status);
+    rc = observe_checkpoint_put (store, "timeseries_prev", ts->prev, P_N, status);
   return rc;
 }
 
 int
-timeseries_load (timeseries *ts, const couette_store *store, couette_status *status)
+observe_timeseries_load (observe_timeseries *ts, const couette_store *store, couette_status *status)
 {
   double *data;
   size_t n;
-  int rc = checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status);
+  int rc = observe_checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status);
   if (rc)
     return rc;
   if (n % C_N || (rc = grow (ts, n / C_N, status)))
@@ -206,11 +207,11 @@ timeseries_load (timeseries *ts, const couette_store *store, couette_status *sta
   memcpy (ts->data, data, n * sizeof *data);
   ts->rows = n / C_N;
   free (data);
-  return checkpoint_get (store, "timeseries_prev", ts->prev, P_N, status);
+  return observe_checkpoint_get (store, "timeseries_prev", ts->prev, P_N, status);
 }
 
 void
-timeseries_free (timeseries *ts)
+observe_timeseries_free (observe_timeseries *ts)
 {
   if (!ts)
     return;
@@ -218,12 +219,10 @@ timeseries_free (timeseries *ts)
   free (ts);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-timeseries_merge (timeseries *dst, const timeseries *src, couette_status *status)
+static int
+merge (observe_timeseries *dst, const observe_timeseries *src, couette_status *status)
 {
   int rc = grow (dst, dst->rows + src->rows, status);
   if (rc)
@@ -233,3 +232,71 @@ timeseries_merge (timeseries *dst, const timeseries *src, couette_status *status
   dst->prev[P_HAVE] = 0.0;      /* no power interval spans the join */
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  *o = NULL;
+  if (setup->rows
+      && !(*o = observe_timeseries_alloc (setup->scene->ly, setup->rows * setup->members,
+                                          status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  return observe_timeseries_sample (o, frame, tally, status);
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  observe_timeseries_restart (o);
+  return 0;
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_timeseries_write (o, group, status);
+}
+
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
+{
+  return observe_timeseries_results (o, results, status);
+}
+
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
+{
+  return observe_timeseries_save (o, store, status);
+}
+
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
+{
+  return observe_timeseries_load (o, store, status);
+}
+
+static int
+row_merge (void *dst, const void *src, couette_status *status)
+{
+  return merge (dst, src, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_timeseries_free (o);
+}
+
+const observe_type observe_timeseries_type = {
+  "timeseries", OBSERVE_SERIES, row_alloc, row_sample, row_restart, row_write,
+  row_results, row_save, row_load, row_merge, row_free
+};

@@ -24,23 +24,23 @@
 #include "frame.h"
 #include "tally.h"
 
-typedef struct timeseries timeseries;
+typedef struct observe_timeseries observe_timeseries;
 
-timeseries *timeseries_alloc (double ly, size_t expected_rows,
+observe_timeseries *observe_timeseries_alloc (double ly, size_t expected_rows,
                               couette_status *status);
-int timeseries_sample (timeseries *ts, const couette_frame *frame,
+int observe_timeseries_sample (observe_timeseries *ts, const couette_frame *frame,
                        const couette_tally *tally, couette_status *status);
 /* The next row opens a new measurement (an ensemble member): no power
  * is computed across the gap. */
-void timeseries_restart (timeseries *ts);
-size_t timeseries_rows (const timeseries *ts);
+void observe_timeseries_restart (observe_timeseries *ts);
+size_t observe_timeseries_rows (const observe_timeseries *ts);
 /* Datasets t, mean_y, asymmetry, dn, e_trans, e_rot, power_in,
  * power_dissipated, mean_vx into GROUP. */
-int timeseries_write (const timeseries *ts, const couette_store *store, couette_status *status);
+int observe_timeseries_write (const observe_timeseries *ts, const couette_store *store, couette_status *status);
 /* Scalar results as attributes of RESULTS. */
-int timeseries_results (const timeseries *ts, const couette_store *results, couette_status *status);
-int timeseries_save (const timeseries *ts, const couette_store *store, couette_status *status);
-int timeseries_load (timeseries *ts, const couette_store *store, couette_status *status);
-void timeseries_free (timeseries *ts);
+int observe_timeseries_results (const observe_timeseries *ts, const couette_store *results, couette_status *status);
+int observe_timeseries_save (const observe_timeseries *ts, const couette_store *store, couette_status *status);
+int observe_timeseries_load (observe_timeseries *ts, const couette_store *store, couette_status *status);
+void observe_timeseries_free (observe_timeseries *ts);
 
 #endif

@@ -1,6 +1,8 @@
 /* couette: MSD and VACF of the disks (see transport.h). */
 #include <config.h>
 #include "observe/transport.h"
+#include "observe/type.h"
+#include "observe/schedule.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -23,9 +25,9 @@ enum { SA_PAIRS, SA_CX, SA_CY, SA_N };
 enum { X_COUNT, X_DX2, X_DX2_SQ, X_DX, X_DX_SQ, X_DX2_DX, X_DY2, X_DY2_SQ,
        X_CX, X_CX_SQ, X_CY, X_CY_SQ, X_N };
 
-struct transport
+struct observe_transport
 {
-  transport_config c;
+  observe_transport_config c;
   size_t n_stripes;
   double stripe_w;
   size_t taken;        /* samples of the current member */
@@ -40,8 +42,8 @@ struct transport
   double *s_count, *s_v0, *s_v, *s_pxx, *s_pyy;
 };
 
-transport *
-transport_alloc (const transport_config *c, couette_status *status)
+observe_transport *
+observe_transport_alloc (const observe_transport_config *c, couette_status *status)
 {
   if (c->samples < 1 || c->lags < 1 || !(c->dt > 0.0))
     {
@@ -50,7 +52,7 @@ transport_alloc (const transport_config *c, couette_status *status)
                     "need >= 1, >= 1, > 0", c->samples, c->lags, c->dt);
       return NULL;
     }
-  transport *tr = calloc (1, sizeof *tr);
+  observe_transport *tr = calloc (1, sizeof *tr);
   if (!tr)
     goto nomem;
   tr->c = *c;
@@ -84,7 +86,7 @@ transport_alloc (const transport_config *c, couette_status *status)
   return tr;
 
 nomem:
-  transport_free (tr);
+  observe_transport_free (tr);
   couette_fail (status, COUETTE_ENOMEM,
                 "transport: no memory for %zu samples of %zu disks",
                 c->samples, c->n);
@@ -92,7 +94,7 @@ nomem:
 }
 
 int
-transport_sample (transport *tr, const couette_frame *f, couette_status *status)
+observe_transport_sample (observe_transport *tr, const couette_frame *f, couette_status *status)
 {
   if (f->n != tr->c.n)
     return couette_fail (status, COUETTE_EINTERNAL,
@@ -121,26 +123,26 @@ transport_sample (transport *tr, const couette_frame *f, couette_status *status)
 }
 
 static double *
-acc (transport *tr, int k)
+acc (observe_transport *tr, int k)
 {
   return tr->acc + (size_t) k * tr->c.lags;
 }
 
 static double *
-member (transport *tr, int k)
+member (observe_transport *tr, int k)
 {
   return tr->member + (size_t) k * tr->c.lags;
 }
 
 static double *
-spread (transport *tr, int k)
+spread (observe_transport *tr, int k)
 {
   return tr->spread + (size_t) k * tr->c.lags;
 }
 
 /* Add the member's sums to the totals and its means to the spread sums. */
 static void
-fold_member (transport *tr, size_t lags)
+fold_member (observe_transport *tr, size_t lags)
 {
   static const struct { int a, sum, sq; } f[] = {
     { A_DX2, X_DX2, X_DX2_SQ }, { A_DX, X_DX, X_DX_SQ }, { A_DY2, X_DY2, X_DY2_SQ },
@@ -166,7 +168,7 @@ fold_member (transport *tr, size_t lags)
  * F, G two of the member means (G may be F with c = 0), from the sums of
  * the spread: var(bF + cG) = b^2 var F + 2 b c cov(F, G) + c^2 var G. */
 static double
-member_error (transport *tr, size_t l, int f, int f_sq, double b, int g,
+member_error (observe_transport *tr, size_t l, int f, int f_sq, double b, int g,
               int g_sq, int fg, double c)
 {
   double m = spread (tr, X_COUNT)[l];
@@ -185,14 +187,14 @@ member_error (transport *tr, size_t l, int f, int f_sq, double b, int g,
 }
 
 static double *
-stripe_acc (transport *tr, int k, size_t stripe)
+stripe_acc (observe_transport *tr, int k, size_t stripe)
 {
   return tr->stripe_acc + ((size_t) k * tr->n_stripes + stripe) * tr->c.lags;
 }
 
 /* Gather field K of disk I over the member's samples into tr->series. */
 static void
-gather (transport *tr, size_t i, int k)
+gather (observe_transport *tr, size_t i, int k)
 {
   for (size_t s = 0; s < tr->taken; s++)
     tr->series[s] = tr->traj[(s * tr->c.n + i) * T_N + k];
@@ -200,7 +202,7 @@ gather (transport *tr, size_t i, int k)
 
 /* The per-stripe VACF by direct sums over origins, lags and disks. */
 static void
-fold_stripes (transport *tr, size_t lags)
+fold_stripes (observe_transport *tr, size_t lags)
 {
   size_t n = tr->c.n, ns = tr->n_stripes;
   for (size_t k = 0; k < tr->taken; k++)
@@ -242,7 +244,7 @@ fold_stripes (transport *tr, size_t lags)
 }
 
 int
-transport_restart (transport *tr, couette_status *status)
+observe_transport_restart (observe_transport *tr, couette_status *status)
 {
   size_t m = tr->taken, n = tr->c.n;
   size_t lags = tr->c.lags < m ? tr->c.lags : m;
@@ -310,10 +312,10 @@ done:
 }
 
 int
-transport_write (transport *tr, const couette_store *store, couette_status *status)
+observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status)
 {
   size_t L = tr->c.lags, ns = tr->n_stripes;
-  int rc = transport_restart (tr, status);
+  int rc = observe_transport_restart (tr, status);
   if (rc)
     return rc;
   /* lags no member reached (members shorter than corr_time) are left out */
@@ -433,7 +435,7 @@ typedef struct
 enum { TB_TRAJ, TB_ACC, TB_SPREAD, TB_STRIPE, TB_N };
 
 static void
-transport_buffers (const transport *tr, transport_buffer b[TB_N])
+transport_buffers (const observe_transport *tr, transport_buffer b[TB_N])
 {
   size_t ns = tr->n_stripes ? tr->n_stripes : 1;
   b[TB_TRAJ] = (transport_buffer) { "transport_traj", tr->traj,
@@ -446,23 +448,23 @@ transport_buffers (const transport *tr, transport_buffer b[TB_N])
 }
 
 int
-transport_save (const transport *tr, const couette_store *store, couette_status *status)
+observe_transport_save (const observe_transport *tr, const couette_store *store, couette_status *status)
 {
   double meta[2] = { (double) tr->taken, tr->members };
   transport_buffer b[TB_N];
-  int rc = checkpoint_put (store, "transport_meta", meta, 2, status);
+  int rc = observe_checkpoint_put (store, "transport_meta", meta, 2, status);
   transport_buffers (tr, b);
   for (int k = 0; k < TB_N && !rc; k++)
-    rc = checkpoint_put (store, b[k].name, b[k].data, b[k].n, status);
+    rc = observe_checkpoint_put (store, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
 int
-transport_load (transport *tr, const couette_store *store, couette_status *status)
+observe_transport_load (observe_transport *tr, const couette_store *store, couette_status *status)
 {
   double meta[2];
   transport_buffer b[TB_N];
-  int rc = checkpoint_get (store, "transport_meta", meta, 2, status);
+  int rc = observe_checkpoint_get (store, "transport_meta", meta, 2, status);
   if (rc)
     return rc;
   if (meta[0] > (double) tr->c.samples)
@@ -473,12 +475,12 @@ transport_load (transport *tr, const couette_store *store, couette_status *statu
   tr->members = meta[1];
   transport_buffers (tr, b);
   for (int k = 0; k < TB_N && !rc; k++)
-    rc = checkpoint_get (store, b[k].name, b[k].data, b[k].n, status);
+    rc = observe_checkpoint_get (store, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
 void
-transport_free (transport *tr)
+observe_transport_free (observe_transport *tr)
 {
   if (!tr)
     return;
@@ -498,12 +500,10 @@ transport_free (transport *tr)
   free (tr);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-transport_merge (transport *dst, const transport *src, couette_status *status)
+static int
+merge (observe_transport *dst, const observe_transport *src, couette_status *status)
 {
   size_t L = dst->c.lags, ns = dst->n_stripes ? dst->n_stripes : 1;
   if (src->c.lags != L || src->n_stripes != dst->n_stripes || src->c.n != dst->c.n
@@ -525,3 +525,72 @@ transport_merge (transport *dst, const transport *src, couette_status *status)
   dst->members += src->members;
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  const couette_scene *s = setup->scene;
+  *o = NULL;
+  if (!s->msd && !s->vacf)
+    return 0;
+  observe_transport_config c = {
+    .n = s->n, .lx = s->lx, .ly = s->ly,
+    .dt = s->sample_every, .samples = setup->per_member,
+    .lags = observe_schedule_count_in (s->corr_time, s->sample_every),
+    .msd = s->msd, .vacf = s->vacf,
+    .stripe_width = s->transport_stripe,
+  };
+  if (!(*o = observe_transport_alloc (&c, status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  return observe_transport_sample (o, frame, status);
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  return observe_transport_restart (o, status);
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_transport_write (o, group, status);
+}
+
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
+{
+  return observe_transport_save (o, store, status);
+}
+
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
+{
+  return observe_transport_load (o, store, status);
+}
+
+static int
+row_merge (void *dst, const void *src, couette_status *status)
+{
+  return merge (dst, src, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_transport_free (o);
+}
+
+const observe_type observe_transport_type = {
+  "transport", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
+  NULL, row_save, row_load, row_merge, row_free
+};

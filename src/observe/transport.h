@@ -17,7 +17,7 @@
  *                 vbar^i(t) the mean v_x at time t of that same group
  *   vacf_y_stripe c_y^i(t) = <v_y(t) v_y(0)>_i
  * The trajectories of an ensemble member are kept until it ends
- * (transport_restart or transport_write); then the system-wide functions
+ * (observe_transport_restart or observe_transport_write); then the system-wide functions
  * come from the FFT (transport/msd.h, transport/corr.h) and the per-stripe
  * ones, whose groups change with the origin, from direct sums.  Averages
  * are over all (disk, origin) pairs of all members.  With two or more
@@ -32,7 +32,7 @@
 #include "status.h"
 #include "frame.h"
 
-typedef struct transport transport;
+typedef struct observe_transport observe_transport;
 
 typedef struct
 {
@@ -43,16 +43,16 @@ typedef struct
   size_t lags;           /* L */
   int msd, vacf;         /* which functions */
   double stripe_width;   /* > 0: per-stripe VACF (needs vacf) */
-} transport_config;
+} observe_transport_config;
 
-transport *transport_alloc (const transport_config *config, couette_status *status);
-int transport_sample (transport *tr, const couette_frame *frame, couette_status *status);
+observe_transport *observe_transport_alloc (const observe_transport_config *config, couette_status *status);
+int observe_transport_sample (observe_transport *tr, const couette_frame *frame, couette_status *status);
 /* End the ensemble member: fold its trajectories into the averages. */
-int transport_restart (transport *tr, couette_status *status);
+int observe_transport_restart (observe_transport *tr, couette_status *status);
 /* Datasets into GROUP (ends the current member first). */
-int transport_write (transport *tr, const couette_store *store, couette_status *status);
-int transport_save (const transport *tr, const couette_store *store, couette_status *status);
-int transport_load (transport *tr, const couette_store *store, couette_status *status);
-void transport_free (transport *tr);
+int observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status);
+int observe_transport_save (const observe_transport *tr, const couette_store *store, couette_status *status);
+int observe_transport_load (observe_transport *tr, const couette_store *store, couette_status *status);
+void observe_transport_free (observe_transport *tr);
 
 #endif

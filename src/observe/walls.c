@@ -1,6 +1,7 @@
 /* couette: per-wall tallies over the measurement (see walls.h). */
 #include <config.h>
 #include "observe/walls.h"
+#include "observe/type.h"
 
 #include <stdlib.h>
 #include "observe/checkpoint.h"
@@ -9,7 +10,7 @@
 enum { Q_TIME, Q_COLL, Q_SEQ = Q_COLL + 2, Q_BACK = Q_SEQ + 2,
        Q_WORK = Q_BACK + 2, Q_IMP = Q_WORK + 2, Q_N = Q_IMP + 4 };
 
-struct walls
+struct observe_walls
 {
   double have;        /* a baseline exists in this measurement */
   double base[Q_N];   /* at the measurement's first sample */
@@ -17,10 +18,10 @@ struct walls
   double done[Q_N];   /* totals of the finished measurements */
 };
 
-walls *
-walls_alloc (couette_status *status)
+observe_walls *
+observe_walls_alloc (couette_status *status)
 {
-  walls *w = calloc (1, sizeof *w);
+  observe_walls *w = calloc (1, sizeof *w);
   if (!w)
     couette_fail (status, COUETTE_ENOMEM, "walls: out of memory");
   return w;
@@ -42,7 +43,7 @@ read_tally (double t, const couette_tally *tally, double *q)
 }
 
 void
-walls_sample (walls *w, double t, const couette_tally *tally)
+observe_walls_sample (observe_walls *w, double t, const couette_tally *tally)
 {
   if (!w->have)
     {
@@ -53,7 +54,7 @@ walls_sample (walls *w, double t, const couette_tally *tally)
 }
 
 void
-walls_restart (walls *w)
+observe_walls_restart (observe_walls *w)
 {
   if (!w->have)
     return;
@@ -63,7 +64,7 @@ walls_restart (walls *w)
 }
 
 int
-walls_write (const walls *w, const couette_store *store, couette_status *status)
+observe_walls_write (const observe_walls *w, const couette_store *store, couette_status *status)
 {
   double q[Q_N];
   for (int k = 0; k < Q_N; k++)
@@ -83,7 +84,7 @@ walls_write (const walls *w, const couette_store *store, couette_status *status)
 }
 
 int
-walls_save (const walls *w, const couette_store *store, couette_status *status)
+observe_walls_save (const observe_walls *w, const couette_store *store, couette_status *status)
 {
   double all[1 + 3 * Q_N];
   all[0] = w->have;
@@ -93,14 +94,14 @@ walls_save (const walls *w, const couette_store *store, couette_status *status)
       all[1 + Q_N + k] = w->last[k];
       all[1 + 2 * Q_N + k] = w->done[k];
     }
-  return checkpoint_put (store, "walls_tally", all, 1 + 3 * Q_N, status);
+  return observe_checkpoint_put (store, "walls_tally", all, 1 + 3 * Q_N, status);
 }
 
 int
-walls_load (walls *w, const couette_store *store, couette_status *status)
+observe_walls_load (observe_walls *w, const couette_store *store, couette_status *status)
 {
   double all[1 + 3 * Q_N];
-  int rc = checkpoint_get (store, "walls_tally", all, 1 + 3 * Q_N, status);
+  int rc = observe_checkpoint_get (store, "walls_tally", all, 1 + 3 * Q_N, status);
   if (rc)
     return rc;
   w->have = all[0];
@@ -114,17 +115,15 @@ walls_load (walls *w, const couette_store *store, couette_status *status)
 }
 
 void
-walls_free (walls *w)
+observe_walls_free (observe_walls *w)
 {
   free (w);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-walls_merge (walls *dst, const walls *src, couette_status *status)
+static int
+merge (observe_walls *dst, const observe_walls *src, couette_status *status)
 {
   if (dst->have || src->have)
     return couette_fail (status, COUETTE_EINTERNAL,
@@ -133,3 +132,64 @@ walls_merge (walls *dst, const walls *src, couette_status *status)
     dst->done[q] += src->done[q];
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  *o = NULL;
+  if (setup->scene->wall_sequences && !(*o = observe_walls_alloc (status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  observe_walls_sample (o, frame->t, tally);
+  return 0;
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  observe_walls_restart (o);
+  return 0;
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_walls_write (o, group, status);
+}
+
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
+{
+  return observe_walls_save (o, store, status);
+}
+
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
+{
+  return observe_walls_load (o, store, status);
+}
+
+static int
+row_merge (void *dst, const void *src, couette_status *status)
+{
+  return merge (dst, src, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_walls_free (o);
+}
+
+const observe_type observe_walls_type = {
+  "walls", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
+  NULL, row_save, row_load, row_merge, row_free
+};

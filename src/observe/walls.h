@@ -17,15 +17,15 @@
 #include "frame.h"
 #include "tally.h"
 
-typedef struct walls walls;
+typedef struct observe_walls observe_walls;
 
-walls *walls_alloc (couette_status *status);
-void walls_sample (walls *w, double t, const couette_tally *tally);
+observe_walls *observe_walls_alloc (couette_status *status);
+void observe_walls_sample (observe_walls *w, double t, const couette_tally *tally);
 /* The next sample opens a new measurement. */
-void walls_restart (walls *w);
-int walls_write (const walls *w, const couette_store *store, couette_status *status);
-int walls_save (const walls *w, const couette_store *store, couette_status *status);
-int walls_load (walls *w, const couette_store *store, couette_status *status);
-void walls_free (walls *w);
+void observe_walls_restart (observe_walls *w);
+int observe_walls_write (const observe_walls *w, const couette_store *store, couette_status *status);
+int observe_walls_save (const observe_walls *w, const couette_store *store, couette_status *status);
+int observe_walls_load (observe_walls *w, const couette_store *store, couette_status *status);
+void observe_walls_free (observe_walls *w);
 
 #endif
