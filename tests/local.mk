@@ -37,3 +37,11 @@ include tests/observe.mk
 include tests/dem.mk
 include tests/simulation.mk
 include tests/transport.mk
+
+# The engine conformance test: every row of the engine table (engine.h)
+# against one contract.
+check_PROGRAMS += tests/check_engines
+TESTS += tests/check_engines
+tests_check_engines_SOURCES = tests/check_engines.c
+tests_check_engines_CFLAGS = $(TESTS_CFLAGS)
+tests_check_engines_LDADD = $(TESTS_LDADD)
