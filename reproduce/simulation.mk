@@ -1,4 +1,4 @@
-# reproduce targets for the simulation figures (added by their author):
+# reproduce targets for the simulation figures:
 # Figs. 1-3 of the paper and the simulation's bifurcation diagram
 # (reproduce/asymmetry), each with its measured claims.
 REPRODUCE_FIGS += reproduce-fig01 reproduce-fig02 reproduce-fig03 \

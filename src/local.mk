@@ -8,12 +8,12 @@ include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h \
   src/init.c src/init.h src/engine.c src/engine.h \
   src/measure.c src/measure.h src/memstore.c src/memstore.h \
-  src/ensemble.c src/ensemble.h src/sim.c src/sim.h
+  src/ensemble.c src/ensemble.h src/simulate.c src/simulate.h
 include src/edmd/local.mk
 include src/dem/local.mk
 include src/observe/local.mk
 include src/kinetic/local.mk
-include src/transport/local.mk
+include src/diffusion/local.mk
 
 bin_PROGRAMS += src/couette
 src_couette_SOURCES =

@@ -1,7 +1,7 @@
 /* Per-collision invariants of the collision rules (src/edmd/collide.c).
  *
  * References: Walton's rough-sphere rule as written for disks in
- * physics-notes.md ("Collision rule"); the paper's printed rule (Sec. II,
+ * src/edmd/collide.h; the paper's printed rule (Sec. II,
  * eqs. 1-8) is checked against it in paper_rule_slips.  Every tolerance
  * is round-off: a few ulps of the largest term, scaled by the speeds. */
 #include <check.h>

@@ -1,4 +1,4 @@
-/* couette: the FFT autocorrelation and MSD (src/transport/corr.c, msd.c)
+/* couette: the FFT autocorrelation and MSD (src/diffusion/corr.c, msd.c)
  * against their direct O(n^2) sums, and the MSD of trajectories whose MSD
  * is known: ballistic (v^2 t^2) and diffusive (2 D t).  Random data come
  * from gsl_rng_mt19937 with fixed seeds, so every run sees the same
@@ -12,8 +12,8 @@
 #include <gsl/gsl_rng.h>
 
 #include "status.h"
-#include "transport/corr.h"
-#include "transport/msd.h"
+#include "diffusion/corr.h"
+#include "diffusion/msd.h"
 
 static double *
 random_series (size_t n, unsigned long seed, double offset, double drift)

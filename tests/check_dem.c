@@ -12,7 +12,7 @@
 #include <gsl/gsl_fit.h>
 #include <hdf5.h>
 
-#include "dem/sim.h"
+#include "dem/state.h"
 #include "engine.h"
 #include "io/h5.h"
 #include "io/state.h"
@@ -31,17 +31,17 @@ make_scene (const char *box, const char *rest)
   return scene;
 }
 
-static dem_sim *
+static dem_engine *
 make_sim (const couette_scene *scene)
 {
   couette_status status;
-  dem_sim *sim = dem_alloc (scene, &status);
+  dem_engine *sim = dem_alloc (scene, &status);
   ck_assert_msg (sim != NULL, "dem_alloc: %s", status.msg);
   return sim;
 }
 
 static void
-set_state (dem_sim *sim, const double *x, const double *y, const double *vx,
+set_state (dem_engine *sim, const double *x, const double *y, const double *vx,
            const double *vy, const double *omega)
 {
   couette_status status;
@@ -51,7 +51,7 @@ set_state (dem_sim *sim, const double *x, const double *y, const double *vx,
 
 /* Run until no contact has been open for a few contact durations. */
 static void
-run_past_contact (dem_sim *sim, double approach)
+run_past_contact (dem_engine *sim, double approach)
 {
   double t_end = approach + 3 * dem_pair_law (sim)->t_contact
     + 3 * dem_wall_law (sim)->t_contact;
@@ -73,7 +73,7 @@ pp_collision (const char *collisions, double g_n, double g_t, double phase)
 {
   char rest[2048];
   couette_scene *scene;
-  dem_sim *sim;
+  dem_engine *sim;
   double gap, x[2] = { 19, 21 }, y[2] = { 0, 0 };
   double vx[2] = { 0.5 * g_n, -0.5 * g_n }, vy[2] = { 0, 0 };
   double omega[2] = { 0.5 * g_t, 0.5 * g_t };   /* r = 1 */
@@ -223,7 +223,7 @@ wall_collision (const char *walls, double g_n, double omega0, double u,
 {
   char rest[2048];
   couette_scene *scene;
-  dem_sim *sim;
+  dem_engine *sim;
   double gap;
   double x[1] = { 20 }, y[1] = { -20 + 2 }, vx[1] = { 0 }, vy[1] = { -g_n };
   double omega[1] = { omega0 };
@@ -315,7 +315,7 @@ START_TEST (test_backstop)
                                      "[particles]\nN = 1\n[collisions]\ne_n = 0.8\n"
                                      "[walls]\nspacing = 4\nU = 0\ne_n = 0.9\n"
                                      "[run]\ntime = 1\nstiffness = 1e7\n");
-  dem_sim *sim;
+  dem_engine *sim;
   double x[1] = { 2 }, y[1] = { -19 + 0.01 }, vx[1] = { 0 }, vy[1] = { -2 };
   ck_assert (scene->has_backstop);
   sim = make_sim (scene);
@@ -354,7 +354,7 @@ elastic_error (const char *collisions, double steps_per_contact)
       double gap = 0.001 * (1 + (double) phase / phases);
       double x[2] = { 19, 19 + sqrt (pow (2 + gap, 2) - 0.09) }, y[2] = { 0, 0.3 };
       double vx[2] = { 0.5, -0.5 }, vy[2] = { 0, 0 }, omega[2] = { 0.3, -0.1 };
-      dem_sim *sim = make_sim (scene);
+      dem_engine *sim = make_sim (scene);
       double e0, worst = 0;
       set_state (sim, x, y, vx, vy, omega);
       e0 = dem_kinetic_energy (sim);
@@ -408,7 +408,7 @@ START_TEST (test_dt_too_large)
                                      "[particles]\nN = 10\n[collisions]\ne_n = 0.8\n"
                                      "[walls]\nU = 5\n[run]\ntime = 1\ndt = 0.01\n");
   couette_status status;
-  dem_sim *sim = dem_alloc (scene, &status);
+  dem_engine *sim = dem_alloc (scene, &status);
   ck_assert_ptr_null (sim);
   ck_assert_int_eq (status.code, COUETTE_EINVAL);
   ck_assert_msg (strstr (status.msg, "run.dt") != NULL, "message: %s", status.msg);
@@ -437,12 +437,12 @@ END_TEST
 /* ---- many disks ---- */
 
 /* N disks on a lattice in the paper's cell, random velocities. */
-static dem_sim *
+static dem_engine *
 paper_cell (const char *collisions, int pressure)
 {
   char rest[2048];
   couette_scene *scene;
-  dem_sim *sim;
+  dem_engine *sim;
   double x[240], y[240], vx[240], vy[240];
   int k;
 
@@ -467,7 +467,7 @@ paper_cell (const char *collisions, int pressure)
 
 /* Touching pairs by brute force against the list's record. */
 static size_t
-touching_brute (const dem_sim *sim)
+touching_brute (const dem_engine *sim)
 {
   size_t i, j, count = 0;
   for (i = 0; i < sim->n; i++)
@@ -494,7 +494,7 @@ START_TEST (test_sheared_cell)
   size_t a;
   for (a = 0; a < 2; a++)
     {
-      dem_sim *sim = paper_cell (laws[a], 1);
+      dem_engine *sim = paper_cell (laws[a], 1);
       double e0 = dem_kinetic_energy (sim) + dem_stored_energy (sim);
       couette_tally *t = dem_tally (sim);
       int block;
@@ -535,7 +535,7 @@ END_TEST
  * continuously, and spins only for rough disks. */
 START_TEST (test_frame)
 {
-  dem_sim *sim = paper_cell ("[collisions]\nmodel = smooth\ne_n = 0.9", 0);
+  dem_engine *sim = paper_cell ("[collisions]\nmodel = smooth\ne_n = 0.9", 0);
   couette_frame f;
   double unwrapped[240];
   size_t i;
@@ -572,7 +572,7 @@ END_TEST
 /* Save, run on, load, run on again: the same state bit for bit. */
 START_TEST (test_checkpoint)
 {
-  dem_sim *sim = paper_cell ("[collisions]\ne_n = 0.8\ne_t = -0.3\nmu = 0.2", 0);
+  dem_engine *sim = paper_cell ("[collisions]\ne_n = 0.8\ne_t = -0.3\nmu = 0.2", 0);
   couette_status status;
   const couette_engine_type *engine = &couette_engine_dem;
   char path[] = "/tmp/check_dem_XXXXXX";

@@ -5,7 +5,7 @@
  *
  * Reference for the conservation laws: the collision rule conserves
  * momentum and (for e_n = 1 with e_t = +-1) energy exactly, and between
- * collisions the motion is free (physics-notes.md, "Collision rule"); so
+ * collisions the motion is free (src/edmd/collide.h); so
  * over a run the only errors are round-off, ~1e-16 per collision, which
  * grows like a random walk: after 1e6 collisions about 1e-13 relative. */
 #include <config.h>
@@ -24,7 +24,7 @@
 /* Run an elastic smooth fluid to T_END: energy and momentum conserved to
  * round-off, nothing dissipated, no overlap, the cell lists intact. */
 static void
-run_elastic (edmd_sim *sim, double t_end)
+run_elastic (edmd_engine *sim, double t_end)
 {
   double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
   momentum (sim, p0);
@@ -45,7 +45,7 @@ START_TEST (elastic_smooth_periodic)
                                   "[particles]\narea_fraction = 0.4\nradius = 0.5\n"
                                   "[collisions]\nmodel = smooth\ne_n = 1\n"
                                   "[run]\ntime = 1\nrebase_every = 7\n");
-  edmd_sim *sim = test_engine (sc, 1);
+  edmd_engine *sim = test_engine (sc, 1);
   run_elastic (sim, 200);
   ck_assert_uint_gt (sim->tally.collisions, 150000);
   edmd_free (sim);
@@ -70,7 +70,7 @@ START_TEST (narrow_periodic_boxes)
                 "N = %d\nradius = 0.5\n[collisions]\nmodel = smooth\n"
                 "e_n = 1\n[run]\ntime = 1\n", boxes[b], disks[b]);
       couette_scene *sc = test_scene (text);
-      edmd_sim *sim = test_engine (sc, 3);
+      edmd_engine *sim = test_engine (sc, 3);
       ck_assert_int_eq (sim->cells.narrow, b == 0);
       run_elastic (sim, 2000);
       ck_assert_uint_gt (sim->tally.collisions, 10000);
@@ -89,7 +89,7 @@ START_TEST (elastic_rough_periodic)
                                   "inertia_q = 0.5\n"
                                   "[collisions]\ne_n = 1\ne_t = -1\nmu = 1e9\n"
                                   "[run]\ntime = 1\n");
-  edmd_sim *sim = test_engine (sc, 2);
+  edmd_engine *sim = test_engine (sc, 2);
   double e0 = edmd_kinetic_energy (sim), p0[2], p1[2];
   momentum (sim, p0);
   advance_ok (sim, 200);
@@ -115,7 +115,7 @@ START_TEST (inelastic_energy_bookkeeping)
                                   "[particles]\narea_fraction = 0.3\nradius = 0.5\n"
                                   "[collisions]\ne_n = 0.9\ne_t = -0.3\nmu = 0.2\n"
                                   "[run]\ntime = 1\n");
-  edmd_sim *sim = test_engine (sc, 3);
+  edmd_engine *sim = test_engine (sc, 3);
   double e0 = edmd_kinetic_energy (sim);
   advance_ok (sim, 20);
   double e1 = edmd_kinetic_energy (sim);
@@ -136,7 +136,7 @@ START_TEST (dense_inelastic_couette)
                                   "[particles]\nN = 250\n"
                                   "[collisions]\ne_n = 0.6\ne_t = -0.3\nmu = 0.2\n"
                                   "[walls]\nU = 5\n[run]\ntime = 1\nrebase_every = 10\n");
-  edmd_sim *sim = test_engine (sc, 4);
+  edmd_engine *sim = test_engine (sc, 4);
   double e0 = edmd_kinetic_energy (sim);
   couette_status st;
   couette_status_clear (&st);
@@ -204,7 +204,7 @@ START_TEST (crystal_at_wall)
         }
       couette_status st;
       couette_status_clear (&st);
-      edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+      edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
       ck_assert_msg (sim != NULL, "%s", st.msg);
       size_t outside;
       ck_assert_double_lt (edmd_max_overlap (sim, &outside), 1e-9);
@@ -243,7 +243,7 @@ START_TEST (wall_sequences)
           "[observe]\nwall_sequences = yes\n"
         : "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n[collisions]\ne_n = 0.9\n"
           "e_t = -0.3\nmu = 0.2\n[walls]\nU = 5\n[run]\ntime = 1\n");
-      edmd_sim *sim = test_engine (sc, 7);
+      edmd_engine *sim = test_engine (sc, 7);
       advance_ok (sim, 300);
       for (int w = 0; w < 2; w++)
         {
@@ -266,14 +266,14 @@ START_TEST (wall_sequences)
 }
 END_TEST
 
-static edmd_sim *
+static edmd_engine *
 two_disks (couette_scene *sc, double b, double *vx1)
 {
   /* disk 0 at rest at (10, 0); disk 1 comes from x = 2 along y = b */
   double x[2] = { 10, 2 }, y[2] = { 0, b }, vx[2] = { 0, 1 }, vy[2] = { 0, 0 };
   couette_status st;
   couette_status_clear (&st);
-  edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+  edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
   ck_assert_msg (sim != NULL, "%s", st.msg);
   advance_ok (sim, 20);
   *vx1 = sim->s.m[sim->s.id[0] == 1 ? 0 : 1].vx;
@@ -289,7 +289,7 @@ START_TEST (grazing)
                                   "[collisions]\nmodel = smooth\ne_n = 1\n"
                                   "[run]\ntime = 1\n");
   double v;
-  edmd_sim *sim = two_disks (sc, 2 * (1 - 1e-10), &v);
+  edmd_engine *sim = two_disks (sc, 2 * (1 - 1e-10), &v);
   ck_assert_uint_eq (sim->tally.collisions, 1);
   ck_assert_double_lt (fabs (v - 1), 1e-8);
   ck_assert_double_lt (edmd_max_overlap (sim, NULL), 1e-9);
@@ -329,7 +329,7 @@ START_TEST (between_wall_disks)
       double vx[2] = { -1, -1 }, vy[2] = { 0, -3 };
       couette_status st;
       couette_status_clear (&st);
-      edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+      edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
       ck_assert_msg (sim != NULL, "%s", st.msg);
       int rc = edmd_advance (sim, 100, &st);
       ck_assert_msg (rc == 0 || rc == COUETTE_ECOLLAPSE, "%s", st.msg);
@@ -362,7 +362,7 @@ START_TEST (overlap_resolution)
       double vx[2] = { s, -s }, vy[2] = { 0, 0 };
       couette_status st;
       couette_status_clear (&st);
-      edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+      edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
       advance_ok (sim, 1);
       ck_assert_uint_eq (sim->tally.collisions, (unsigned) approaching);
       ck_assert_uint_eq (sim->tally.overlaps_fixed, (unsigned) approaching);
@@ -394,7 +394,7 @@ START_TEST (collapse_and_tc)
       double vx[3] = { 1, 0, -1 }, vy[3] = { 0, 0, 0 };
       couette_status st;
       couette_status_clear (&st);
-      edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+      edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
       int rc = edmd_advance (sim, 50, &st);
       if (tc)
         {
@@ -426,7 +426,7 @@ START_TEST (rebasing_long_run)
   double x[1] = { 1.25 }, y[1] = { -3.5 }, vx[1] = { 3.0 / 7 }, vy[1] = { sqrt (2) };
   couette_status st;
   couette_status_clear (&st);
-  edmd_sim *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+  edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
   double t = 1e5;
   advance_ok (sim, t);
   couette_frame f;

@@ -92,7 +92,7 @@ START_TEST (random_placement)
         }
   /* the engine puts the walls where the frame says */
   couette_status_clear (&st);
-  edmd_sim *sim = edmd_alloc (sc, d.x, d.y, d.vx, d.vy, d.w, 0, &st);
+  edmd_engine *sim = edmd_alloc (sc, d.x, d.y, d.vx, d.vy, d.w, 0, &st);
   ck_assert_double_eq (sim->walls.u[0], 0);
   ck_assert_double_eq (sim->walls.u[1], 10);
   edmd_free (sim);

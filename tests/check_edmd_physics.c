@@ -33,7 +33,7 @@
 #include "edmd_testlib.h"
 
 static double
-temperature (edmd_sim *sim)
+temperature (edmd_engine *sim)
 {
   double e = 0;
   for (size_t i = 0; i < sim->s.n; i++)
@@ -42,7 +42,7 @@ temperature (edmd_sim *sim)
 }
 
 static double
-rot_temperature (edmd_sim *sim)
+rot_temperature (edmd_engine *sim)
 {
   double e = 0;
   for (size_t i = 0; i < sim->s.n; i++)
@@ -73,7 +73,7 @@ START_TEST (equation_of_state)
       double phi = phis[k];
       size_t n = 500;
       couette_scene *sc = test_scene (fluid_scene (phi, n, "model = smooth\ne_n = 1"));
-      edmd_sim *sim = test_engine (sc, 10 + k);
+      edmd_engine *sim = test_engine (sc, 10 + k);
       advance_ok (sim, 10);                      /* equilibrate */
       tally_reset (&sim->tally);
       double t0 = edmd_time (sim), tau = 200;
@@ -104,14 +104,14 @@ START_TEST (equation_of_state)
 END_TEST
 
 /* An engine with the disks of SIM (at its present) and another scene. */
-static edmd_sim *
-continue_with (edmd_sim *sim, const couette_scene *scene)
+static edmd_engine *
+continue_with (edmd_engine *sim, const couette_scene *scene)
 {
   couette_frame f;
   edmd_frame (sim, &f);
   couette_status st;
   couette_status_clear (&st);
-  edmd_sim *next = edmd_alloc (scene, f.x, f.y, f.vx, f.vy, f.omega, 0, &st);
+  edmd_engine *next = edmd_alloc (scene, f.x, f.y, f.vx, f.vy, f.omega, 0, &st);
   ck_assert_msg (next != NULL, "%s", st.msg);
   return next;
 }
@@ -131,9 +131,9 @@ START_TEST (haff_law)
   size_t n = 4000;
   couette_scene *elastic = test_scene (fluid_scene (phi, n, "model = smooth\ne_n = 1"));
   couette_scene *inelastic = test_scene (fluid_scene (phi, n, "model = smooth\ne_n = 0.9"));
-  edmd_sim *eq = test_engine (elastic, 21);
+  edmd_engine *eq = test_engine (elastic, 21);
   advance_ok (eq, 40);                /* ~20 collisions a disk: Maxwellian */
-  edmd_sim *sim = continue_with (eq, inelastic);
+  edmd_engine *sim = continue_with (eq, inelastic);
   edmd_free (eq);
   advance_ok (sim, 2);                /* ~1 collision a disk: cooling state */
   double t0 = edmd_time (sim), T0 = temperature (sim);
@@ -197,7 +197,7 @@ START_TEST (rotational_ratio)
       couette_scene *sc = test_scene (fluid_scene (0.05, 10000,
                                       "e_n = 0.98\ne_t = -0.8\nmu = 1e9\n"));
       sc->inertia_q = q;
-      edmd_sim *sim = test_engine (sc, 31 + side);
+      edmd_engine *sim = test_engine (sc, 31 + side);
       gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
       double t_tr = temperature (sim), start = side ? 1.2 * ratio : 0.8 * ratio;
       for (size_t i = 0; i < sim->s.n; i++)
@@ -236,7 +236,7 @@ START_TEST (power_balance)
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
                                   "[collisions]\ne_n = 0.9\ne_t = -0.3\nmu = 0.2\n"
                                   "[walls]\nU = 5\n[run]\ntime = 1\n");
-  edmd_sim *sim = test_engine (sc, 41);
+  edmd_engine *sim = test_engine (sc, 41);
   advance_ok (sim, 300);                      /* to the steady state */
   const int blocks = 10;
   double len = 100, in[10], out[10], mean_in = 0, mean_out = 0;

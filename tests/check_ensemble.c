@@ -30,7 +30,7 @@
 #include "observe/observe.h"
 #include "scene.h"
 #include "status.h"
-#include "transport/diffusion.h"
+#include "diffusion/diffusion.h"
 #include <gsl/gsl_randist.h>
 
 /* The paper's small cell (Fig. 10/11: 20 x 20, N = 50), short. */

@@ -1,4 +1,4 @@
-/* couette: the fits of src/transport/fits.c recover known parameters
+/* couette: the fits of src/diffusion/fits.c recover known parameters
  * from noisy synthetic data, and their standard errors are honest.
  *
  * Noise comes from gsl_rng_mt19937 with fixed seeds, so every run sees
@@ -18,7 +18,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "status.h"
-#include "transport/fits.h"
+#include "diffusion/fits.h"
 
 enum { NPOINTS = 60, NSETS = 400 };
 

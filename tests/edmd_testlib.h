@@ -22,7 +22,7 @@ test_scene (const char *text)
 }
 
 /* An engine with the scene's own initial conditions ([init]). */
-static inline edmd_sim *
+static inline edmd_engine *
 test_engine (const couette_scene *scene, unsigned long seed)
 {
   couette_status st;
@@ -31,7 +31,7 @@ test_engine (const couette_scene *scene, unsigned long seed)
   gsl_rng_set (rng, seed);
   couette_initial *initial = init_alloc (scene, rng, &st);
   ck_assert_msg (initial != NULL, "init: %s", st.msg);
-  edmd_sim *sim = couette_engine_edmd.alloc (scene, initial, &st);
+  edmd_engine *sim = couette_engine_edmd.alloc (scene, initial, &st);
   ck_assert_msg (sim != NULL, "edmd: %s", st.msg);
   init_free (initial);
   gsl_rng_free (rng);
@@ -39,7 +39,7 @@ test_engine (const couette_scene *scene, unsigned long seed)
 }
 
 static inline void
-momentum (edmd_sim *sim, double p[2])
+momentum (edmd_engine *sim, double p[2])
 {
   p[0] = p[1] = 0;
   for (size_t i = 0; i < sim->s.n; i++)
@@ -50,7 +50,7 @@ momentum (edmd_sim *sim, double p[2])
 }
 
 static inline int
-advance_ok (edmd_sim *sim, double t)
+advance_ok (edmd_engine *sim, double t)
 {
   couette_status st;
   couette_status_clear (&st);
@@ -63,7 +63,7 @@ advance_ok (edmd_sim *sim, double t)
  * cell its record names, and each disk lies in that cell (moved to the
  * present; TOL allows for round-off at a crossing). */
 static inline void
-cells_consistent (edmd_sim *sim, double tol)
+cells_consistent (edmd_engine *sim, double tol)
 {
   const edmd_cells *c = &sim->cells;
   size_t n = sim->s.n, found = 0;

@@ -36,7 +36,8 @@ include tests/edmd.mk
 include tests/observe.mk
 include tests/dem.mk
 include tests/simulation.mk
-include tests/transport.mk
+include tests/ensemble.mk
+include tests/diffusion.mk
 
 # The engine conformance test: every row of the engine table (engine.h)
 # against one contract.

@@ -1,23 +1,7 @@
-# Tests of the transport library and the observables (included from
-# tests/local.mk).
-check_PROGRAMS += tests/check_corr tests/check_fits tests/check_observe
-TESTS += tests/check_corr tests/check_fits tests/check_observe
-
-tests_check_corr_SOURCES = tests/check_corr.c
-tests_check_corr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_corr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-
-tests_check_fits_SOURCES = tests/check_fits.c
-tests_check_fits_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_fits_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+# Tests of the observables (src/observe; included from tests/local.mk).
+check_PROGRAMS += tests/check_observe
+TESTS += tests/check_observe
 
 tests_check_observe_SOURCES = tests/check_observe.c
 tests_check_observe_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_observe_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-
-# couette diffusion, on a file of known MSD and VACF.
-check_PROGRAMS += tests/make_transport_h5
-tests_make_transport_h5_SOURCES = tests/make_transport_h5.c
-tests_make_transport_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
-TESTS += tests/diffusion.sh
-EXTRA_DIST += tests/diffusion.sh

@@ -1,4 +1,4 @@
 # The quick mode of the simulation figures' checks (reproduce/fig01 ..
-# fig03), run from make check (added by their author).
+# fig03), run from make check.
 TESTS += tests/reproduce-simulation.sh
 EXTRA_DIST += tests/reproduce-simulation.sh

@@ -41,7 +41,7 @@ bench_edmd_usage (FILE *out)
 
 /* The engine of scene TEXT (an edmd scene), timed through the engine it
  * runs in; *ENGINE_OUT frees it. */
-static edmd_sim *
+static edmd_engine *
 make_engine (const char *text, couette_status *status, couette_scene **scene_out,
              couette_engine **engine_out)
 {
@@ -67,7 +67,7 @@ make_engine (const char *text, couette_status *status, couette_scene **scene_out
 
 /* Advance until COUNT more collisions have happened; the CPU seconds. */
 static double
-run_collisions (edmd_sim *sim, uint64_t count, couette_status *status, int *rc)
+run_collisions (edmd_engine *sim, uint64_t count, couette_status *status, int *rc)
 {
   uint64_t start = sim->tally.collisions;
   /* steps of about a tenth of the work, from the rate seen so far */
@@ -102,7 +102,7 @@ bench_fluid (double phi, size_t n, double per_disk, int repeat)
   couette_status_clear (&status);
   couette_scene *scene = NULL;
   couette_engine *engine = NULL;
-  edmd_sim *sim = make_engine (text, &status, &scene, &engine);
+  edmd_engine *sim = make_engine (text, &status, &scene, &engine);
   if (!sim)
     {
       cli_error ("bench", "fluid phi=%g N=%zu: %s", phi, n, status.msg);
@@ -147,7 +147,7 @@ bench_paper_cell (double relax, double measure, int repeat)
       couette_status_clear (&status);
       couette_scene *scene = NULL;
       couette_engine *engine = NULL;
-      edmd_sim *sim = make_engine (text, &status, &scene, &engine);
+      edmd_engine *sim = make_engine (text, &status, &scene, &engine);
       int rc = sim ? edmd_advance (sim, relax, &status) : status.code;
       uint64_t before = sim ? sim->tally.collisions : 0;
       double c0 = clock_cpu_seconds ();

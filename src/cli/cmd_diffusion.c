@@ -5,7 +5,7 @@
 #include "io/read.h"
 #include "io/state.h"
 #include "status.h"
-#include "transport/diffusion.h"
+#include "diffusion/diffusion.h"
 
 #include <errno.h>
 #include <getopt.h>

@@ -1,10 +1,10 @@
 /* couette simulate: run a scene with the event-driven (or soft-sphere)
- * engine and write the observables (see src/sim.h). */
+ * engine and write the observables (see src/simulate.h). */
 #include <config.h>
 #include "cli/commands.h"
 #include "scene.h"
 #include "engine.h"
-#include "sim.h"
+#include "simulate.h"
 #include "status.h"
 #include "io/h5.h"
 
@@ -83,7 +83,7 @@ cmd_simulate (int argc, char **argv)
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
-  sim_options opt = { NULL, NULL, NULL, 0, 0 };
+  simulate_options opt = { NULL, NULL, NULL, 0, 0 };
   const char *engine = NULL;
   scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
@@ -170,7 +170,7 @@ cmd_simulate (int argc, char **argv)
 
   couette_status status;
   couette_status_clear (&status);
-  couette_scene *scene = opt.resume ? sim_checkpoint_scene (opt.resume, &status)
+  couette_scene *scene = opt.resume ? simulate_checkpoint_scene (opt.resume, &status)
                                     : scene_load (argv[optind], &status);
   if (!scene)
     {
@@ -207,7 +207,7 @@ cmd_simulate (int argc, char **argv)
     scene->seed = seed;
   opt.progress = !quiet && isatty (STDERR_FILENO);
 
-  int rc = sim_run (scene, argc, argv, &opt, &status);
+  int rc = simulate_run (scene, argc, argv, &opt, &status);
   if (rc)
     cli_error ("simulate", "%s", status.msg);
   scene_free (scene);

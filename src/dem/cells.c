@@ -4,12 +4,12 @@
  * lies in the same or in adjacent cells.  Binning needs wrapped positions
  * (0 <= x < Lx, -Ly/2 <= y < Ly/2). */
 #include <config.h>
-#include "dem/sim.h"
+#include "dem/state.h"
 
 #include <math.h>
 
 int
-dem_cells_bin (dem_sim *sim)
+dem_cells_bin (dem_engine *sim)
 {
   size_t i, c;
 

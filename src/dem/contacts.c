@@ -6,7 +6,7 @@
  * the pairs stay fixed between builds) and copies the tangential springs
  * of touching pairs into the new list. */
 #include <config.h>
-#include "dem/sim.h"
+#include "dem/state.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -14,7 +14,7 @@
 
 /* Copy touching pairs into SIM->carry, grouped by their first disk. */
 static int
-collect_touching (dem_sim *sim)
+collect_touching (dem_engine *sim)
 {
   size_t p, i, touching = 0;
   int32_t *start = sim->carry_start;
@@ -47,7 +47,7 @@ collect_touching (dem_sim *sim)
 }
 
 static void
-wrap_positions (dem_sim *sim)
+wrap_positions (dem_engine *sim)
 {
   size_t i;
   for (i = 0; i < sim->n; i++)
@@ -77,7 +77,7 @@ wrap_positions (dem_sim *sim)
 }
 
 static int
-add_pair (dem_sim *sim, int32_t i, int32_t j)
+add_pair (dem_engine *sim, int32_t i, int32_t j)
 {
   double dx, dy, sx = 0, sy = 0;
   dem_pair *pair;
@@ -124,7 +124,7 @@ add_pair (dem_sim *sim, int32_t i, int32_t j)
 }
 
 static int
-pair_by_cells (dem_sim *sim)
+pair_by_cells (dem_engine *sim)
 {
   /* Half the neighbourhood: the cell itself and four of its eight
    * neighbours, so each pair of cells is visited once. */
@@ -161,7 +161,7 @@ pair_by_cells (dem_sim *sim)
 }
 
 static int
-pair_all (dem_sim *sim)
+pair_all (dem_engine *sim)
 {
   int32_t i, j, n = (int32_t) sim->n;
   int rc;
@@ -175,7 +175,7 @@ pair_all (dem_sim *sim)
 /* Disks close enough to a wall line to touch a wall disk or the backstop
  * before the next build; the others lose any wall contact they had. */
 static void
-find_near_wall (dem_sim *sim)
+find_near_wall (dem_engine *sim)
 {
   double reach = 2 * sim->radius + sim->skin;
   size_t i;
@@ -209,7 +209,7 @@ find_near_wall (dem_sim *sim)
 }
 
 int
-dem_contacts_rebuild (dem_sim *sim)
+dem_contacts_rebuild (dem_engine *sim)
 {
   int rc;
 

@@ -1,6 +1,6 @@
 /* couette dem: the simulation object -- parameters, memory, state. */
 #include <config.h>
-#include "dem/sim.h"
+#include "dem/state.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -65,10 +65,10 @@ zalloc (size_t count, size_t size, int *failed)
   return p;
 }
 
-dem_sim *
+dem_engine *
 dem_alloc (const couette_scene *scene, couette_status *status)
 {
-  dem_sim *sim;
+  dem_engine *sim;
   double r = scene->radius, m = scene->mass, q = scene->inertia_q;
   double reach;
   size_t n = scene->n;
@@ -189,7 +189,7 @@ fail:
 }
 
 int
-dem_set_state (dem_sim *sim, const double *x, const double *y,
+dem_set_state (dem_engine *sim, const double *x, const double *y,
                const double *vx, const double *vy, const double *omega,
                double t0, couette_status *status)
 {
@@ -264,37 +264,37 @@ dem_set_state (dem_sim *sim, const double *x, const double *y,
 }
 
 double
-dem_time (const dem_sim *sim)
+dem_time (const dem_engine *sim)
 {
   return sim->t0 + (double) sim->steps * sim->dt;
 }
 
 double
-dem_dt (const dem_sim *sim)
+dem_dt (const dem_engine *sim)
 {
   return sim->dt;
 }
 
 const dem_law *
-dem_pair_law (const dem_sim *sim)
+dem_pair_law (const dem_engine *sim)
 {
   return &sim->pp;
 }
 
 const dem_law *
-dem_wall_law (const dem_sim *sim)
+dem_wall_law (const dem_engine *sim)
 {
   return &sim->pw;
 }
 
 uint64_t
-dem_rebuilds (const dem_sim *sim)
+dem_rebuilds (const dem_engine *sim)
 {
   return sim->rebuilds;
 }
 
 double
-dem_kinetic_energy (const dem_sim *sim)
+dem_kinetic_energy (const dem_engine *sim)
 {
   double e = 0;
   size_t i;
@@ -308,7 +308,7 @@ dem_kinetic_energy (const dem_sim *sim)
 }
 
 double
-dem_stored_energy (const dem_sim *sim)
+dem_stored_energy (const dem_engine *sim)
 {
   double e = 0, r = sim->radius;
   size_t p, i;
@@ -358,7 +358,7 @@ dem_stored_energy (const dem_sim *sim)
 }
 
 void
-dem_wrap_copies (dem_sim *sim)
+dem_wrap_copies (dem_engine *sim)
 {
   size_t i;
   /* Positions are wrapped only at list builds, so a disk may be up to
@@ -386,7 +386,7 @@ dem_wrap_copies (dem_sim *sim)
 }
 
 void
-dem_frame (dem_sim *sim, couette_frame *frame)
+dem_frame (dem_engine *sim, couette_frame *frame)
 {
   dem_wrap_copies (sim);
   frame->n = sim->n;
@@ -406,13 +406,13 @@ dem_frame (dem_sim *sim, couette_frame *frame)
 }
 
 couette_tally *
-dem_tally (dem_sim *sim)
+dem_tally (dem_engine *sim)
 {
   return &sim->tally;
 }
 
 void
-dem_free (dem_sim *sim)
+dem_free (dem_engine *sim)
 {
   if (!sim)
     return;

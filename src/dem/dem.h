@@ -27,7 +27,7 @@
 #include "tally.h"
 #include "dem/law.h"
 
-typedef struct dem_sim dem_sim;
+typedef struct dem_engine dem_engine;
 
 /* Defaults and limits (see above). */
 #define DEM_DEFAULT_MAX_OVERLAP 0.01
@@ -49,28 +49,28 @@ int dem_params_resolve (const couette_scene *scene, dem_params *params,
 
 /* A simulation of the scene with all disks at rest at the origin; give
  * the initial state with dem_set_state.  NULL on failure. */
-dem_sim *dem_alloc (const couette_scene *scene, couette_status *status);
+dem_engine *dem_alloc (const couette_scene *scene, couette_status *status);
 /* Positions (0 <= x < Lx, -Ly/2 < y < Ly/2), velocities and spins (OMEGA
  * may be NULL: zero spins) at time T0; resets contacts and the tally. */
-int dem_set_state (dem_sim *sim, const double *x, const double *y,
+int dem_set_state (dem_engine *sim, const double *x, const double *y,
                    const double *vx, const double *vy, const double *omega,
                    double t0, couette_status *status);
 /* Advance by NSTEPS time steps. */
-void dem_step (dem_sim *sim, uint64_t nsteps);
-double dem_time (const dem_sim *sim);
-double dem_dt (const dem_sim *sim);
+void dem_step (dem_engine *sim, uint64_t nsteps);
+double dem_time (const dem_engine *sim);
+double dem_dt (const dem_engine *sim);
 /* Laws of the disk-disk and disk-wall contacts. */
-const dem_law *dem_pair_law (const dem_sim *sim);
-const dem_law *dem_wall_law (const dem_sim *sim);
+const dem_law *dem_pair_law (const dem_engine *sim);
+const dem_law *dem_wall_law (const dem_engine *sim);
 /* Kinetic energy (translation and rotation) and the elastic energy stored
  * in open contacts. */
-double dem_kinetic_energy (const dem_sim *sim);
-double dem_stored_energy (const dem_sim *sim);
+double dem_kinetic_energy (const dem_engine *sim);
+double dem_stored_energy (const dem_engine *sim);
 /* The state at the current time (wrapped positions). */
-void dem_frame (dem_sim *sim, couette_frame *frame);
-couette_tally *dem_tally (dem_sim *sim);
+void dem_frame (dem_engine *sim, couette_frame *frame);
+couette_tally *dem_tally (dem_engine *sim);
 /* Neighbour-list rebuilds so far (for benchmarks). */
-uint64_t dem_rebuilds (const dem_sim *sim);
-void dem_free (dem_sim *sim);
+uint64_t dem_rebuilds (const dem_engine *sim);
+void dem_free (dem_engine *sim);
 
 #endif

@@ -10,7 +10,7 @@
  * load continues bit for bit. */
 #include <config.h>
 #include "engine.h"
-#include "dem/sim.h"
+#include "dem/state.h"
 #include "tally.h"
 
 #include <math.h>
@@ -21,7 +21,7 @@ static void *
 engine_alloc_state (const couette_scene *scene, const couette_initial *initial,
                     couette_status *status)
 {
-  dem_sim *sim = dem_alloc (scene, status);
+  dem_engine *sim = dem_alloc (scene, status);
   if (sim && dem_set_state (sim, initial->x, initial->y, initial->vx, initial->vy,
                             initial->omega, initial->t0, status))
     {
@@ -34,7 +34,7 @@ engine_alloc_state (const couette_scene *scene, const couette_initial *initial,
 static int
 engine_step_state (void *state, double t_end, couette_status *status)
 {
-  dem_sim *sim = state;
+  dem_engine *sim = state;
   double ahead = (t_end - dem_time (sim)) / sim->dt;
   if (ahead > 0)
     dem_step (sim, (uint64_t) ceil (ahead - 1e-9));
@@ -73,7 +73,7 @@ typedef struct
 } state_fields;
 
 static void
-fields_of (dem_sim *sim, state_fields *sf)
+fields_of (dem_engine *sim, state_fields *sf)
 {
   size_t n = sim->n, slots = n * (size_t) sim->slots;
   const couette_field common[] = {
@@ -131,7 +131,7 @@ fields_of (dem_sim *sim, state_fields *sf)
 /* The contacts (pairs, N_PAIRS x 6) and the disks near a wall: fields
  * whose length the state does not fix. */
 static void
-lists_of (dem_sim *sim, double *pairs, couette_field f[2], size_t *n_fields)
+lists_of (dem_engine *sim, double *pairs, couette_field f[2], size_t *n_fields)
 {
   f[0] = (couette_field) { "pairs", FIELD_DOUBLE, pairs, 6 * sim->n_pairs, 6 };
   f[1] = (couette_field) { "near_wall", FIELD_INT32, sim->near_wall, sim->n_near, 0 };
@@ -141,7 +141,7 @@ lists_of (dem_sim *sim, double *pairs, couette_field f[2], size_t *n_fields)
 static int
 engine_save_state (void *state, const couette_store *store, couette_status *status)
 {
-  dem_sim *sim = state;
+  dem_engine *sim = state;
   state_fields sf;
   couette_field lists[2];
   size_t n_lists;
@@ -174,7 +174,7 @@ engine_save_state (void *state, const couette_store *store, couette_status *stat
 static int
 engine_load_state (void *state, const couette_store *store, couette_status *status)
 {
-  dem_sim *sim = state;
+  dem_engine *sim = state;
   size_t n = sim->n;
   state_fields sf;
   couette_field lists[2];

@@ -11,7 +11,7 @@
  * dashpots see the velocities predicted to the end of the step; the spring
  * xi advances with the mid-step velocities, as the positions do. */
 #include <config.h>
-#include "dem/sim.h"
+#include "dem/state.h"
 
 #include <math.h>
 
@@ -58,7 +58,7 @@ contact_age (double delta, double g_n, double dt)
 }
 
 static inline __attribute__ ((always_inline)) void
-pair_forces (dem_sim *restrict sim, const int rough)
+pair_forces (dem_engine *restrict sim, const int rough)
 {
   const double *restrict x = sim->x, *restrict y = sim->y;
   const double *restrict vx = sim->vx, *restrict vy = sim->vy;
@@ -146,7 +146,7 @@ pair_forces (dem_sim *restrict sim, const int rough)
  * spring.  Adds to the disk's force and
  * torque and to the tally of wall W. */
 static inline __attribute__ ((always_inline)) void
-wall_contact (dem_sim *restrict sim, const int rough, int32_t i, int w,
+wall_contact (dem_engine *restrict sim, const int rough, int32_t i, int w,
               double nx, double ny, double delta, double arm, int fresh,
               double *xi)
 {
@@ -176,7 +176,7 @@ wall_contact (dem_sim *restrict sim, const int rough, int32_t i, int w,
 }
 
 static inline __attribute__ ((always_inline)) void
-wall_forces (dem_sim *restrict sim, const int rough)
+wall_forces (dem_engine *restrict sim, const int rough)
 {
   const double r = sim->radius, contact2 = 4 * r * r, d = sim->wall_d;
   const double t = sim->t0 + (double) sim->steps * sim->dt;
@@ -285,7 +285,7 @@ wall_forces (dem_sim *restrict sim, const int rough)
 }
 
 static void
-forces_rough (dem_sim *sim)
+forces_rough (dem_engine *sim)
 {
   pair_forces (sim, 1);
   if (sim->walls)
@@ -293,7 +293,7 @@ forces_rough (dem_sim *sim)
 }
 
 static void
-forces_smooth (dem_sim *sim)
+forces_smooth (dem_engine *sim)
 {
   pair_forces (sim, 0);
   if (sim->walls)
@@ -301,7 +301,7 @@ forces_smooth (dem_sim *sim)
 }
 
 void
-dem_forces (dem_sim *sim)
+dem_forces (dem_engine *sim)
 {
   if (sim->rough)
     forces_rough (sim);

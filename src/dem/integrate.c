@@ -5,12 +5,12 @@
  * forces are evaluated; they get the prediction v(t) + a(t) dt, which keeps
  * the damping second order too (the mid-step velocity would lag by dt/2). */
 #include <config.h>
-#include "dem/sim.h"
+#include "dem/state.h"
 
 #include <string.h>
 
 static inline __attribute__ ((always_inline)) void
-drift (dem_sim *restrict sim, const int rough)
+drift (dem_engine *restrict sim, const int rough)
 {
   const size_t n = sim->n;
   const double dt = sim->dt, half = 0.5 * dt;
@@ -50,7 +50,7 @@ drift (dem_sim *restrict sim, const int rough)
 
 /* Turn forces into accelerations and finish the step's velocities. */
 static inline __attribute__ ((always_inline)) void
-kick (dem_sim *restrict sim, const int rough)
+kick (dem_engine *restrict sim, const int rough)
 {
   const size_t n = sim->n;
   const double half = 0.5 * sim->dt, inv_m = 1 / sim->mass;
@@ -77,7 +77,7 @@ kick (dem_sim *restrict sim, const int rough)
 }
 
 static inline __attribute__ ((always_inline)) void
-step (dem_sim *restrict sim, const int rough)
+step (dem_engine *restrict sim, const int rough)
 {
   drift (sim, rough);
   if (sim->need_rebuild)
@@ -99,7 +99,7 @@ step (dem_sim *restrict sim, const int rough)
 }
 
 void
-dem_step (dem_sim *sim, uint64_t nsteps)
+dem_step (dem_engine *sim, uint64_t nsteps)
 {
   uint64_t s;
   if (sim->rough)

@@ -45,7 +45,7 @@ pair_time (const edmd_motion *j, double t, double ox, double oy, double vxi,
  * of one cell list starting at J; (OX, OY) is the shift that turns their
  * positions into displacements from I. */
 static inline __attribute__ ((always_inline)) void
-scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
+scan_list (const edmd_engine *sim, size_t i, int32_t j, double ox, double oy,
            double vxi, double vyi, best_event *best)
 {
   const edmd_motion *m = sim->s.m;
@@ -68,7 +68,7 @@ scan_list (const edmd_sim *sim, size_t i, int32_t j, double ox, double oy,
  * beyond the grid in a periodic direction (its disks are then shifted by
  * one box length). */
 static inline __attribute__ ((always_inline)) void
-scan_cell (const edmd_sim *sim, size_t i, int cx, int cy, double xi,
+scan_cell (const edmd_engine *sim, size_t i, int cx, int cy, double xi,
            double yi, double vxi, double vyi, best_event *best)
 {
   const edmd_cells *c = &sim->cells;
@@ -97,7 +97,7 @@ scan_cell (const edmd_sim *sim, size_t i, int cx, int cy, double xi,
 /* Wall disks within the search horizon (at most T_CROSS ahead), and the
  * backstop, for a disk in the first or last row. */
 static void
-scan_walls (const edmd_sim *sim, int cy, double t_cross, double xi, double yi,
+scan_walls (const edmd_engine *sim, int cy, double t_cross, double xi, double yi,
             double vxi, double vyi, best_event *best)
 {
   const edmd_walls *wl = &sim->walls;
@@ -150,7 +150,7 @@ scan_walls (const edmd_sim *sim, int cy, double t_cross, double xi, double yi,
  * disk's candidate, so that a crossing need not search the cells it knew)
  * and its next cell crossing.  Returns the event's time. */
 static inline double
-settle (edmd_sim *sim, size_t i, const best_event *cand, double t_cross, int dir)
+settle (edmd_engine *sim, size_t i, const best_event *cand, double t_cross, int dir)
 {
   edmd_motion *m = &sim->s.m[i];
   m->best.partner = cand->partner;
@@ -167,7 +167,7 @@ settle (edmd_sim *sim, size_t i, const best_event *cand, double t_cross, int dir
 /* Predict disk I's next event from the present, searching all nine cells
  * around it.  I must stand at the present.  Returns the event's time. */
 static double
-predict_full (edmd_sim *sim, size_t i)
+predict_full (edmd_engine *sim, size_t i)
 {
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
@@ -195,7 +195,7 @@ predict_full (edmd_sim *sim, size_t i)
 }
 
 static inline void
-predict (edmd_sim *sim, size_t i)
+predict (edmd_engine *sim, size_t i)
 {
   edmd_queue_set (&sim->q, i, predict_full (sim, i));
 }
@@ -209,7 +209,7 @@ predict (edmd_sim *sim, size_t i)
  * again from the partner's record, which the stamp check reads anyway:
  * cheaper than a second cache line per disk to keep it. */
 static void
-predict_after_cross (edmd_sim *sim, size_t i, int dir)
+predict_after_cross (edmd_engine *sim, size_t i, int dir)
 {
   const edmd_state *s = &sim->s;
   const edmd_cells *c = &sim->cells;
@@ -265,7 +265,7 @@ predict_after_cross (edmd_sim *sim, size_t i, int dir)
 /* ---- collisions ---------------------------------------------------- */
 
 static int
-collapse (edmd_sim *sim, size_t i, double interval, const char *what,
+collapse (edmd_engine *sim, size_t i, double interval, const char *what,
           couette_status *status)
 {
   edmd_state *s = &sim->s;
@@ -279,7 +279,7 @@ collapse (edmd_sim *sim, size_t i, double interval, const char *what,
 
 /* Interval since disk I's last collision. */
 static inline double
-since_last (const edmd_sim *sim, size_t i)
+since_last (const edmd_engine *sim, size_t i)
 {
   return sim->t - sim->s.h[i].last_collision;
 }
@@ -290,7 +290,7 @@ since_last (const edmd_sim *sim, size_t i)
  * touching arrangement gives, so only EDMD_COLLAPSE_RUN short intervals
  * in a row count.  Returns 1 at collapse. */
 static inline int
-book_interval (edmd_sim *sim, size_t i, double dt)
+book_interval (edmd_engine *sim, size_t i, double dt)
 {
   edmd_history *h = &sim->s.h[i];
   int32_t *run = &h->short_intervals;
@@ -304,7 +304,7 @@ book_interval (edmd_sim *sim, size_t i, double dt)
 }
 
 static int
-collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
+collide_pair (edmd_engine *sim, size_t i, size_t j, couette_status *status)
 {
   edmd_state *s = &sim->s;
   const double t = sim->t;
@@ -366,7 +366,7 @@ collide_pair (edmd_sim *sim, size_t i, size_t j, couette_status *status)
  * from the disk to the obstacle; CODE names the wall disk for the sequence
  * counts (-1: the backstop). */
 static int
-collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
+collide_obstacle (edmd_engine *sim, size_t i, int w, double nx, double ny,
                   int32_t code, couette_status *status)
 {
   edmd_state *s = &sim->s;
@@ -413,7 +413,7 @@ collide_obstacle (edmd_sim *sim, size_t i, int w, double nx, double ny,
 }
 
 static int
-collide_wall_disk (edmd_sim *sim, size_t i, uint32_t aux, couette_status *status)
+collide_wall_disk (edmd_engine *sim, size_t i, uint32_t aux, couette_status *status)
 {
   edmd_state *s = &sim->s;
   int w = (int) (aux / sim->walls.disks), k = (int) (aux % sim->walls.disks);
@@ -429,7 +429,7 @@ collide_wall_disk (edmd_sim *sim, size_t i, uint32_t aux, couette_status *status
 }
 
 static int
-collide_backstop (edmd_sim *sim, size_t i, int w, couette_status *status)
+collide_backstop (edmd_engine *sim, size_t i, int w, couette_status *status)
 {
   edmd_state_move (&sim->s, i, sim->t);
   return collide_obstacle (sim, i, w, 0, w ? 1 : -1, -1, status);
@@ -438,7 +438,7 @@ collide_backstop (edmd_sim *sim, size_t i, int w, couette_status *status)
 /* ---- cell crossings ------------------------------------------------ */
 
 static void
-cross (edmd_sim *sim, size_t i, int dir)
+cross (edmd_engine *sim, size_t i, int dir)
 {
   edmd_state *s = &sim->s;
   edmd_cells *c = &sim->cells;
@@ -487,7 +487,7 @@ cross (edmd_sim *sim, size_t i, int dir)
 /* ---- rebuilding ---------------------------------------------------- */
 
 void
-edmd_sync (edmd_sim *sim)
+edmd_sync (edmd_engine *sim)
 {
   for (size_t i = 0; i < sim->s.n; i++)
     edmd_state_move (&sim->s, i, sim->t);
@@ -495,7 +495,7 @@ edmd_sync (edmd_sim *sim)
 
 /* Put disks into the cells of their positions, in memory order. */
 static void
-fill_cells (edmd_sim *sim)
+fill_cells (edmd_engine *sim)
 {
   edmd_cells *c = &sim->cells;
   edmd_cells_clear (c);
@@ -510,7 +510,7 @@ fill_cells (edmd_sim *sim)
 /* The disks in cell order, read off the cell lists; NULL when out of
  * memory (sorting only speeds things up, so it is then skipped). */
 static size_t *
-cell_order (const edmd_sim *sim)
+cell_order (const edmd_engine *sim)
 {
   size_t n = sim->s.n, k = 0;
   size_t slots = sim->cells.slots;
@@ -529,7 +529,7 @@ cell_order (const edmd_sim *sim)
 }
 
 static void
-sort_by_cell (edmd_sim *sim)
+sort_by_cell (edmd_engine *sim)
 {
   size_t *order = cell_order (sim);
   if (order)
@@ -543,7 +543,7 @@ sort_by_cell (edmd_sim *sim)
  * are rebuilt from the permuted cells and times.  Much cheaper than a
  * rebuild, which predicts every event anew. */
 static void
-resort (edmd_sim *sim)
+resort (edmd_engine *sim)
 {
   size_t n = sim->s.n;
   edmd_cells *c = &sim->cells;
@@ -581,7 +581,7 @@ resort (edmd_sim *sim)
  * counting images.  Exact comparisons make it idempotent, so a state
  * saved after wrapping is wrapped again to itself. */
 static void
-wrap (edmd_sim *sim, size_t i)
+wrap (edmd_engine *sim, size_t i)
 {
   edmd_state *s = &sim->s;
   while (s->m[i].x >= sim->lx)
@@ -611,7 +611,7 @@ wrap (edmd_sim *sim, size_t i)
 /* Put the disks in the scene's numbering, so that what follows depends
  * on the state alone and not on the order a run happened to hold. */
 static void
-canonical_order (edmd_sim *sim)
+canonical_order (edmd_engine *sim)
 {
   size_t n = sim->s.n;
   size_t *order = malloc ((n ? n : 1) * sizeof (size_t));
@@ -624,7 +624,7 @@ canonical_order (edmd_sim *sim)
 }
 
 void
-edmd_rebuild (edmd_sim *sim)
+edmd_rebuild (edmd_engine *sim)
 {
   edmd_state *s = &sim->s;
   double now = sim->t;
@@ -667,7 +667,7 @@ edmd_rebuild (edmd_sim *sim)
 #define PREFETCH_INLINE __attribute__ ((always_inline))
 
 static inline PREFETCH_INLINE void
-prefetch_ahead (const edmd_sim *sim)
+prefetch_ahead (const edmd_engine *sim)
 {
   int32_t r = edmd_queue_runner_up (&sim->q);
   if ((size_t) r >= sim->s.n)
@@ -681,7 +681,7 @@ prefetch_ahead (const edmd_sim *sim)
 /* ---- the loop ------------------------------------------------------ */
 
 int
-edmd_advance (edmd_sim *sim, double t_end, couette_status *status)
+edmd_advance (edmd_engine *sim, double t_end, couette_status *status)
 {
   edmd_queue *q = &sim->q;
   if (t_end <= sim->clock)
@@ -758,13 +758,13 @@ contact_dissipates (const scene_contact *c, int rough)
   return c->e_n < 1 || (rough && c->e_t != 1);
 }
 
-edmd_sim *
+edmd_engine *
 edmd_alloc (const couette_scene *scene, const double *x, const double *y,
             const double *vx, const double *vy, const double *w, double t0,
             couette_status *status)
 {
   size_t n = scene->n;
-  edmd_sim *sim = calloc (1, sizeof *sim);
+  edmd_engine *sim = calloc (1, sizeof *sim);
   if (!sim)
     {
       couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory");
@@ -868,7 +868,7 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
 }
 
 void
-edmd_free (edmd_sim *sim)
+edmd_free (edmd_engine *sim)
 {
   if (!sim)
     return;
@@ -886,7 +886,7 @@ edmd_free (edmd_sim *sim)
 }
 
 void
-edmd_frame (edmd_sim *sim, couette_frame *f)
+edmd_frame (edmd_engine *sim, couette_frame *f)
 {
   edmd_state *s = &sim->s;
   edmd_sync (sim);
@@ -933,7 +933,7 @@ edmd_frame (edmd_sim *sim, couette_frame *f)
 }
 
 double
-edmd_kinetic_energy (edmd_sim *sim)
+edmd_kinetic_energy (edmd_engine *sim)
 {
   edmd_state *s = &sim->s;
   double e = 0;
@@ -947,7 +947,7 @@ edmd_kinetic_energy (edmd_sim *sim)
 }
 
 double
-edmd_max_overlap (edmd_sim *sim, size_t *outside)
+edmd_max_overlap (edmd_engine *sim, size_t *outside)
 {
   edmd_state *s = &sim->s;
   edmd_cells *c = &sim->cells;

@@ -73,43 +73,43 @@ typedef struct
   /* frame buffers, in the scene's numbering */
   double *fx, *fy, *fvx, *fvy, *fw;
   int32_t *fix, *fiy;
-} edmd_sim;
+} edmd_engine;
 
 /* An engine for SCENE with the disks at X, Y, velocities VX, VY and spins
  * W (NULL: zero, or a smooth scene) at simulated time T0.  NULL on failure
  * with STATUS filled. */
-edmd_sim *edmd_alloc (const couette_scene *scene, const double *x,
+edmd_engine *edmd_alloc (const couette_scene *scene, const double *x,
                       const double *y, const double *vx, const double *vy,
                       const double *w, double t0, couette_status *status);
-void edmd_free (edmd_sim *sim);
+void edmd_free (edmd_engine *sim);
 
 /* Run to simulated time T_END.  0, or COUETTE_ECOLLAPSE with the place and
  * time in STATUS (the engine then stands at the collapse). */
-int edmd_advance (edmd_sim *sim, double t_end, couette_status *status);
+int edmd_advance (edmd_engine *sim, double t_end, couette_status *status);
 
 /* Simulated time now. */
 static inline double
-edmd_time (const edmd_sim *sim)
+edmd_time (const edmd_engine *sim)
 {
   return sim->clock;
 }
 
 /* Move every disk to the present (positions then exact at edmd_time). */
-void edmd_sync (edmd_sim *sim);
+void edmd_sync (edmd_engine *sim);
 
 /* Sync, make the present engine time 0, sort the disks into cell order,
  * recompute cells and predict every event anew. */
-void edmd_rebuild (edmd_sim *sim);
+void edmd_rebuild (edmd_engine *sim);
 
 /* Describe the state at the present, in the scene's numbering. */
-void edmd_frame (edmd_sim *sim, couette_frame *frame);
+void edmd_frame (edmd_engine *sim, couette_frame *frame);
 
 /* Largest overlap between any two disks (or a disk and a wall disk or the
  * backstop), in units of sigma, and the number of disks outside the
  * channel; for tests. */
-double edmd_max_overlap (edmd_sim *sim, size_t *outside);
+double edmd_max_overlap (edmd_engine *sim, size_t *outside);
 
 /* Total kinetic energy (translation and rotation), at the present. */
-double edmd_kinetic_energy (edmd_sim *sim);
+double edmd_kinetic_energy (edmd_engine *sim);
 
 #endif

@@ -38,7 +38,7 @@ engine_frame_state (void *state, couette_frame *frame)
 static couette_tally *
 engine_tally_state (void *state)
 {
-  return &((edmd_sim *) state)->tally;
+  return &((edmd_engine *) state)->tally;
 }
 
 static double
@@ -58,7 +58,7 @@ typedef struct
 } state_fields;
 
 static int
-fields_alloc (edmd_sim *sim, state_fields *sf, couette_status *status)
+fields_alloc (edmd_engine *sim, state_fields *sf, couette_status *status)
 {
   size_t n = sim->s.n, m = n ? n : 1;
   double *d = malloc (6 * m * sizeof (double));
@@ -104,7 +104,7 @@ fields_free (state_fields *sf)
 static int
 engine_save_state (void *state, const couette_store *store, couette_status *status)
 {
-  edmd_sim *sim = state;
+  edmd_engine *sim = state;
   state_fields sf;
   if (fields_alloc (sim, &sf, status))
     return status->code;
@@ -136,7 +136,7 @@ engine_save_state (void *state, const couette_store *store, couette_status *stat
 static int
 engine_load_state (void *state, const couette_store *store, couette_status *status)
 {
-  edmd_sim *sim = state;
+  edmd_engine *sim = state;
   state_fields sf;
   if (fields_alloc (sim, &sf, status))
     return status->code;

@@ -9,8 +9,8 @@
 #include <string.h>
 #include <gsl/gsl_fit.h>
 #include "observe/checkpoint.h"
-#include "transport/corr.h"
-#include "transport/msd.h"
+#include "diffusion/corr.h"
+#include "diffusion/msd.h"
 
 /* Per disk and sample: unwrapped x, y, the velocity and the stripe. */
 enum { T_X, T_Y, T_VX, T_VY, T_STRIPE, T_N };

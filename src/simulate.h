@@ -14,13 +14,13 @@
  *   /state: the engine's final state (positions, velocities, spins, ...);
  *   whatever the observers write (/profiles, /timeseries, /results, ...).
  * Inelastic collapse ends the run early: the file is still written, with
- * the collapse recorded, and sim_run returns COUETTE_ECOLLAPSE.
+ * the collapse recorded, and simulate_run returns COUETTE_ECOLLAPSE.
  *
  * A checkpoint (OUTPUT.ckpt unless named) holds the scene text, /state,
- * the RNG state, the observers' sums and the phase; sim_run with
+ * the RNG state, the observers' sums and the phase; simulate_run with
  * options->resume continues from it bit for bit.  */
-#ifndef COUETTE_SIM_H
-#define COUETTE_SIM_H
+#ifndef COUETTE_SIMULATE_H
+#define COUETTE_SIMULATE_H
 
 #include "scene.h"
 #include "status.h"
@@ -33,16 +33,16 @@ typedef struct
   int progress;            /* print progress on stderr */
   int jobs;                /* worker processes of a transport ensemble
                               (ensemble.h); <= 0: the online CPUs */
-} sim_options;
+} simulate_options;
 
-/* Run SCENE (which sim_run may adjust from a checkpoint when resuming).
+/* Run SCENE (which simulate_run may adjust from a checkpoint when resuming).
  * ARGC, ARGV: the command line, for the provenance.  Returns 0,
  * COUETTE_ECOLLAPSE (output written) or another code (no output). */
-int sim_run (couette_scene *scene, int argc, char **argv,
-             const sim_options *options, couette_status *status);
+int simulate_run (couette_scene *scene, int argc, char **argv,
+             const simulate_options *options, couette_status *status);
 
 /* The scene stored in a checkpoint (or any couette file), with the run
  * lengths and seed the checkpointed run used.  NULL on failure. */
-couette_scene *sim_checkpoint_scene (const char *path, couette_status *status);
+couette_scene *simulate_checkpoint_scene (const char *path, couette_status *status);
 
 #endif

@@ -1,6 +1,6 @@
 /* couette: D from the MSD and the VACF (see diffusion.h). */
 #include <config.h>
-#include "transport/diffusion.h"
+#include "diffusion/diffusion.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -13,8 +13,8 @@
  * covariance is scaled by chi^2/dof (the scatter estimates the error).
  * Points with t <= 0 (power law) are skipped, since t^b is not defined
  * there for every b.  */
-#ifndef COUETTE_TRANSPORT_FITS_H
-#define COUETTE_TRANSPORT_FITS_H
+#ifndef COUETTE_DIFFUSION_FITS_H
+#define COUETTE_DIFFUSION_FITS_H
 
 #include <stddef.h>
 #include "status.h"

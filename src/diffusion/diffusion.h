@@ -16,12 +16,12 @@
  * MSD or VACF are correlated with each other, which the fit ignores, so
  * its errors understate the true uncertainty; the spread of D over
  * independent runs is the honest one.  */
-#ifndef COUETTE_TRANSPORT_DIFFUSION_H
-#define COUETTE_TRANSPORT_DIFFUSION_H
+#ifndef COUETTE_DIFFUSION_DIFFUSION_H
+#define COUETTE_DIFFUSION_DIFFUSION_H
 
 #include <stddef.h>
 #include "status.h"
-#include "transport/fits.h"
+#include "diffusion/fits.h"
 
 /* A window of lag times; NAN ends take the defaults above. */
 typedef struct

@@ -8,8 +8,8 @@
  * of |X|^2.  Plans are made once (FFTW_ESTIMATE, so that the same input
  * gives the same bits run after run) and reused for every series of
  * length n.  */
-#ifndef COUETTE_TRANSPORT_CORR_H
-#define COUETTE_TRANSPORT_CORR_H
+#ifndef COUETTE_DIFFUSION_CORR_H
+#define COUETTE_DIFFUSION_CORR_H
 
 #include <stddef.h>
 #include "status.h"

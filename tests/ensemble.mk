@@ -1,5 +1,5 @@
-# Tests of the ensemble protocol and the end-to-end transport checks
-# (included from tests/local.mk).
+# Tests of the ensemble protocol (src/ensemble.c) and the end-to-end
+# transport checks (included from tests/local.mk).
 check_PROGRAMS += tests/check_ensemble
 TESTS += tests/check_ensemble
 tests_check_ensemble_SOURCES = tests/check_ensemble.c

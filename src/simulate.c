@@ -1,11 +1,11 @@
-/* couette: the simulation driver (see sim.h). */
+/* couette: the simulation driver (see simulate.h). */
 #include <config.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_rng.h>
-#include "sim.h"
+#include "simulate.h"
 #include "engine.h"
 #include "ensemble.h"
 #include "measure.h"
@@ -17,7 +17,7 @@
 typedef struct
 {
   couette_scene *scene;
-  const sim_options *options;
+  const simulate_options *options;
   int argc;
   char **argv;
   gsl_rng *rng;
@@ -232,7 +232,7 @@ read_text (const couette_store *store, const char *name, couette_status *status)
 }
 
 couette_scene *
-sim_checkpoint_scene (const char *path, couette_status *status)
+simulate_checkpoint_scene (const char *path, couette_status *status)
 {
   couette_store *root = h5_store_open (path, "/", status);
   couette_store *ck = root ? h5_store_open (path, "/checkpoint", status) : NULL;
@@ -391,8 +391,8 @@ loop (run *r, couette_status *status)
 }
 
 int
-sim_run (couette_scene *scene, int argc, char **argv,
-         const sim_options *options, couette_status *status)
+simulate_run (couette_scene *scene, int argc, char **argv,
+         const simulate_options *options, couette_status *status)
 {
   run r;
   memset (&r, 0, sizeof r);

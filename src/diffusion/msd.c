@@ -1,7 +1,7 @@
 /* couette: mean square displacement through the FFT (see msd.h). */
 #include <config.h>
-#include "transport/msd.h"
-#include "transport/corr.h"
+#include "diffusion/msd.h"
+#include "diffusion/corr.h"
 
 #include <stdlib.h>
 

@@ -1,7 +1,7 @@
 /* couette dem: the simulation's inside, shared by the dem sources (and
  * the dem tests).  Not part of the library's face. */
-#ifndef COUETTE_DEM_SIM_H
-#define COUETTE_DEM_SIM_H
+#ifndef COUETTE_DEM_STATE_H
+#define COUETTE_DEM_STATE_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -21,7 +21,7 @@ typedef struct
 /* Contacts of one disk with wall disks: slots of (wall disk id, xi). */
 #define DEM_NO_WALL_DISK (-1)
 
-struct dem_sim
+struct dem_engine
 {
   size_t n;
   double lx, ly, radius, mass, inertia;
@@ -84,15 +84,15 @@ struct dem_sim
 };
 
 /* contacts.c: rebuild the Verlet list (wraps positions, carries histories). */
-int dem_contacts_rebuild (dem_sim *sim);
+int dem_contacts_rebuild (dem_engine *sim);
 /* cells.c: bin disks into the grid; 0 if the grid is too coarse to use
  * (the caller then pairs all disks). */
-int dem_cells_bin (dem_sim *sim);
+int dem_cells_bin (dem_engine *sim);
 /* forces.c: fill ax, ay, alpha with forces and torques (not yet divided by
  * mass and inertia) and update contact histories and the tally. */
-void dem_forces (dem_sim *sim);
+void dem_forces (dem_engine *sim);
 /* dem.c: fill the frame buffers (wrapped positions, their images). */
-void dem_wrap_copies (dem_sim *sim);
+void dem_wrap_copies (dem_engine *sim);
 /* Energy left in a tangential spring that opens. */
 static inline double
 dem_spring_energy (double k, double s)

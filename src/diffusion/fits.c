@@ -1,6 +1,6 @@
 /* couette: power-law and exponential fits (see fits.h). */
 #include <config.h>
-#include "transport/fits.h"
+#include "diffusion/fits.h"
 
 #include <math.h>
 #include <stdlib.h>

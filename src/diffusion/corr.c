@@ -1,6 +1,6 @@
 /* couette: autocorrelation through the FFT (see corr.h). */
 #include <config.h>
-#include "transport/corr.h"
+#include "diffusion/corr.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -12,8 +12,8 @@
  * and the MSD restored exactly from
  * MSD(m) = MSD'(m) + 2 a m <x'[k+m] - x'[k]> + (a m)^2.
  * For a trajectory in d dimensions add the MSDs of its coordinates.  */
-#ifndef COUETTE_TRANSPORT_MSD_H
-#define COUETTE_TRANSPORT_MSD_H
+#ifndef COUETTE_DIFFUSION_MSD_H
+#define COUETTE_DIFFUSION_MSD_H
 
 #include <stddef.h>
 #include "status.h"

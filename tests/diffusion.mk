@@ -1,0 +1,19 @@
+# Tests of the diffusion library (src/diffusion: correlations, fits) and
+# of `couette diffusion` (included from tests/local.mk).
+check_PROGRAMS += tests/check_corr tests/check_fits
+TESTS += tests/check_corr tests/check_fits
+
+tests_check_corr_SOURCES = tests/check_corr.c
+tests_check_corr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_corr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+tests_check_fits_SOURCES = tests/check_fits.c
+tests_check_fits_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_fits_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+# couette diffusion, on a file of known MSD and VACF.
+check_PROGRAMS += tests/make_transport_h5
+tests_make_transport_h5_SOURCES = tests/make_transport_h5.c
+tests_make_transport_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
+TESTS += tests/diffusion.sh
+EXTRA_DIST += tests/diffusion.sh
