@@ -2,19 +2,17 @@
 #include <config.h>
 #include "ensemble.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <gsl/gsl_rng.h>
 #include "clock.h"
 #include "measure.h"
 #include "memstore.h"
+#include "pool.h"
 #include "io/state.h"
 #include "tally.h"
 
@@ -397,83 +395,72 @@ worker_merge (const ens *e, const char *path, couette_observers *obs, share *sh,
   return 0;
 }
 
+/* The workers of run_parallel: worker K runs its range of members. */
+typedef struct
+{
+  ens *e;
+  int jobs;
+  char **path;
+  couette_observers *obs;
+  share *sh;
+} workers;
+
+static int
+worker_task (void *ctx, size_t k, int fd)
+{
+  const workers *w = ctx;
+  size_t M = (size_t) w->e->scene->ensemble;
+  size_t first = M * k / (size_t) w->jobs, end = M * (k + 1) / (size_t) w->jobs;
+  /* its own copy of the engine, fresh observers */
+  couette_status st;
+  couette_status_clear (&st);
+  share mine;
+  memset (&mine, 0, sizeof mine);
+  couette_observers *wobs = observe_alloc (w->e->scene, w->e->scene->time, &st);
+  int rc = wobs ? observe_first_member (wobs, first, &st) : st.code;
+  if (!rc)
+    rc = run_members (w->e, wobs, first, end, &mine, &st);
+  int bad = wobs ? worker_write (w->e, w->path[k], wobs, &mine, rc, &st) : 1;
+  char done = 1;
+  return bad || pool_write (fd, &done, 1);
+}
+
+static int
+worker_collect (void *ctx, size_t k, int fd, couette_status *status)
+{
+  const workers *w = ctx;
+  char done;
+  if (pool_read (fd, &done, 1))
+    return couette_fail (status, COUETTE_EINTERNAL, "ensemble: worker %zu wrote no result", k);
+  return worker_merge (w->e, w->path[k], w->obs, w->sh, status);
+}
+
 static int
 run_parallel (ens *e, couette_observers *obs, int jobs, share *sh,
               couette_status *status)
 {
-  size_t M = (size_t) e->scene->ensemble;
-  pid_t *pid = calloc ((size_t) jobs, sizeof *pid);
   char **path = calloc ((size_t) jobs, sizeof *path);
-  int rc = 0, started = 0;
-  if (!pid || !path)
-    {
-      rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
-      goto done;
-    }
-  for (int k = 0; k < jobs; k++)
+  int rc = 0;
+  if (!path)
+    return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+  for (int k = 0; k < jobs && !rc; k++)
     if (!(path[k] = worker_path (e, k)))
-      {
-        rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
-        goto done;
-      }
-  fflush (NULL);
-  for (int k = 0; k < jobs; k++)
-    {
-      size_t first = M * (size_t) k / (size_t) jobs;
-      size_t end = M * (size_t) (k + 1) / (size_t) jobs;
+      rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+    else
       unlink (path[k]);
-      pid[k] = fork ();
-      if (pid[k] < 0)
-        {
-          rc = couette_fail (status, COUETTE_EIO, "ensemble: fork: %s", strerror (errno));
-          break;
-        }
-      if (pid[k] == 0)
-        {
-          /* the worker: its own copy of the engine, fresh observers */
-          couette_status st;
-          couette_status_clear (&st);
-          share mine;
-          memset (&mine, 0, sizeof mine);
-          couette_observers *wobs = observe_alloc (e->scene, e->scene->time, &st);
-          int wrc = wobs ? observe_first_member (wobs, first, &st) : st.code;
-          if (!wrc)
-            wrc = run_members (e, wobs, first, end, &mine, &st);
-          int bad = wobs ? worker_write (e, path[k], wobs, &mine, wrc, &st) : 1;
-          _exit (bad ? 1 : 0);
-        }
-      started++;
-    }
-  /* wait for every worker, then merge in member order */
-  int failed = -1, wstatus = 0;
-  for (int k = 0; k < started; k++)
-    {
-      int ws;
-      while (waitpid (pid[k], &ws, 0) < 0 && errno == EINTR)
-        ;
-      if (failed < 0 && !(WIFEXITED (ws) && WEXITSTATUS (ws) == 0))
-        {
-          failed = k;
-          wstatus = ws;
-        }
-    }
-  if (!rc && failed >= 0)
-    rc = couette_fail (status, COUETTE_EINTERNAL,
-                       "ensemble: worker %d %s %d", failed,
-                       WIFSIGNALED (wstatus) ? "died of signal" : "exited with status",
-                       WIFSIGNALED (wstatus) ? WTERMSIG (wstatus) : WEXITSTATUS (wstatus));
-  for (int k = 0; k < started && !rc; k++)
-    rc = worker_merge (e, path[k], obs, sh, status);
-done:
-  if (path)
-    for (int k = 0; k < jobs; k++)
-      if (path[k])
-        {
-          unlink (path[k]);
-          free (path[k]);
-        }
+  workers w = { e, jobs, path, obs, sh };
+  /* all at once; merged in member order */
+  if (!rc)
+    rc = pool_run ((size_t) jobs, jobs, worker_task, worker_collect, &w, status);
+  if (rc && rc != COUETTE_ECOLLAPSE)
+    couette_context (status, "ensemble: ");
+  for (int k = 0; k < jobs; k++)
+    if (path[k])
+      {
+        unlink (path[k]);
+        free (path[k]);
+      }
   free (path);
-  free (pid);
   return rc;
 }
 

@@ -8,6 +8,7 @@ include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h \
   src/init.c src/init.h src/engine.c src/engine.h \
   src/measure.c src/measure.h src/memstore.c src/memstore.h \
+  src/pool.c src/pool.h src/seeds.c src/seeds.h \
   src/ensemble.c src/ensemble.h src/simulate.c src/simulate.h
 include src/edmd/local.mk
 include src/dem/local.mk

@@ -46,3 +46,10 @@ TESTS += tests/check_engines
 tests_check_engines_SOURCES = tests/check_engines.c
 tests_check_engines_CFLAGS = $(TESTS_CFLAGS)
 tests_check_engines_LDADD = $(TESTS_LDADD)
+
+# Statistics over runs from independent seeds (src/seeds.c).
+check_PROGRAMS += tests/check_seeds
+TESTS += tests/check_seeds
+tests_check_seeds_SOURCES = tests/check_seeds.c
+tests_check_seeds_CFLAGS = $(TESTS_CFLAGS)
+tests_check_seeds_LDADD = $(TESTS_LDADD)

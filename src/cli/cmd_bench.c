@@ -45,6 +45,6 @@ cmd_bench (int argc, char **argv)
   if (argc >= 2 && !strcmp (argv[1], "--dem"))
     return bench_dem (argc - 1, argv + 1);
   if (argc >= 2 && !strcmp (argv[1], "--speed-error"))
-    return bench_dem_speed_error (argc - 1, argv + 1);
+    return bench_speed_error (argc - 1, argv + 1);
   return bench_edmd (argc, argv);
 }

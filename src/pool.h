@@ -1,0 +1,31 @@
+/* couette: a pool of worker processes, for work that splits into
+ * independent tasks (ensemble members, runs from independent seeds).
+ *
+ * Task k runs in a forked child, which hands its result to the parent
+ * through a pipe; the parent collects the results in the order of k, so
+ * that what it builds from them does not depend on how many ran at once.
+ * Each child leaves by _exit: nothing buffered in the parent is written
+ * twice.  */
+#ifndef COUETTE_POOL_H
+#define COUETTE_POOL_H
+
+#include <stddef.h>
+#include "status.h"
+
+/* In the child: do task K and write its result to FD; 0 on success (the
+ * child's exit status). */
+typedef int (*pool_task) (void *ctx, size_t k, int fd);
+/* In the parent: read task K's result from FD. */
+typedef int (*pool_collect) (void *ctx, size_t k, int fd, couette_status *status);
+
+/* Tasks 0 .. N-1, at most JOBS at a time.  0, or the first failure: a
+ * collect's, or a child that did not exit with 0 (its exit status or
+ * signal named). */
+int pool_run (size_t n, int jobs, pool_task task, pool_collect collect, void *ctx,
+              couette_status *status);
+
+/* All LEN bytes to or from FD; 0, or -1 when the other end is gone. */
+int pool_write (int fd, const void *buf, size_t len);
+int pool_read (int fd, void *buf, size_t len);
+
+#endif
