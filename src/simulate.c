@@ -392,7 +392,7 @@ loop (run *r, couette_status *status)
 
 int
 simulate_run (couette_scene *scene, int argc, char **argv,
-         const simulate_options *options, couette_status *status)
+              const simulate_options *options, couette_status *status)
 {
   run r;
   memset (&r, 0, sizeof r);

@@ -39,7 +39,7 @@ typedef struct
  * ARGC, ARGV: the command line, for the provenance.  Returns 0,
  * COUETTE_ECOLLAPSE (output written) or another code (no output). */
 int simulate_run (couette_scene *scene, int argc, char **argv,
-             const simulate_options *options, couette_status *status);
+                  const simulate_options *options, couette_status *status);
 
 /* The scene stored in a checkpoint (or any couette file), with the run
  * lengths and seed the checkpointed run used.  NULL on failure. */

@@ -109,6 +109,14 @@ kinetic (const couette_frame *f)
 }
 
 static void
+momentum (const couette_frame *f, double p[2])
+{
+  p[0] = p[1] = 0;
+  for (size_t i = 0; i < f->n; i++)
+    p[0] += f->mass * f->vx[i], p[1] += f->mass * f->vy[i];
+}
+
+static void
 frame_contract (couette_engine *e, const couette_scene *s)
 {
   couette_frame f;
@@ -157,15 +165,12 @@ START_TEST (elastic_gas_conserves)
       couette_engine *e = engine_of (k, gas_ini, &s);
       couette_frame f;
       engine_frame (e, &f);
-      double p0[2] = { 0, 0 }, k0 = kinetic (&f);
-      for (size_t i = 0; i < f.n; i++)
-        p0[0] += f.mass * f.vx[i], p0[1] += f.mass * f.vy[i];
+      double p0[2], p[2], k0 = kinetic (&f);
+      momentum (&f, p0);
       step (e, 20);
       ck_assert_uint_gt (engine_tally (e)->collisions, 1000);
       engine_frame (e, &f);
-      double p[2] = { 0, 0 };
-      for (size_t i = 0; i < f.n; i++)
-        p[0] += f.mass * f.vx[i], p[1] += f.mass * f.vy[i];
+      momentum (&f, p);
       /* pairwise equal and opposite impulses or forces: round-off only,
        * on a total momentum of order sqrt (N) m sqrt (T) */
       ck_assert_msg (fabs (p[0] - p0[0]) < 1e-9 && fabs (p[1] - p0[1]) < 1e-9,

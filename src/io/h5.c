@@ -87,13 +87,13 @@ write_provenance (hid_t root, const h5_provenance *prov,
   return 0;
 }
 
-h5out *
-h5out_create (const char *target, const h5_provenance *prov,
-              couette_status *status)
+/* A new h5out for TARGET with its temporary file beside it made, open as
+ * *FD; NULL on failure. */
+static h5out *
+begin (const char *target, int *fd, couette_status *status)
 {
   h5out *out = calloc (1, sizeof *out);
   size_t len = strlen (target);
-  int fd;
 
   if (!out)
     {
@@ -106,20 +106,33 @@ h5out_create (const char *target, const h5_provenance *prov,
   if (!out->target || !out->tmp)
     {
       couette_fail (status, COUETTE_ENOMEM, "out of memory");
-      goto fail;
+      h5out_abort (out);
+      return NULL;
     }
   /* The temporary lives beside the target, so rename() stays within one
    * file system and is atomic. */
   snprintf (out->tmp, len + 16, "%s.tmp.XXXXXX", target);
-  fd = mkstemp (out->tmp);
-  if (fd < 0)
+  *fd = mkstemp (out->tmp);
+  if (*fd < 0)
     {
       couette_fail (status, COUETTE_EIO, "%s: cannot create a file beside it: %s",
                     target, strerror (errno));
       free (out->tmp);
       out->tmp = NULL;
-      goto fail;
+      h5out_abort (out);
+      return NULL;
     }
+  return out;
+}
+
+h5out *
+h5out_create (const char *target, const h5_provenance *prov,
+              couette_status *status)
+{
+  int fd;
+  h5out *out = begin (target, &fd, status);
+  if (!out)
+    return NULL;
   close (fd);
   out->file = H5Fcreate (out->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (out->file < 0)
@@ -168,33 +181,10 @@ copy_into (const char *src, int fd, couette_status *status)
 h5out *
 h5out_amend (const char *target, couette_status *status)
 {
-  h5out *out = calloc (1, sizeof *out);
-  size_t len = strlen (target);
   int fd;
-
+  h5out *out = begin (target, &fd, status);
   if (!out)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "out of memory");
-      return NULL;
-    }
-  out->file = H5I_INVALID_HID;
-  out->target = strdup (target);
-  out->tmp = malloc (len + 16);
-  if (!out->target || !out->tmp)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "out of memory");
-      goto fail;
-    }
-  snprintf (out->tmp, len + 16, "%s.tmp.XXXXXX", target);
-  fd = mkstemp (out->tmp);
-  if (fd < 0)
-    {
-      couette_fail (status, COUETTE_EIO, "%s: cannot create a file beside it: %s",
-                    target, strerror (errno));
-      free (out->tmp);
-      out->tmp = NULL;
-      goto fail;
-    }
+    return NULL;
   /* mkstemp makes the copy private (0600): give it the original's mode */
   struct stat st;
   if (stat (target, &st) == 0)

@@ -175,9 +175,10 @@ observe_pressure_results (const observe_pressure *p, const couette_store *result
   return rc;
 }
 
-int
-observe_pressure_save (const observe_pressure *p, const couette_store *store, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_pressure *p = o;
   int rc = observe_checkpoint_put (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
@@ -187,9 +188,10 @@ observe_pressure_save (const observe_pressure *p, const couette_store *store, co
   return rc;
 }
 
-int
-observe_pressure_load (observe_pressure *p, const couette_store *store, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_pressure *p = o;
   int rc = observe_checkpoint_get (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
@@ -211,8 +213,10 @@ observe_pressure_free (observe_pressure *p)
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
-merge (observe_pressure *dst, const observe_pressure *src, couette_status *status)
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_pressure *dst = to;
+  const observe_pressure *src = from;
   if (dst->layout.n_blocks != src->layout.n_blocks
       || dst->layout.block_len != src->layout.block_len)
     return couette_fail (status, COUETTE_EINVAL,
@@ -265,24 +269,6 @@ static int
 row_results (const void *o, const couette_store *results, couette_status *status)
 {
   return observe_pressure_results (o, results, status);
-}
-
-static int
-row_save (const void *o, const couette_store *store, couette_status *status)
-{
-  return observe_pressure_save (o, store, status);
-}
-
-static int
-row_load (void *o, const couette_store *store, couette_status *status)
-{
-  return observe_pressure_load (o, store, status);
-}
-
-static int
-row_merge (void *dst, const void *src, couette_status *status)
-{
-  return merge (dst, src, status);
 }
 
 static void

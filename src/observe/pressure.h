@@ -40,8 +40,6 @@ void observe_pressure_restart (observe_pressure *p);
  * into GROUP. */
 int observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status);
 int observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status);
-int observe_pressure_save (const observe_pressure *p, const couette_store *store, couette_status *status);
-int observe_pressure_load (observe_pressure *p, const couette_store *store, couette_status *status);
 void observe_pressure_free (observe_pressure *p);
 
 #endif

@@ -242,9 +242,10 @@ observe_profiles_results (const observe_profiles *p, const couette_store *result
   return rc;
 }
 
-int
-observe_profiles_save (const observe_profiles *p, const couette_store *store, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_profiles *p = o;
   double frame[3] = { p->radius, p->mass, p->inertia };
   int rc = observe_checkpoint_put (store, "profiles_meta", p->meta, meta_len (p), status);
   if (!rc)
@@ -254,9 +255,10 @@ observe_profiles_save (const observe_profiles *p, const couette_store *store, co
   return rc;
 }
 
-int
-observe_profiles_load (observe_profiles *p, const couette_store *store, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_profiles *p = o;
   double frame[3];
   int rc = observe_checkpoint_get (store, "profiles_meta", p->meta, meta_len (p), status);
   if (!rc)
@@ -285,8 +287,10 @@ observe_profiles_free (observe_profiles *p)
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
-merge (observe_profiles *dst, const observe_profiles *src, couette_status *status)
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_profiles *dst = to;
+  const observe_profiles *src = from;
   if (dst->n_stripes != src->n_stripes
       || dst->layout.n_blocks != src->layout.n_blocks
       || dst->layout.block_len != src->layout.block_len)
@@ -343,24 +347,6 @@ static int
 row_results (const void *o, const couette_store *results, couette_status *status)
 {
   return observe_profiles_results (o, results, status);
-}
-
-static int
-row_save (const void *o, const couette_store *store, couette_status *status)
-{
-  return observe_profiles_save (o, store, status);
-}
-
-static int
-row_load (void *o, const couette_store *store, couette_status *status)
-{
-  return observe_profiles_load (o, store, status);
-}
-
-static int
-row_merge (void *dst, const void *src, couette_status *status)
-{
-  return merge (dst, src, status);
 }
 
 static void

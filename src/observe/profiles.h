@@ -35,8 +35,6 @@ void observe_profiles_sample (observe_profiles *p, const couette_frame *frame, s
 int observe_profiles_write (const observe_profiles *p, const couette_store *store, couette_status *status);
 /* The result above as attributes of RESULTS. */
 int observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status);
-int observe_profiles_save (const observe_profiles *p, const couette_store *store, couette_status *status);
-int observe_profiles_load (observe_profiles *p, const couette_store *store, couette_status *status);
 void observe_profiles_free (observe_profiles *p);
 
 #endif

@@ -91,9 +91,10 @@ observe_snapshots_write (const observe_snapshots *s, h5out *out, couette_status 
   return rc;
 }
 
-int
-observe_snapshots_save (const observe_snapshots *s, const couette_store *store, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_snapshots *s = o;
   double meta[2] = { (double) s->taken, s->spins };
   int rc = observe_checkpoint_put (store, "snapshots_meta", meta, 2, status);
   if (!rc)
@@ -103,9 +104,10 @@ observe_snapshots_save (const observe_snapshots *s, const couette_store *store, 
   return rc;
 }
 
-int
-observe_snapshots_load (observe_snapshots *s, const couette_store *store, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_snapshots *s = o;
   double meta[2];
   int rc = observe_checkpoint_get (store, "snapshots_meta", meta, 2, status);
   if (rc)
@@ -135,8 +137,10 @@ observe_snapshots_free (observe_snapshots *s)
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
-merge (observe_snapshots *dst, const observe_snapshots *src, couette_status *status)
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_snapshots *dst = to;
+  const observe_snapshots *src = from;
   if (dst->count != src->count || dst->n != src->n)
     return couette_fail (status, COUETTE_EINVAL,
                          "snapshots: merging %zu of %zu disks into %zu of %zu",
@@ -173,24 +177,6 @@ static int
 row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
 {
   return observe_snapshots_write (o, out, status);
-}
-
-static int
-row_save (const void *o, const couette_store *store, couette_status *status)
-{
-  return observe_snapshots_save (o, store, status);
-}
-
-static int
-row_load (void *o, const couette_store *store, couette_status *status)
-{
-  return observe_snapshots_load (o, store, status);
-}
-
-static int
-row_merge (void *dst, const void *src, couette_status *status)
-{
-  return merge (dst, src, status);
 }
 
 static void

@@ -21,8 +21,6 @@ int observe_snapshots_take (observe_snapshots *s, const couette_frame *frame, co
 size_t observe_snapshots_taken (const observe_snapshots *s);
 /* /snapshots/NNNNNN groups in OUT. */
 int observe_snapshots_write (const observe_snapshots *s, h5out *out, couette_status *status);
-int observe_snapshots_save (const observe_snapshots *s, const couette_store *store, couette_status *status);
-int observe_snapshots_load (observe_snapshots *s, const couette_store *store, couette_status *status);
 void observe_snapshots_free (observe_snapshots *s);
 
 #endif

@@ -180,18 +180,20 @@ observe_timeseries_results (const observe_timeseries *ts, const couette_store *r
   return rc;
 }
 
-int
-observe_timeseries_save (const observe_timeseries *ts, const couette_store *store, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_timeseries *ts = o;
   int rc = observe_checkpoint_put (store, "timeseries_rows", ts->data, ts->rows * C_N, status);
   if (!rc)
     rc = observe_checkpoint_put (store, "timeseries_prev", ts->prev, P_N, status);
   return rc;
 }
 
-int
-observe_timeseries_load (observe_timeseries *ts, const couette_store *store, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_timeseries *ts = o;
   double *data;
   size_t n;
   int rc = observe_checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status);
@@ -222,8 +224,10 @@ observe_timeseries_free (observe_timeseries *ts)
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
-merge (observe_timeseries *dst, const observe_timeseries *src, couette_status *status)
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_timeseries *dst = to;
+  const observe_timeseries *src = from;
   int rc = grow (dst, dst->rows + src->rows, status);
   if (rc)
     return rc;
@@ -270,24 +274,6 @@ static int
 row_results (const void *o, const couette_store *results, couette_status *status)
 {
   return observe_timeseries_results (o, results, status);
-}
-
-static int
-row_save (const void *o, const couette_store *store, couette_status *status)
-{
-  return observe_timeseries_save (o, store, status);
-}
-
-static int
-row_load (void *o, const couette_store *store, couette_status *status)
-{
-  return observe_timeseries_load (o, store, status);
-}
-
-static int
-row_merge (void *dst, const void *src, couette_status *status)
-{
-  return merge (dst, src, status);
 }
 
 static void

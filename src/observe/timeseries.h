@@ -39,8 +39,6 @@ size_t observe_timeseries_rows (const observe_timeseries *ts);
 int observe_timeseries_write (const observe_timeseries *ts, const couette_store *store, couette_status *status);
 /* Scalar results as attributes of RESULTS. */
 int observe_timeseries_results (const observe_timeseries *ts, const couette_store *results, couette_status *status);
-int observe_timeseries_save (const observe_timeseries *ts, const couette_store *store, couette_status *status);
-int observe_timeseries_load (observe_timeseries *ts, const couette_store *store, couette_status *status);
 void observe_timeseries_free (observe_timeseries *ts);
 
 #endif

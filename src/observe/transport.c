@@ -447,9 +447,10 @@ transport_buffers (const observe_transport *tr, transport_buffer b[TB_N])
                                       SA_N * ns * tr->c.lags };
 }
 
-int
-observe_transport_save (const observe_transport *tr, const couette_store *store, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_transport *tr = o;
   double meta[2] = { (double) tr->taken, tr->members };
   transport_buffer b[TB_N];
   int rc = observe_checkpoint_put (store, "transport_meta", meta, 2, status);
@@ -459,9 +460,10 @@ observe_transport_save (const observe_transport *tr, const couette_store *store,
   return rc;
 }
 
-int
-observe_transport_load (observe_transport *tr, const couette_store *store, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_transport *tr = o;
   double meta[2];
   transport_buffer b[TB_N];
   int rc = observe_checkpoint_get (store, "transport_meta", meta, 2, status);
@@ -503,8 +505,10 @@ observe_transport_free (observe_transport *tr)
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
-merge (observe_transport *dst, const observe_transport *src, couette_status *status)
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_transport *dst = to;
+  const observe_transport *src = from;
   size_t L = dst->c.lags, ns = dst->n_stripes ? dst->n_stripes : 1;
   if (src->c.lags != L || src->n_stripes != dst->n_stripes || src->c.n != dst->c.n
       || src->c.samples != dst->c.samples || src->c.msd != dst->c.msd
@@ -564,24 +568,6 @@ static int
 row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
 {
   return observe_transport_write (o, group, status);
-}
-
-static int
-row_save (const void *o, const couette_store *store, couette_status *status)
-{
-  return observe_transport_save (o, store, status);
-}
-
-static int
-row_load (void *o, const couette_store *store, couette_status *status)
-{
-  return observe_transport_load (o, store, status);
-}
-
-static int
-row_merge (void *dst, const void *src, couette_status *status)
-{
-  return merge (dst, src, status);
 }
 
 static void

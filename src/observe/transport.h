@@ -51,8 +51,6 @@ int observe_transport_sample (observe_transport *tr, const couette_frame *frame,
 int observe_transport_restart (observe_transport *tr, couette_status *status);
 /* Datasets into GROUP (ends the current member first). */
 int observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status);
-int observe_transport_save (const observe_transport *tr, const couette_store *store, couette_status *status);
-int observe_transport_load (observe_transport *tr, const couette_store *store, couette_status *status);
 void observe_transport_free (observe_transport *tr);
 
 #endif

@@ -83,9 +83,10 @@ observe_walls_write (const observe_walls *w, const couette_store *store, couette
   return rc;
 }
 
-int
-observe_walls_save (const observe_walls *w, const couette_store *store, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_walls *w = o;
   double all[1 + 3 * Q_N];
   all[0] = w->have;
   for (int k = 0; k < Q_N; k++)
@@ -97,9 +98,10 @@ observe_walls_save (const observe_walls *w, const couette_store *store, couette_
   return observe_checkpoint_put (store, "walls_tally", all, 1 + 3 * Q_N, status);
 }
 
-int
-observe_walls_load (observe_walls *w, const couette_store *store, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_walls *w = o;
   double all[1 + 3 * Q_N];
   int rc = observe_checkpoint_get (store, "walls_tally", all, 1 + 3 * Q_N, status);
   if (rc)
@@ -123,8 +125,10 @@ observe_walls_free (observe_walls *w)
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
-merge (observe_walls *dst, const observe_walls *src, couette_status *status)
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_walls *dst = to;
+  const observe_walls *src = from;
   if (dst->have || src->have)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "walls: merging in the middle of a measurement");
@@ -163,24 +167,6 @@ static int
 row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
 {
   return observe_walls_write (o, group, status);
-}
-
-static int
-row_save (const void *o, const couette_store *store, couette_status *status)
-{
-  return observe_walls_save (o, store, status);
-}
-
-static int
-row_load (void *o, const couette_store *store, couette_status *status)
-{
-  return observe_walls_load (o, store, status);
-}
-
-static int
-row_merge (void *dst, const void *src, couette_status *status)
-{
-  return merge (dst, src, status);
 }
 
 static void

@@ -24,8 +24,6 @@ void observe_walls_sample (observe_walls *w, double t, const couette_tally *tall
 /* The next sample opens a new measurement. */
 void observe_walls_restart (observe_walls *w);
 int observe_walls_write (const observe_walls *w, const couette_store *store, couette_status *status);
-int observe_walls_save (const observe_walls *w, const couette_store *store, couette_status *status);
-int observe_walls_load (observe_walls *w, const couette_store *store, couette_status *status);
 void observe_walls_free (observe_walls *w);
 
 #endif
