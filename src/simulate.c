@@ -105,12 +105,9 @@ static void
 checkpoint_fields_of (run *r, checkpoint_fields *c)
 {
   const couette_scene *s = r->scene;
-  c->measuring = r->measuring;
-  c->cpu_measure = r->cpu_measure;
-  c->time = s->time;
-  c->relax = s->relax;
-  c->checkpoint_every = s->checkpoint_every;
-  c->seed = s->seed;
+  *c = (checkpoint_fields) { .measuring = r->measuring, .cpu_measure = r->cpu_measure,
+                             .time = s->time, .relax = s->relax,
+                             .checkpoint_every = s->checkpoint_every, .seed = s->seed };
   snprintf (c->rng_type, sizeof c->rng_type, "%s", gsl_rng_name (r->rng));
   snprintf (c->engine, sizeof c->engine, "%s", engine_name (s->engine));
   const couette_field f[] = {

@@ -86,6 +86,22 @@ engine_of (int k, const char *text, couette_scene **scene)
   return e;
 }
 
+/* CHECK on every engine of the table, each on scene TEXT. */
+typedef void (*engine_check) (couette_engine *e, const couette_scene *s);
+
+static void
+for_each_engine (const char *text, engine_check check)
+{
+  for (int k = 0; couette_engine_types[k]; k++)
+    {
+      couette_scene *s;
+      couette_engine *e = engine_of (k, text, &s);
+      check (e, s);
+      engine_free (e);
+      scene_free (s);
+    }
+}
+
 static void
 step (couette_engine *e, double t)
 {
@@ -138,78 +154,74 @@ frame_contract (couette_engine *e, const couette_scene *s)
     }
 }
 
+static void
+check_frames (couette_engine *e, const couette_scene *s)
+{
+  frame_contract (e, s);
+  step (e, 0.37);
+  frame_contract (e, s);
+  step (e, 1.5);
+  frame_contract (e, s);
+}
+
 START_TEST (frame_and_time)
 {
-  const char *scenes[] = { gas_ini, cell_ini };
-  for (int k = 0; couette_engine_types[k]; k++)
-    for (int c = 0; c < 2; c++)
-      {
-        couette_scene *s;
-        couette_engine *e = engine_of (k, scenes[c], &s);
-        frame_contract (e, s);
-        step (e, 0.37);
-        frame_contract (e, s);
-        step (e, 1.5);
-        frame_contract (e, s);
-        engine_free (e);
-        scene_free (s);
-      }
+  for_each_engine (gas_ini, check_frames);
+  for_each_engine (cell_ini, check_frames);
 }
 END_TEST
+
+static void
+check_conservation (couette_engine *e, const couette_scene *s)
+{
+  couette_frame f;
+  engine_frame (e, &f);
+  double p0[2], p[2], k0 = kinetic (&f);
+  momentum (&f, p0);
+  step (e, 20);
+  ck_assert_uint_gt (engine_tally (e)->collisions, 1000);
+  engine_frame (e, &f);
+  momentum (&f, p);
+  /* pairwise equal and opposite impulses or forces: round-off only,
+   * on a total momentum of order sqrt (N) m sqrt (T) */
+  ck_assert_msg (fabs (p[0] - p0[0]) < 1e-9 && fabs (p[1] - p0[1]) < 1e-9,
+                 "%s: momentum (%g, %g) -> (%g, %g)", e->type->name, p0[0], p0[1],
+                 p[0], p[1]);
+  double rel = fabs (kinetic (&f) - k0) / k0;
+  ck_assert_msg (rel < tolerance_of (e->type->name)->energy,
+                 "%s: kinetic energy %.17g -> %.17g (%g)", e->type->name, k0,
+                 kinetic (&f), rel);
+}
 
 START_TEST (elastic_gas_conserves)
 {
-  for (int k = 0; couette_engine_types[k]; k++)
-    {
-      couette_scene *s;
-      couette_engine *e = engine_of (k, gas_ini, &s);
-      couette_frame f;
-      engine_frame (e, &f);
-      double p0[2], p[2], k0 = kinetic (&f);
-      momentum (&f, p0);
-      step (e, 20);
-      ck_assert_uint_gt (engine_tally (e)->collisions, 1000);
-      engine_frame (e, &f);
-      momentum (&f, p);
-      /* pairwise equal and opposite impulses or forces: round-off only,
-       * on a total momentum of order sqrt (N) m sqrt (T) */
-      ck_assert_msg (fabs (p[0] - p0[0]) < 1e-9 && fabs (p[1] - p0[1]) < 1e-9,
-                     "%s: momentum (%g, %g) -> (%g, %g)", e->type->name, p0[0], p0[1],
-                     p[0], p[1]);
-      double rel = fabs (kinetic (&f) - k0) / k0;
-      ck_assert_msg (rel < tolerance_of (e->type->name)->energy,
-                     "%s: kinetic energy %.17g -> %.17g (%g)", e->type->name, k0,
-                     kinetic (&f), rel);
-      engine_free (e);
-      scene_free (s);
-    }
+  for_each_engine (gas_ini, check_conservation);
 }
 END_TEST
 
+static void
+check_power_balance (couette_engine *e, const couette_scene *s)
+{
+  step (e, 5);
+  engine_tally_reset (e);
+  couette_frame f;
+  engine_frame (e, &f);
+  double k0 = kinetic (&f);
+  step (e, 15);
+  engine_frame (e, &f);
+  const couette_tally *t = engine_tally (e);
+  double work = t->wall_work[0] + t->wall_work[1];
+  ck_assert_double_gt (work, 0);
+  ck_assert_double_gt (t->dissipated, 0);
+  double miss = fabs ((kinetic (&f) - k0) - (work - t->dissipated)) / work;
+  ck_assert_msg (miss < tolerance_of (e->type->name)->balance,
+                 "%s: dK = %.17g, work - dissipated = %.17g (%g)", e->type->name,
+                 kinetic (&f) - k0, work - t->dissipated, miss);
+}
+
 START_TEST (sheared_cell_power_balance)
 {
-  for (int k = 0; couette_engine_types[k]; k++)
-    {
-      couette_scene *s;
-      couette_engine *e = engine_of (k, cell_ini, &s);
-      step (e, 5);
-      engine_tally_reset (e);
-      couette_frame f;
-      engine_frame (e, &f);
-      double k0 = kinetic (&f);
-      step (e, 15);
-      engine_frame (e, &f);
-      const couette_tally *t = engine_tally (e);
-      double work = t->wall_work[0] + t->wall_work[1];
-      ck_assert_double_gt (work, 0);
-      ck_assert_double_gt (t->dissipated, 0);
-      double miss = fabs ((kinetic (&f) - k0) - (work - t->dissipated)) / work;
-      ck_assert_msg (miss < tolerance_of (e->type->name)->balance,
-                     "%s: dK = %.17g, work - dissipated = %.17g (%g)", e->type->name,
-                     kinetic (&f) - k0, work - t->dissipated, miss);
-      engine_free (e);
-      scene_free (s);
-    }
+  for_each_engine (cell_ini, check_power_balance);
 }
 END_TEST
 
@@ -234,34 +246,33 @@ snapshot (couette_engine *e, size_t *n)
   return v;
 }
 
+static void
+check_resume (couette_engine *e, const couette_scene *s)
+{
+  couette_status st;
+  couette_status_clear (&st);
+  step (e, 2.3);
+  memstore *m = memstore_alloc (&st);
+  couette_store store = memstore_store (m);
+  ck_assert_msg (engine_save (e, &store, &st) == 0, "%s: %s", e->type->name, st.msg);
+  step (e, 4.1);
+  size_t n1, n2;
+  double *first = snapshot (e, &n1);
+  ck_assert_msg (engine_load (e, &store, &st) == 0, "%s: %s", e->type->name, st.msg);
+  ck_assert_double_lt (engine_time (e), 2.4);
+  step (e, 4.1);
+  double *again = snapshot (e, &n2);
+  ck_assert_uint_eq (n1, n2);
+  ck_assert_msg (memcmp (first, again, n1 * sizeof *first) == 0,
+                 "%s: the resumed run differs", e->type->name);
+  free (first);
+  free (again);
+  memstore_free (m);
+}
+
 START_TEST (exact_resume)
 {
-  for (int k = 0; couette_engine_types[k]; k++)
-    {
-      couette_scene *s;
-      couette_status st;
-      couette_status_clear (&st);
-      couette_engine *e = engine_of (k, cell_ini, &s);
-      step (e, 2.3);
-      memstore *m = memstore_alloc (&st);
-      couette_store store = memstore_store (m);
-      ck_assert_msg (engine_save (e, &store, &st) == 0, "%s: %s", e->type->name, st.msg);
-      step (e, 4.1);
-      size_t n1, n2;
-      double *first = snapshot (e, &n1);
-      ck_assert_msg (engine_load (e, &store, &st) == 0, "%s: %s", e->type->name, st.msg);
-      ck_assert_double_lt (engine_time (e), 2.4);
-      step (e, 4.1);
-      double *again = snapshot (e, &n2);
-      ck_assert_uint_eq (n1, n2);
-      ck_assert_msg (memcmp (first, again, n1 * sizeof *first) == 0,
-                     "%s: the resumed run differs", e->type->name);
-      free (first);
-      free (again);
-      memstore_free (m);
-      engine_free (e);
-      scene_free (s);
-    }
+  for_each_engine (cell_ini, check_resume);
 }
 END_TEST
 
