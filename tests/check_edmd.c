@@ -171,13 +171,13 @@ START_TEST (crystal_at_wall)
 {
   for (int use_tc = 0; use_tc < 2; use_tc++)
     {
-      couette_scene *sc = test_scene (use_tc
-        ? "[box]\nLx = 20\nLy = 20\n[particles]\nN = 60\n"
-          "[collisions]\ne_n = 0.6\ne_t = -0.3\nmu = 0.2\ntc = 1e-4\ncollapse = tc\n"
-          "[walls]\nU = 1\n[run]\ntime = 1\n"
-        : "[box]\nLx = 20\nLy = 20\n[particles]\nN = 60\n"
-          "[collisions]\ne_n = 0.6\ne_t = -0.3\nmu = 0.2\n"
-          "[walls]\nU = 1\n[run]\ntime = 1\n");
+#define CRYSTAL(collisions)                                                    \
+  "[box]\nLx = 20\nLy = 20\n[particles]\nN = 60\n"                              \
+  "[collisions]\ne_n = 0.6\ne_t = -0.3\nmu = 0.2\n" collisions                  \
+  "[walls]\nU = 1\n[run]\ntime = 1\n"
+      couette_scene *sc = test_scene (use_tc ? CRYSTAL ("tc = 1e-4\ncollapse = tc\n")
+                                             : CRYSTAL (""));
+#undef CRYSTAL
       size_t n = sc->n, k = 0;
       double x[60], y[60], vx[60], vy[60];
       /* three rows of a triangular crystal, 9 disks a row (lattice
@@ -237,12 +237,12 @@ START_TEST (wall_sequences)
 {
   for (int asked = 0; asked < 2; asked++)
     {
-      couette_scene *sc = test_scene (asked
-        ? "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n[collisions]\ne_n = 0.9\n"
-          "e_t = -0.3\nmu = 0.2\n[walls]\nU = 5\n[run]\ntime = 1\n"
-          "[observe]\nwall_sequences = yes\n"
-        : "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n[collisions]\ne_n = 0.9\n"
-          "e_t = -0.3\nmu = 0.2\n[walls]\nU = 5\n[run]\ntime = 1\n");
+#define CELL(observe)                                                          \
+  "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n[collisions]\ne_n = 0.9\n"     \
+  "e_t = -0.3\nmu = 0.2\n[walls]\nU = 5\n[run]\ntime = 1\n" observe
+      couette_scene *sc = test_scene (asked ? CELL ("[observe]\nwall_sequences = yes\n")
+                                            : CELL (""));
+#undef CELL
       edmd_engine *sim = test_engine (sc, 7);
       advance_ok (sim, 300);
       for (int w = 0; w < 2; w++)

@@ -311,6 +311,21 @@ done:
   return rc;
 }
 
+/* Column NAME over LAGS lags (W their buffer): accumulator A per pair, or
+ * (A < 0) the error over members of spread sums X, X_SQ, written only
+ * when there are two members or more. */
+static int
+put_column (observe_transport *tr, const couette_store *store, const char *name, int a,
+            int x, int x_sq, size_t lags, double *w, couette_status *status)
+{
+  if (a < 0 && tr->members < 2)
+    return 0;
+  for (size_t l = 0; l < lags; l++)
+    w[l] = a >= 0 ? acc (tr, a)[l] / acc (tr, A_PAIRS)[l]
+                  : member_error (tr, l, x, x_sq, 1.0, 0, 0, 0, 0.0);
+  return store_vector (store, name, w, lags, status);
+}
+
 int
 observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status)
 {
@@ -359,14 +374,10 @@ observe_transport_write (observe_transport *tr, const couette_store *store, coue
                              -2.0 * drift * t[l]);
       if (!rc && tr->members >= 2)
         rc = store_vector (store, "msd_x_err", w, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        w[l] = acc (tr, A_DY2)[l] / pairs[l];
       if (!rc)
-        rc = store_vector (store, "msd_y", w, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        w[l] = member_error (tr, l, X_DY2, X_DY2_SQ, 1.0, 0, 0, 0, 0.0);
-      if (!rc && tr->members >= 2)
-        rc = store_vector (store, "msd_y_err", w, lags, status);
+        rc = put_column (tr, store, "msd_y", A_DY2, 0, 0, lags, w, status);
+      if (!rc)
+        rc = put_column (tr, store, "msd_y_err", -1, X_DY2, X_DY2_SQ, lags, w, status);
       if (!rc)
         rc = store_scalar (store, "v_drift", drift, status);
       if (!rc)
@@ -374,21 +385,12 @@ observe_transport_write (observe_transport *tr, const couette_store *store, coue
     }
   if (!rc && tr->c.vacf)
     {
-      for (size_t l = 0; l < lags; l++)
-        v[l] = acc (tr, A_CX)[l] / pairs[l];
-      rc = store_vector (store, "vacf_x", v, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        v[l] = acc (tr, A_CY)[l] / pairs[l];
-      if (!rc)
-        rc = store_vector (store, "vacf_y", v, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        v[l] = member_error (tr, l, X_CX, X_CX_SQ, 1.0, 0, 0, 0, 0.0);
-      if (!rc && tr->members >= 2)
-        rc = store_vector (store, "vacf_x_err", v, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        v[l] = member_error (tr, l, X_CY, X_CY_SQ, 1.0, 0, 0, 0, 0.0);
-      if (!rc && tr->members >= 2)
-        rc = store_vector (store, "vacf_y_err", v, lags, status);
+      static const struct { const char *name; int a, x, x_sq; } col[] = {
+        { "vacf_x", A_CX, 0, 0 }, { "vacf_y", A_CY, 0, 0 },
+        { "vacf_x_err", -1, X_CX, X_CX_SQ }, { "vacf_y_err", -1, X_CY, X_CY_SQ } };
+      for (size_t c = 0; c < 4 && !rc; c++)
+        rc = put_column (tr, store, col[c].name, col[c].a, col[c].x, col[c].x_sq, lags, v,
+                         status);
     }
   if (!rc && ns)
     {
