@@ -2,19 +2,19 @@
 #include <config.h>
 #include "ensemble.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <gsl/gsl_rng.h>
 #include "clock.h"
-#include "io/h5.h"
-#include "observe/tally.h"
+#include "measure.h"
+#include "memstore.h"
+#include "pool.h"
+#include "io/state.h"
+#include "tally.h"
 
 int
 ensemble_wanted (const couette_scene *scene)
@@ -47,17 +47,16 @@ typedef struct
   couette_engine *engine;
   const ensemble_options *options;
   ensemble_result *res;
-  hid_t base_file, base;    /* in-memory HDF5 file and the /base group */
+  memstore *base;           /* the base state */
   size_t n;
   double *y, *vx, *vy;      /* the base state (scene numbering) */
-  double *pvx, *pvy;        /* a member's perturbed velocities */
   double width;             /* of the T(y) stripes */
 } ens;
 
 static double
 now (const ens *e)
 {
-  return e->engine->ops->time (e->engine->impl);
+  return engine_time (e->engine);
 }
 
 static size_t
@@ -82,16 +81,20 @@ typedef struct
   char collapse_message[COUETTE_STATUS_MSG_MAX];
 } share;
 
+static void
+record_collapse (const ens *e, share *sh, const couette_status *status)
+{
+  sh->collapsed = 1;
+  sh->collapse_time = now (e);
+  snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
+}
+
 static int
 advance (ens *e, double t, share *sh, couette_status *status)
 {
-  int rc = e->engine->ops->advance (e->engine->impl, t, status);
+  int rc = engine_step (e->engine, t, status);
   if (rc == COUETTE_ECOLLAPSE)
-    {
-      sh->collapsed = 1;
-      sh->collapse_time = now (e);
-      snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s", status->msg);
-    }
+    record_collapse (e, sh, status);
   return rc;
 }
 
@@ -125,7 +128,7 @@ measure_temperature (ens *e, share *sh, couette_status *status)
           return rc;
         }
       couette_frame f;
-      e->engine->ops->frame (e->engine->impl, &f);
+      engine_frame (e->engine, &f);
       mass = f.mass;
       for (size_t i = 0; i < f.n; i++)
         {
@@ -168,54 +171,26 @@ measure_temperature (ens *e, share *sh, couette_status *status)
 static int
 save_base (ens *e, couette_status *status)
 {
-  char name[64];
-  snprintf (name, sizeof name, "couette-ensemble-base-%ld", (long) getpid ());
-  hid_t fapl = H5Pcreate (H5P_FILE_ACCESS);
-  if (fapl < 0 || H5Pset_fapl_core (fapl, 1 << 16, 0) < 0)
-    {
-      if (fapl >= 0)
-        H5Pclose (fapl);
-      return couette_fail (status, COUETTE_EIO, "ensemble: no in-memory HDF5 file");
-    }
-  e->base_file = H5Fcreate (name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose (fapl);
-  if (e->base_file < 0)
-    return couette_fail (status, COUETTE_EIO, "ensemble: no in-memory HDF5 file");
-  e->base = H5Gcreate2 (e->base_file, "base", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (e->base < 0)
-    return couette_fail (status, COUETTE_EIO, "ensemble: cannot make the base group");
-  int rc = e->engine->ops->save_state (e->engine->impl, e->base, status);
+  if (!(e->base = memstore_alloc (status)))
+    return status->code;
+  couette_store store = memstore_store (e->base);
+  int rc = engine_save (e->engine, &store, status);
   if (rc)
     return couette_context (status, "ensemble: saving the base state: ");
-  size_t rows, cols;
-  double **arrays[3] = { &e->y, &e->vx, &e->vy };
+  double **copies[3] = { &e->y, &e->vx, &e->vy };
   const char *names[3] = { "y", "vx", "vy" };
   for (int k = 0; k < 3; k++)
     {
-      if ((rc = h5_read_dataset (e->base, names[k], arrays[k], &rows, &cols, status)))
-        return couette_context (status, "ensemble: the base state: ");
-      if (rows * cols != e->n)
+      size_t n = 0;
+      const double *kept = memstore_doubles (e->base, names[k], &n);
+      if (!kept || n != e->n)
         return couette_fail (status, COUETTE_EFORMAT,
-                             "ensemble: base state %s of %zu values, expected %zu",
-                             names[k], rows * cols, e->n);
+                             "ensemble: the base state has no %s of %zu values",
+                             names[k], e->n);
+      if (!(*copies[k] = malloc ((n ? n : 1) * sizeof (double))))
+        return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+      memcpy (*copies[k], kept, n * sizeof (double));
     }
-  e->pvx = malloc ((e->n ? e->n : 1) * sizeof *e->pvx);
-  e->pvy = malloc ((e->n ? e->n : 1) * sizeof *e->pvy);
-  if (!e->pvx || !e->pvy)
-    return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
-  return 0;
-}
-
-static int
-overwrite (hid_t group, const char *name, const double *data, couette_status *status)
-{
-  hid_t ds = H5Dopen2 (group, name, H5P_DEFAULT);
-  herr_t err = ds < 0 ? -1 : H5Dwrite (ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                                       H5P_DEFAULT, data);
-  if (ds >= 0)
-    H5Dclose (ds);
-  if (err < 0)
-    return couette_fail (status, COUETTE_EIO, "ensemble: cannot write %s", name);
   return 0;
 }
 
@@ -224,7 +199,11 @@ overwrite (hid_t group, const char *name, const double *data, couette_status *st
 static int
 load_member (ens *e, size_t m, couette_status *status)
 {
-  const double *vx = e->vx, *vy = e->vy;
+  size_t n;
+  double *vx = memstore_doubles (e->base, "vx", &n);
+  double *vy = memstore_doubles (e->base, "vy", &n);
+  memcpy (vx, e->vx, e->n * sizeof *vx);
+  memcpy (vy, e->vy, e->n * sizeof *vy);
   if (m != SIZE_MAX)
     {
       gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
@@ -236,20 +215,16 @@ load_member (ens *e, size_t m, couette_status *status)
         {
           double T = e->res->T[stripe_of (e, e->y[i])];
           double a = T > 0 ? sqrt (T / mass) : 0.0;
-          e->pvx[i] = e->vx[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
-          e->pvy[i] = e->vy[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
+          vx[i] = e->vx[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
+          vy[i] = e->vy[i] + a * (2.0 * gsl_rng_uniform (rng) - 1.0);
         }
       gsl_rng_free (rng);
-      vx = e->pvx;
-      vy = e->pvy;
     }
-  int rc = overwrite (e->base, "vx", vx, status)
-           || overwrite (e->base, "vy", vy, status);
+  couette_store store = memstore_store (e->base);
+  int rc = engine_load (e->engine, &store, status);
   if (rc)
-    return status->code;
-  if ((rc = e->engine->ops->load_state (e->engine->impl, e->base, status)))
     return couette_context (status, "ensemble: loading member %zu: ", m);
-  memset (e->engine->ops->tally (e->engine->impl), 0, sizeof (couette_tally));
+  engine_tally_reset (e->engine);
   return 0;
 }
 
@@ -268,30 +243,18 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
                  m + 1, end);
       if ((rc = load_member (e, m, status)))
         break;
-      couette_tally *tally = e->engine->ops->tally (e->engine->impl);
+      couette_tally *tally = engine_tally (e->engine);
       if ((rc = advance (e, now (e) + s->ensemble_relax, sh, status)))
         {
           sh->collisions_all += (double) tally->collisions;
           break;
         }
       sh->collisions_all += (double) tally->collisions;
-      memset (tally, 0, sizeof *tally);
-      double c0 = clock_cpu_seconds ();
-      double end_t = now (e) + s->time, tol = 1e-9 * s->sample_every;
-      for (;;)
-        {
-          double next = observe_next_time (obs);
-          if (!(next <= end_t + tol))
-            break;
-          if (next > now (e) && (rc = advance (e, next, sh, status)))
-            break;
-          couette_frame f;
-          e->engine->ops->frame (e->engine->impl, &f);
-          if ((rc = observe_sample (obs, &f, tally, status)))
-            break;
-        }
-      if (!rc && now (e) < end_t)
-        rc = advance (e, end_t, sh, status);
+      engine_tally_reset (e->engine);
+      double c0 = clock_cpu_seconds (), end_t = now (e) + s->time;
+      if ((rc = measure_until (s, e->engine, obs, end_t, end_t, status))
+          == COUETTE_ECOLLAPSE)
+        record_collapse (e, sh, status);
       sh->cpu_measure += clock_cpu_seconds () - c0;
       sh->collisions_all += (double) tally->collisions;
       tally_add (&sh->measure, tally);
@@ -322,6 +285,33 @@ worker_path (const ens *e, int k)
   return p;
 }
 
+/* A share as fields; MESSAGE and COLLAPSE_MESSAGE are text buffers. */
+typedef struct
+{
+  double rc, members, cpu_s, cpu_measure, collisions_all, collapsed, collapse_time;
+  double tally[TALLY_PACKED];
+  char message[COUETTE_STATUS_MSG_MAX], collapse_message[COUETTE_STATUS_MSG_MAX];
+  couette_field f[10];
+} share_fields;
+
+static void
+share_fields_of (share_fields *w)
+{
+  const couette_field f[] = {
+    { "rc", FIELD_SCALAR, &w->rc, 1, 0 },
+    { "members", FIELD_SCALAR, &w->members, 1, 0 },
+    { "cpu_s", FIELD_SCALAR, &w->cpu_s, 1, 0 },
+    { "cpu_measure", FIELD_SCALAR, &w->cpu_measure, 1, 0 },
+    { "collisions_all", FIELD_SCALAR, &w->collisions_all, 1, 0 },
+    { "collapsed", FIELD_SCALAR, &w->collapsed, 1, 0 },
+    { "collapse_time", FIELD_SCALAR, &w->collapse_time, 1, 0 },
+    { "tally", FIELD_DOUBLE, w->tally, TALLY_PACKED, 0 },
+    { "message", FIELD_TEXT, w->message, sizeof w->message, 0 },
+    { "collapse_message", FIELD_TEXT, w->collapse_message, sizeof w->collapse_message, 0 },
+  };
+  memcpy (w->f, f, sizeof f);
+}
+
 /* In the worker: its share and observers into its file. */
 static int
 worker_write (const ens *e, const char *path, couette_observers *obs,
@@ -334,26 +324,23 @@ worker_write (const ens *e, const char *path, couette_observers *obs,
   h5out *out = h5out_create (path, &prov, &st);
   if (!out)
     return 1;
-  hid_t root = h5out_root (out);
-  double tv[TALLY_PACKED];
-  tally_pack (&sh->measure, tv);
-  int bad = h5_write_attr_double (root, "rc", rc, &st)
-            || h5_write_attr_string (root, "message", rc ? run_status->msg : "", &st)
-            || h5_write_attr_double (root, "members", (double) sh->members, &st)
-            || h5_write_attr_double (root, "cpu_s", sh->cpu_s, &st)
-            || h5_write_attr_double (root, "cpu_measure", sh->cpu_measure, &st)
-            || h5_write_attr_double (root, "collisions_all", sh->collisions_all, &st)
-            || h5_write_attr_double (root, "collapsed", sh->collapsed, &st)
-            || h5_write_attr_double (root, "collapse_time", sh->collapse_time, &st)
-            || h5_write_attr_string (root, "collapse_message", sh->collapse_message, &st)
-            || h5_write_vector (root, "tally", tv, TALLY_PACKED, &st);
-  if (!bad)
-    {
-      hid_t g = h5out_group (out, "/observe", &st);
-      bad = g < 0 || observe_save (obs, g, &st);
-      if (g >= 0)
-        H5Gclose (g);
-    }
+  share_fields w;
+  share_fields_of (&w);
+  w.rc = rc;
+  w.members = (double) sh->members;
+  w.cpu_s = sh->cpu_s;
+  w.cpu_measure = sh->cpu_measure;
+  w.collisions_all = sh->collisions_all;
+  w.collapsed = sh->collapsed;
+  w.collapse_time = sh->collapse_time;
+  tally_pack (&sh->measure, w.tally);
+  snprintf (w.message, sizeof w.message, "%s", rc ? run_status->msg : "");
+  snprintf (w.collapse_message, sizeof w.collapse_message, "%s", sh->collapse_message);
+  couette_store *root = h5_store_create (out, "/", &st);
+  couette_store *g = root ? h5_store_create (out, "/observe", &st) : NULL;
+  int bad = !g || root->put (root->ctx, w.f, 10, &st) || observe_save (obs, g, &st);
+  h5_store_close (g);
+  h5_store_close (root);
   if (bad || h5out_commit (out, &st))
     {
       if (bad)
@@ -368,142 +355,112 @@ static int
 worker_merge (const ens *e, const char *path, couette_observers *obs, share *sh,
               couette_status *status)
 {
-  hid_t file = h5in_open (path, status);
-  if (file < 0)
-    return couette_context (status, "ensemble worker: ");
-  double rc = 0, members = 0, cpu = 0, cpum = 0, coll = 0, collapsed = 0, ct = 0;
-  char *message = NULL, *cmessage = NULL;
-  double *tv = NULL;
-  size_t rows, cols;
+  couette_store *root = h5_store_open (path, "/", status);
+  couette_store *g = root ? h5_store_open (path, "/observe", status) : NULL;
   couette_observers *tmp = NULL;
-  int err = h5_read_attr_double (file, "/", "rc", &rc, status)
-            || h5_read_attr_string (file, "/", "message", &message, status)
-            || h5_read_attr_double (file, "/", "members", &members, status)
-            || h5_read_attr_double (file, "/", "cpu_s", &cpu, status)
-            || h5_read_attr_double (file, "/", "cpu_measure", &cpum, status)
-            || h5_read_attr_double (file, "/", "collisions_all", &coll, status)
-            || h5_read_attr_double (file, "/", "collapsed", &collapsed, status)
-            || h5_read_attr_double (file, "/", "collapse_time", &ct, status)
-            || h5_read_attr_string (file, "/", "collapse_message", &cmessage, status)
-            || h5_read_dataset (file, "/tally", &tv, &rows, &cols, status);
-  if (!err && rows * cols != TALLY_PACKED)
-    err = couette_fail (status, COUETTE_EFORMAT, "%s: tally of %zu values", path,
-                        rows * cols);
-  if (!err && rc != 0 && rc != COUETTE_ECOLLAPSE)
-    err = couette_fail (status, (int) rc, "%s", message);
+  share_fields w;
+  share_fields_of (&w);
+  int err = !g || root->get (root->ctx, w.f, 10, status);
+  if (!err && w.rc != 0 && w.rc != COUETTE_ECOLLAPSE)
+    err = couette_fail (status, (int) w.rc, "%s", w.message);
   if (!err)
     {
       tmp = observe_alloc (e->scene, e->scene->time, status);
-      hid_t g = tmp ? H5Gopen2 (file, "/observe", H5P_DEFAULT) : -1;
-      err = !tmp || g < 0 || observe_load (tmp, g, status)
-            || observe_merge (obs, tmp, status);
-      if (g >= 0)
-        H5Gclose (g);
+      err = !tmp || observe_load (tmp, g, status) || observe_merge (obs, tmp, status);
       if (err && !status->code)
         couette_fail (status, COUETTE_EFORMAT, "%s: no observers", path);
     }
   if (!err)
     {
       couette_tally t;
-      tally_unpack (&t, tv);
+      tally_unpack (&t, w.tally);
       tally_add (&sh->measure, &t);
-      sh->members += (size_t) members;
-      sh->cpu_s += cpu;
-      sh->cpu_measure += cpum;
-      sh->collisions_all += coll;
-      if (collapsed && !sh->collapsed)
+      sh->members += (size_t) w.members;
+      sh->cpu_s += w.cpu_s;
+      sh->cpu_measure += w.cpu_measure;
+      sh->collisions_all += w.collisions_all;
+      if (w.collapsed && !sh->collapsed)
         {
           sh->collapsed = 1;
-          sh->collapse_time = ct;
+          sh->collapse_time = w.collapse_time;
           snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s",
-                    cmessage ? cmessage : "");
+                    w.collapse_message);
         }
     }
   observe_free (tmp);
-  free (message);
-  free (cmessage);
-  free (tv);
-  h5in_close (file);
-  return err ? status->code : 0;
+  h5_store_close (g);
+  h5_store_close (root);
+  if (err)
+    return couette_context (status, "ensemble worker: ");
+  return 0;
+}
+
+/* The workers of run_parallel: worker K runs its range of members. */
+typedef struct
+{
+  ens *e;
+  int jobs;
+  char **path;
+  couette_observers *obs;
+  share *sh;
+} workers;
+
+static int
+worker_task (void *ctx, size_t k, int fd)
+{
+  const workers *w = ctx;
+  size_t M = (size_t) w->e->scene->ensemble;
+  size_t first = M * k / (size_t) w->jobs, end = M * (k + 1) / (size_t) w->jobs;
+  /* its own copy of the engine, fresh observers */
+  couette_status st;
+  couette_status_clear (&st);
+  share mine;
+  memset (&mine, 0, sizeof mine);
+  couette_observers *wobs = observe_alloc (w->e->scene, w->e->scene->time, &st);
+  int rc = wobs ? observe_first_member (wobs, first, &st) : st.code;
+  if (!rc)
+    rc = run_members (w->e, wobs, first, end, &mine, &st);
+  int bad = wobs ? worker_write (w->e, w->path[k], wobs, &mine, rc, &st) : 1;
+  char done = 1;
+  return bad || pool_write (fd, &done, 1);
+}
+
+static int
+worker_collect (void *ctx, size_t k, int fd, couette_status *status)
+{
+  const workers *w = ctx;
+  char done;
+  if (pool_read (fd, &done, 1))
+    return couette_fail (status, COUETTE_EINTERNAL, "ensemble: worker %zu wrote no result", k);
+  return worker_merge (w->e, w->path[k], w->obs, w->sh, status);
 }
 
 static int
 run_parallel (ens *e, couette_observers *obs, int jobs, share *sh,
               couette_status *status)
 {
-  size_t M = (size_t) e->scene->ensemble;
-  pid_t *pid = calloc ((size_t) jobs, sizeof *pid);
   char **path = calloc ((size_t) jobs, sizeof *path);
-  int rc = 0, started = 0;
-  if (!pid || !path)
-    {
-      rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
-      goto done;
-    }
-  for (int k = 0; k < jobs; k++)
+  int rc = 0;
+  if (!path)
+    return couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+  for (int k = 0; k < jobs && !rc; k++)
     if (!(path[k] = worker_path (e, k)))
-      {
-        rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
-        goto done;
-      }
-  fflush (NULL);
-  for (int k = 0; k < jobs; k++)
-    {
-      size_t first = M * (size_t) k / (size_t) jobs;
-      size_t end = M * (size_t) (k + 1) / (size_t) jobs;
+      rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
+    else
       unlink (path[k]);
-      pid[k] = fork ();
-      if (pid[k] < 0)
-        {
-          rc = couette_fail (status, COUETTE_EIO, "ensemble: fork: %s", strerror (errno));
-          break;
-        }
-      if (pid[k] == 0)
-        {
-          /* the worker: its own copy of the engine, fresh observers */
-          couette_status st;
-          couette_status_clear (&st);
-          share mine;
-          memset (&mine, 0, sizeof mine);
-          couette_observers *wobs = observe_alloc (e->scene, e->scene->time, &st);
-          int wrc = wobs ? observe_first_member (wobs, first, &st) : st.code;
-          if (!wrc)
-            wrc = run_members (e, wobs, first, end, &mine, &st);
-          int bad = wobs ? worker_write (e, path[k], wobs, &mine, wrc, &st) : 1;
-          _exit (bad ? 1 : 0);
-        }
-      started++;
-    }
-  /* wait for every worker, then merge in member order */
-  int failed = -1, wstatus = 0;
-  for (int k = 0; k < started; k++)
-    {
-      int ws;
-      while (waitpid (pid[k], &ws, 0) < 0 && errno == EINTR)
-        ;
-      if (failed < 0 && !(WIFEXITED (ws) && WEXITSTATUS (ws) == 0))
-        {
-          failed = k;
-          wstatus = ws;
-        }
-    }
-  if (!rc && failed >= 0)
-    rc = couette_fail (status, COUETTE_EINTERNAL,
-                       "ensemble: worker %d %s %d", failed,
-                       WIFSIGNALED (wstatus) ? "died of signal" : "exited with status",
-                       WIFSIGNALED (wstatus) ? WTERMSIG (wstatus) : WEXITSTATUS (wstatus));
-  for (int k = 0; k < started && !rc; k++)
-    rc = worker_merge (e, path[k], obs, sh, status);
-done:
-  if (path)
-    for (int k = 0; k < jobs; k++)
-      if (path[k])
-        {
-          unlink (path[k]);
-          free (path[k]);
-        }
+  workers w = { e, jobs, path, obs, sh };
+  /* all at once; merged in member order */
+  if (!rc)
+    rc = pool_run ((size_t) jobs, jobs, worker_task, worker_collect, &w, status);
+  if (rc && rc != COUETTE_ECOLLAPSE)
+    couette_context (status, "ensemble: ");
+  for (int k = 0; k < jobs; k++)
+    if (path[k])
+      {
+        unlink (path[k]);
+        free (path[k]);
+      }
   free (path);
-  free (pid);
   return rc;
 }
 
@@ -521,7 +478,6 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   e.engine = engine;
   e.options = options;
   e.res = res;
-  e.base_file = e.base = -1;
   e.n = scene->n;
   share sh;
   memset (&sh, 0, sizeof sh);
@@ -541,7 +497,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
     goto collapsed_early;
   if ((rc = measure_temperature (&e, &sh, status)))
     goto collapsed_early;
-  sh.collisions_all += (double) engine->ops->tally (engine->impl)->collisions;
+  sh.collisions_all += (double) engine_tally (engine)->collisions;
   if ((rc = save_base (&e, status)))
     goto done;
   sh.cpu_s += clock_cpu_seconds () - cpu0;
@@ -567,7 +523,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
       rc = st.code;
       goto done;
     }
-  *engine->ops->tally (engine->impl) = sh.measure;
+  *engine_tally (engine) = sh.measure;
   goto done;
 
 collapsed_early:
@@ -585,21 +541,16 @@ done:
   res->collapsed = sh.collapsed;
   res->collapse_time = sh.collapse_time;
   memcpy (res->collapse_message, sh.collapse_message, sizeof res->collapse_message);
-  if (e.base >= 0)
-    H5Gclose (e.base);
-  if (e.base_file >= 0)
-    H5Fclose (e.base_file);
+  memstore_free (e.base);
   free (e.y);
   free (e.vx);
   free (e.vy);
-  free (e.pvx);
-  free (e.pvy);
   return rc;
 }
 
 int
-ensemble_write (const ensemble_result *r, const couette_scene *scene, hid_t loc,
-                hid_t group, couette_status *status)
+ensemble_write (const ensemble_result *r, const couette_scene *scene, h5out *out,
+                couette_status *status)
 {
   const struct { const char *name; double value; } v[] = {
     { "ensemble_members", (double) r->members },
@@ -610,14 +561,17 @@ ensemble_write (const ensemble_result *r, const couette_scene *scene, hid_t loc,
     { "ensemble_relax", scene->ensemble_relax },
     { "ensemble_profile_time", scene->ensemble_profile_time },
   };
-  for (size_t k = 0; k < sizeof v / sizeof *v; k++)
-    if (h5_write_attr_double (loc, v[k].name, v[k].value, status))
-      return status->code;
-  if (group >= 0 && r->stripes
-      && (h5_write_vector (group, "y", r->y, r->stripes, status)
-          || h5_write_vector (group, "T", r->T, r->stripes, status)))
-    return status->code;
-  return 0;
+  couette_store *root = h5_store_create (out, "/", status);
+  couette_store *g = root ? h5_store_create (out, "/ensemble", status) : NULL;
+  int rc = !g;
+  for (size_t k = 0; k < sizeof v / sizeof *v && !rc; k++)
+    rc = store_scalar (root, v[k].name, v[k].value, status);
+  if (!rc && r->stripes)
+    rc = store_vector (g, "y", r->y, r->stripes, status)
+         || store_vector (g, "T", r->T, r->stripes, status);
+  h5_store_close (g);
+  h5_store_close (root);
+  return rc ? status->code : 0;
 }
 
 void

@@ -18,6 +18,7 @@
 
 #include "engine.h"
 #include "io/h5.h"
+#include "measure.h"
 #include "observe/blocks.h"
 #include "observe/observe.h"
 #include "observe/profiles.h"
@@ -71,11 +72,11 @@ seeded (unsigned long seed)
 static void
 block_estimate (const double *x, size_t n, double *mean, double *err)
 {
-  block_layout l = blocks_layout (n);
+  observe_block_layout l = observe_blocks_layout (n);
   double sum[BLOCKS_COUNT] = { 0 }, cnt[BLOCKS_COUNT] = { 0 }, total = 0.0;
   for (size_t i = 0; i < n; i++)
     {
-      size_t b = blocks_of (&l, i);
+      size_t b = observe_blocks_of (&l, i);
       sum[b] += x[i];
       cnt[b] += 1.0;
       total += x[i];
@@ -83,7 +84,7 @@ block_estimate (const double *x, size_t n, double *mean, double *err)
   for (size_t b = 0; b < l.n_blocks; b++)
     sum[b] /= cnt[b];
   *mean = total / (double) n;
-  *err = blocks_error (sum, l.n_blocks, 1);
+  *err = observe_blocks_error (sum, l.n_blocks, 1);
 }
 
 /* 32 blocks estimate an error to 1/sqrt(2 * 31) = 13 %; the bounds allow
@@ -128,11 +129,11 @@ END_TEST
 START_TEST (block_error_needs_two_blocks)
 {
   double one = 3.0, two[2] = { NAN, 1.0 };
-  ck_assert (isnan (blocks_error (&one, 1, 1)));
-  ck_assert (isnan (blocks_error (two, 2, 1)));
-  block_layout l = blocks_layout (10);
+  ck_assert (isnan (observe_blocks_error (&one, 1, 1)));
+  ck_assert (isnan (observe_blocks_error (two, 2, 1)));
+  observe_block_layout l = observe_blocks_layout (10);
   ck_assert_uint_eq (l.n_blocks, 10);
-  ck_assert_uint_eq (blocks_of (&l, 25), 9);
+  ck_assert_uint_eq (observe_blocks_of (&l, 25), 9);
 }
 END_TEST
 
@@ -153,9 +154,9 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   test_frame *t = frame_new (n, lx, ly);
   gsl_rng *r = seeded (31);
   couette_status st;
-  profiles *p = profiles_alloc (lx, ly, width, blocks_layout (samples), &st);
+  observe_profiles *p = observe_profiles_alloc (lx, ly, width, observe_blocks_layout (samples), &st);
   ck_assert_ptr_nonnull (p);
-  ck_assert_uint_eq (profiles_stripes (p), 10);
+  ck_assert_uint_eq (observe_profiles_stripes (p), 10);
   for (size_t s = 0; s < samples; s++)
     {
       for (size_t i = 0; i < n; i++)
@@ -166,14 +167,15 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
           t->vy[i] = gsl_ran_gaussian (r, sqrt (T / t->f.mass));
           t->omega[i] = gsl_ran_gaussian (r, sqrt (T / t->f.inertia));
         }
-      profiles_sample (p, &t->f, s);
+      observe_profiles_sample (p, &t->f, s);
     }
 
   char path[] = "/tmp/check_observe.XXXXXX";
   int fd = mkstemp (path);
   close (fd);
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (profiles_write (p, file, &st), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (observe_profiles_write (p, &fs, &st), 0);
   const char *fields[] = { "density", "u_x", "T_x", "T_y", "T_rot" };
   double *y, *v, *e, sum2 = 0.0, worst = 0.0;
   size_t rows, cols, pulls = 0;
@@ -203,7 +205,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   ck_assert_msg (worst < 4.5, "worst pull %g", worst);
   /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
   double tg, tg_err;
-  ck_assert_int_eq (profiles_results (p, file, &st), 0);
+  ck_assert_int_eq (observe_profiles_results (p, &fs, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
   double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
@@ -211,7 +213,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   free (y);
   H5Fclose (file);
   unlink (path);
-  profiles_free (p);
+  observe_profiles_free (p);
   frame_free (t);
   gsl_rng_free (r);
 }
@@ -224,18 +226,19 @@ START_TEST (profiles_without_spins_omit_T_rot)
   t->f.omega = NULL;
   for (int i = 0; i < 4; i++)
     t->y[i] = -4.0 + 2.5 * i;
-  profiles *p = profiles_alloc (10, 10, 5, blocks_layout (2), NULL);
-  profiles_sample (p, &t->f, 0);
-  profiles_sample (p, &t->f, 1);
+  observe_profiles *p = observe_profiles_alloc (10, 10, 5, observe_blocks_layout (2), NULL);
+  observe_profiles_sample (p, &t->f, 0);
+  observe_profiles_sample (p, &t->f, 1);
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (profiles_write (p, file, NULL), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (observe_profiles_write (p, &fs, NULL), 0);
   ck_assert (h5_has (file, "/T_y"));
   ck_assert (!h5_has (file, "/T_rot"));
   H5Fclose (file);
   unlink (path);
-  profiles_free (p);
+  observe_profiles_free (p);
   frame_free (t);
 }
 END_TEST
@@ -263,10 +266,10 @@ START_TEST (transport_of_ballistic_disks)
     }
   for (size_t i = 0; i < n; i++)
     var += (a[i] - abar) * (a[i] - abar) / (double) n;
-  transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = dt, .samples = m,
+  observe_transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = dt, .samples = m,
                          .lags = 41, .msd = 1, .vacf = 1, .stripe_width = 0 };
   couette_status st;
-  transport *tr = transport_alloc (&c, &st);
+  observe_transport *tr = observe_transport_alloc (&c, &st);
   ck_assert_ptr_nonnull (tr);
   for (size_t s = 0; s < m; s++)
     {
@@ -279,12 +282,13 @@ START_TEST (transport_of_ballistic_disks)
           t->image_x[i] = (int32_t) img;
           t->vx[i] = V + a[i];
         }
-      ck_assert_int_eq (transport_sample (tr, &t->f, &st), 0);
+      ck_assert_int_eq (observe_transport_sample (tr, &t->f, &st), 0);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (transport_write (tr, file, &st), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (observe_transport_write (tr, &fs, &st), 0);
   double *time, *msdx, *msdy, *cx, drift;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "t", &time, &rows, &cols, &st), 0);
@@ -305,7 +309,7 @@ START_TEST (transport_of_ballistic_disks)
   free (time); free (msdx); free (msdy); free (cx);
   H5Fclose (file);
   unlink (path);
-  transport_free (tr);
+  observe_transport_free (tr);
   frame_free (t);
   free (x0); free (a);
   gsl_rng_free (r);
@@ -323,9 +327,9 @@ START_TEST (transport_stripes_match_definition)
   double *Y = malloc (m * n * sizeof *Y), *VX = malloc (m * n * sizeof *VX),
          *VY = malloc (m * n * sizeof *VY);
   test_frame *t = frame_new (n, lx, ly);
-  transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = 1.0, .samples = m,
+  observe_transport_config c = { .n = n, .lx = lx, .ly = ly, .dt = 1.0, .samples = m,
                          .lags = lags, .msd = 0, .vacf = 1, .stripe_width = 2.0 };
-  transport *tr = transport_alloc (&c, NULL);
+  observe_transport *tr = observe_transport_alloc (&c, NULL);
   for (size_t s = 0; s < m; s++)
     {
       for (size_t i = 0; i < n; i++)
@@ -334,12 +338,13 @@ START_TEST (transport_stripes_match_definition)
           t->vx[i] = VX[s * n + i] = 1.0 + gsl_ran_gaussian (r, 1.0);
           t->vy[i] = VY[s * n + i] = gsl_ran_gaussian (r, 1.0);
         }
-      transport_sample (tr, &t->f, NULL);
+      observe_transport_sample (tr, &t->f, NULL);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (transport_write (tr, file, NULL), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (observe_transport_write (tr, &fs, NULL), 0);
   double *cx, *cy;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
@@ -378,7 +383,7 @@ START_TEST (transport_stripes_match_definition)
   free (cx); free (cy);
   H5Fclose (file);
   unlink (path);
-  transport_free (tr);
+  observe_transport_free (tr);
   frame_free (t);
   free (Y); free (VX); free (VY);
   gsl_rng_free (r);
@@ -397,9 +402,9 @@ START_TEST (transport_member_errors)
   gsl_rng *r = seeded (43);
   test_frame *t = frame_new (N, lx, ly);
   t->f.image_x = NULL;
-  transport_config c = { .n = N, .lx = lx, .ly = ly, .dt = 1.0, .samples = M,
+  observe_transport_config c = { .n = N, .lx = lx, .ly = ly, .dt = 1.0, .samples = M,
                          .lags = LAGS, .msd = 1, .vacf = 1 };
-  transport *tr = transport_alloc (&c, NULL);
+  observe_transport *tr = observe_transport_alloc (&c, NULL);
   for (int e = 0; e < MEMBERS; e++)
     {
       for (int s = 0; s < M; s++)
@@ -415,14 +420,15 @@ START_TEST (transport_member_errors)
               t->x[i] = X[e][s][i];   /* unwrapped: image_x is NULL */
               t->vx[i] = VX[e][s][i];
             }
-          transport_sample (tr, &t->f, NULL);
+          observe_transport_sample (tr, &t->f, NULL);
         }
-      transport_restart (tr, NULL);
+      observe_transport_restart (tr, NULL);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  ck_assert_int_eq (transport_write (tr, file, NULL), 0);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (observe_transport_write (tr, &fs, NULL), 0);
   double *msd_err, *vacf_err, v;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
@@ -462,7 +468,7 @@ START_TEST (transport_member_errors)
   free (vacf_err);
   H5Fclose (file);
   unlink (path);
-  transport_free (tr);
+  observe_transport_free (tr);
   frame_free (t);
   gsl_rng_free (r);
 }
@@ -510,7 +516,7 @@ fake_state (test_frame *t, couette_tally *tally, gsl_rng *r, double time)
       t->vy[i] = gsl_ran_gaussian (r, 1.0);
       t->omega[i] = gsl_ran_gaussian (r, 1.0);
     }
-  memset (tally, 0, sizeof *tally);
+  tally_reset (tally);
   tally->collisions = (uint64_t) llround (40.0 * time);
   tally->wall_collisions[0] = (uint64_t) llround (7.0 * time);
   tally->wall_sequences[1] = (uint64_t) llround (2.0 * time);
@@ -541,12 +547,13 @@ run_observers (const couette_scene *s, double t0, double t_measure, double split
           char ck[] = "/tmp/check_observe_ck.XXXXXX";
           close (mkstemp (ck));
           hid_t f = H5Fcreate (ck, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-          ck_assert_int_eq (observe_save (obs, f, &st), 0);
+          couette_store fs = h5_store (&f);
+          ck_assert_int_eq (observe_save (obs, &fs, &st), 0);
           H5Fclose (f);
           observe_free (obs);
           obs = observe_alloc (s, t_measure, &st);
           f = H5Fopen (ck, H5F_ACC_RDONLY, H5P_DEFAULT);
-          ck_assert_msg (observe_load (obs, f, &st) == 0, "%s", st.msg);
+          ck_assert_msg (observe_load (obs, &fs, &st) == 0, "%s", st.msg);
           H5Fclose (f);
           unlink (ck);
           split_done = 1;
@@ -771,16 +778,10 @@ START_TEST (elastic_hard_disks)
   gsl_rng *r = seeded (s->seed);
   couette_engine *e = engine_alloc (s, r, &st);
   ck_assert_msg (e != NULL, "%s", st.msg);
-  ck_assert_int_eq (e->ops->advance (e->impl, e->ops->time (e->impl) + s->relax, &st), 0);
+  ck_assert_int_eq (engine_step (e, engine_time (e) + s->relax, &st), 0);
   couette_observers *obs = observe_alloc (s, s->time, &st);
-  couette_frame f;
-  for (double next = -INFINITY; !(isinf (next) && next > 0); next = observe_next_time (obs))
-    {
-      if (next > e->ops->time (e->impl))
-        ck_assert_int_eq (e->ops->advance (e->impl, next, &st), 0);
-      e->ops->frame (e->impl, &f);
-      ck_assert_int_eq (observe_sample (obs, &f, e->ops->tally (e->impl), &st), 0);
-    }
+  double end = engine_time (e) + s->time;
+  ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
   char path[] = "/tmp/check_observe_gas.XXXXXX";
   close (mkstemp (path));
   char *argv[] = { "check_observe", NULL };

@@ -36,4 +36,20 @@ include tests/edmd.mk
 include tests/observe.mk
 include tests/dem.mk
 include tests/simulation.mk
-include tests/transport.mk
+include tests/ensemble.mk
+include tests/diffusion.mk
+
+# The engine conformance test: every row of the engine table (engine.h)
+# against one contract.
+check_PROGRAMS += tests/check_engines
+TESTS += tests/check_engines
+tests_check_engines_SOURCES = tests/check_engines.c
+tests_check_engines_CFLAGS = $(TESTS_CFLAGS)
+tests_check_engines_LDADD = $(TESTS_LDADD)
+
+# Statistics over runs from independent seeds (src/seeds.c).
+check_PROGRAMS += tests/check_seeds
+TESTS += tests/check_seeds
+tests_check_seeds_SOURCES = tests/check_seeds.c
+tests_check_seeds_CFLAGS = $(TESTS_CFLAGS)
+tests_check_seeds_LDADD = $(TESTS_LDADD)

@@ -1,9 +1,10 @@
 /* couette simulate: run a scene with the event-driven (or soft-sphere)
- * engine and write the observables (see src/sim.h). */
+ * engine and write the observables (see src/simulate.h). */
 #include <config.h>
 #include "cli/commands.h"
 #include "scene.h"
-#include "sim.h"
+#include "engine.h"
+#include "simulate.h"
 #include "status.h"
 #include "io/h5.h"
 
@@ -82,8 +83,9 @@ cmd_simulate (int argc, char **argv)
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
-  sim_options opt = { NULL, NULL, NULL, 0, 0 };
+  simulate_options opt = { NULL, NULL, NULL, 0, 0 };
   const char *engine = NULL;
+  scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
   unsigned long long seed = 0;
   int have_seed = 0, quiet = 0, c;
@@ -104,7 +106,7 @@ cmd_simulate (int argc, char **argv)
         opt.checkpoint = optarg;
         break;
       case OPT_ENGINE:
-        if (strcmp (optarg, "edmd") && strcmp (optarg, "dem"))
+        if (!engine_find (optarg, &engine_kind))
           {
             cli_error ("simulate", "--engine=%s: allowed edmd or dem", optarg);
             return cli_usage_error ("simulate");
@@ -168,7 +170,7 @@ cmd_simulate (int argc, char **argv)
 
   couette_status status;
   couette_status_clear (&status);
-  couette_scene *scene = opt.resume ? sim_checkpoint_scene (opt.resume, &status)
+  couette_scene *scene = opt.resume ? simulate_checkpoint_scene (opt.resume, &status)
                                     : scene_load (argv[optind], &status);
   if (!scene)
     {
@@ -178,7 +180,7 @@ cmd_simulate (int argc, char **argv)
     }
   if (engine)
     {
-      scene_engine e = strcmp (engine, "dem") ? SCENE_ENGINE_EDMD : SCENE_ENGINE_DEM;
+      scene_engine e = engine_kind;
       if (opt.resume && e != scene->engine)
         {
           cli_error ("simulate", "--engine=%s: the checkpoint was made by the other engine",
@@ -205,7 +207,7 @@ cmd_simulate (int argc, char **argv)
     scene->seed = seed;
   opt.progress = !quiet && isatty (STDERR_FILENO);
 
-  int rc = sim_run (scene, argc, argv, &opt, &status);
+  int rc = simulate_run (scene, argc, argv, &opt, &status);
   if (rc)
     cli_error ("simulate", "%s", status.msg);
   scene_free (scene);

@@ -3,7 +3,7 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "cli/stability_modes.h"
-#include "io/h5.h"
+#include "io/h5group.h"
 #include "kinetic/input.h"
 #include "kinetic/scan.h"
 #include "status.h"
@@ -181,49 +181,56 @@ typedef struct
   double value;
 } stab_scalar;
 
+/* /stability: the table's columns (when it has rows) and the scalars */
 static int
 write_output (const char *path, int argc, char **argv,
               const couette_scene *sc, const stab_table *t,
               const stab_scalar *s, size_t ns, couette_status *status)
 {
   h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
-  h5out *out = h5out_create (path, &prov, status);
-  hid_t g;
+  h5_column cols[7] = {
+    { "param", t->param, t->n, 1 },
+    { "param_L_over_pi", t->param_pi, t->n, 1 },
+    { "kx", t->kx, t->n, 1 },
+    { "ky", t->ky, t->n, 1 },
+    { "re", t->re, t->n, STABILITY_N },
+    { "im", t->im, t->n, STABILITY_N },
+    { "least_stable", t->least, t->n, 1 }
+  };
+  h5_scalar scal[16];
   size_t i;
-  int rc = 0;
-  if (!out)
-    return status->code;
-  if ((g = h5out_group (out, "/stability", status)) < 0)
-    rc = status->code;
-  else
+  for (i = 0; i < ns; i++)
     {
-      if (t && t->n)
-        {
-          rc = h5_write_vector (g, "param", t->param, t->n, status);
-          if (!rc)
-            rc = h5_write_vector (g, "param_L_over_pi", t->param_pi, t->n,
-                                  status);
-          if (!rc)
-            rc = h5_write_vector (g, "kx", t->kx, t->n, status);
-          if (!rc)
-            rc = h5_write_vector (g, "ky", t->ky, t->n, status);
-          if (!rc)
-            rc = h5_write_matrix (g, "re", t->re, t->n, STABILITY_N, status);
-          if (!rc)
-            rc = h5_write_matrix (g, "im", t->im, t->n, STABILITY_N, status);
-          if (!rc)
-            rc = h5_write_vector (g, "least_stable", t->least, t->n, status);
-        }
-      for (i = 0; i < ns && !rc; i++)
-        rc = h5_write_scalar (g, s[i].name, s[i].value, status);
-      H5Gclose (g);
+      scal[i].name = s[i].name;
+      scal[i].value = s[i].value;
+      scal[i].text = NULL;
     }
-  if (rc)
+  return h5_write_group_file (path, &prov, "/stability", cols,
+                              t->n ? 7 : 0, scal, ns, status);
+}
+
+/* /stability of an edge scan: e_n, the upper zero, the zero in pi/L */
+static int
+write_edge (const char *path, int argc, char **argv, const couette_scene *sc,
+            const stab_table *t, const stab_scalar *s, size_t ns,
+            couette_status *status)
+{
+  h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
+  h5_column cols[3] = {
+    { "e_n", t->param, t->n, 1 },
+    { "upper_zero", t->kx, t->n, 1 },
+    { "upper_zero_L_over_pi", t->param_pi, t->n, 1 }
+  };
+  h5_scalar scal[16];
+  size_t i;
+  for (i = 0; i < ns; i++)
     {
-      h5out_abort (out);
-      return rc;
+      scal[i].name = s[i].name;
+      scal[i].value = s[i].value;
+      scal[i].text = NULL;
     }
-  return h5out_commit (out, status);
+  return h5_write_group_file (path, &prov, "/stability", cols, 3, scal, ns,
+                              status);
 }
 
 /* The upper zero for a list of e_n: kept in a table whose columns are
@@ -564,37 +571,9 @@ cmd_stability (int argc, char **argv)
           }
       }
   if (output)
-    {
-      if (o.kind == SCAN_EDGE)
-        {
-          /* edge: e_n, upper zero and the zero in pi/L */
-          h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
-          h5out *out = h5out_create (output, &prov, &status);
-          hid_t g;
-          if (!out)
-            rc = status.code;
-          else if ((g = h5out_group (out, "/stability", &status)) < 0)
-            rc = status.code;
-          else
-            {
-              rc = h5_write_vector (g, "e_n", t.param, t.n, &status);
-              if (!rc)
-                rc = h5_write_vector (g, "upper_zero", t.kx, t.n, &status);
-              if (!rc)
-                rc = h5_write_vector (g, "upper_zero_L_over_pi", t.param_pi,
-                                      t.n, &status);
-              for (i = 0; i < ns && !rc; i++)
-                rc = h5_write_scalar (g, sc[i].name, sc[i].value, &status);
-              H5Gclose (g);
-            }
-          if (out && rc)
-            h5out_abort (out);
-          else if (out)
-            rc = h5out_commit (out, &status);
-        }
-      else
-        rc = write_output (output, argc, argv, scene, &t, sc, ns, &status);
-    }
+    rc = o.kind == SCAN_EDGE
+           ? write_edge (output, argc, argv, scene, &t, sc, ns, &status)
+           : write_output (output, argc, argv, scene, &t, sc, ns, &status);
 
 done:
   if (rc)

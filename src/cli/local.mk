@@ -6,4 +6,5 @@ src_couette_SOURCES += src/cli/couette.c src/cli/commands.h src/cli/cli.c \
   src/cli/jr_continue.c \
   src/cli/cmd_stability.c src/cli/stability_modes.h \
   src/cli/stability_global.c src/cli/bench_kinetic.c \
-  src/cli/cmd_diffusion.c src/cli/bench_dem.c
+  src/cli/cmd_diffusion.c src/cli/bench.h src/cli/bench_cell.c \
+  src/cli/bench_dem.c src/cli/bench_speed_error.c

@@ -1,6 +1,7 @@
 /* couette: a group from a table (see h5group.h). */
 #include <config.h>
 #include "io/h5group.h"
+#include "io/h5.h"
 
 int
 h5_write_group (h5out *out, const char *path, const h5_column *columns,

@@ -5,7 +5,7 @@
 #define COUETTE_IO_H5GROUP_H
 
 #include <stddef.h>
-#include "io/h5.h"
+#include "io/file.h"
 #include "status.h"
 
 /* A dataset: ROWS values (COLS = 0 or 1) or a ROWS x COLS row-major

@@ -1,3 +1,4 @@
 # HDF5 output and input helpers.
-src_libcouette_a_SOURCES += src/io/h5.c src/io/h5.h \
+src_libcouette_a_SOURCES += src/io/h5.c src/io/h5.h src/io/file.h \
+  src/io/state.c src/io/state.h src/io/read.c src/io/read.h \
   src/io/h5group.c src/io/h5group.h

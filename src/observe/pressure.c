@@ -1,10 +1,10 @@
 /* couette: pressure tensor, temperature and collision rate (see pressure.h). */
 #include <config.h>
 #include "observe/pressure.h"
+#include "observe/type.h"
 
 #include <math.h>
 #include <stdlib.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
 
 /* Sums per block: over samples (kinetic) and over the intervals between
@@ -14,26 +14,26 @@ enum { B_SAMPLES, B_K, B_KE = B_K + 4, B_DT, B_VIR, B_COLL = B_VIR + 4,
 /* The previous sample's time and tally. */
 enum { P_HAVE, P_T, P_VIR, P_COLL = P_VIR + 4, P_N };
 
-struct pressure
+struct observe_pressure
 {
   double area;
   int want_z;
-  block_layout layout;
+  observe_block_layout layout;
   double n_disks;
   double *blocks;   /* [block][B_N] */
   double prev[P_N];
 };
 
-pressure *
-pressure_alloc (double area, int want_z, block_layout layout,
+observe_pressure *
+observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
                 couette_status *status)
 {
-  pressure *p = calloc (1, sizeof *p);
+  observe_pressure *p = calloc (1, sizeof *p);
   if (p)
     p->blocks = calloc (layout.n_blocks * B_N, sizeof *p->blocks);
   if (!p || !p->blocks)
     {
-      pressure_free (p);
+      observe_pressure_free (p);
       couette_fail (status, COUETTE_ENOMEM, "pressure: out of memory");
       return NULL;
     }
@@ -44,10 +44,10 @@ pressure_alloc (double area, int want_z, block_layout layout,
 }
 
 void
-pressure_sample (pressure *p, const couette_frame *f, const couette_tally *tally,
+observe_pressure_sample (observe_pressure *p, const couette_frame *f, const couette_tally *tally,
                  size_t sample)
 {
-  double *b = p->blocks + blocks_of (&p->layout, sample) * B_N;
+  double *b = p->blocks + observe_blocks_of (&p->layout, sample) * B_N;
   double vx = 0.0, vy = 0.0, k[4] = { 0 };
   for (size_t i = 0; i < f->n; i++)
     {
@@ -85,7 +85,7 @@ pressure_sample (pressure *p, const couette_frame *f, const couette_tally *tally
 }
 
 void
-pressure_restart (pressure *p)
+observe_pressure_restart (observe_pressure *p)
 {
   p->prev[P_HAVE] = 0.0;
 }
@@ -95,7 +95,7 @@ enum { E_P, E_T, E_RATE, E_Z, E_TENSOR, E_KIN = E_TENSOR + 4,
        E_COLL = E_KIN + 4, E_N = E_COLL + 4 };
 
 static void
-estimate (const pressure *p, const double *s, double *e)
+estimate (const observe_pressure *p, const double *s, double *e)
 {
   double n = s[B_SAMPLES], dt = s[B_DT];
   for (int a = 0; a < 4; a++)
@@ -112,7 +112,7 @@ estimate (const pressure *p, const double *s, double *e)
 
 /* Whole-run estimates and their block errors. */
 static void
-estimates (const pressure *p, double *value, double *err)
+estimates (const observe_pressure *p, double *value, double *err)
 {
   size_t nb = p->layout.n_blocks;
   double total[B_N] = { 0 };
@@ -128,29 +128,29 @@ estimates (const pressure *p, double *value, double *err)
   for (size_t b = 0; b < nb; b++)
     estimate (p, p->blocks + b * B_N, per_block + b * E_N);
   for (int k = 0; k < E_N; k++)
-    err[k] = blocks_error (per_block + k, nb, E_N);
+    err[k] = observe_blocks_error (per_block + k, nb, E_N);
   free (per_block);
 }
 
 int
-pressure_write (const pressure *p, hid_t group, couette_status *status)
+observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status)
 {
   double v[E_N], e[E_N];
   estimates (p, v, e);
-  int rc = h5_write_vector (group, "tensor", v + E_TENSOR, 4, status);
+  int rc = store_vector (store, "tensor", v + E_TENSOR, 4, status);
   if (!rc)
-    rc = h5_write_vector (group, "tensor_err", e + E_TENSOR, 4, status);
+    rc = store_vector (store, "tensor_err", e + E_TENSOR, 4, status);
   if (!rc)
-    rc = h5_write_vector (group, "kinetic", v + E_KIN, 4, status);
+    rc = store_vector (store, "kinetic", v + E_KIN, 4, status);
   if (!rc)
-    rc = h5_write_vector (group, "collisional", v + E_COLL, 4, status);
+    rc = store_vector (store, "collisional", v + E_COLL, 4, status);
   if (!rc)
-    rc = h5_write_attr_double (group, "area", p->area, status);
+    rc = store_scalar (store, "area", p->area, status);
   return rc;
 }
 
 int
-pressure_results (const pressure *p, hid_t results, couette_status *status)
+observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status)
 {
   static const struct { const char *name, *err; int k; } out[] = {
     { "pressure", "pressure_err", E_P },
@@ -168,39 +168,41 @@ pressure_results (const pressure *p, hid_t results, couette_status *status)
     {
       if (out[i].k == E_Z && !p->want_z)
         continue;
-      rc = h5_write_scalar (results, out[i].name, v[out[i].k], status);
+      rc = store_scalar (results, out[i].name, v[out[i].k], status);
       if (!rc)
-        rc = h5_write_scalar (results, out[i].err, e[out[i].k], status);
+        rc = store_scalar (results, out[i].err, e[out[i].k], status);
     }
   return rc;
 }
 
-int
-pressure_save (const pressure *p, hid_t group, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_put (group, "pressure_blocks", p->blocks,
+  const observe_pressure *p = o;
+  int rc = observe_checkpoint_put (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
-    rc = checkpoint_put (group, "pressure_prev", p->prev, P_N, status);
+    rc = observe_checkpoint_put (store, "pressure_prev", p->prev, P_N, status);
   if (!rc)
-    rc = checkpoint_put (group, "pressure_disks", &p->n_disks, 1, status);
+    rc = observe_checkpoint_put (store, "pressure_disks", &p->n_disks, 1, status);
   return rc;
 }
 
-int
-pressure_load (pressure *p, hid_t group, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
-  int rc = checkpoint_get (group, "pressure_blocks", p->blocks,
+  observe_pressure *p = o;
+  int rc = observe_checkpoint_get (store, "pressure_blocks", p->blocks,
                            p->layout.n_blocks * B_N, status);
   if (!rc)
-    rc = checkpoint_get (group, "pressure_prev", p->prev, P_N, status);
+    rc = observe_checkpoint_get (store, "pressure_prev", p->prev, P_N, status);
   if (!rc)
-    rc = checkpoint_get (group, "pressure_disks", &p->n_disks, 1, status);
+    rc = observe_checkpoint_get (store, "pressure_disks", &p->n_disks, 1, status);
   return rc;
 }
 
 void
-pressure_free (pressure *p)
+observe_pressure_free (observe_pressure *p)
 {
   if (!p)
     return;
@@ -208,13 +210,13 @@ pressure_free (pressure *p)
   free (p);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-pressure_merge (pressure *dst, const pressure *src, couette_status *status)
+static int
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_pressure *dst = to;
+  const observe_pressure *src = from;
   if (dst->layout.n_blocks != src->layout.n_blocks
       || dst->layout.block_len != src->layout.block_len)
     return couette_fail (status, COUETTE_EINVAL,
@@ -227,3 +229,55 @@ pressure_merge (pressure *dst, const pressure *src, couette_status *status)
   dst->prev[P_HAVE] = 0.0;      /* no collision interval spans the join */
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  const couette_scene *s = setup->scene;
+  *o = NULL;
+  if (s->pressure
+      && !(*o = observe_pressure_alloc (scene_free_area (s), s->periodic == SCENE_PERIODIC_XY,
+                                        setup->layout, status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  observe_pressure_sample (o, frame, tally, sample);
+  return 0;
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  observe_pressure_restart (o);
+  return 0;
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_pressure_write (o, group, status);
+}
+
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
+{
+  return observe_pressure_results (o, results, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_pressure_free (o);
+}
+
+const observe_type observe_pressure_type = {
+  "pressure", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
+  row_results, row_save, row_load, row_merge, row_free
+};

@@ -1,15 +1,16 @@
 /* couette: MSD and VACF of the disks (see transport.h). */
 #include <config.h>
 #include "observe/transport.h"
+#include "observe/type.h"
+#include "observe/schedule.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_fit.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
-#include "transport/corr.h"
-#include "transport/msd.h"
+#include "diffusion/corr.h"
+#include "diffusion/msd.h"
 
 /* Per disk and sample: unwrapped x, y, the velocity and the stripe. */
 enum { T_X, T_Y, T_VX, T_VY, T_STRIPE, T_N };
@@ -24,9 +25,9 @@ enum { SA_PAIRS, SA_CX, SA_CY, SA_N };
 enum { X_COUNT, X_DX2, X_DX2_SQ, X_DX, X_DX_SQ, X_DX2_DX, X_DY2, X_DY2_SQ,
        X_CX, X_CX_SQ, X_CY, X_CY_SQ, X_N };
 
-struct transport
+struct observe_transport
 {
-  transport_config c;
+  observe_transport_config c;
   size_t n_stripes;
   double stripe_w;
   size_t taken;        /* samples of the current member */
@@ -41,8 +42,8 @@ struct transport
   double *s_count, *s_v0, *s_v, *s_pxx, *s_pyy;
 };
 
-transport *
-transport_alloc (const transport_config *c, couette_status *status)
+observe_transport *
+observe_transport_alloc (const observe_transport_config *c, couette_status *status)
 {
   if (c->samples < 1 || c->lags < 1 || !(c->dt > 0.0))
     {
@@ -51,7 +52,7 @@ transport_alloc (const transport_config *c, couette_status *status)
                     "need >= 1, >= 1, > 0", c->samples, c->lags, c->dt);
       return NULL;
     }
-  transport *tr = calloc (1, sizeof *tr);
+  observe_transport *tr = calloc (1, sizeof *tr);
   if (!tr)
     goto nomem;
   tr->c = *c;
@@ -85,7 +86,7 @@ transport_alloc (const transport_config *c, couette_status *status)
   return tr;
 
 nomem:
-  transport_free (tr);
+  observe_transport_free (tr);
   couette_fail (status, COUETTE_ENOMEM,
                 "transport: no memory for %zu samples of %zu disks",
                 c->samples, c->n);
@@ -93,7 +94,7 @@ nomem:
 }
 
 int
-transport_sample (transport *tr, const couette_frame *f, couette_status *status)
+observe_transport_sample (observe_transport *tr, const couette_frame *f, couette_status *status)
 {
   if (f->n != tr->c.n)
     return couette_fail (status, COUETTE_EINTERNAL,
@@ -122,26 +123,26 @@ transport_sample (transport *tr, const couette_frame *f, couette_status *status)
 }
 
 static double *
-acc (transport *tr, int k)
+acc (observe_transport *tr, int k)
 {
   return tr->acc + (size_t) k * tr->c.lags;
 }
 
 static double *
-member (transport *tr, int k)
+member (observe_transport *tr, int k)
 {
   return tr->member + (size_t) k * tr->c.lags;
 }
 
 static double *
-spread (transport *tr, int k)
+spread (observe_transport *tr, int k)
 {
   return tr->spread + (size_t) k * tr->c.lags;
 }
 
 /* Add the member's sums to the totals and its means to the spread sums. */
 static void
-fold_member (transport *tr, size_t lags)
+fold_member (observe_transport *tr, size_t lags)
 {
   static const struct { int a, sum, sq; } f[] = {
     { A_DX2, X_DX2, X_DX2_SQ }, { A_DX, X_DX, X_DX_SQ }, { A_DY2, X_DY2, X_DY2_SQ },
@@ -167,7 +168,7 @@ fold_member (transport *tr, size_t lags)
  * F, G two of the member means (G may be F with c = 0), from the sums of
  * the spread: var(bF + cG) = b^2 var F + 2 b c cov(F, G) + c^2 var G. */
 static double
-member_error (transport *tr, size_t l, int f, int f_sq, double b, int g,
+member_error (observe_transport *tr, size_t l, int f, int f_sq, double b, int g,
               int g_sq, int fg, double c)
 {
   double m = spread (tr, X_COUNT)[l];
@@ -186,14 +187,14 @@ member_error (transport *tr, size_t l, int f, int f_sq, double b, int g,
 }
 
 static double *
-stripe_acc (transport *tr, int k, size_t stripe)
+stripe_acc (observe_transport *tr, int k, size_t stripe)
 {
   return tr->stripe_acc + ((size_t) k * tr->n_stripes + stripe) * tr->c.lags;
 }
 
 /* Gather field K of disk I over the member's samples into tr->series. */
 static void
-gather (transport *tr, size_t i, int k)
+gather (observe_transport *tr, size_t i, int k)
 {
   for (size_t s = 0; s < tr->taken; s++)
     tr->series[s] = tr->traj[(s * tr->c.n + i) * T_N + k];
@@ -201,7 +202,7 @@ gather (transport *tr, size_t i, int k)
 
 /* The per-stripe VACF by direct sums over origins, lags and disks. */
 static void
-fold_stripes (transport *tr, size_t lags)
+fold_stripes (observe_transport *tr, size_t lags)
 {
   size_t n = tr->c.n, ns = tr->n_stripes;
   for (size_t k = 0; k < tr->taken; k++)
@@ -243,7 +244,7 @@ fold_stripes (transport *tr, size_t lags)
 }
 
 int
-transport_restart (transport *tr, couette_status *status)
+observe_transport_restart (observe_transport *tr, couette_status *status)
 {
   size_t m = tr->taken, n = tr->c.n;
   size_t lags = tr->c.lags < m ? tr->c.lags : m;
@@ -310,11 +311,26 @@ done:
   return rc;
 }
 
+/* Column NAME over LAGS lags (W their buffer): accumulator A per pair, or
+ * (A < 0) the error over members of spread sums X, X_SQ, written only
+ * when there are two members or more. */
+static int
+put_column (observe_transport *tr, const couette_store *store, const char *name, int a,
+            int x, int x_sq, size_t lags, double *w, couette_status *status)
+{
+  if (a < 0 && tr->members < 2)
+    return 0;
+  for (size_t l = 0; l < lags; l++)
+    w[l] = a >= 0 ? acc (tr, a)[l] / acc (tr, A_PAIRS)[l]
+                  : member_error (tr, l, x, x_sq, 1.0, 0, 0, 0, 0.0);
+  return store_vector (store, name, w, lags, status);
+}
+
 int
-transport_write (transport *tr, hid_t group, couette_status *status)
+observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status)
 {
   size_t L = tr->c.lags, ns = tr->n_stripes;
-  int rc = transport_restart (tr, status);
+  int rc = observe_transport_restart (tr, status);
   if (rc)
     return rc;
   /* lags no member reached (members shorter than corr_time) are left out */
@@ -334,11 +350,11 @@ transport_write (transport *tr, hid_t group, couette_status *status)
   const double *pairs = acc (tr, A_PAIRS);
   for (size_t l = 0; l < lags; l++)
     t[l] = (double) l * tr->c.dt;
-  rc = h5_write_vector (group, "t", t, lags, status);
+  rc = store_vector (store, "t", t, lags, status);
   if (!rc)
-    rc = h5_write_vector (group, "pairs", pairs, lags, status);
+    rc = store_vector (store, "pairs", pairs, lags, status);
   if (!rc)
-    rc = h5_write_attr_double (group, "members", tr->members, status);
+    rc = store_scalar (store, "members", tr->members, status);
 
   if (!rc && tr->c.msd)
     {
@@ -347,47 +363,34 @@ transport_write (transport *tr, hid_t group, couette_status *status)
         v[l] = acc (tr, A_DX)[l] / pairs[l];
       if (lags >= 3)
         gsl_fit_linear (t, 1, v, 1, lags, &c0, &drift, &c00, &c01, &c11, &sumsq);
-      rc = h5_write_vector (group, "mean_dx", v, lags, status);
+      rc = store_vector (store, "mean_dx", v, lags, status);
       for (size_t l = 0; l < lags; l++)
         w[l] = acc (tr, A_DX2)[l] / pairs[l] - 2.0 * drift * t[l] * v[l]
                + drift * drift * t[l] * t[l];
       if (!rc)
-        rc = h5_write_vector (group, "msd_x", w, lags, status);
+        rc = store_vector (store, "msd_x", w, lags, status);
       for (size_t l = 0; l < lags; l++)
         w[l] = member_error (tr, l, X_DX2, X_DX2_SQ, 1.0, X_DX, X_DX_SQ, X_DX2_DX,
                              -2.0 * drift * t[l]);
       if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "msd_x_err", w, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        w[l] = acc (tr, A_DY2)[l] / pairs[l];
+        rc = store_vector (store, "msd_x_err", w, lags, status);
       if (!rc)
-        rc = h5_write_vector (group, "msd_y", w, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        w[l] = member_error (tr, l, X_DY2, X_DY2_SQ, 1.0, 0, 0, 0, 0.0);
-      if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "msd_y_err", w, lags, status);
+        rc = put_column (tr, store, "msd_y", A_DY2, 0, 0, lags, w, status);
       if (!rc)
-        rc = h5_write_attr_double (group, "v_drift", drift, status);
+        rc = put_column (tr, store, "msd_y_err", -1, X_DY2, X_DY2_SQ, lags, w, status);
       if (!rc)
-        rc = h5_write_attr_double (group, "v_drift_err", sqrt (c11), status);
+        rc = store_scalar (store, "v_drift", drift, status);
+      if (!rc)
+        rc = store_scalar (store, "v_drift_err", sqrt (c11), status);
     }
   if (!rc && tr->c.vacf)
     {
-      for (size_t l = 0; l < lags; l++)
-        v[l] = acc (tr, A_CX)[l] / pairs[l];
-      rc = h5_write_vector (group, "vacf_x", v, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        v[l] = acc (tr, A_CY)[l] / pairs[l];
-      if (!rc)
-        rc = h5_write_vector (group, "vacf_y", v, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        v[l] = member_error (tr, l, X_CX, X_CX_SQ, 1.0, 0, 0, 0, 0.0);
-      if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "vacf_x_err", v, lags, status);
-      for (size_t l = 0; l < lags; l++)
-        v[l] = member_error (tr, l, X_CY, X_CY_SQ, 1.0, 0, 0, 0, 0.0);
-      if (!rc && tr->members >= 2)
-        rc = h5_write_vector (group, "vacf_y_err", v, lags, status);
+      static const struct { const char *name; int a, x, x_sq; } col[] = {
+        { "vacf_x", A_CX, 0, 0 }, { "vacf_y", A_CY, 0, 0 },
+        { "vacf_x_err", -1, X_CX, X_CX_SQ }, { "vacf_y_err", -1, X_CY, X_CY_SQ } };
+      for (size_t c = 0; c < 4 && !rc; c++)
+        rc = put_column (tr, store, col[c].name, col[c].a, col[c].x, col[c].x_sq, lags, v,
+                         status);
     }
   if (!rc && ns)
     {
@@ -403,13 +406,13 @@ transport_write (transport *tr, hid_t group, couette_status *status)
                 double s = stripe_acc (tr, out[o].k, g)[l];
                 m[g * lags + l] = out[o].k == SA_PAIRS ? s : (p > 0 ? s / p : NAN);
               }
-          rc = h5_write_matrix (group, out[o].name, m, ns, lags, status);
+          rc = store_matrix (store, out[o].name, m, ns, lags, status);
         }
       if (!rc)
         {
           for (size_t g = 0; g < ns; g++)
             m[g] = -tr->c.ly / 2.0 + ((double) g + 0.5) * tr->stripe_w;
-          rc = h5_write_vector (group, "stripe_y", m, ns, status);
+          rc = store_vector (store, "stripe_y", m, ns, status);
         }
     }
 
@@ -434,7 +437,7 @@ typedef struct
 enum { TB_TRAJ, TB_ACC, TB_SPREAD, TB_STRIPE, TB_N };
 
 static void
-transport_buffers (const transport *tr, transport_buffer b[TB_N])
+transport_buffers (const observe_transport *tr, transport_buffer b[TB_N])
 {
   size_t ns = tr->n_stripes ? tr->n_stripes : 1;
   b[TB_TRAJ] = (transport_buffer) { "transport_traj", tr->traj,
@@ -446,24 +449,26 @@ transport_buffers (const transport *tr, transport_buffer b[TB_N])
                                       SA_N * ns * tr->c.lags };
 }
 
-int
-transport_save (const transport *tr, hid_t group, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_transport *tr = o;
   double meta[2] = { (double) tr->taken, tr->members };
   transport_buffer b[TB_N];
-  int rc = checkpoint_put (group, "transport_meta", meta, 2, status);
+  int rc = observe_checkpoint_put (store, "transport_meta", meta, 2, status);
   transport_buffers (tr, b);
   for (int k = 0; k < TB_N && !rc; k++)
-    rc = checkpoint_put (group, b[k].name, b[k].data, b[k].n, status);
+    rc = observe_checkpoint_put (store, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
-int
-transport_load (transport *tr, hid_t group, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_transport *tr = o;
   double meta[2];
   transport_buffer b[TB_N];
-  int rc = checkpoint_get (group, "transport_meta", meta, 2, status);
+  int rc = observe_checkpoint_get (store, "transport_meta", meta, 2, status);
   if (rc)
     return rc;
   if (meta[0] > (double) tr->c.samples)
@@ -474,12 +479,12 @@ transport_load (transport *tr, hid_t group, couette_status *status)
   tr->members = meta[1];
   transport_buffers (tr, b);
   for (int k = 0; k < TB_N && !rc; k++)
-    rc = checkpoint_get (group, b[k].name, b[k].data, b[k].n, status);
+    rc = observe_checkpoint_get (store, b[k].name, b[k].data, b[k].n, status);
   return rc;
 }
 
 void
-transport_free (transport *tr)
+observe_transport_free (observe_transport *tr)
 {
   if (!tr)
     return;
@@ -499,13 +504,13 @@ transport_free (transport *tr)
   free (tr);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-transport_merge (transport *dst, const transport *src, couette_status *status)
+static int
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_transport *dst = to;
+  const observe_transport *src = from;
   size_t L = dst->c.lags, ns = dst->n_stripes ? dst->n_stripes : 1;
   if (src->c.lags != L || src->n_stripes != dst->n_stripes || src->c.n != dst->c.n
       || src->c.samples != dst->c.samples || src->c.msd != dst->c.msd
@@ -526,3 +531,54 @@ transport_merge (transport *dst, const transport *src, couette_status *status)
   dst->members += src->members;
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  const couette_scene *s = setup->scene;
+  *o = NULL;
+  if (!s->msd && !s->vacf)
+    return 0;
+  observe_transport_config c = {
+    .n = s->n, .lx = s->lx, .ly = s->ly,
+    .dt = s->sample_every, .samples = setup->per_member,
+    .lags = observe_schedule_count_in (s->corr_time, s->sample_every),
+    .msd = s->msd, .vacf = s->vacf,
+    .stripe_width = s->transport_stripe,
+  };
+  if (!(*o = observe_transport_alloc (&c, status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  return observe_transport_sample (o, frame, status);
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  return observe_transport_restart (o, status);
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_transport_write (o, group, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_transport_free (o);
+}
+
+const observe_type observe_transport_type = {
+  "transport", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
+  NULL, row_save, row_load, row_merge, row_free
+};

@@ -1,16 +1,16 @@
 /* couette: per-wall tallies over the measurement (see walls.h). */
 #include <config.h>
 #include "observe/walls.h"
+#include "observe/type.h"
 
 #include <stdlib.h>
-#include "io/h5.h"
 #include "observe/checkpoint.h"
 
 /* The tallied quantities, as doubles. */
 enum { Q_TIME, Q_COLL, Q_SEQ = Q_COLL + 2, Q_BACK = Q_SEQ + 2,
        Q_WORK = Q_BACK + 2, Q_IMP = Q_WORK + 2, Q_N = Q_IMP + 4 };
 
-struct walls
+struct observe_walls
 {
   double have;        /* a baseline exists in this measurement */
   double base[Q_N];   /* at the measurement's first sample */
@@ -18,10 +18,10 @@ struct walls
   double done[Q_N];   /* totals of the finished measurements */
 };
 
-walls *
-walls_alloc (couette_status *status)
+observe_walls *
+observe_walls_alloc (couette_status *status)
 {
-  walls *w = calloc (1, sizeof *w);
+  observe_walls *w = calloc (1, sizeof *w);
   if (!w)
     couette_fail (status, COUETTE_ENOMEM, "walls: out of memory");
   return w;
@@ -43,7 +43,7 @@ read_tally (double t, const couette_tally *tally, double *q)
 }
 
 void
-walls_sample (walls *w, double t, const couette_tally *tally)
+observe_walls_sample (observe_walls *w, double t, const couette_tally *tally)
 {
   if (!w->have)
     {
@@ -54,7 +54,7 @@ walls_sample (walls *w, double t, const couette_tally *tally)
 }
 
 void
-walls_restart (walls *w)
+observe_walls_restart (observe_walls *w)
 {
   if (!w->have)
     return;
@@ -64,28 +64,29 @@ walls_restart (walls *w)
 }
 
 int
-walls_write (const walls *w, hid_t group, couette_status *status)
+observe_walls_write (const observe_walls *w, const couette_store *store, couette_status *status)
 {
   double q[Q_N];
   for (int k = 0; k < Q_N; k++)
     q[k] = w->done[k] + (w->have ? w->last[k] - w->base[k] : 0.0);
-  int rc = h5_write_vector (group, "collisions", q + Q_COLL, 2, status);
+  int rc = store_vector (store, "collisions", q + Q_COLL, 2, status);
   if (!rc)
-    rc = h5_write_vector (group, "sequences", q + Q_SEQ, 2, status);
+    rc = store_vector (store, "sequences", q + Q_SEQ, 2, status);
   if (!rc)
-    rc = h5_write_vector (group, "backstop", q + Q_BACK, 2, status);
+    rc = store_vector (store, "backstop", q + Q_BACK, 2, status);
   if (!rc)
-    rc = h5_write_vector (group, "work", q + Q_WORK, 2, status);
+    rc = store_vector (store, "work", q + Q_WORK, 2, status);
   if (!rc)
-    rc = h5_write_matrix (group, "impulse", q + Q_IMP, 2, 2, status);
+    rc = store_matrix (store, "impulse", q + Q_IMP, 2, 2, status);
   if (!rc)
-    rc = h5_write_attr_double (group, "time", q[Q_TIME], status);
+    rc = store_scalar (store, "time", q[Q_TIME], status);
   return rc;
 }
 
-int
-walls_save (const walls *w, hid_t group, couette_status *status)
+static int
+row_save (const void *o, const couette_store *store, couette_status *status)
 {
+  const observe_walls *w = o;
   double all[1 + 3 * Q_N];
   all[0] = w->have;
   for (int k = 0; k < Q_N; k++)
@@ -94,14 +95,15 @@ walls_save (const walls *w, hid_t group, couette_status *status)
       all[1 + Q_N + k] = w->last[k];
       all[1 + 2 * Q_N + k] = w->done[k];
     }
-  return checkpoint_put (group, "walls_tally", all, 1 + 3 * Q_N, status);
+  return observe_checkpoint_put (store, "walls_tally", all, 1 + 3 * Q_N, status);
 }
 
-int
-walls_load (walls *w, hid_t group, couette_status *status)
+static int
+row_load (void *o, const couette_store *store, couette_status *status)
 {
+  observe_walls *w = o;
   double all[1 + 3 * Q_N];
-  int rc = checkpoint_get (group, "walls_tally", all, 1 + 3 * Q_N, status);
+  int rc = observe_checkpoint_get (store, "walls_tally", all, 1 + 3 * Q_N, status);
   if (rc)
     return rc;
   w->have = all[0];
@@ -115,18 +117,18 @@ walls_load (walls *w, hid_t group, couette_status *status)
 }
 
 void
-walls_free (walls *w)
+observe_walls_free (observe_walls *w)
 {
   free (w);
 }
 
-/* ---- merging ensemble members (added by the ensemble author for
- * observe_merge; see observe/merge.h).  Nothing above is changed. ---- */
-#include "observe/merge.h"
+/* ---- merging ensemble members (see observe/type.h) ---- */
 
-int
-walls_merge (walls *dst, const walls *src, couette_status *status)
+static int
+row_merge (void *to, const void *from, couette_status *status)
 {
+  observe_walls *dst = to;
+  const observe_walls *src = from;
   if (dst->have || src->have)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "walls: merging in the middle of a measurement");
@@ -134,3 +136,46 @@ walls_merge (walls *dst, const walls *src, couette_status *status)
     dst->done[q] += src->done[q];
   return 0;
 }
+
+/* ---- the row (observe/type.h) ---- */
+
+static int
+row_alloc (const observe_setup *setup, void **o, couette_status *status)
+{
+  *o = NULL;
+  if (setup->scene->wall_sequences && !(*o = observe_walls_alloc (status)))
+    return status ? status->code : COUETTE_ENOMEM;
+  return 0;
+}
+
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
+{
+  observe_walls_sample (o, frame->t, tally);
+  return 0;
+}
+
+static int
+row_restart (void *o, couette_status *status)
+{
+  observe_walls_restart (o);
+  return 0;
+}
+
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
+{
+  return observe_walls_write (o, group, status);
+}
+
+static void
+row_free (void *o)
+{
+  observe_walls_free (o);
+}
+
+const observe_type observe_walls_type = {
+  "walls", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
+  NULL, row_save, row_load, row_merge, row_free
+};
