@@ -202,11 +202,8 @@ bench_edmd (int argc, char **argv)
       default:
         return cli_usage_error ("bench");
       }
-  if (optind < argc)
-    {
-      cli_error ("bench", "unexpected argument '%s'", argv[optind]);
-      return cli_usage_error ("bench");
-    }
+  if (cli_no_operands ("bench", optind, argc, argv))
+    return 2;
   const double phis[] = { 0.3, 0.5 };
   const size_t sizes[] = { 1000, 10000, 100000 };
   int rc = bench_memory (quick);

@@ -347,11 +347,8 @@ bench_kinetic (int argc, char **argv)
       default:
         return cli_usage_error ("bench");
       }
-  if (optind < argc)
-    {
-      cli_error ("bench", "unexpected argument '%s'", argv[optind]);
-      return cli_usage_error ("bench");
-    }
+  if (cli_no_operands ("bench", optind, argc, argv))
+    return 2;
   rc = bench_quadrature (0.9, repeat, &st);
   if (!rc)
     rc = bench_quadrature (0.999, repeat, &st);

@@ -54,3 +54,23 @@ cli_parse_int (const char *sub, const char *opt, const char *text, long lo,
   *out = (int) v;
   return 1;
 }
+
+int
+cli_no_operands (const char *sub, int optind, int argc, char **argv)
+{
+  if (optind >= argc)
+    return 0;
+  cli_error (sub, "unexpected argument '%s'", argv[optind]);
+  return cli_usage_error (sub);
+}
+
+void
+cli_print_scalars (const h5_scalar *s, size_t n)
+{
+  size_t i;
+  for (i = 0; i < n; i++)
+    if (s[i].text)
+      printf ("%s = %s\n", s[i].name, s[i].text);
+    else
+      printf ("%s = %.17g\n", s[i].name, s[i].value);
+}

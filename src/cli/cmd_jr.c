@@ -93,19 +93,13 @@ jr_usage (FILE *out)
 }
 
 /* The scalar results, in the order printed. */
-typedef struct
-{
-  const char *name;
-  double value;
-} jr_scalar;
-
 static size_t
-jr_scalars (const jr_solution *s, jr_scalar *out)
+jr_scalars (const jr_solution *s, h5_scalar *out)
 {
   const jr_params *p = &s->par;
   double x = 0.5 * s->lambda, up = p->wall_u - s->slip;
   size_t n = 0;
-#define PUT(nm, v) (out[n].name = (nm), out[n].value = (v), n++)
+#define PUT(nm, v) (out[n++] = h5_number ((nm), (v)))
   PUT ("lambda", s->lambda);
   PUT ("lambda_scaled", s->lambda_scaled);
   PUT ("S_over_N", s->s_over_n);
@@ -136,14 +130,13 @@ jr_scalars (const jr_solution *s, jr_scalar *out)
 
 static int
 jr_write (const char *path, int argc, char **argv, const couette_scene *sc,
-          const jr_solution *s, const jr_scalar *sc_list, size_t n_scalars,
+          const jr_solution *s, const h5_scalar *scal, size_t n_scalars,
           jr_workspace *w, size_t points, couette_status *status)
 {
   h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
   static const char *names[] = { "y", "nu", "rho", "T", "w", "u",
                                  "shear_rate" };
   h5_column cols[7];
-  h5_scalar scal[32];
   double *col[7];
   size_t i, k;
   int rc = 0;
@@ -174,12 +167,6 @@ jr_write (const char *path, int argc, char **argv, const couette_scene *sc,
       cols[k].data = col[k];
       cols[k].rows = points;
       cols[k].cols = 1;
-    }
-  for (k = 0; k < n_scalars; k++)
-    {
-      scal[k].name = sc_list[k].name;
-      scal[k].value = sc_list[k].value;
-      scal[k].text = NULL;
     }
   if (!rc)
     rc = h5_write_group_file (path, &prov, "/jr", cols, 7, scal, n_scalars,
@@ -215,12 +202,12 @@ cmd_jr (int argc, char **argv)
   jr_input in;
   jr_params par;
   jr_solution sol;
-  jr_scalar scalars[32];
+  h5_scalar scalars[32];
   couette_scene *scene = NULL;
   jr_workspace *w = NULL;
   const char *output = NULL;
   double num;
-  size_t points = 0, quad = 32, n, i;
+  size_t points = 0, quad = 32, n;
   int c, idx, known, print = 0, steady = 0, cont = 0, table = 0, rc;
   branch_options bo;
   double en_min = 0.5, en_max = 0.9999, from = NAN, to = NAN;
@@ -307,11 +294,8 @@ cmd_jr (int argc, char **argv)
       default:
         return cli_usage_error ("jr");
       }
-  if (optind < argc)
-    {
-      cli_error ("jr", "unexpected argument '%s'", argv[optind]);
-      return cli_usage_error ("jr");
-    }
+  if (cli_no_operands ("jr", optind, argc, argv))
+    return 2;
   if (!output && !print && !(cont && table))
     {
       cli_error ("jr", "nothing to do: give --output=FILE or --print%s",
@@ -388,8 +372,7 @@ cmd_jr (int argc, char **argv)
     {
       n = jr_scalars (&sol, scalars);
       if (print)
-        for (i = 0; i < n; i++)
-          printf ("%s = %.17g\n", scalars[i].name, scalars[i].value);
+        cli_print_scalars (scalars, n);
       if (output)
         rc = jr_write (output, argc, argv, scene, &sol, scalars, n, w, points,
                        &status);

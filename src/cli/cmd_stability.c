@@ -175,17 +175,11 @@ lerp (double a, double b, size_t i, size_t n)
   return n > 1 ? a + (b - a) * (double) i / (double) (n - 1) : a;
 }
 
-typedef struct
-{
-  const char *name;
-  double value;
-} stab_scalar;
-
 /* /stability: the table's columns (when it has rows) and the scalars */
 static int
 write_output (const char *path, int argc, char **argv,
               const couette_scene *sc, const stab_table *t,
-              const stab_scalar *s, size_t ns, couette_status *status)
+              const h5_scalar *s, size_t ns, couette_status *status)
 {
   h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
   h5_column cols[7] = {
@@ -197,22 +191,14 @@ write_output (const char *path, int argc, char **argv,
     { "im", t->im, t->n, STABILITY_N },
     { "least_stable", t->least, t->n, 1 }
   };
-  h5_scalar scal[16];
-  size_t i;
-  for (i = 0; i < ns; i++)
-    {
-      scal[i].name = s[i].name;
-      scal[i].value = s[i].value;
-      scal[i].text = NULL;
-    }
   return h5_write_group_file (path, &prov, "/stability", cols,
-                              t->n ? 7 : 0, scal, ns, status);
+                              t->n ? 7 : 0, s, ns, status);
 }
 
 /* /stability of an edge scan: e_n, the upper zero, the zero in pi/L */
 static int
 write_edge (const char *path, int argc, char **argv, const couette_scene *sc,
-            const stab_table *t, const stab_scalar *s, size_t ns,
+            const stab_table *t, const h5_scalar *s, size_t ns,
             couette_status *status)
 {
   h5_provenance prov = { argc, argv, 0, sc->text, sc->path };
@@ -221,15 +207,7 @@ write_edge (const char *path, int argc, char **argv, const couette_scene *sc,
     { "upper_zero", t->kx, t->n, 1 },
     { "upper_zero_L_over_pi", t->param_pi, t->n, 1 }
   };
-  h5_scalar scal[16];
-  size_t i;
-  for (i = 0; i < ns; i++)
-    {
-      scal[i].name = s[i].name;
-      scal[i].value = s[i].value;
-      scal[i].text = NULL;
-    }
-  return h5_write_group_file (path, &prov, "/stability", cols, 3, scal, ns,
+  return h5_write_group_file (path, &prov, "/stability", cols, 3, s, ns,
                               status);
 }
 
@@ -314,7 +292,7 @@ cmd_stability (int argc, char **argv)
   stab_opts o = { SCAN_POINT, 0, NAN, NAN, M_PI / 4, NAN, NAN, NAN, 0.9,
                   0.999999, 0 };
   stab_table t;
-  stab_scalar sc[16];
+  h5_scalar sc[16];
   size_t ns = 0, i, j;
   couette_scene *scene = NULL;
   jr_workspace *w = NULL;
@@ -400,11 +378,8 @@ cmd_stability (int argc, char **argv)
       cli_error ("stability", "%s", status.msg);
       return cli_usage_error ("stability");
     }
-  if (optind < argc)
-    {
-      cli_error ("stability", "unexpected argument '%s'", argv[optind]);
-      return cli_usage_error ("stability");
-    }
+  if (cli_no_operands ("stability", optind, argc, argv))
+    return 2;
   if (!output && !print && !table)
     {
       cli_error ("stability", "nothing to do: give --output=FILE, --print "
@@ -449,7 +424,7 @@ cmd_stability (int argc, char **argv)
     goto done;
   L = par.width;
   ksys = 2 * M_PI / L;
-#define SCALAR(nm, v) (sc[ns].name = (nm), sc[ns].value = (v), ns++)
+#define SCALAR(nm, v) (sc[ns++] = h5_number ((nm), (v)))
   if (o.kind != SCAN_EDGE && o.kind != SCAN_CRITICAL)
     {
       if ((rc = scan_base_init (w, &par, o.y, &b, &status)))
@@ -551,8 +526,7 @@ cmd_stability (int argc, char **argv)
       if (o.kind == SCAN_POINT)
         for (j = 0; j < STABILITY_N; j++)
           printf ("eigenvalue = %.17g %.17g\n", t.re[j], t.im[j]);
-      for (i = 0; i < ns; i++)
-        printf ("%s = %.17g\n", sc[i].name, sc[i].value);
+      cli_print_scalars (sc, ns);
     }
   if (table)
     for (i = 0; i < t.n; i++)

@@ -32,5 +32,11 @@ int cli_parse_int (const char *sub, const char *opt, const char *text,
                    long lo, long hi, int *out);
 /* Print "Try 'couette SUB --help'." on stderr and return 2. */
 int cli_usage_error (const char *sub);
+/* When ARGV holds an operand at OPTIND, say so and return 2; else 0. */
+int cli_no_operands (const char *sub, int optind, int argc, char **argv);
+
+/* Results as `name = value` lines (string results unquoted). */
+#include "io/h5group.h"
+void cli_print_scalars (const h5_scalar *s, size_t n);
 
 #endif

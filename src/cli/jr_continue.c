@@ -119,9 +119,10 @@ jr_continue (const jr_params *par, const branch_options *o, size_t points,
   if (output)
     {
       h5_column h5c[N_COLS];
-      h5_scalar sc[3] = { { "constitutive", NAN, p.model.law->name },
-                          { "branches", (double) branches, NULL },
-                          { "chebyshev_points", (double) points, NULL } };
+      h5_scalar sc[3];
+      sc[0] = h5_text ("constitutive", p.model.law->name);
+      sc[1] = h5_number ("branches", (double) branches);
+      sc[2] = h5_number ("chebyshev_points", (double) points);
       if (!(cols = malloc ((c.n ? c.n : 1) * N_COLS * sizeof *cols)))
         {
           rc = couette_fail (status, COUETTE_ENOMEM, "jr: out of memory");

@@ -24,7 +24,4 @@ int jr_continue (const jr_params *par, const branch_options *o,
                  size_t points, int print, int table, const char *output,
                  const h5_provenance *prov, couette_status *status);
 
-/* `name = value` lines (string scalars unquoted). */
-void jr_print_scalars (const h5_scalar *s, size_t n);
-
 #endif

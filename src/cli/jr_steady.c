@@ -2,6 +2,7 @@
  * equations (kinetic/steady.h), printed and written to /steady. */
 #include <config.h>
 #include "cli/jr_modes.h"
+#include "cli/commands.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -24,11 +25,8 @@ steady_scalars (steady_workspace *w, const steady_problem *p,
     return 0;
   for (j = 0; j < s->n; j++)
     mean += g->weights[j] * s->nu[j] / p->width;
-#define PUT(nm, v) (out[n].name = (nm), out[n].value = (v), \
-                    out[n].text = NULL, n++)
-  out[n].name = "constitutive";
-  out[n].value = NAN;
-  out[n++].text = p->model.law->name;
+#define PUT(nm, v) (out[n++] = h5_number ((nm), (v)))
+  out[n++] = h5_text ("constitutive", p->model.law->name);
   PUT ("S_over_N", s->shear_stress / s->normal_stress);
   PUT ("slip", p->wall_u - s->u[0]);
   PUT ("T_center", centre.T);
@@ -53,17 +51,6 @@ steady_scalars (steady_workspace *w, const steady_problem *p,
   PUT ("U", par->wall_u);
 #undef PUT
   return n;
-}
-
-void
-jr_print_scalars (const h5_scalar *s, size_t n)
-{
-  size_t i;
-  for (i = 0; i < n; i++)
-    if (s[i].text)
-      printf ("%s = %s\n", s[i].name, s[i].text);
-    else
-      printf ("%s = %.17g\n", s[i].name, s[i].value);
 }
 
 int
@@ -93,7 +80,7 @@ jr_steady (const jr_params *par, size_t points, int print,
       goto done;
     }
   if (print)
-    jr_print_scalars (scalars, n);
+    cli_print_scalars (scalars, n);
   if (output)
     {
       const cheb_grid *g = steady_grid (w);

@@ -2,6 +2,7 @@
  * (kinetic/global.h), printed and written to /global. */
 #include <config.h>
 #include "cli/stability_modes.h"
+#include "cli/commands.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -96,12 +97,9 @@ stability_global (const jr_params *par, double kx, size_t points,
                          points + points / 2);
       goto done;
     }
-#define PUT(nm, v) (sc[ns].name = (nm), sc[ns].value = (v), \
-                    sc[ns].text = NULL, ns++)
-#define PUT_TEXT(nm, t) (sc[ns].name = (nm), sc[ns].value = NAN, \
-                         sc[ns].text = (t), ns++)
-  PUT_TEXT ("constitutive", p.model.law->name);
-  PUT_TEXT ("parity", global_parity_name (sp.modes[0].parity));
+#define PUT(nm, v) (sc[ns++] = h5_number ((nm), (v)))
+  sc[ns++] = h5_text ("constitutive", p.model.law->name);
+  sc[ns++] = h5_text ("parity", global_parity_name (sp.modes[0].parity));
   PUT ("least_stable_re", creal (sp.modes[0].eigenvalue));
   PUT ("least_stable_im", cimag (sp.modes[0].eigenvalue));
   PUT ("convergence", sp.modes[0].convergence);
@@ -118,17 +116,12 @@ stability_global (const jr_params *par, double kx, size_t points,
   PUT ("steady_residual_max", s->residual_max);
   PUT ("steady_rcond", s->rcond);
 #undef PUT
-#undef PUT_TEXT
   if (print)
     {
       for (i = 0; i < sp.count && i < modes; i++)
         printf ("eigenvalue = %.17g %.17g\n", creal (sp.modes[i].eigenvalue),
                 cimag (sp.modes[i].eigenvalue));
-      for (i = 0; i < ns; i++)
-        if (sc[i].text)
-          printf ("%s = %s\n", sc[i].name, sc[i].text);
-        else
-          printf ("%s = %.17g\n", sc[i].name, sc[i].value);
+      cli_print_scalars (sc, ns);
     }
   if (output)
     rc = write_global (output, prov, s, &sp, sc, ns, status);
@@ -151,20 +144,15 @@ stability_global_critical (const jr_params *par, double kx, size_t points,
   double ec = NAN;
   int found = 0, rc;
   h5_scalar sc[8];
-  size_t ns = 0, i;
+  size_t ns = 0;
 
   steady_problem_from_jr (par, par->law ? par->law : &constitutive_dense, &p);
   if ((rc = global_critical_en (&p, points, kx, en_min, en_max, &ec, &found,
                                 &mode, status)))
     return rc;
-#define PUT(nm, v) (sc[ns].name = (nm), sc[ns].value = (v), \
-                    sc[ns].text = NULL, ns++)
-  sc[ns].name = "constitutive";
-  sc[ns].value = NAN;
-  sc[ns++].text = p.model.law->name;
-  sc[ns].name = "parity";
-  sc[ns].value = NAN;
-  sc[ns++].text = global_parity_name (mode.parity);
+#define PUT(nm, v) (sc[ns++] = h5_number ((nm), (v)))
+  sc[ns++] = h5_text ("constitutive", p.model.law->name);
+  sc[ns++] = h5_text ("parity", global_parity_name (mode.parity));
   PUT ("critical_e_n", found ? ec : NAN);
   PUT ("found", found);
   PUT ("kx", kx);
@@ -174,11 +162,7 @@ stability_global_critical (const jr_params *par, double kx, size_t points,
 #undef PUT
   if (print)
     {
-      for (i = 0; i < ns; i++)
-        if (sc[i].text)
-          printf ("%s = %s\n", sc[i].name, sc[i].text);
-        else
-          printf ("%s = %.17g\n", sc[i].name, sc[i].value);
+      cli_print_scalars (sc, ns);
     }
   if (output)
     rc = h5_write_group_file (output, prov, "/global", NULL, 0, sc, ns,

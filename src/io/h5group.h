@@ -26,6 +26,20 @@ typedef struct
   const char *text;
 } h5_scalar;
 
+static inline h5_scalar
+h5_number (const char *name, double value)
+{
+  h5_scalar s = { name, value, NULL };
+  return s;
+}
+
+static inline h5_scalar
+h5_text (const char *name, const char *text)
+{
+  h5_scalar s = { name, 0.0, text };
+  return s;
+}
+
 /* Write group PATH of OUT with its datasets and attributes. */
 int h5_write_group (h5out *out, const char *path, const h5_column *columns,
                     size_t n_columns, const h5_scalar *scalars,
