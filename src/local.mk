@@ -10,6 +10,7 @@ include src/dem/local.mk
 include src/observe/local.mk
 include src/kinetic/local.mk
 include src/transport/local.mk
+include src/stats/local.mk
 
 bin_PROGRAMS += src/couette
 src_couette_SOURCES =

@@ -37,3 +37,4 @@ include tests/observe.mk
 include tests/dem.mk
 include tests/simulation.mk
 include tests/transport.mk
+include tests/stats.mk

@@ -1,0 +1,8 @@
+# stats: the statistics every verdict rests on (GSL).
+src_libcouette_a_SOURCES += \
+  src/stats/blocking.c src/stats/blocking.h \
+  src/stats/tau.c src/stats/tau.h \
+  src/stats/fit.c src/stats/fit.h \
+  src/stats/hinge.c src/stats/hinge.h \
+  src/stats/binomial.c src/stats/binomial.h \
+  src/stats/jackknife.c src/stats/jackknife.h
