@@ -27,6 +27,7 @@
 #include "status.h"
 #include "stats/binomial.h"
 #include "stats/blocking.h"
+#include "stats/decay.h"
 #include "stats/fit.h"
 #include "stats/hinge.h"
 #include "stats/jackknife.h"
@@ -337,85 +338,68 @@ END_TEST
 
 typedef struct
 {
-  size_t runs, points;
-  const double *t;
-  const double *y;   /* runs x points, row-major */
-} ensemble;
+  size_t runs;
+  const double *y;
+} sample;
 
-/* The mean of the runs' first value. */
+/* The mean of the values but the one numbered OMIT. */
 static int
-first_mean (size_t omit, void *data, double *value, couette_status *status)
+mean_of (size_t omit, void *data, double *value, couette_status *status)
 {
-  const ensemble *e = data;
+  const sample *e = data;
   double s = 0.0;
   size_t c = 0;
   (void) status;
   for (size_t r = 0; r < e->runs; r++)
     if (r != omit)
       {
-        s += e->y[r * e->points];
+        s += e->y[r];
         c++;
       }
   *value = s / (double) c;
   return 0;
 }
 
-/* The decay rate of the ensemble mean: a log-linear fit of the mean
- * over the runs kept, weighted by its standard error from their
- * scatter. */
+/* Fails when run 3 is left out, as an estimator with too few runs would. */
 static int
-decay_rate (size_t omit, void *data, double *value, couette_status *status)
+fails_without_3 (size_t omit, void *data, double *value,
+                 couette_status *status)
 {
-  const ensemble *e = data;
-  double m[64], err[64];
-  for (size_t i = 0; i < e->points; i++)
-    {
-      double s = 0.0, ss = 0.0;
-      size_t c = 0;
-      for (size_t r = 0; r < e->runs; r++)
-        if (r != omit)
-          {
-            double v = e->y[r * e->points + i];
-            s += v;
-            ss += v * v;
-            c++;
-          }
-      m[i] = s / (double) c;
-      err[i] = sqrt ((ss - (double) c * m[i] * m[i]) / ((double) c - 1.0)
-                     / (double) c);
-    }
-  stats_fit_result f;
-  int rc = stats_fit_loglinear (e->t, m, err, e->points, &f, status);
-  *value = -f.c1;
-  return rc;
+  if (omit == 3)
+    return couette_fail (status, COUETTE_ENUMERIC, "no estimate");
+  return mean_of (omit, data, value, status);
 }
 
 START_TEST (jackknife_of_a_mean)
 {
   /* for the mean the jackknife error is exactly s / sqrt(n) and the
    * bias correction does nothing (to rounding, 1e-12 relative) */
-  double y[7] = { 3, 1, 4, 1, 5, 9, 2 }, t[1] = { 0 };
-  ensemble e = { 7, 1, t, y };
+  double y[7] = { 3, 1, 4, 1, 5, 9, 2 };
+  sample e = { 7, y };
   stats_jackknife_result r;
-  ck_assert_int_eq (stats_jackknife (7, first_mean, &e, &r, NULL), 0);
+  ck_assert_int_eq (stats_jackknife (7, mean_of, &e, &r, NULL), 0);
   double se = gsl_stats_sd (y, 1, 7) / sqrt (7.0);
   ck_assert_double_eq_tol (r.err, se, 1e-12 * se);
   ck_assert_double_eq_tol (r.unbiased, r.value, 1e-12 * r.value);
   ck_assert_double_eq_tol (r.value, 25.0 / 7.0, 1e-12);
+  couette_status st;
+  ck_assert_int_eq (stats_jackknife (7, fails_without_3, &e, &r, &st),
+                    COUETTE_ENUMERIC);
+  ck_assert_str_eq (st.msg, "leaving out run 3: no estimate");
+  ck_assert_int_eq (stats_jackknife (1, mean_of, &e, &r, &st), COUETTE_EINVAL);
 }
 END_TEST
 
-START_TEST (jackknife_decay_rate_calibrated)
+START_TEST (decay_rate_calibrated)
 {
   /* RUNS runs of A_r exp(-0.2 t) + noise (A_r = 1 +- 0.2 from run to
-   * run, noise 0.02 per point), the rate of their mean fitted as in
-   * couette stats --decay; the jackknife error over the runs is honest
-   * although the points of one run share A_r.  The noise stays below
-   * the mean by 15 times at the last point, so the log bias is < 0.3 %
-   * of the rate's error.  */
+   * run, noise 0.02 per bin), the rate of their mean from stats_decay;
+   * its jackknife error over the runs is honest.  The noise stays below
+   * the mean by 15 times at the last bin, so the log bias is < 0.3 % of
+   * the rate's error.  */
   enum { RUNS = 20, PTS = 12 };
   gsl_rng *rng = seeded (61);
-  double t[PTS], y[RUNS * PTS], pull[REPLICAS], pull_naive[REPLICAS];
+  double t[PTS], y[RUNS * PTS], pull[REPLICAS], pull_fit[REPLICAS];
   for (int i = 0; i < PTS; i++)
     t[i] = i;
   for (int k = 0; k < REPLICAS; k++)
@@ -426,28 +410,33 @@ START_TEST (jackknife_decay_rate_calibrated)
           for (int i = 0; i < PTS; i++)
             y[r * PTS + i] = A * exp (-0.2 * t[i]) + gsl_ran_gaussian (rng, 0.02);
         }
-      ensemble e = { RUNS, PTS, t, y };
-      stats_jackknife_result j;
-      ck_assert_int_eq (stats_jackknife (RUNS, decay_rate, &e, &j, NULL), 0);
-      pull[k] = (j.value - 0.2) / j.err;
-      /* the fit's own error treats the points as independent */
-      double m[PTS], err[PTS];
-      for (int i = 0; i < PTS; i++)
-        {
-          double col[RUNS];
-          for (int r = 0; r < RUNS; r++)
-            col[r] = y[r * PTS + i];
-          m[i] = gsl_stats_mean (col, 1, RUNS);
-          err[i] = gsl_stats_sd (col, 1, RUNS) / sqrt ((double) RUNS);
-        }
-      stats_fit_result f;
-      ck_assert_int_eq (stats_fit_loglinear (t, m, err, PTS, &f, NULL), 0);
-      pull_naive[k] = (-f.c1 - 0.2) / sqrt (f.cov11);
+      stats_decay_result d;
+      ck_assert_int_eq (stats_decay (y, RUNS, PTS, t, 0.0, &d, NULL), 0);
+      ck_assert_uint_eq (d.bins, PTS);
+      pull[k] = (d.rate - 0.2) / d.rate_err;
+      pull_fit[k] = (d.rate - 0.2) / d.rate_fit_err;
     }
   assert_pulls (pull, REPLICAS, "jackknife rate");
-  /* the naive error is too small by far: the points share A_r */
-  ck_assert_double_lt (gsl_stats_sd (pull_naive, 1, REPLICAS), 0.5);
+  /* the fit's own error counts the amplitude scatter, common to all bins
+   * of a run, as independent noise in each bin and overstates the error
+   * of the rate by far (pull width well below 1/2) */
+  ck_assert_double_lt (gsl_stats_sd (pull_fit, 1, REPLICAS), 0.5);
   gsl_rng_free (rng);
+}
+END_TEST
+
+START_TEST (decay_needs_resolved_bins)
+{
+  /* two runs whose mean is within 3 errors of 0 after the first bins:
+   * fewer than 3 bins qualify */
+  double t[5] = { 0, 1, 2, 3, 4 };
+  double y[10] = { 1.0, 0.5, 0.1, -0.2, 0.3,
+                   1.1, 0.6, -0.1, 0.2, -0.3 };
+  stats_decay_result d;
+  couette_status st;
+  ck_assert_int_eq (stats_decay (y, 2, 5, t, 0.0, &d, &st), COUETTE_ENUMERIC);
+  ck_assert_uint_eq (d.bins, 2);
+  ck_assert_int_eq (stats_decay (y, 1, 5, t, 0.0, &d, &st), COUETTE_EINVAL);
 }
 END_TEST
 
@@ -616,7 +605,8 @@ stats_suite (void)
   tcase_add_test (tc, fit_loglinear_decay_calibrated);
   tcase_add_test (tc, fit_rejects_bad_input);
   tcase_add_test (tc, jackknife_of_a_mean);
-  tcase_add_test (tc, jackknife_decay_rate_calibrated);
+  tcase_add_test (tc, decay_rate_calibrated);
+  tcase_add_test (tc, decay_needs_resolved_bins);
   tcase_add_test (tc, hinge_exact_knee);
   tcase_add_test (tc, hinge_interval_covers);
   tcase_add_test (tc, hinge_rejects_bad_input);

@@ -5,4 +5,5 @@ src_libcouette_a_SOURCES += \
   src/stats/fit.c src/stats/fit.h \
   src/stats/hinge.c src/stats/hinge.h \
   src/stats/binomial.c src/stats/binomial.h \
-  src/stats/jackknife.c src/stats/jackknife.h
+  src/stats/jackknife.c src/stats/jackknife.h \
+  src/stats/decay.c src/stats/decay.h
