@@ -9,7 +9,7 @@ expect_status 0 "$COUETTE" --version && grep -q '^couette (couette) ' "$work/out
 expect_status 2 "$COUETTE" && pass "no subcommand: exit 2"
 expect_status 2 "$COUETTE" frobnicate && grep -q "unknown subcommand 'frobnicate'" "$work/err" \
   && pass "unknown subcommand" || fail "unknown subcommand message"
-for sub in simulate jr stability diffusion export info bench; do
+for sub in simulate jr stability diffusion export info stats bench; do
   expect_status 0 "$COUETTE" $sub --help && grep -q "Usage: couette $sub" "$work/out" \
     && pass "$sub --help" || fail "$sub --help"
 done

@@ -5,3 +5,10 @@ TESTS += tests/check_stats
 tests_check_stats_SOURCES = tests/check_stats.c
 tests_check_stats_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_stats_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+# couette stats on files of known statistics.
+check_PROGRAMS += tests/make_stats_h5
+tests_make_stats_h5_SOURCES = tests/make_stats_h5.c
+tests_make_stats_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
+TESTS += tests/stats-cli.sh
+EXTRA_DIST += tests/stats-cli.sh

@@ -24,6 +24,7 @@ static const subcommand subcommands[] = {
     "self-diffusion from mean square displacement and VACF" },
   { "export", cmd_export, "print datasets of a file as text columns" },
   { "info", cmd_info, "print a file's scalar results" },
+  { "stats", cmd_stats, "statistics of runs: errors, correlation times, fits" },
   { "bench", cmd_bench, "benchmarks: speed against error" },
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])

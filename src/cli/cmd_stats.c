@@ -1,0 +1,784 @@
+/* couette stats: the statistics behind the reproduction scripts' verdicts
+ * (src/stats/), printed as `name = value` lines.
+ *
+ * Modes: a time series of each run FILE over a window (blocking error,
+ * tau_int; with several files also the ensemble of their means); the
+ * decay rate of the ensemble mean (--decay); a scalar over the runs
+ * (--scalar); numbers from a text file (--mean); the hinge fit of a text
+ * table (--hinge); binomial bounds (--binomial). */
+#include <config.h>
+#include "cli/commands.h"
+#include "io/h5.h"
+#include "stats/binomial.h"
+#include "stats/blocking.h"
+#include "stats/decay.h"
+#include "stats/hinge.h"
+#include "stats/tau.h"
+#include "status.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const SUB = "stats";
+
+static void
+stats_usage (FILE *out)
+{
+  fprintf (out,
+           "Usage: couette stats [OPTION]... FILE...\n"
+           "Statistics of the runs FILE... (couette HDF5 files), one\n"
+           "`name = value` line each.\n"
+           "\n"
+           "Time series (the default): the DATASET of each FILE over the rows\n"
+           "with FROM <= TIME <= TO: its mean, the error of the mean from a\n"
+           "blocking analysis (err_converged = 0: the series is too short for\n"
+           "its correlation time and err is a lower bound) and its integrated\n"
+           "autocorrelation time tau_int (in units of TIME).  With several\n"
+           "files each run's lines carry its number, `mean[0] = ...`, and\n"
+           "runs, mean, err and sd are those of the run means.\n"
+           "\n"
+           "  -d, --dataset=PATH  the series (default /timeseries/asymmetry)\n"
+           "  -t, --time=PATH     its time axis (default /timeseries/t)\n"
+           "      --from=T        first time of the window (default: start)\n"
+           "      --to=T          last time of the window (default: end); a run\n"
+           "                      that stops before T - 1 row does not count\n"
+           "  -s, --sign=LIST     multiply each file's series by its sign in\n"
+           "                      the comma-separated LIST of +1 and -1\n"
+           "\n"
+           "Other modes:\n"
+           "      --decay=BIN     the decay rate of the ensemble mean of the\n"
+           "                      (signed) series: each run averaged over time\n"
+           "                      bins of width BIN, the bins from FROM on whose\n"
+           "                      mean is above 3 errors fitted by ln m = c -\n"
+           "                      rate t; rate_err from the jackknife over the\n"
+           "                      runs, rate_fit_err from the fit's weights\n"
+           "      --scalar=PATH   the scalar PATH (e.g. /results/asymmetry) of\n"
+           "                      each FILE: runs, mean, err (the scatter of the\n"
+           "                      runs over sqrt(runs)), sd\n"
+           "      --mean          the numbers of the text FILE (one a line,\n"
+           "                      `-`: standard input): n, mean, err, sd\n"
+           "      --hinge=SIDE    the two-segment fit of the text FILE of `x y\n"
+           "                      err` lines: SIDE below (a plateau above the\n"
+           "                      knee, a rise below it) or above (the mirror);\n"
+           "                      knee, its 68 %% interval knee_lo..knee_hi\n"
+           "      --step=H        the knee grid of --hinge (default 0.001)\n"
+           "      --binomial=K/N  Clopper-Pearson one-sided bounds lower and\n"
+           "                      upper at confidence 1 - ALPHA; with --p, the\n"
+           "                      probability cdf of K or fewer successes\n"
+           "      --alpha=A       (default 0.05)\n"
+           "      --p=P\n"
+           "\n"
+           "  -h, --help          display this help and exit\n"
+           "  -V, --version       output version information and exit\n"
+           "\n"
+           "Examples:\n"
+           "  couette stats --from=200 --to=2000 run-s1.h5 run-s2.h5\n"
+           "  couette stats --decay=300 --from=200 --sign=1,-1 run-s1.h5 "
+           "run-s2.h5\n"
+           "  couette stats --binomial=47/47\n"
+           "\n"
+           "Exit status: 0 on success (an estimate the data cannot give prints\n"
+           "as nan, with a `note`), 1 on a run-time failure, 2 on bad options,\n"
+           "a missing or foreign FILE, or a missing DATASET.\n");
+}
+
+typedef enum
+{ MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL }
+stats_mode;
+
+typedef struct
+{
+  stats_mode mode;
+  const char *dataset, *time, *scalar, *signs;
+  double from, to, bin, step, alpha, p;
+  int have_p;
+  stats_hinge_side side;
+  unsigned k, n;
+} stats_options;
+
+/* TEXT as a finite number into *OUT; else a message naming --OPT. */
+static int
+parse_double (const char *opt, const char *text, double *out)
+{
+  char *end;
+  errno = 0;
+  double v = strtod (text, &end);
+  if (errno || end == text || *end || !isfinite (v))
+    {
+      cli_error (SUB, "--%s=%s: allowed a finite number", opt, text);
+      return 0;
+    }
+  *out = v;
+  return 1;
+}
+
+/* One run's series over the window, times its sign. */
+typedef struct
+{
+  double *t, *x;
+  size_t n;
+  int reached;   /* the run covers the window's end */
+} series;
+
+/* Print the cause and return the exit status for a status from reading
+ * an input: a missing or unreadable input is a usage error (2). */
+static int
+input_error (const couette_status *status)
+{
+  cli_error (SUB, "%s", status->msg);
+  return status->code == COUETTE_ENOMEM ? 1 : 2;
+}
+
+static int
+read_series (const char *path, const stats_options *o, double sign,
+             series *s)
+{
+  couette_status st;
+  double *t = NULL, *x = NULL;
+  size_t rt, ct, rx, cx;
+  int rc = 0;
+
+  couette_status_clear (&st);
+  memset (s, 0, sizeof *s);
+  hid_t file = h5in_open (path, &st);
+  if (file < 0)
+    return input_error (&st);
+  if (h5_read_dataset (file, o->time, &t, &rt, &ct, &st)
+      || h5_read_dataset (file, o->dataset, &x, &rx, &cx, &st))
+    {
+      couette_context (&st, "%s: ", path);
+      rc = input_error (&st);
+      goto done;
+    }
+  if (ct != 1 || cx != 1 || rt != rx)
+    {
+      cli_error (SUB, "%s: %s (%zu x %zu) and %s (%zu x %zu): allowed two "
+                 "vectors of one length", path, o->time, rt, ct, o->dataset,
+                 rx, cx);
+      rc = 2;
+      goto done;
+    }
+  size_t m = 0;
+  for (size_t i = 0; i < rt; i++)
+    if (t[i] >= o->from && t[i] <= o->to)
+      {
+        if (!isfinite (x[i]))
+          {
+            cli_error (SUB, "%s: %s row %zu (t = %g) is %g: allowed a finite "
+                       "number", path, o->dataset, i, t[i], x[i]);
+            rc = 2;
+            goto done;
+          }
+        t[m] = t[i];
+        x[m] = sign * x[i];
+        m++;
+      }
+  s->reached = isinf (o->to) || (rt > 0 && t[rt - 1] >= o->to - 1.0);
+  s->t = t;
+  s->x = x;
+  s->n = m;
+  t = x = NULL;
+done:
+  free (t);
+  free (x);
+  h5in_close (file);
+  return rc;
+}
+
+/* Parse --sign's LIST into SIGNS[0..NFILES-1] (all +1 without it). */
+static int
+parse_signs (const char *list, int nfiles, double *signs)
+{
+  for (int i = 0; i < nfiles; i++)
+    signs[i] = 1.0;
+  if (!list)
+    return 1;
+  const char *p = list;
+  for (int i = 0; i < nfiles; i++)
+    {
+      char *end;
+      long v = strtol (p, &end, 10);
+      if (end == p || (v != 1 && v != -1) || (*end != ',' && *end != '\0')
+          || (*end == '\0' && i != nfiles - 1))
+        {
+          cli_error (SUB, "--sign=%s: allowed %d comma-separated +1 or -1, "
+                     "one per FILE", list, nfiles);
+          return 0;
+        }
+      signs[i] = (double) v;
+      p = end + 1;
+    }
+  if (p[-1] != '\0')
+    {
+      cli_error (SUB, "--sign=%s: more signs than the %d FILEs", list, nfiles);
+      return 0;
+    }
+  return 1;
+}
+
+/* The name of a run's line: NAME, or NAME[K] when there are several. */
+static void
+print_run (const char *name, int k, int several, const char *fmt, double v)
+{
+  if (several)
+    printf ("%s[%d] = ", name, k);
+  else
+    printf ("%s = ", name);
+  printf (fmt, v);
+  printf ("\n");
+}
+
+/* Mean, standard error and standard deviation of V[0..N-1]. */
+static void
+print_ensemble (const double *v, size_t n, const char *count_name)
+{
+  double s = 0.0, ss = 0.0;
+  for (size_t i = 0; i < n; i++)
+    s += v[i];
+  double m = n > 0 ? s / (double) n : NAN;
+  for (size_t i = 0; i < n; i++)
+    ss += (v[i] - m) * (v[i] - m);
+  double sd = n > 1 ? sqrt (ss / (double) (n - 1)) : NAN;
+  printf ("%s = %zu\nmean = %.10g\nerr = %.6g\nsd = %.6g\n", count_name, n, m,
+          n > 1 ? sd / sqrt ((double) n) : NAN, sd);
+}
+
+static int
+run_series (int nfiles, char **files, const stats_options *o,
+            const double *signs)
+{
+  int several = nfiles > 1, rc = 0;
+  double *means = malloc ((size_t) nfiles * sizeof *means);
+  size_t used = 0;
+  if (!means)
+    {
+      cli_error (SUB, "out of memory");
+      return 1;
+    }
+  for (int k = 0; k < nfiles && !rc; k++)
+    {
+      series s;
+      rc = read_series (files[k], o, signs[k], &s);
+      if (rc)
+        break;
+      print_run ("rows", k, several, "%.0f", (double) s.n);
+      print_run ("window_reached", k, several, "%.0f", s.reached);
+      if (!s.reached || s.n < 2)
+        {
+          if (!several)
+            printf ("mean = nan\nerr = nan\nnote = %s\n",
+                    s.reached ? "fewer than 2 rows in the window"
+                    : "the run stops before the window ends");
+        }
+      else
+        {
+          couette_status st;
+          stats_blocking_workspace *w = stats_blocking_alloc (s.n, &st);
+          stats_blocking_result b;
+          if (!w || stats_blocking (s.x, s.n, w, &b, &st))
+            {
+              cli_error (SUB, "%s: %s", files[k], st.msg);
+              rc = 1;
+            }
+          else
+            {
+              double dt = s.t[1] - s.t[0];
+              stats_tau_result tr;
+              int have_tau = s.n >= 2 * STATS_TAU_MAX_FRACTION
+                && !stats_tau (s.x, s.n, &tr, NULL);
+              print_run ("mean", k, several, "%.10g", b.mean);
+              print_run ("err", k, several, "%.6g", b.err);
+              print_run ("err_err", k, several, "%.3g", b.err_err);
+              print_run ("err_converged", k, several, "%.0f", b.converged);
+              print_run ("block", k, several, "%.6g", ldexp (dt, (int) b.level));
+              print_run ("blocks", k, several, "%.0f", (double) b.blocks);
+              print_run ("tau_int", k, several, "%.6g", have_tau ? tr.tau * dt : NAN);
+              print_run ("tau_int_err", k, several, "%.3g",
+                         have_tau ? tr.tau_err * dt : NAN);
+              print_run ("tau_converged", k, several, "%.0f",
+                         have_tau ? tr.converged : 0);
+              means[used++] = b.mean;
+            }
+          stats_blocking_free (w);
+        }
+      free (s.t);
+      free (s.x);
+    }
+  if (!rc && several)
+    print_ensemble (means, used, "runs");
+  free (means);
+  return rc;
+}
+
+static int
+run_decay (int nfiles, char **files, const stats_options *o,
+           const double *signs)
+{
+  series *s = calloc ((size_t) nfiles, sizeof *s);
+  double *y = NULL, *tc = NULL, *sum = NULL, *cnt = NULL;
+  int rc = 0;
+  if (!s)
+    {
+      cli_error (SUB, "out of memory");
+      return 1;
+    }
+  double tmax = 0.0;
+  for (int k = 0; k < nfiles && !rc; k++)
+    {
+      rc = read_series (files[k], o, signs[k], &s[k]);
+      if (!rc && s[k].n > 0)
+        tmax = fmax (tmax, s[k].t[s[k].n - 1]);
+    }
+  if (rc)
+    goto done;
+  /* bins [b BIN, (b + 1) BIN) from t = 0, as far as the longest run */
+  size_t bins = (size_t) floor (tmax / o->bin) + 1;
+  y = malloc ((size_t) nfiles * bins * sizeof *y);
+  tc = malloc (bins * sizeof *tc);
+  sum = malloc (bins * sizeof *sum);
+  cnt = malloc (bins * sizeof *cnt);
+  if (!y || !tc || !sum || !cnt)
+    {
+      cli_error (SUB, "out of memory");
+      rc = 1;
+      goto done;
+    }
+  for (size_t b = 0; b < bins; b++)
+    tc[b] = ((double) b + 0.5) * o->bin;
+  for (int k = 0; k < nfiles; k++)
+    {
+      memset (sum, 0, bins * sizeof *sum);
+      memset (cnt, 0, bins * sizeof *cnt);
+      for (size_t i = 0; i < s[k].n; i++)
+        {
+          size_t b = (size_t) floor (s[k].t[i] / o->bin);
+          sum[b] += s[k].x[i];
+          cnt[b] += 1.0;
+        }
+      for (size_t b = 0; b < bins; b++)
+        y[(size_t) k * bins + b] = cnt[b] > 0 ? sum[b] / cnt[b] : NAN;
+    }
+  couette_status st;
+  stats_decay_result d;
+  couette_status_clear (&st);
+  int fit = nfiles >= 2
+    ? stats_decay (y, (size_t) nfiles, bins, tc, o->from, &d, &st)
+    : couette_fail (&st, COUETTE_EINVAL, "--decay: %d run: allowed >= 2",
+                    nfiles);
+  printf ("runs = %d\n", nfiles);
+  if (fit == COUETTE_OK)
+    {
+      printf ("bins = %zu\nrate = %.6g\nrate_err = %.4g\nrate_fit_err = %.4g\n"
+              "rate_unbiased = %.6g\n", d.bins, d.rate, d.rate_err,
+              d.rate_fit_err, d.rate_unbiased);
+      /* a lifetime where the rate is 2 errors above 0, and the 95 %
+       * (one-sided, Gaussian) lower bound 1/(rate + 2 err) */
+      if (d.rate > 2.0 * d.rate_err)
+        printf ("tau_d = %.4g\n", 1.0 / d.rate);
+      else
+        printf ("tau_d = inf\n");
+      double hi = d.rate + 2.0 * d.rate_err, hf = d.rate + 2.0 * d.rate_fit_err;
+      printf ("tau_lo95 = %.4g\n", hi > 0 ? 1.0 / hi : INFINITY);
+      printf ("tau_fit_lo95 = %.4g\n", hf > 0 ? 1.0 / hf : INFINITY);
+      printf ("first = %.6g\nfirst_err = %.3g\nt_first = %g\n"
+              "last = %.6g\nlast_err = %.3g\nt_last = %g\n", d.first,
+              d.first_err, d.t_first, d.last, d.last_err, d.t_last);
+    }
+  else if (fit == COUETTE_ENUMERIC || fit == COUETTE_EINVAL)
+    printf ("bins = %zu\nrate = nan\nrate_err = nan\nrate_fit_err = nan\n"
+            "tau_d = nan\ntau_lo95 = nan\nnote = %s\n",
+            fit == COUETTE_ENUMERIC ? d.bins : 0, st.msg);
+  else
+    {
+      cli_error (SUB, "%s", st.msg);
+      rc = 1;
+    }
+done:
+  for (int k = 0; k < nfiles; k++)
+    {
+      free (s[k].t);
+      free (s[k].x);
+    }
+  free (s);
+  free (y);
+  free (tc);
+  free (sum);
+  free (cnt);
+  return rc;
+}
+
+static int
+run_scalar (int nfiles, char **files, const stats_options *o)
+{
+  const char *slash = strrchr (o->scalar, '/');
+  if (!slash || slash[1] == '\0')
+    {
+      cli_error (SUB, "--scalar=%s: allowed GROUP/NAME, e.g. "
+                 "/results/asymmetry", o->scalar);
+      return 2;
+    }
+  char *group = strndup (o->scalar, (size_t) (slash - o->scalar));
+  double *v = malloc ((size_t) nfiles * sizeof *v);
+  int rc = 0;
+  if (!group || !v)
+    {
+      cli_error (SUB, "out of memory");
+      rc = 1;
+    }
+  for (int k = 0; k < nfiles && !rc; k++)
+    {
+      couette_status st;
+      couette_status_clear (&st);
+      hid_t file = h5in_open (files[k], &st);
+      if (file < 0
+          || h5_read_attr_double (file, group[0] ? group : "/", slash + 1,
+                                  &v[k], &st))
+        {
+          if (file >= 0)
+            couette_context (&st, "%s: ", files[k]);
+          rc = input_error (&st);
+        }
+      else if (!isfinite (v[k]))
+        {
+          cli_error (SUB, "%s: %s = %g: allowed a finite number", files[k],
+                     o->scalar, v[k]);
+          rc = 2;
+        }
+      if (file >= 0)
+        h5in_close (file);
+      if (!rc && nfiles > 1)
+        printf ("value[%d] = %.10g\n", k, v[k]);
+    }
+  if (!rc)
+    print_ensemble (v, (size_t) nfiles, "runs");
+  free (group);
+  free (v);
+  return rc;
+}
+
+/* Rows of COLS finite numbers from the text file PATH (`-`: stdin) into
+ * *DATA (malloc'd), *ROWS of them; blank lines and `#` comments skipped. */
+static int
+read_table (const char *path, int cols, double **data, size_t *rows)
+{
+  FILE *in = strcmp (path, "-") ? fopen (path, "r") : stdin;
+  if (!in)
+    {
+      cli_error (SUB, "%s: %s", path, strerror (errno));
+      return 2;
+    }
+  size_t cap = 64, n = 0, line = 0;
+  double *d = malloc (cap * (size_t) cols * sizeof *d);
+  char buf[4096];
+  int rc = d ? 0 : 1;
+  while (!rc && fgets (buf, sizeof buf, in))
+    {
+      line++;
+      char *p = buf;
+      while (*p == ' ' || *p == '\t')
+        p++;
+      if (*p == '#' || *p == '\n' || *p == '\0')
+        continue;
+      if (n == cap)
+        {
+          double *g = realloc (d, 2 * cap * (size_t) cols * sizeof *d);
+          if (!g)
+            {
+              rc = 1;
+              break;
+            }
+          d = g;
+          cap *= 2;
+        }
+      for (int c = 0; c < cols; c++)
+        {
+          char *end;
+          double v = strtod (p, &end);
+          if (end == p || !isfinite (v))
+            {
+              cli_error (SUB, "%s:%zu: column %d: allowed a finite number",
+                         path, line, c + 1);
+              rc = 2;
+              break;
+            }
+          d[n * (size_t) cols + (size_t) c] = v;
+          p = end;
+        }
+      n++;
+    }
+  if (!rc && ferror (in))
+    {
+      cli_error (SUB, "%s: read error", path);
+      rc = 2;
+    }
+  if (in != stdin)
+    fclose (in);
+  if (rc == 1)
+    cli_error (SUB, "out of memory");
+  if (rc)
+    {
+      free (d);
+      return rc;
+    }
+  *data = d;
+  *rows = n;
+  return 0;
+}
+
+static int
+run_mean (const char *path)
+{
+  double *v;
+  size_t n;
+  int rc = read_table (path, 1, &v, &n);
+  if (rc)
+    return rc;
+  print_ensemble (v, n, "n");
+  free (v);
+  return 0;
+}
+
+static int
+run_hinge (const char *path, const stats_options *o)
+{
+  double *d;
+  size_t n;
+  int rc = read_table (path, 3, &d, &n);
+  if (rc)
+    return rc;
+  double *x = malloc (3 * (n + 1) * sizeof *x);
+  couette_status st;
+  stats_hinge_workspace *w = stats_hinge_alloc (n + 1, &st);
+  if (!x || !w)
+    {
+      cli_error (SUB, "out of memory");
+      rc = 1;
+      goto done;
+    }
+  double *y = x + n + 1, *e = y + n + 1;
+  for (size_t i = 0; i < n; i++)
+    {
+      x[i] = d[3 * i];
+      y[i] = d[3 * i + 1];
+      e[i] = d[3 * i + 2];
+    }
+  stats_hinge_result h;
+  couette_status_clear (&st);
+  rc = stats_hinge (x, y, e, n, o->side, o->step, w, &h, &st);
+  printf ("points = %zu\n", n);
+  if (rc == COUETTE_OK)
+    printf ("knee = %.6g\nknee_err = %.4g\nknee_lo = %.6g\nknee_hi = %.6g\n"
+            "knee_bounded = %d\nslope = %.6g\nslope_err = %.4g\n"
+            "plateau = %.6g\nplateau_err = %.4g\nchi2 = %.4g\ndof = %zu\n",
+            h.knee, (h.knee_hi - h.knee_lo) / 2.0, h.knee_lo, h.knee_hi,
+            h.bounded, h.slope, h.slope_err, h.plateau, h.plateau_err, h.chi2,
+            h.dof);
+  else if (rc == COUETTE_ENUMERIC)
+    {
+      printf ("knee = nan\nknee_err = nan\nslope = nan\nslope_err = nan\n"
+              "note = %s\n", st.msg);
+      rc = 0;
+    }
+  else
+    {
+      cli_error (SUB, "%s: %s", path, st.msg);
+      rc = couette_exit_code (rc);
+    }
+done:
+  stats_hinge_free (w);
+  free (x);
+  free (d);
+  return rc;
+}
+
+static int
+run_binomial (const stats_options *o)
+{
+  couette_status st;
+  double lo, hi, cdf;
+  if (stats_binomial_lower (o->k, o->n, o->alpha, &lo, &st)
+      || stats_binomial_upper (o->k, o->n, o->alpha, &hi, &st)
+      || (o->have_p && stats_binomial_cdf (o->k, o->n, o->p, &cdf, &st)))
+    {
+      cli_error (SUB, "--binomial=%u/%u: %s", o->k, o->n, st.msg);
+      return 2;
+    }
+  printf ("k = %u\nn = %u\nfraction = %.6g\nlower = %.6g\nupper = %.6g\n",
+          o->k, o->n, (double) o->k / o->n, lo, hi);
+  if (o->have_p)
+    printf ("cdf = %.6g\n", cdf);
+  return 0;
+}
+
+enum
+{ OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
+  OPT_BINOMIAL, OPT_ALPHA, OPT_P };
+
+int
+cmd_stats (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    { "dataset", required_argument, NULL, 'd' },
+    { "time", required_argument, NULL, 't' },
+    { "sign", required_argument, NULL, 's' },
+    { "from", required_argument, NULL, OPT_FROM },
+    { "to", required_argument, NULL, OPT_TO },
+    { "decay", required_argument, NULL, OPT_DECAY },
+    { "scalar", required_argument, NULL, OPT_SCALAR },
+    { "mean", no_argument, NULL, OPT_MEAN },
+    { "hinge", required_argument, NULL, OPT_HINGE },
+    { "step", required_argument, NULL, OPT_STEP },
+    { "binomial", required_argument, NULL, OPT_BINOMIAL },
+    { "alpha", required_argument, NULL, OPT_ALPHA },
+    { "p", required_argument, NULL, OPT_P },
+    { "help", no_argument, NULL, 'h' },
+    { "version", no_argument, NULL, 'V' },
+    { NULL, 0, NULL, 0 }
+  };
+  stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
+                      NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
+                      0, STATS_HINGE_BELOW, 0, 0 };
+  int c;
+  char slash;
+
+  optind = 1;
+  while ((c = getopt_long (argc, argv, "d:t:s:hV", longopts, NULL)) != -1)
+    switch (c)
+      {
+      case 'd':
+        o.dataset = optarg;
+        break;
+      case 't':
+        o.time = optarg;
+        break;
+      case 's':
+        o.signs = optarg;
+        break;
+      case OPT_FROM:
+        if (!parse_double ("from", optarg, &o.from))
+          return cli_usage_error (SUB);
+        break;
+      case OPT_TO:
+        if (!parse_double ("to", optarg, &o.to))
+          return cli_usage_error (SUB);
+        break;
+      case OPT_DECAY:
+        o.mode = MODE_DECAY;
+        if (!parse_double ("decay", optarg, &o.bin))
+          return cli_usage_error (SUB);
+        if (!(o.bin > 0.0))
+          {
+            cli_error (SUB, "--decay=%s: allowed a bin width > 0", optarg);
+            return cli_usage_error (SUB);
+          }
+        break;
+      case OPT_SCALAR:
+        o.mode = MODE_SCALAR;
+        o.scalar = optarg;
+        break;
+      case OPT_MEAN:
+        o.mode = MODE_MEAN;
+        break;
+      case OPT_HINGE:
+        o.mode = MODE_HINGE;
+        if (!strcmp (optarg, "below"))
+          o.side = STATS_HINGE_BELOW;
+        else if (!strcmp (optarg, "above"))
+          o.side = STATS_HINGE_ABOVE;
+        else
+          {
+            cli_error (SUB, "--hinge=%s: allowed below or above", optarg);
+            return cli_usage_error (SUB);
+          }
+        break;
+      case OPT_STEP:
+        if (!parse_double ("step", optarg, &o.step))
+          return cli_usage_error (SUB);
+        break;
+      case OPT_BINOMIAL:
+        o.mode = MODE_BINOMIAL;
+        if (sscanf (optarg, "%u%c%u", &o.k, &slash, &o.n) != 3 || slash != '/')
+          {
+            cli_error (SUB, "--binomial=%s: allowed K/N, whole numbers", optarg);
+            return cli_usage_error (SUB);
+          }
+        break;
+      case OPT_ALPHA:
+        if (!parse_double ("alpha", optarg, &o.alpha))
+          return cli_usage_error (SUB);
+        break;
+      case OPT_P:
+        if (!parse_double ("p", optarg, &o.p))
+          return cli_usage_error (SUB);
+        o.have_p = 1;
+        break;
+      case 'h':
+        stats_usage (stdout);
+        return 0;
+      case 'V':
+        cli_version ();
+        return 0;
+      default:
+        return cli_usage_error (SUB);
+      }
+  int nfiles = argc - optind;
+  char **files = argv + optind;
+  if (o.mode == MODE_BINOMIAL)
+    {
+      if (nfiles)
+        {
+          cli_error (SUB, "--binomial takes no FILE (got %s)", files[0]);
+          return cli_usage_error (SUB);
+        }
+      return run_binomial (&o);
+    }
+  if (nfiles < 1)
+    {
+      cli_error (SUB, "expected at least one FILE");
+      return cli_usage_error (SUB);
+    }
+  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE) && nfiles != 1)
+    {
+      cli_error (SUB, "--%s takes one text FILE (got %d)",
+                 o.mode == MODE_MEAN ? "mean" : "hinge", nfiles);
+      return cli_usage_error (SUB);
+    }
+  if (o.from > o.to)
+    {
+      cli_error (SUB, "--from=%g --to=%g: allowed FROM <= TO", o.from, o.to);
+      return cli_usage_error (SUB);
+    }
+  int rc;
+  if (o.mode == MODE_MEAN)
+    rc = run_mean (files[0]);
+  else if (o.mode == MODE_HINGE)
+    rc = run_hinge (files[0], &o);
+  else if (o.mode == MODE_SCALAR)
+    rc = run_scalar (nfiles, files, &o);
+  else
+    {
+      double *signs = malloc ((size_t) nfiles * sizeof *signs);
+      if (!signs)
+        {
+          cli_error (SUB, "out of memory");
+          return 1;
+        }
+      if (!parse_signs (o.signs, nfiles, signs))
+        rc = cli_usage_error (SUB);
+      else if (o.mode == MODE_DECAY)
+        rc = run_decay (nfiles, files, &o, signs);
+      else
+        rc = run_series (nfiles, files, &o, signs);
+      free (signs);
+    }
+  if (!rc && fflush (stdout) != 0)
+    {
+      cli_error (SUB, "write error");
+      rc = 1;
+    }
+  return rc;
+}

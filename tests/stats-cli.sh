@@ -1,0 +1,108 @@
+#!/bin/sh
+# couette stats on files of known statistics (tests/make_stats_h5.c) and
+# on known tables; its errors name the file, dataset or option.
+. "${srcdir:-.}/tests/testlib.sh"
+
+# v NAME: the value of NAME in the last command's output
+v () { awk -F' = ' -v n="$1" '$1 == n { print $2; f = 1 } END { exit !f }' "$work/out"; }
+# within X REF TOL: |X - REF| <= TOL, X a finite number
+within () {
+  awk -v x="$1" -v r="$2" -v t="$3" 'BEGIN {
+    if (x !~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/) exit 1
+    d = x - r; exit !(d <= t && -d <= t) }'
+}
+
+for s in 1 2 3 4; do
+  sg=$(( s % 2 == 1 ? 1 : -1 ))
+  "$top_builddir_tests"/make_stats_h5 "$work/r$s.h5" "$s" "$sg" || fail "make_stats_h5 $s"
+done
+
+expect_status 0 "$COUETTE" stats --help && grep -q '^Usage: couette stats' "$work/out" \
+  && pass "--help" || fail "--help text"
+expect_status 0 "$COUETTE" stats --version && grep -q '^couette (couette) ' "$work/out" \
+  && pass "--version" || fail "--version text"
+
+# AR(1), phi = 0.5, mean 0.3: error of the mean 0.0122 and tau_int 1.5.
+# The blocking error is itself uncertain by err_err (a few %): 3 of
+# those, ~0.0012, plus 5 % for the plateau's bias, make the window
+# 0.0018; tau_int is asserted within 3 of its own errors.
+if expect_status 0 "$COUETTE" stats -d /timeseries/ar "$work/r1.h5"; then
+  m=$(v mean); e=$(v err); tau=$(v tau_int); te=$(v tau_int_err)
+  within "$m" 0.3 "$(awk -v e="$e" 'BEGIN { print 3 * e }')" \
+    && pass "series mean $m +- $e" || fail "series mean $m +- $e, true 0.3"
+  within "$e" 0.0122 0.0018 && pass "blocking error $e" || fail "blocking error $e, true 0.0122"
+  [ "$(v err_converged)" = 1 ] && pass "plateau reached" || fail "err_converged $(v err_converged)"
+  within "$tau" 1.5 "$(awk -v e="$te" 'BEGIN { print 3 * e }')" \
+    && pass "tau_int $tau +- $te" || fail "tau_int $tau +- $te, true 1.5"
+  [ "$(v rows)" = 20000 ] && pass "rows" || fail "rows $(v rows)"
+fi
+# the window: rows 100..199
+expect_status 0 "$COUETTE" stats -d /timeseries/ar --from=100 --to=199 "$work/r1.h5" \
+  && [ "$(v rows)" = 100 ] && pass "window of 100 rows" || fail "window rows $(v rows)"
+# a window past the run's end does not count
+expect_status 0 "$COUETTE" stats -d /timeseries/ar --from=100 --to=30000 "$work/r1.h5" \
+  && [ "$(v window_reached)" = 0 ] && [ "$(v mean)" = nan ] \
+  && pass "window not reached: mean nan" || fail "window past the end: $(cat "$work/out")"
+# several files: each run's lines numbered, the ensemble of their means
+expect_status 0 "$COUETTE" stats -d /timeseries/ar "$work/r1.h5" "$work/r2.h5" \
+  && [ "$(v runs)" = 2 ] && v 'mean[1]' >/dev/null && pass "two runs" \
+  || fail "two runs: $(cat "$work/out")"
+
+# decay of the signed ensemble mean: rate 1/2000 = 5e-4, within 3
+# jackknife errors
+if expect_status 0 "$COUETTE" stats -d /timeseries/decay --decay=500 --from=0 --to=8000 \
+     --sign=1,-1,1,-1 "$work"/r1.h5 "$work"/r2.h5 "$work"/r3.h5 "$work"/r4.h5; then
+  r=$(v rate); re=$(v rate_err)
+  within "$r" 5e-4 "$(awk -v e="$re" 'BEGIN { print 3 * e }')" \
+    && pass "decay rate $r +- $re" || fail "decay rate $r +- $re, true 5e-4"
+  [ "$(v runs)" = 4 ] && [ "$(v bins)" -ge 3 ] && pass "decay: 4 runs" || fail "decay runs/bins"
+fi
+# without the signs the mean is near 0: no rate, a note, exit 0
+expect_status 0 "$COUETTE" stats -d /timeseries/decay --decay=500 --from=0 \
+  "$work"/r1.h5 "$work"/r2.h5 && [ "$(v rate)" = nan ] && v note >/dev/null \
+  && pass "decay not resolved: nan and a note" || fail "unresolved decay: $(cat "$work/out")"
+
+# scalars over the runs: x = 1, 2, 3, 4: mean 2.5, sd 1.29099, err 0.645497
+expect_status 0 "$COUETTE" stats --scalar=/results/x "$work"/r1.h5 "$work"/r2.h5 \
+  "$work"/r3.h5 "$work"/r4.h5 && [ "$(v mean)" = 2.5 ] && [ "$(v err)" = 0.645497 ] \
+  && pass "scalar mean and error" || fail "scalar: $(cat "$work/out")"
+printf '1\n2\n# a comment\n3\n4\n' > "$work/nums"
+expect_status 0 "$COUETTE" stats --mean "$work/nums" && [ "$(v n)" = 4 ] \
+  && [ "$(v mean)" = 2.5 ] && [ "$(v err)" = 0.645497 ] && pass "--mean" \
+  || fail "--mean: $(cat "$work/out")"
+expect_status 0 sh -c "printf '2\n4\n' | '$COUETTE' stats --mean -" \
+  && [ "$(v mean)" = 3 ] && pass "--mean from stdin" || fail "--mean -: $(cat "$work/out")"
+
+# the hinge of y = 2 + 5 max(0, 0.82 - x): knee 0.82 exactly on the grid
+awk 'BEGIN { for (i = 0; i < 15; i++) { x = 0.70 + 0.02 * i
+  printf "%.2f %.6f 0.01\n", x, 2 + 5 * (x < 0.82 ? 0.82 - x : 0) } }' > "$work/hinge"
+expect_status 0 "$COUETTE" stats --hinge=below "$work/hinge" && [ "$(v knee)" = 0.82 ] \
+  && within "$(v slope)" 5 1e-6 && pass "hinge knee 0.82" || fail "hinge: $(cat "$work/out")"
+
+# Clopper-Pearson: 47 of 47 gives 0.05^(1/47) = 0.93825; 5 of 10 at
+# 2.5 % each side the tabulated 0.1871 .. 0.8129
+expect_status 0 "$COUETTE" stats --binomial=47/47 && [ "$(v lower)" = 0.93825 ] \
+  && pass "binomial 47/47" || fail "binomial 47/47: $(cat "$work/out")"
+expect_status 0 "$COUETTE" stats --binomial=5/10 --alpha=0.025 --p=0.5 \
+  && within "$(v lower)" 0.1871 5e-5 && within "$(v upper)" 0.8129 5e-5 \
+  && within "$(v cdf)" 0.623047 1e-6 && pass "binomial 5/10" || fail "binomial 5/10: $(cat "$work/out")"
+
+# errors name their cause, exit 2
+expect_status 2 "$COUETTE" stats "$work/none.h5" && grep -q 'none.h5: No such file' "$work/err" \
+  && pass "missing file named" || fail "missing file: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats -d /timeseries/nope "$work/r1.h5" \
+  && grep -q '/timeseries/nope' "$work/err" && grep -q 'r1.h5' "$work/err" \
+  && pass "missing dataset named" || fail "missing dataset: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --from=abc "$work/r1.h5" && grep -q -- '--from=abc' "$work/err" \
+  && pass "bad --from named" || fail "bad --from: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --sign=1 "$work/r1.h5" "$work/r2.h5" && grep -q -- '--sign=1' "$work/err" \
+  && pass "short --sign list named" || fail "short --sign: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --scalar=/results/none "$work/r1.h5" && grep -q 'none' "$work/err" \
+  && pass "missing scalar named" || fail "missing scalar: $(cat "$work/err")"
+printf '1\nnan\n' > "$work/bad"
+expect_status 2 "$COUETTE" stats --mean "$work/bad" && grep -q 'bad:2' "$work/err" \
+  && pass "nan in a table named by line" || fail "nan table: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --binomial=5/4 && grep -q '5/4' "$work/err" \
+  && pass "binomial K > N" || fail "binomial 5/4: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats && pass "no FILE: exit 2"
+done_testing
