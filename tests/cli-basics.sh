@@ -26,16 +26,16 @@ expect_status 0 "$COUETTE" export "$work/s.h5" /results/t /results/xy \
   && [ "$(sed -n 2p "$work/out")" = "1 2 -2" ] && [ "$(wc -l < "$work/out")" -eq 3 ] \
   && pass "export columns" || fail "export columns: $(cat "$work/out")"
 expect_status 2 "$COUETTE" export "$work/s.h5" /results/t /results/short \
-  && grep -q 'has 2 rows' "$work/err" && pass "export refuses ragged columns"
+  && expect_in "$work/err" 'has 2 rows' "export refuses ragged columns"
 expect_status 2 "$COUETTE" export "$work/s.h5" /results/missing \
-  && grep -q 'no dataset /results/missing' "$work/err" && pass "export missing dataset"
+  && expect_in "$work/err" 'no dataset /results/missing' "export missing dataset"
 
 # foreign and damaged files: a clear error, never a crash
 echo "plain text" > "$work/plain.h5"
-expect_status 2 "$COUETTE" info "$work/plain.h5" && grep -q 'not an HDF5 file' "$work/err" \
-  && pass "info refuses a non-HDF5 file"
+expect_status 2 "$COUETTE" info "$work/plain.h5" \
+  && expect_in "$work/err" 'not an HDF5 file' "info refuses a non-HDF5 file"
 head -c 700 "$work/s.h5" > "$work/cut.h5"
 expect_status 2 "$COUETTE" info "$work/cut.h5" && pass "info refuses a truncated file"
-expect_status 1 "$COUETTE" info "$work/none.h5" && grep -q 'none.h5: No such file' "$work/err" \
-  && pass "info on a missing file"
+expect_status 1 "$COUETTE" info "$work/none.h5" \
+  && expect_in "$work/err" 'none.h5: No such file' "info on a missing file"
 done_testing

@@ -69,13 +69,14 @@ expect_status 0 "$COUETTE" diffusion -o "$work/fits.h5" "$run" \
 expect_status 2 "$COUETTE" diffusion --direction=z "$run" && pass "bad --direction: exit 2"
 expect_status 2 "$COUETTE" diffusion --fit-from=abc "$run" && pass "bad number: exit 2"
 expect_status 2 "$COUETTE" diffusion --print --fit-from=30 --fit-to=20 "$run" \
-  && grep -q 'from must not exceed to' "$work/err" && pass "inverted window: exit 2"
+  && expect_in "$work/err" 'from must not exceed to' "inverted window: exit 2"
 expect_status 2 "$COUETTE" diffusion --print --fit-from=99.9 "$run" \
-  && grep -q 'need >= 3' "$work/err" && pass "window too short: exit 2"
-expect_status 2 "$COUETTE" diffusion "$work/fits.h5" && grep -q 'observe.msd = yes' "$work/err" \
-  && pass "file without /transport: exit 2"
+  && expect_in "$work/err" 'need >= 3' "window too short: exit 2"
+expect_status 2 "$COUETTE" diffusion "$work/fits.h5" \
+  && expect_in "$work/err" 'observe.msd = yes' "file without /transport: exit 2"
 expect_status 2 "$COUETTE" diffusion && pass "no file: exit 2"
-expect_status 0 "$COUETTE" diffusion --help && grep -q -- '--fit-from' "$work/out" \
-  && grep -q -- '--output' "$work/out" && pass "--help"
+expect_status 0 "$COUETTE" diffusion --help \
+  && expect_in "$work/out" '--fit-from' "--help names --fit-from" \
+  && expect_in "$work/out" '--output' "--help names --output"
 
 done_testing

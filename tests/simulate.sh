@@ -24,8 +24,8 @@ expect_status 2 "$COUETTE" simulate "$scene" -o bad.h5 --bogus && pass "unknown 
 expect_status 2 "$COUETTE" simulate missing.ini -o bad.h5 && pass "missing scene: exit 2"
 expect_status 2 "$COUETTE" simulate --resume missing.ckpt -o bad.h5 && pass "missing checkpoint: exit 2"
 ls bad.h5* >/dev/null 2>&1 && fail "a bad invocation left a file" || pass "bad invocations leave no file"
-expect_status 0 "$COUETTE" simulate --help && grep -q -- "--resume" "$work/out" &&
-  pass "--help documents --resume"
+expect_status 0 "$COUETTE" simulate --help \
+  && expect_in "$work/out" --resume "--help documents --resume"
 
 # smooth disks with e_n = 0.05 at area fraction 0.4 collapse within a
 # fraction of a time unit

@@ -13,6 +13,12 @@ done_testing () {
   if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
   exit 0
 }
+# expect_in FILE PATTERN WHAT: pass WHAT when a line of FILE matches the
+# grep pattern PATTERN, else record a failure that shows FILE.
+expect_in () {
+  if grep -q -- "$2" "$1"; then pass "$3"
+  else fail "$3: no '$2' in: $(head -c 400 "$1")"; fi
+}
 # expect_status WANT CMD...: run CMD, keep its stdout/stderr in $work/out
 # and $work/err, and compare the exit status.
 expect_status () {
