@@ -7,17 +7,23 @@ GNUPLOT=${GNUPLOT:-}
 
 # check NAME EXPR VAR=VALUE...: one regression check.  EXPR is an awk
 # expression in the variables; each check prints one line, and `finish`
-# fails the script if any check failed.
+# fails the script if any check failed.  Every VALUE must be a finite
+# number (isnum): an empty, nan, -nan or inf value fails the check before
+# EXPR is looked at, since awk reads an empty value as 0 and mawk
+# (Debian's awk) compares nan as true.
 repro_failures=0
 check () {
   name=$1; expr=$2; shift 2
-  args=
-  for a in "$@"; do args="$args -v $a"; done
+  args=; bad=
+  for a in "$@"; do
+    isnum "${a#*=}" || bad="$bad ${a%%=*}"
+    args="$args -v $a"
+  done
   # shellcheck disable=SC2086
-  if awk $args "BEGIN { exit !($expr) }" </dev/null; then
+  if [ -z "$bad" ] && awk $args "BEGIN { exit !($expr) }" </dev/null; then
     echo "check $name: ok ($expr; $*)"
   else
-    echo "check $name: FAILED ($expr; $*)"
+    echo "check $name: FAILED (${bad:+not a finite number:$bad; }$expr; $*)"
     repro_failures=$((repro_failures + 1))
   fi
 }
@@ -119,13 +125,17 @@ cost () {
 }
 
 # meanerr: the mean of the numbers on stdin (one a line), its standard
-# error from their scatter, and their count: "MEAN ERR N".
+# error from their scatter, and their count: "MEAN ERR N" (couette stats
+# --mean; nan where there are too few numbers).
 meanerr () {
-  awk '{ s += $1; ss += $1 * $1; n++ }
-       END { if (n == 0) { print "nan nan 0"; exit }
-             m = s / n; v = n > 1 ? (ss - n * m * m) / (n - 1) : 0
-             if (v < 0) v = 0
-             printf "%.6g %.6g %d\n", m, sqrt(v / n), n }'
+  "$COUETTE" stats --mean - | awk -F' = ' '{ v[$1] = $2 }
+    END { print v["mean"], v["err"], v["n"] }'
+}
+
+# stat_value NAME: the value of NAME in the `name = value` lines of
+# couette stats on stdin (nothing when it is not there).
+stat_value () {
+  awk -F' = ' -v n="$1" '$1 == n { print $2 }'
 }
 
 # plot_with SCRIPT OUTBASE NAME=VALUE...: like `plot`, and also hands the
@@ -149,55 +159,57 @@ plot_with () {
 }
 
 # asym_stats FILE TSKIP [TMAX]: statistics of a run's asymmetry time series
-# A(t) on the window TSKIP <= t <= TMAX (default: to the end)
-# (reproduce/asymmetry/series.awk): one line of name=value words (A, A_err,
-# dn, tau_c, tau_rise, slope, switches, ...).
+# A(t) on the window TSKIP <= t <= TMAX (default: to the end): one line of
+# name=value words.  From couette stats: A, A_err (blocking error),
+# A_conv (1: the blocking reached a plateau; 0: A_err is a lower bound),
+# blocks (at the plateau), tau_c (tau_int of A), tau_conv (1: its window
+# was found), A_err_tau (the error sqrt(2 tau_c var / n) that tau_c
+# implies), dn, dn_err; from
+# reproduce/asymmetry/series.awk, which looks at the series with those:
+# tau_rise, switches, h_noise, reversed, t_plateau.  A=nan with a note
+# where the run does not reach TMAX or the window is too short.
 asym_stats () {
-  "$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry /timeseries/dn |
-    awk -v tskip="$2" -v tmax="${3:-}" -f "$srcdir/reproduce/asymmetry/series.awk"
-}
-
-# aligned_series FILE SIGN: "t A*SIGN" lines of a run's asymmetry series.
-aligned_series () {
-  "$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry |
-    awk -v s="$2" '{ print $1, $2 * s }'
-}
-
-# vx_series FILE SIGN T0 DT COUNT: "t <v_x>*SIGN" at each of the COUNT
-# snapshots of a run (the k-th at T0 + k DT): the mean x-velocity of the gas in the frame
-# of the centre line, i.e. v_d(t).  (/timeseries has no mean v_x column.)
-vx_series () {
-  _vx_n=$5
-  _vx_d=
-  _vx_k=0
-  while [ "$_vx_k" -lt "$_vx_n" ]; do
-    _vx_d="$_vx_d $(printf '/snapshots/%06d/vx' "$_vx_k")"; _vx_k=$((_vx_k + 1))
-  done
-  # a run stopped by inelastic collapse has fewer snapshots: drop the
-  # missing ones from the end until the export works
+  _as_w="--from=$2"; [ -z "${3:-}" ] || _as_w="$_as_w --to=$3"
   # shellcheck disable=SC2086
-  while [ -n "$_vx_d" ] && ! "$COUETTE" export "$1" $_vx_d >/dev/null 2>&1; do
-    _vx_d=${_vx_d% *}
-  done
-  [ -n "$_vx_d" ] || return 0
+  _as_a=$("$COUETTE" stats $_as_w -d /timeseries/asymmetry "$1")
   # shellcheck disable=SC2086
-  "$COUETTE" export "$1" $_vx_d |
-    awk -v s="$2" -v t0="$3" -v dt="$4" '
-      { for (k = 1; k <= NF; k++) m[k] += $k; n++ }
-      END { for (k = 1; k <= NF; k++) print t0 + (k - 1) * dt, s * m[k] / n }'
+  _as_d=$("$COUETTE" stats $_as_w -d /timeseries/dn "$1")
+  _as_m=$(printf '%s\n' "$_as_a" | stat_value mean)
+  if ! isnum "$_as_m" || ! isnum "$(printf '%s\n' "$_as_a" | stat_value tau_int)"; then
+    echo "A=nan A_err=nan note=$(printf '%s\n' "$_as_a" | stat_value window_reached | sed 's/^0$/window_not_reached/; s/^1$/plateau_too_short/')"
+    return 0
+  fi
+  _as_words="A=$_as_m A_err=$(printf '%s\n' "$_as_a" | stat_value err) A_conv=$(printf '%s\n' "$_as_a" | stat_value err_converged) blocks=$(printf '%s\n' "$_as_a" | stat_value blocks) tau_c=$(printf '%s\n' "$_as_a" | stat_value tau_int) tau_conv=$(printf '%s\n' "$_as_a" | stat_value tau_converged) A_err_tau=$(printf '%s\n' "$_as_a" | stat_value err_tau) dn=$(printf '%s\n' "$_as_d" | stat_value mean) dn_err=$(printf '%s\n' "$_as_d" | stat_value err)"
+  # shellcheck disable=SC2086
+  echo "$_as_words $("$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry |
+    awk -v tskip="$2" -v tmax="${3:-}" $(printf ' -v %s' $_as_words) -f "$srcdir/reproduce/asymmetry/series.awk")"
 }
 
-# decay_fit TSKIP BIN < "RUN t X" lines: the ensemble decay of X (A or
-# v_d aligned with sign(v_d)) (reproduce/asymmetry/decay.awk).
-decay_fit () {
-  awk -v tskip="$1" -v bin="$2" -f "$srcdir/reproduce/asymmetry/decay.awk"
+# decay_stats TSKIP BIN DATASET SIGNS FILE...: the decay of the ensemble
+# mean of DATASET (each run's series times its sign in the comma-separated
+# list SIGNS) in bins of BIN from TSKIP on (couette stats --decay), as
+# one line of name=value words: rate, rate_err (jackknife over the runs),
+# rate_fit_err (the fit's own), tau_d, tau_lo95, tau_fit_lo95, first,
+# last, bins, runs.
+decay_stats () {
+  _ds_t=$1; _ds_b=$2; _ds_d=$3; _ds_s=$4; shift 4
+  "$COUETTE" stats --decay="$_ds_b" --from="$_ds_t" -d "$_ds_d" --sign="$_ds_s" "$@" |
+    awk -F' = ' '$1 != "note" { printf "%s%s=%s", sep, $1, $2; sep = " " } END { print "" }'
 }
 
 # ensemble_stats: statistics over the runs whose "SIGN name=value..."
 # lines (SIGN = sign(v_d), then asym_stats' words) come on stdin
-# (reproduce/asymmetry/ensemble.awk).
+# (reproduce/asymmetry/ensemble.awk), and the one-sided 95 % lower bound
+# follow_lo95 on the fraction of decided runs that follow sign(v_d)
+# (Clopper-Pearson, couette stats --binomial).
 ensemble_stats () {
-  awk -f "$srcdir/reproduce/asymmetry/ensemble.awk"
+  _es_l=$(awk -f "$srcdir/reproduce/asymmetry/ensemble.awk")
+  _es_k=$(kv followed $_es_l); _es_n=$(kv decided $_es_l)
+  _es_lo=0
+  if isnum "$_es_n" && [ "$_es_n" -gt 0 ]; then
+    _es_lo=$("$COUETTE" stats --binomial="$_es_k/$_es_n" | stat_value lower)
+  fi
+  echo "$_es_l follow_lo95=$_es_lo"
 }
 
 # kv NAME WORDS...: the value of NAME in name=value words.
@@ -216,12 +228,20 @@ claim () {
   echo "claim $1: $2 ($3)"
 }
 
-# isnum X: true when X is a finite number (mawk compares nan as true).
+# isnum X: true when X is a finite number in decimal or exponent form
+# (not empty, nan, -nan, inf: mawk compares nan as true).
 isnum () {
-  case $1 in
-    ''|*nan*|*inf*|*[!-+.0-9eE]*) return 1 ;;
-  esac
-  return 0
+  printf '%s\n' "$1" | grep -Eqx '[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?'
+}
+
+# zdiff A EA B EB: (A - B) / sqrt(EA^2 + EB^2), the difference in
+# combined standard errors, to two decimals; nan when an input is not a
+# finite number or both errors are 0 (so that missing data never reads
+# as "no difference").
+zdiff () {
+  for _zd_x in "$1" "$2" "$3" "$4"; do isnum "$_zd_x" || { echo nan; return 0; }; done
+  awk -v a="$1" -v ea="$2" -v b="$3" -v eb="$4" 'BEGIN {
+    s = sqrt(ea * ea + eb * eb); if (s > 0) printf "%.2f\n", (a - b) / s; else print "nan" }'
 }
 
 # zverdict Z: "supported" when Z > 2 (a difference of two standard errors
@@ -241,19 +261,14 @@ zverdict () {
 agree () {
   check "$1" 'd <= 3 * sqrt(ex * ex + er * er)' \
     d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
-    ex="$3" er="$5"
+    ex="$3" er="$5" x="$2" ref="$4"
 }
 
 # binom_ok NAME K N P: a regression check that K of N runs is not too few
 # for a success probability P (a full-mode lower bound): the binomial
-# probability of K or fewer is at least 1 %.
+# probability of K or fewer is at least 1 % (couette stats --binomial).
 binom_ok () {
-  check "$1" 'cdf >= 0.01' cdf="$(awk -v k="$2" -v n="$3" -v p="$4" 'BEGIN {
-    c = 0; lb = 0
-    for (j = 0; j <= k; j++) {
-      lb = 0; for (i = 1; i <= n; i++) lb += log(i)
-      for (i = 1; i <= j; i++) lb -= log(i)
-      for (i = 1; i <= n - j; i++) lb -= log(i)
-      c += exp(lb + j * log(p) + (n - j) * log(1 - p)) }
-    printf "%.4g", c }')" k="$2" n="$3" p="$4"
+  check "$1" 'cdf >= 0.01' \
+    cdf="$("$COUETTE" stats --binomial="$2/$3" --p="$4" 2>/dev/null | stat_value cdf)" \
+    k="$2" n="$3" p="$4"
 }

@@ -152,7 +152,7 @@ END_TEST
 
 START_TEST (blocking_too_short)
 {
-  /* tau_int = 99.5 rows in 1000 rows: no level with 16 blocks of
+  /* tau_int = 99.5 rows in 1000 rows: no level with 8 blocks of
    * independent values exists */
   const size_t n = 1000;
   const double phi = 0.99;

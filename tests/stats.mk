@@ -12,3 +12,7 @@ tests_make_stats_h5_SOURCES = tests/make_stats_h5.c
 tests_make_stats_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
 TESTS += tests/stats-cli.sh
 EXTRA_DIST += tests/stats-cli.sh
+
+# reproduce/lib.sh's checks fail on empty and non-finite input.
+TESTS += tests/reproduce-lib.sh
+EXTRA_DIST += tests/reproduce-lib.sh

@@ -17,6 +17,7 @@
 #include "status.h"
 
 #include <errno.h>
+#include <gsl/gsl_statistics_double.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -36,8 +37,9 @@ stats_usage (FILE *out)
            "Time series (the default): the DATASET of each FILE over the rows\n"
            "with FROM <= TIME <= TO: its mean, the error of the mean from a\n"
            "blocking analysis (err_converged = 0: the series is too short for\n"
-           "its correlation time and err is a lower bound) and its integrated\n"
-           "autocorrelation time tau_int (in units of TIME).  With several\n"
+           "its correlation time and err is a lower bound), its integrated\n"
+           "autocorrelation time tau_int (in units of TIME) and the error\n"
+           "err_tau = sqrt(2 tau_int var / rows) it implies.  With several\n"
            "files each run's lines carry its number, `mean[0] = ...`, and\n"
            "runs, mean, err and sd are those of the run means.\n"
            "\n"
@@ -301,6 +303,11 @@ run_series (int nfiles, char **files, const stats_options *o,
                          have_tau ? tr.tau_err * dt : NAN);
               print_run ("tau_converged", k, several, "%.0f",
                          have_tau ? tr.converged : 0);
+              /* the error of the mean from tau_int: sqrt(2 tau var / n) */
+              print_run ("err_tau", k, several, "%.6g",
+                         have_tau ? sqrt (2.0 * tr.tau
+                                          * gsl_stats_variance (s.x, 1, s.n)
+                                          / (double) s.n) : NAN);
               means[used++] = b.mean;
             }
           stats_blocking_free (w);

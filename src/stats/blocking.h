@@ -27,8 +27,10 @@
 #include "status.h"
 
 /* An error from fewer blocks is uncertain by more than
- * 1/sqrt(2 * 15) = 18 %. */
-#define STATS_BLOCKING_MIN_BLOCKS 16
+ * 1/sqrt(2 * 7) = 27 %, and (mean / err)^2 of a zero-mean series, a
+ * Student t^2 with blocks - 1 degrees of freedom, would have no finite
+ * variance below 5 blocks. */
+#define STATS_BLOCKING_MIN_BLOCKS 8
 
 typedef struct
 {

@@ -54,10 +54,6 @@ rate_of (size_t omit, void *data, double *value, couette_status *status)
       double e;
       size_t c;
       bin_stats (d->y, d->runs, d->bins, d->which[k], omit, &d->m[k], &e, &c);
-      if (!(d->m[k] > 0.0))
-        return couette_fail (status, COUETTE_ENUMERIC,
-                             "stats_decay: bin at t = %g: mean %g: allowed "
-                             "> 0", d->t[k], d->m[k]);
     }
   stats_fit_result f;
   int rc = stats_fit_loglinear (d->t, d->m, d->err, d->fitted, &f, status);

@@ -12,8 +12,9 @@
  * Birge factor), which treats the bins as independent although the bins
  * of one run share its history; and rate_err, the jackknife over the
  * runs (stats_jackknife: each run left out in turn, same bins, same
- * weights), which does not.  The jackknife needs every fitted bin to keep
- * a positive mean when any one run is left out.  */
+ * weights), which does not.  A fitted bin keeps a positive mean with any
+ * one of its c runs left out: that mean is <= 0 only if the run left out
+ * has x >= c m, and then e >= m / sqrt(2), against m > 3 e.  */
 #ifndef COUETTE_STATS_DECAY_H
 #define COUETTE_STATS_DECAY_H
 
@@ -30,7 +31,7 @@ typedef struct
 } stats_decay_result;
 
 /* RUNS >= 2.  COUETTE_ENUMERIC when fewer than 3 bins qualify
- * (result->bins says how many) or a leave-one-out mean is <= 0. */
+ * (result->bins says how many). */
 int stats_decay (const double *y, size_t runs, size_t bins, const double *t,
                  double tmin, stats_decay_result *result,
                  couette_status *status);

@@ -1,0 +1,61 @@
+#!/bin/sh
+# reproduce/lib.sh's checks cannot pass by accident: check, agree and
+# binom_ok fail on an empty, nan, -nan or infinite input (awk reads an
+# empty value as 0 and mawk compares nan as true), and pass or fail on
+# numbers as their expressions say.
+. "${srcdir:-.}/tests/testlib.sh"
+top=$(cd "$top_srcdir" && pwd)
+REPRODUCE_OUT=$work srcdir=$top
+. "$top/reproduce/lib.sh"
+set +e
+
+# expect_check WANT CMD...: the check CMD prints one line with WANT (ok
+# or FAILED).
+expect_check () {
+  want=$1; shift
+  line=$("$@")
+  case $line in
+    *": $want ("*) pass "$want: $line" ;;
+    *) fail "expected $want from '$*', got: $line" ;;
+  esac
+}
+
+expect_check ok check t1 'd <= 3' d=1
+expect_check FAILED check t1b 'd <= 3' d=4
+for bad in '' nan -nan NaN inf -inf Infinity abc 1..2 - ; do
+  expect_check FAILED check "t_$bad" 'd <= 3' "d=$bad"
+  expect_check FAILED check "t2_$bad" 'd <= 3 * sqrt(ex * ex)' d=1 "ex=$bad"
+done
+expect_check ok check t5 'd <= 3' d=-2.5e-3
+expect_check ok check t6 'd <= 3' d=+.5
+
+expect_check ok agree a1 0.10 0.01 0.11 0.01
+expect_check FAILED agree a2 0.10 0.01 0.20 0.01
+for bad in '' nan -nan inf; do
+  expect_check FAILED agree "a_x$bad" "$bad" 0.01 0.11 0.01
+  expect_check FAILED agree "a_ex$bad" 0.10 "$bad" 0.11 0.01
+  expect_check FAILED agree "a_r$bad" 0.10 0.01 "$bad" 0.01
+  expect_check FAILED agree "a_er$bad" 0.10 0.01 0.11 "$bad"
+done
+
+# 45 of 47 at p = 0.94: P(X <= 45) = 0.78; 30 of 47: 4e-8
+expect_check ok binom_ok b1 45 47 0.94
+expect_check FAILED binom_ok b2 30 47 0.94
+for bad in '' nan -nan inf; do
+  expect_check FAILED binom_ok "b_k$bad" "$bad" 47 0.94
+  expect_check FAILED binom_ok "b_n$bad" 45 "$bad" 0.94
+  expect_check FAILED binom_ok "b_p$bad" 45 47 "$bad"
+done
+
+# isnum, which the checks and the claims use
+for x in 0 -1 2.5 .5 +3e-7 1E10; do
+  isnum "$x" && pass "isnum $x" || fail "isnum '$x' false"
+done
+for x in '' nan -nan inf -inf 1e 1.2.3 '1 2' 0x10; do
+  isnum "$x" && fail "isnum '$x' true" || pass "not isnum '$x'"
+done
+
+# meanerr: 1..4 have mean 2.5, standard error sqrt(5/3)/2 = 0.645497
+r=$(printf '1\n2\n3\n4\n' | meanerr)
+[ "$r" = "2.5 0.645497 4" ] && pass "meanerr $r" || fail "meanerr: '$r'"
+done_testing
