@@ -212,6 +212,18 @@ ensemble_stats () {
   echo "$_es_l follow_lo95=$_es_lo"
 }
 
+# hinge_fit SIDE FILE: the two-segment fit of the "x y err" lines of FILE
+# (couette stats --hinge=SIDE, SIDE below or above) as one line of words
+# e_c, e_c_err, e_c_lo, e_c_hi, bounded, slope, slope_err, plateau,
+# plateau_err, chi2, dof, points.
+hinge_fit () {
+  "$COUETTE" stats --hinge="$1" "$2" | awk -F' = ' '
+    $1 == "note" { next }
+    { k = $1; sub(/^knee/, "e_c", k); sub(/^e_c_bounded$/, "bounded", k)
+      printf "%s%s=%s", sep, k, $2; sep = " " }
+    END { print "" }'
+}
+
 # kv NAME WORDS...: the value of NAME in name=value words.
 kv () {
   _kv_k=$1; shift
@@ -254,14 +266,35 @@ zverdict () {
   else echo undecided; fi
 }
 
-# agree NAME X EX REF EREF: a regression check that a measured X +- EX
-# agrees with a reference REF +- EREF (the full-mode measurement recorded
-# in the run script) within 3 combined standard errors: a false alarm
-# then has probability 0.3 % for Gaussian errors.
+# agree NAME X EX REF EREF [NQ NF]: a regression check that a measured
+# X +- EX agrees with a reference REF +- EREF (the full-mode measurement
+# recorded in the run script).
+# Without NQ NF the two are taken as independent Gaussian estimates and
+# must agree within 3 combined standard errors: a false alarm has
+# probability 0.27 %.
+# With NQ NF, EX and EREF are errors from the scatter of NQ and NF seeds:
+# Welch's test, the difference over sqrt(EX^2 + EREF^2) against Student's
+# t with the Welch-Satterthwaite degrees of freedom, failing beyond the
+# two-sided 1 % point (couette stats --student).  A false alarm then has
+# probability 1 % when the quick runs are independent of the recorded
+# ones (as after any change of the engine's trajectories), and less when
+# they are the same seeds' unchanged runs (the difference of nested means
+# has the smaller variance EX^2 (1 - NQ/NF)).
 agree () {
-  check "$1" 'd <= 3 * sqrt(ex * ex + er * er)' \
-    d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
-    ex="$3" er="$5" x="$2" ref="$4"
+  if [ $# -ge 7 ]; then
+    _ag_nu=$(awk -v a="$3" -v b="$5" -v n="$6" -v m="$7" 'BEGIN {
+      if (n < 2 || m < 2) { print "nan"; exit }
+      a2 = a * a; b2 = b * b; if (a2 + b2 <= 0) { print "nan"; exit }
+      printf "%d\n", (a2 + b2)^2 / (a2 * a2 / (n - 1) + b2 * b2 / (m - 1)) }')
+    check "$1" 'd <= q * sqrt(ex * ex + er * er)' \
+      d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
+      q="$("$COUETTE" stats --student="$_ag_nu" --alpha=0.01 2>/dev/null | stat_value quantile)" \
+      ex="$3" er="$5" nq="$6" nf="$7" x="$2" ref="$4"
+  else
+    check "$1" 'd <= 3 * sqrt(ex * ex + er * er)' \
+      d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
+      ex="$3" er="$5" x="$2" ref="$4"
+  fi
 }
 
 # binom_ok NAME K N P: a regression check that K of N runs is not too few

@@ -9,4 +9,4 @@ reproduce-fig11: all
 EXTRA_DIST += reproduce/fig10/run reproduce/fig10/fig10.gp \
   reproduce/fig10/cell.ini reproduce/fig10/long.ini \
   reproduce/fig11/run reproduce/fig11/fig11.gp reproduce/fig11/cell.ini \
-  reproduce/fig11/hinge.awk doc/results-transport.md
+  doc/results-transport.md

@@ -38,6 +38,16 @@ for bad in '' nan -nan inf; do
   expect_check FAILED agree "a_er$bad" 0.10 0.01 0.11 "$bad"
 done
 
+# Welch: errors 0.01 (4 seeds) and 0.005 (8 seeds) give nu = 4 (int of
+# 4.6) and the 1 % point 4.604 of t: |d| <= 4.604 * 0.01118 = 0.0515
+expect_check ok agree w1 0.10 0.01 0.15 0.005 4 8
+expect_check FAILED agree w2 0.10 0.01 0.16 0.005 4 8
+expect_check FAILED agree w3 0.10 0.01 0.13 0.005 1 8
+for bad in '' nan inf; do
+  expect_check FAILED agree "w_x$bad" "$bad" 0.01 0.13 0.005 4 8
+  expect_check FAILED agree "w_nq$bad" 0.10 0.01 0.13 0.005 "$bad" 8
+done
+
 # 45 of 47 at p = 0.94: P(X <= 45) = 0.78; 30 of 47: 4e-8
 expect_check ok binom_ok b1 45 47 0.94
 expect_check FAILED binom_ok b2 30 47 0.94

@@ -87,6 +87,13 @@ expect_status 0 "$COUETTE" stats --binomial=5/10 --alpha=0.025 --p=0.5 \
   && within "$(v lower)" 0.1871 5e-5 && within "$(v upper)" 0.8129 5e-5 \
   && within "$(v cdf)" 0.623047 1e-6 && pass "binomial 5/10" || fail "binomial 5/10: $(cat "$work/out")"
 
+# Student's t: the tabulated two-sided 1 % point for 3 dof is 5.841; the
+# two-sided tail beyond 3 for 5 dof is 0.0301
+expect_status 0 "$COUETTE" stats --student=3 --alpha=0.01 && within "$(v quantile)" 5.841 5e-4 \
+  && pass "t quantile 3 dof" || fail "student 3: $(cat "$work/out")"
+expect_status 0 "$COUETTE" stats --student=5 --t=3 && within "$(v p)" 0.0301 5e-5 \
+  && pass "t tail 5 dof" || fail "student 5: $(cat "$work/out")"
+
 # errors name their cause, exit 2
 expect_status 2 "$COUETTE" stats "$work/none.h5" && grep -q 'none.h5: No such file' "$work/err" \
   && pass "missing file named" || fail "missing file: $(cat "$work/err")"
@@ -104,5 +111,7 @@ expect_status 2 "$COUETTE" stats --mean "$work/bad" && grep -q 'bad:2' "$work/er
   && pass "nan in a table named by line" || fail "nan table: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats --binomial=5/4 && grep -q '5/4' "$work/err" \
   && pass "binomial K > N" || fail "binomial 5/4: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --student=0 && grep -q -- '--student=0' "$work/err" \
+  && pass "student 0 dof named" || fail "student 0: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats && pass "no FILE: exit 2"
 done_testing

@@ -17,6 +17,7 @@
 #include "status.h"
 
 #include <errno.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
 #include <getopt.h>
 #include <math.h>
@@ -73,6 +74,9 @@ stats_usage (FILE *out)
            "                      probability cdf of K or fewer successes\n"
            "      --alpha=A       (default 0.05)\n"
            "      --p=P\n"
+           "      --student=NU    Student's t with NU degrees of freedom: the\n"
+           "                      two-sided quantile at level ALPHA (P(|T| >\n"
+           "                      quantile) = ALPHA); with --t=X, p = P(|T| > |X|)\n"
            "\n"
            "  -h, --help          display this help and exit\n"
            "  -V, --version       output version information and exit\n"
@@ -89,15 +93,16 @@ stats_usage (FILE *out)
 }
 
 typedef enum
-{ MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL }
+{ MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
+  MODE_STUDENT }
 stats_mode;
 
 typedef struct
 {
   stats_mode mode;
   const char *dataset, *time, *scalar, *signs;
-  double from, to, bin, step, alpha, p;
-  int have_p;
+  double from, to, bin, step, alpha, p, t;
+  int have_p, have_t, dof;
   stats_hinge_side side;
   unsigned k, n;
 } stats_options;
@@ -621,9 +626,26 @@ run_binomial (const stats_options *o)
   return 0;
 }
 
+/* Student's t with o->dof degrees of freedom: the two-sided quantile at
+ * level alpha and, with --t, the two-sided tail probability of t. */
+static int
+run_student (const stats_options *o)
+{
+  if (!(o->alpha > 0.0 && o->alpha < 1.0))
+    {
+      cli_error (SUB, "--alpha=%g: allowed 0 < alpha < 1", o->alpha);
+      return 2;
+    }
+  printf ("dof = %d\nalpha = %g\nquantile = %.6g\n", o->dof, o->alpha,
+          gsl_cdf_tdist_Qinv (o->alpha / 2.0, o->dof));
+  if (o->have_t)
+    printf ("p = %.6g\n", 2.0 * gsl_cdf_tdist_Q (fabs (o->t), o->dof));
+  return 0;
+}
+
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
-  OPT_BINOMIAL, OPT_ALPHA, OPT_P };
+  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T };
 
 int
 cmd_stats (int argc, char **argv)
@@ -642,13 +664,15 @@ cmd_stats (int argc, char **argv)
     { "binomial", required_argument, NULL, OPT_BINOMIAL },
     { "alpha", required_argument, NULL, OPT_ALPHA },
     { "p", required_argument, NULL, OPT_P },
+    { "student", required_argument, NULL, OPT_STUDENT },
+    { "t", required_argument, NULL, OPT_T },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
-                      0, STATS_HINGE_BELOW, 0, 0 };
+                      0.0, 0, 0, 0, STATS_HINGE_BELOW, 0, 0 };
   int c;
   char slash;
 
@@ -723,6 +747,16 @@ cmd_stats (int argc, char **argv)
           return cli_usage_error (SUB);
         o.have_p = 1;
         break;
+      case OPT_STUDENT:
+        o.mode = MODE_STUDENT;
+        if (!cli_parse_int (SUB, "student", optarg, 1, 1000000, &o.dof))
+          return cli_usage_error (SUB);
+        break;
+      case OPT_T:
+        if (!parse_double ("t", optarg, &o.t))
+          return cli_usage_error (SUB);
+        o.have_t = 1;
+        break;
       case 'h':
         stats_usage (stdout);
         return 0;
@@ -734,14 +768,16 @@ cmd_stats (int argc, char **argv)
       }
   int nfiles = argc - optind;
   char **files = argv + optind;
-  if (o.mode == MODE_BINOMIAL)
+  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT)
     {
       if (nfiles)
         {
-          cli_error (SUB, "--binomial takes no FILE (got %s)", files[0]);
+          cli_error (SUB, "--%s takes no FILE (got %s)",
+                     o.mode == MODE_BINOMIAL ? "binomial" : "student",
+                     files[0]);
           return cli_usage_error (SUB);
         }
-      return run_binomial (&o);
+      return o.mode == MODE_BINOMIAL ? run_binomial (&o) : run_student (&o);
     }
   if (nfiles < 1)
     {
