@@ -1,0 +1,246 @@
+/* The ratio R = T_rot / T_tr of a dilute gas of rough disks with the
+ * paper's coefficients (e_t = -0.3, mu = 0.2: collisions slide), against
+ * a prediction that accounts for sliding: a Monte Carlo average of the
+ * package's own collision rule (edmd_collide_rough) over colliding pairs
+ * under molecular chaos.
+ *
+ * Prediction: pairs with Maxwellian velocities at T_tr = 1 and spins at
+ * T_rot = R, a uniform contact normal, each weighted by its collision
+ * rate g_n (g_n > 0); per collision the mean changes dE_tr and dE_rot of
+ * the two disks' translational and rotational energy.  The ratio is
+ * steady where both energies change at the same relative rate,
+ * dE_rot / (R/2) = dE_tr / 1 (a disk has E_tr = T_tr, E_rot = T_rot / 2).
+ * The same random numbers serve every R (the spins scale with sqrt R),
+ * so the balance is a smooth function of R and bisection finds its root.
+ * Its statistical error comes from 10 independent batches.
+ *
+ * The prediction is checked first where it has a closed form: always
+ * sticking (mu large, e_t = -0.8), the root of the balance derived in
+ * doc/simulate.texi (tests/check_edmd_physics.c, rotational_ratio).  */
+#include <config.h>
+#include <check.h>
+#include "check_main.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_statistics_double.h>
+#include "init.h"
+#include "edmd/collide.h"
+#include "edmd_testlib.h"
+
+enum { BATCHES = 10, PAIRS = 40000 };
+
+/* One batch of colliding pairs: standard normal velocities and spins
+ * (scaled at use) and normal angles. */
+typedef struct
+{
+  double v[PAIRS][4], z[PAIRS][2], angle[PAIRS];
+} pair_sample;
+
+static void
+sample_pairs (pair_sample *p, gsl_rng *rng)
+{
+  for (int k = 0; k < PAIRS; k++)
+    {
+      for (int c = 0; c < 4; c++)
+        p->v[k][c] = gsl_ran_gaussian (rng, 1.0);
+      p->z[k][0] = gsl_ran_gaussian (rng, 1.0);
+      p->z[k][1] = gsl_ran_gaussian (rng, 1.0);
+      p->angle[k] = 2.0 * M_PI * gsl_rng_uniform (rng);
+    }
+}
+
+/* dE_rot / (R/2) - dE_tr, rate-weighted over the sample (m = 1, I = q r^2,
+ * T_tr = 1); *SLIDING: the rate-weighted fraction of sliding collisions. */
+static double
+balance (const pair_sample *p, const edmd_contact *c, double R,
+         double *sliding)
+{
+  double inertia = c->q * c->radius * c->radius, s = sqrt (R / inertia);
+  double de_tr = 0.0, de_rot = 0.0, w = 0.0, slid = 0.0;
+  for (int k = 0; k < PAIRS; k++)
+    {
+      double nx = cos (p->angle[k]), ny = sin (p->angle[k]);
+      double vxi = p->v[k][0], vyi = p->v[k][1], vxj = p->v[k][2], vyj = p->v[k][3];
+      double gn = (vxi - vxj) * nx + (vyi - vyj) * ny;
+      if (gn <= 0.0)
+        continue;
+      double wi = s * p->z[k][0], wj = s * p->z[k][1];
+      double tr0 = vxi * vxi + vyi * vyi + vxj * vxj + vyj * vyj;
+      double rot0 = wi * wi + wj * wj;
+      edmd_impulse imp;
+      edmd_collide_rough (c, nx, ny, &vxi, &vyi, &wi, &vxj, &vyj, &wj, &imp);
+      de_tr += gn * 0.5 * (vxi * vxi + vyi * vyi + vxj * vxj + vyj * vyj - tr0);
+      de_rot += gn * 0.5 * inertia * (wi * wi + wj * wj - rot0);
+      slid += gn * imp.sliding;
+      w += gn;
+    }
+  *sliding = slid / w;
+  return (de_rot / (0.5 * R) - de_tr) / w;
+}
+
+/* The steady R of one batch by bisection on [0.001, 10]: the balance is
+ * positive below the root (the spins gain) and negative above it. */
+static double
+steady_ratio (const pair_sample *p, const edmd_contact *c, double *sliding)
+{
+  double lo = 1e-3, hi = 10.0;
+  for (int it = 0; it < 50; it++)
+    {
+      double mid = 0.5 * (lo + hi);
+      if (balance (p, c, mid, sliding) > 0.0)
+        lo = mid;
+      else
+        hi = mid;
+    }
+  return 0.5 * (lo + hi);
+}
+
+/* Mean and standard error of the Monte Carlo ratio over BATCHES, and the
+ * mean sliding fraction at it. */
+static void
+predicted_ratio (double e_n, double e_t, double mu, double q, double *R,
+                 double *R_err, double *sliding)
+{
+  edmd_contact c;
+  edmd_contact_init (&c, e_n, e_t, mu, q, 0.5, 1);
+  pair_sample *p = malloc (sizeof *p);
+  gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (rng, 77);
+  double r[BATCHES], f[BATCHES];
+  for (int b = 0; b < BATCHES; b++)
+    {
+      sample_pairs (p, rng);
+      r[b] = steady_ratio (p, &c, &f[b]);
+    }
+  *R = gsl_stats_mean (r, 1, BATCHES);
+  *R_err = gsl_stats_sd (r, 1, BATCHES) / sqrt (BATCHES);
+  *sliding = gsl_stats_mean (f, 1, BATCHES);
+  gsl_rng_free (rng);
+  free (p);
+}
+
+/* The closed form for collisions that always stick (doc/simulate.texi). */
+static double
+sticking_ratio (double e, double et, double q)
+{
+  double h = q * (1 - et) / (2 * (1 + q));
+  double a = 2 * h * h / q;
+  double b = -(1 - e * e) - 2 * h * (1 - h) + 4 * h / q * (1 - h / q);
+  double c = -4 * h * h / q;
+  return (-b + sqrt (b * b - 4 * a * c)) / (2 * a);
+}
+
+START_TEST (monte_carlo_matches_closed_form_when_sticking)
+{
+  double e = 0.98, et = -0.8, q = 0.5;
+  double theory = sticking_ratio (e, et, q);
+  double R, R_err, sliding;
+  predicted_ratio (e, et, 1e9, q, &R, &R_err, &sliding);
+  ck_assert_double_eq (sliding, 0.0);
+  /* both are exact under molecular chaos: the Monte Carlo's own error */
+  ck_assert_msg (fabs (R - theory) <= 3.0 * R_err,
+                 "Monte Carlo R = %g +- %g, closed form %g", R, R_err, theory);
+  ck_assert_double_lt (R_err, 0.01 * R);
+}
+END_TEST
+
+static double
+temperature (edmd_sim *sim)
+{
+  double e = 0;
+  for (size_t i = 0; i < sim->s.n; i++)
+    e += sim->s.m[i].vx * sim->s.m[i].vx + sim->s.m[i].vy * sim->s.m[i].vy;
+  return 0.5 * sim->mass * e / sim->s.n;
+}
+
+static double
+rot_temperature (edmd_sim *sim)
+{
+  double e = 0;
+  for (size_t i = 0; i < sim->s.n; i++)
+    e += sim->s.w[i] * sim->s.w[i];
+  return sim->inertia * e / sim->s.n;
+}
+
+START_TEST (sliding_ratio_as_predicted)
+{
+  /* e_n = 0.98 keeps the gas near molecular chaos while T_tr falls
+   * slowly; the paper's e_t = -0.3, mu = 0.2 */
+  const double e = 0.98, et = -0.3, mu = 0.2, q = 0.5, phi = 0.05;
+  double R, R_err, sliding;
+  predicted_ratio (e, et, mu, q, &R, &R_err, &sliding);
+  /* these coefficients make a good share of the collisions slide: the
+   * prediction is not the sticking one */
+  ck_assert_msg (sliding > 0.1 && sliding < 0.9, "sliding fraction %g", sliding);
+  /* and sliding matters: the sticking closed form at these coefficients
+   * (0.53) is far above the prediction (0.35), beyond any tolerance below */
+  ck_assert_double_lt (R, 0.8 * sticking_ratio (e, et, q));
+  const size_t n = 10000;
+  double side = sqrt (n * M_PI * 0.25 / phi);
+  char text[512];
+  snprintf (text, sizeof text,
+            "[box]\nLx = %.17g\nLy = %.17g\nperiodic = xy\n"
+            "[particles]\nN = %zu\nradius = 0.5\n"
+            "[collisions]\ne_n = %g\ne_t = %g\nmu = %g\n[run]\ntime = 1\n",
+            side, side, n, e, et, mu);
+  for (int start_side = 0; start_side < 2; start_side++)
+    {
+      couette_scene *sc = test_scene (text);
+      sc->inertia_q = q;
+      edmd_sim *sim = test_engine (sc, 51 + start_side);
+      gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+      gsl_rng_set (rng, 61 + start_side);
+      double t_tr = temperature (sim);
+      double start = start_side ? 1.2 * R : 0.8 * R;
+      for (size_t i = 0; i < sim->s.n; i++)
+        sim->s.w[i] = sqrt (3 * start * t_tr / sim->inertia)
+                      * (2 * gsl_rng_uniform (rng) - 1);
+      gsl_rng_free (rng);
+      double sum = 0;
+      int samples = 0;
+      for (int k = 1; k <= 40; k++)
+        {
+          advance_ok (sim, 2 * k);
+          if (k > 20)
+            {
+              sum += rot_temperature (sim) / temperature (sim);
+              samples++;
+            }
+        }
+      double measured = sum / samples;
+      /* the statistics of 1e4 disks, ~1.5 % on the mean of 20
+       * correlated samples (the two starts end 1.5 % apart); molecular
+       * chaos, which the prediction assumes: sliding contacts correlate
+       * spin and velocity, and the runs sit 3-6 % below it (as the
+       * sticking test of check_edmd_physics.c sees ~5 % at e_n = 0.9):
+       * 6 %, and the Monte Carlo's own error */
+      ck_assert_msg (fabs (measured - R) < 0.06 * R + 3.0 * R_err,
+                     "start %g: T_rot / T_tr = %g, predicted %g +- %g "
+                     "(sliding %g)", start, measured, R, R_err, sliding);
+      ck_assert_uint_gt (sim->tally.collisions, 30000);
+      edmd_free (sim);
+      scene_free (sc);
+    }
+}
+END_TEST
+
+static Suite *
+rot_ratio_suite (void)
+{
+  Suite *s = suite_create ("rot_ratio");
+  TCase *tc = tcase_create ("rot_ratio");
+  tcase_set_timeout (tc, 120);
+  tcase_add_test (tc, monte_carlo_matches_closed_form_when_sticking);
+  tcase_add_test (tc, sliding_ratio_as_predicted);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+int
+main (void)
+{
+  return check_run (rot_ratio_suite ());
+}
