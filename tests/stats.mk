@@ -17,10 +17,11 @@ EXTRA_DIST += tests/stats-cli.sh
 TESTS += tests/reproduce-lib.sh
 EXTRA_DIST += tests/reproduce-lib.sh
 
-# T_rot / T_tr with sliding collisions against a Monte Carlo average of
-# the collision rule.
-check_PROGRAMS += tests/check_rot_ratio
-TESTS += tests/check_rot_ratio
-tests_check_rot_ratio_SOURCES = tests/check_rot_ratio.c tests/edmd_testlib.h
-tests_check_rot_ratio_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_rot_ratio_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+# Reference values that can tell: the hard-disk equation of state against
+# Luding's, and T_rot / T_tr with sliding collisions against a Monte
+# Carlo average of the collision rule.
+check_PROGRAMS += tests/check_reference
+TESTS += tests/check_reference
+tests_check_reference_SOURCES = tests/check_reference.c tests/edmd_testlib.h
+tests_check_reference_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_reference_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
