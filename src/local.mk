@@ -15,6 +15,7 @@ include src/dem/local.mk
 include src/observe/local.mk
 include src/kinetic/local.mk
 include src/diffusion/local.mk
+include src/stats/local.mk
 
 bin_PROGRAMS += src/couette
 src_couette_SOURCES =

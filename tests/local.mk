@@ -38,6 +38,7 @@ include tests/dem.mk
 include tests/simulation.mk
 include tests/ensemble.mk
 include tests/diffusion.mk
+include tests/stats.mk
 
 # The engine conformance test: every row of the engine table (engine.h)
 # against one contract.

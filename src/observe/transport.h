@@ -18,7 +18,7 @@
  *   vacf_y_stripe c_y^i(t) = <v_y(t) v_y(0)>_i
  * The trajectories of an ensemble member are kept until it ends
  * (observe_transport_restart or observe_transport_write); then the system-wide functions
- * come from the FFT (transport/msd.h, transport/corr.h) and the per-stripe
+ * come from the FFT (diffusion/msd.h, diffusion/corr.h) and the per-stripe
  * ones, whose groups change with the origin, from direct sums.  Averages
  * are over all (disk, origin) pairs of all members.  With two or more
  * members msd_x_err, msd_y_err, vacf_x_err and vacf_y_err give the

@@ -1,0 +1,27 @@
+# Tests of the statistics module and couette stats (included from
+# tests/local.mk).
+check_PROGRAMS += tests/check_stats
+TESTS += tests/check_stats
+tests_check_stats_SOURCES = tests/check_stats.c
+tests_check_stats_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_stats_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+# couette stats on files of known statistics.
+check_PROGRAMS += tests/make_stats_h5
+tests_make_stats_h5_SOURCES = tests/make_stats_h5.c
+tests_make_stats_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
+TESTS += tests/stats-cli.sh
+EXTRA_DIST += tests/stats-cli.sh
+
+# reproduce/lib.sh's checks fail on empty and non-finite input.
+TESTS += tests/reproduce-lib.sh
+EXTRA_DIST += tests/reproduce-lib.sh
+
+# Reference values that can tell: the hard-disk equation of state against
+# Luding's, and T_rot / T_tr with sliding collisions against a Monte
+# Carlo average of the collision rule.
+check_PROGRAMS += tests/check_reference
+TESTS += tests/check_reference
+tests_check_reference_SOURCES = tests/check_reference.c tests/edmd_testlib.h
+tests_check_reference_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_reference_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
