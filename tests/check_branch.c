@@ -93,7 +93,7 @@ START_TEST (enskog_pitchfork)
   steady_problem p = paper (&constitutive_enskog, 0.9);
   global_mode mode;
   couette_status st;
-  double e_branch = NAN, e_global;
+  double e_branch = NAN, e_global, e_scanned;
   size_t i;
   int found;
   ck_assert_uint_eq (count_kind (r, 0, BRANCH_POINT_BIFURCATION), 1);
@@ -102,7 +102,8 @@ START_TEST (enskog_pitchfork)
     if (r->pt[i].kind == BRANCH_POINT_BIFURCATION)
       e_branch = r->pt[i].e_n;
   ck_assert_msg (global_critical_en (&p, 33, 0.0, 0.9, 0.99, &e_global,
-                                     &found, &mode, &st) == 0, "%s", st.msg);
+                                     &found, &e_scanned, &mode, &st) == 0,
+                 "%s", st.msg);
   ck_assert_int_eq (found, 1);
   ck_assert_int_eq (mode.parity, GLOBAL_ODD);
   ck_assert_double_le (fabs (e_branch - e_global), 1e-7 * (1 - e_global));

@@ -1,9 +1,11 @@
 # Tests of the kinetic module: the JR state, the stability matrix, and the
 # quick checks of the paper's Figs 4-9.
 check_PROGRAMS += tests/check_jr tests/check_stability \
-  tests/check_constitutive tests/check_cheb_steady tests/check_global
+  tests/check_constitutive tests/check_cheb_steady tests/check_global \
+  tests/check_branch
 TESTS += tests/check_jr tests/check_stability tests/check_constitutive \
-  tests/check_cheb_steady tests/check_global tests/reproduce-kinetic.sh \
+  tests/check_cheb_steady tests/check_global tests/check_branch \
+  tests/reproduce-kinetic.sh \
   tests/reproduce-global.sh tests/kinetic-cli.sh
 tests_check_jr_SOURCES = tests/check_jr.c
 tests_check_jr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
@@ -20,5 +22,8 @@ tests_check_cheb_steady_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_global_SOURCES = tests/check_global.c
 tests_check_global_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 tests_check_global_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_branch_SOURCES = tests/check_branch.c
+tests_check_branch_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+tests_check_branch_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 EXTRA_DIST += tests/reproduce-kinetic.sh tests/reproduce-global.sh \
   tests/kinetic-cli.sh

@@ -141,20 +141,21 @@ stability_global_critical (const jr_params *par, double kx, size_t points,
 {
   steady_problem p;
   global_mode mode;
-  double ec = NAN;
+  double ec = NAN, scanned = NAN;
   int found = 0, rc;
-  h5_scalar sc[8];
+  h5_scalar sc[12];
   size_t ns = 0;
 
   steady_problem_from_jr (par, par->law ? par->law : &constitutive_dense, &p);
   if ((rc = global_critical_en (&p, points, kx, en_min, en_max, &ec, &found,
-                                &mode, status)))
+                                &scanned, &mode, status)))
     return rc;
 #define PUT(nm, v) (sc[ns++] = h5_number ((nm), (v)))
   sc[ns++] = h5_text ("constitutive", p.model.law->name);
   sc[ns++] = h5_text ("parity", global_parity_name (mode.parity));
   PUT ("critical_e_n", found ? ec : NAN);
   PUT ("found", found);
+  PUT ("scanned_to_e_n", scanned);
   PUT ("kx", kx);
   PUT ("L", par->width);
   PUT ("points", (double) points);

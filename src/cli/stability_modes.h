@@ -17,7 +17,9 @@ int stability_global (const jr_params *par, double kx, size_t points,
 
 /* The critical e_n of the global analysis at KX in [EN_MIN, EN_MAX]:
  * critical_e_n (NaN and found = 0 when the sign of the least stable real
- * part does not change), the parity of the mode that becomes unstable. */
+ * part does not change down to scanned_to_e_n, where the scan stops early
+ * if the state or its spectrum ends), the parity of the mode that becomes
+ * unstable. */
 int stability_global_critical (const jr_params *par, double kx,
                                size_t points, double en_min, double en_max,
                                int print, const char *output,

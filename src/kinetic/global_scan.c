@@ -53,9 +53,11 @@ re_at (const steady_problem *p0, size_t points, double kx, double q,
 int
 global_critical_en (const steady_problem *p, size_t points, double kx,
                     double e_lo, double e_hi, double *e_c, int *found,
-                    global_mode *mode, couette_status *status)
+                    double *e_scanned, global_mode *mode,
+                    couette_status *status)
 {
-  double qa = log1p (-e_hi), qb = log1p (-e_lo), fa, fb, q, f = 0;
+  const double q_hi = log1p (-e_hi), q_lo = log1p (-e_lo);
+  double qa = q_hi, qb, fa, fb, q, f = 0;
   global_mode ma, mb, mq;
   int i, rc;
   *found = 0;
@@ -65,12 +67,20 @@ global_critical_en (const steady_problem *p, size_t points, double kx,
                          "< 1", e_lo, e_hi);
   if ((rc = re_at (p, points, kx, qa, &fa, &ma, status)))
     return rc;
+  *e_scanned = e_hi;
   /* scan down from e_hi for the first sign change */
   for (i = 1; i <= GLOBAL_SCAN_STEPS; i++)
     {
-      q = qa + (qb - qa) * i / GLOBAL_SCAN_STEPS;
+      q = q_hi + (q_lo - q_hi) * i / GLOBAL_SCAN_STEPS;
       if ((rc = re_at (p, points, kx, q, &fb, &mb, status)))
-        return rc;
+        {
+          if (rc != COUETTE_ENUMERIC)
+            return rc;
+          couette_status_clear (status);
+          *mode = ma;
+          return 0;
+        }
+      *e_scanned = -expm1 (q);
       if ((fa > 0) != (fb > 0))
         break;
       qa = q;

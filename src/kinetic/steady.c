@@ -561,13 +561,15 @@ steady_solve (steady_workspace *w, const steady_problem *p, steady_state *s,
     {
       double alpha = 1.0, step, fnew = 0;
       jacobian_of (w, p, w->x);
-      if (it > 1 && relative_residual (w) < STEADY_RTOL)
-        {
-          converged = 1;
-          break;
-        }
+      /* the start may already be the solution (a converged state moved to
+         another grid, or the last point of a continuation); the solve
+         still runs for rcond (it equilibrates the Jacobian in place, so
+         the residual is measured first) */
+      converged = relative_residual (w) < STEADY_RTOL;
       if ((rc = newton_step (w, &rcond, status)))
         return rc;
+      if (converged)
+        break;
       step = relative_step (w, p);
       for (;;)
         {
