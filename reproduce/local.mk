@@ -11,6 +11,7 @@ REPRODUCE_ENV = COUETTE='$(COUETTE)' GNUPLOT='$(GNUPLOT)' \
 REPRODUCE_FIGS =
 
 include reproduce/kinetic.mk
+include reproduce/global.mk
 include reproduce/simulation.mk
 include reproduce/transport.mk
 include reproduce/speed-error/rules.mk
