@@ -112,10 +112,17 @@ stability_global (const jr_params *par, double kx, size_t points,
   PUT ("discarded_infinite", (double) sp.infinite);
   PUT ("discarded_spurious", (double) sp.spurious);
   PUT ("discarded_neutral", (double) sp.neutral);
+  PUT ("discarded_less_stable", (double) sp.spurious_less_stable);
   PUT ("rate_scale", sp.rate_scale);
   PUT ("steady_residual_max", s->residual_max);
   PUT ("steady_rcond", s->rcond);
 #undef PUT
+  if (sp.spurious_less_stable)
+    fprintf (stderr, "couette stability: warning: %zu modes that do not "
+             "converge between %zu and %zu points are less stable than the "
+             "first converged one: the least stable mode is not resolved; "
+             "raise --points\n", sp.spurious_less_stable, points,
+             points + points / 2);
   if (print)
     {
       for (i = 0; i < sp.count && i < modes; i++)

@@ -410,7 +410,7 @@ report (cont *c, const double *z, int branch, branch_point_kind kind,
       rc = global_solve (c->gw, &c->p, c->s, 0.0, 0, &sp, status);
       if (rc && rc != COUETTE_ENUMERIC)
         return rc;
-      pt.has_spectrum = !rc && sp.count > 0;
+      pt.has_spectrum = !rc && sp.count > 0 && !sp.spurious_less_stable;
       pt.least = pt.has_spectrum ? sp.modes[0].eigenvalue : NAN;
       pt.parity = pt.has_spectrum ? sp.modes[0].parity : GLOBAL_MIXED;
       global_spectrum_free (&sp);

@@ -53,7 +53,8 @@ typedef struct
   int det_sign;             /* sign of det(dF/dZ) */
   /* the least stable global eigenvalue at k_x = 0, when asked for; not at
      a bifurcation, where one real eigenvalue is zero by construction, nor
-     where no mode converges between the grids (has_spectrum = 0) */
+     where no mode converges between the grids or an unconverged one is
+     less stable than the first converged one (has_spectrum = 0) */
   int has_spectrum;
   double complex least;
   global_parity parity;

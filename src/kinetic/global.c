@@ -544,6 +544,7 @@ global_solve (global_workspace *w, const steady_problem *p,
   size_t mc = w->coarse.m, n = w->coarse.n, nc, nf, i, j, kept = 0;
   double complex *evc = NULL, *evf = NULL;
   size_t *idx = NULL;
+  double *spurious_re = NULL;
   candidate *cand = NULL;
   double scale;
   int rc;
@@ -559,7 +560,8 @@ global_solve (global_workspace *w, const steady_problem *p,
   evf = malloc (w->fine.m * sizeof *evf);
   idx = malloc (mc * sizeof *idx);
   cand = malloc (mc * sizeof *cand);
-  if (!evc || !evf || !idx || !cand)
+  spurious_re = malloc (mc * sizeof *spurious_re);
+  if (!evc || !evf || !idx || !cand || !spurious_re)
     {
       rc = couette_fail (status, COUETTE_ENOMEM, "global: out of memory");
       goto done;
@@ -583,7 +585,7 @@ global_solve (global_workspace *w, const steady_problem *p,
         best = fmin (best, cabs (evc[i] - evf[j]));
       if (best > GLOBAL_MATCH * ref)
         {
-          out->spurious++;
+          spurious_re[out->spurious++] = creal (evc[i]);
           continue;
         }
       if (kx == 0 && cabs (evc[i]) <= GLOBAL_NEUTRAL * scale)
@@ -600,6 +602,8 @@ global_solve (global_workspace *w, const steady_problem *p,
     }
   qsort (cand, kept, sizeof *cand, by_real_part);
   order_ties (cand, kept);
+  for (i = 0; i < out->spurious && kept; i++)
+    out->spurious_less_stable += spurious_re[i] < creal (cand[0].ev);
   out->count = kept;
   out->functions = functions < kept ? functions : kept;
   out->modes = malloc ((kept ? kept : 1) * sizeof *out->modes);
@@ -637,6 +641,7 @@ done:
   free (evf);
   free (idx);
   free (cand);
+  free (spurious_re);
   return rc;
 }
 

@@ -73,6 +73,10 @@ typedef struct
   global_mode *modes;
   size_t points;              /* N */
   size_t infinite, spurious, neutral;   /* discarded modes, by cause */
+  /* spurious modes less stable than the least stable one kept: where the
+     true least stable mode is not resolved on N points it is among them,
+     and what is reported first is not the least stable mode (raise N) */
+  size_t spurious_less_stable;
   double rate_scale;          /* eta / (rho L^2) at the centre */
   /* eigenfunctions of the first min(count, functions) modes, each
      4 x points: drho, du_x, du_y, dT on the grid (steady.h's y), scaled

@@ -21,13 +21,14 @@ global_least_stable (const steady_problem *p, size_t points, double kx,
   if (!rc && !(rc = steady_find (sw, p, s, status))
       && !(rc = global_solve (gw, p, s, kx, 0, &sp, status)))
     {
-      if (sp.count)
+      if (sp.count && !sp.spurious_less_stable)
         *mode = sp.modes[0];
       else
         rc = couette_fail (status, COUETTE_ENUMERIC,
-                           "global: e_n = %g, kx = %g: no mode converged "
-                           "between %zu and %zu points", p->model.e_n, kx,
-                           points, points + points / 2);
+                           "global: e_n = %g, kx = %g: the least stable mode "
+                           "is not resolved on %zu points (%zu converged, "
+                           "%zu unconverged ones less stable)", p->model.e_n,
+                           kx, points, sp.count, sp.spurious_less_stable);
     }
   global_spectrum_free (&sp);
   global_free (gw);

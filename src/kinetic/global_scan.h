@@ -17,8 +17,9 @@
  * the first crossing from the top is wanted */
 #define GLOBAL_SCAN_STEPS 48
 
-/* The least stable converged mode at KX of P's symmetric steady state
- * (steady_find) on POINTS points. */
+/* The least stable mode at KX of P's symmetric steady state (steady_find)
+ * on POINTS points; COUETTE_ENUMERIC when it is not resolved there (no
+ * mode converged, or an unconverged one is less stable). */
 int global_least_stable (const steady_problem *p, size_t points, double kx,
                          global_mode *mode, couette_status *status);
 
