@@ -35,6 +35,17 @@ place (const couette_scene *sc, unsigned long seed, int *rc, couette_status *st)
   return d;
 }
 
+/* place, expecting success. */
+static disks
+place_ok (const couette_scene *sc, unsigned long seed)
+{
+  int rc;
+  couette_status st;
+  disks d = place (sc, seed, &rc, &st);
+  ck_assert_msg (rc == 0, "%s", st.msg);
+  return d;
+}
+
 /* The closest approach of two disks, over sigma (periodic in x). */
 static double
 closest (const couette_scene *sc, const disks *d)
@@ -60,10 +71,7 @@ START_TEST (random_placement)
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
                                   "[collisions]\ne_n = 0.8\n[walls]\nU = 5\nframe = lower_at_rest\n"
                                   "[init]\nv_d = 0.7\ntemperature = 2.5\n[run]\ntime = 1\n");
-  int rc;
-  couette_status st;
-  disks d = place (sc, 5, &rc, &st);
-  ck_assert_msg (rc == 0, "%s", st.msg);
+  disks d = place_ok (sc, 5);
   ck_assert_double_ge (closest (sc, &d), 1);
   double mx = 0, my = 0, var = 0;
   for (size_t i = 0; i < sc->n; i++)
@@ -91,6 +99,7 @@ START_TEST (random_placement)
           ck_assert_double_ge (dx * dx + dy * dy, 4);
         }
   /* the engine puts the walls where the frame says */
+  couette_status st;
   couette_status_clear (&st);
   edmd_engine *sim = edmd_alloc (sc, d.x, d.y, d.vx, d.vy, d.w, 0, &st);
   ck_assert_double_eq (sim->walls.u[0], 0);
@@ -125,10 +134,7 @@ START_TEST (stripe_placement)
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
                                   "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = stripe\n"
                                   "stripe_width = 30\n[run]\ntime = 1\n");
-  int rc;
-  couette_status st;
-  disks d = place (sc, 1, &rc, &st);
-  ck_assert_msg (rc == 0, "%s", st.msg);
+  disks d = place_ok (sc, 1);
   ck_assert_double_gt (closest (sc, &d), 1);
   double px = 0, py = 0;
   size_t moving = 0;
@@ -160,10 +166,8 @@ START_TEST (restart_placement)
   close (fd);
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
                                   "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[run]\ntime = 1\n");
-  int rc;
+  disks d = place_ok (sc, 9);
   couette_status st;
-  disks d = place (sc, 9, &rc, &st);
-  ck_assert_int_eq (rc, 0);
   for (size_t i = 0; i < sc->n; i++)
     d.w[i] = 0.01 * i;
   h5_provenance prov = { 0, NULL, 9, NULL, NULL };
@@ -183,8 +187,7 @@ START_TEST (restart_placement)
             "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
             "[run]\ntime = 1\n", path);
   couette_scene *again = test_scene (text);
-  disks e = place (again, 1, &rc, &st);
-  ck_assert_msg (rc == 0, "%s", st.msg);
+  disks e = place_ok (again, 1);
   for (size_t i = 0; i < sc->n; i++)
     {
       ck_assert_double_eq (e.x[i], d.x[i]);
@@ -196,6 +199,7 @@ START_TEST (restart_placement)
             "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
             "[run]\ntime = 1\n", path);
   couette_scene *wrong = test_scene (text);
+  int rc;
   disks f = place (wrong, 1, &rc, &st);
   ck_assert_int_ne (rc, 0);
   ck_assert (strstr (st.msg, "240") != NULL);

@@ -32,24 +32,6 @@
 #include "init.h"
 #include "edmd_testlib.h"
 
-static double
-temperature (edmd_engine *sim)
-{
-  double e = 0;
-  for (size_t i = 0; i < sim->s.n; i++)
-    e += sim->s.m[i].vx * sim->s.m[i].vx + sim->s.m[i].vy * sim->s.m[i].vy;
-  return 0.5 * sim->mass * e / sim->s.n;   /* two translational degrees */
-}
-
-static double
-rot_temperature (edmd_engine *sim)
-{
-  double e = 0;
-  for (size_t i = 0; i < sim->s.n; i++)
-    e += sim->s.w[i] * sim->s.w[i];
-  return sim->inertia * e / sim->s.n;      /* one rotational degree */
-}
-
 static char *
 fluid_scene (double phi, size_t n, const char *collisions)
 {
@@ -200,22 +182,8 @@ START_TEST (rotational_ratio)
       edmd_engine *sim = test_engine (sc, 31 + side);
       gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
       double t_tr = temperature (sim), start = side ? 1.2 * ratio : 0.8 * ratio;
-      for (size_t i = 0; i < sim->s.n; i++)
-        sim->s.w[i] = sqrt (3 * start * t_tr / sim->inertia)
-                      * (2 * gsl_rng_uniform (rng) - 1);
+      double measured = spin_ratio_from (sim, rng, start);
       gsl_rng_free (rng);
-      double sum = 0;
-      int samples = 0;
-      for (int k = 1; k <= 40; k++)
-        {
-          advance_ok (sim, 2 * k);
-          if (k > 20)
-            {
-              sum += rot_temperature (sim) / temperature (sim);
-              samples++;
-            }
-        }
-      double measured = sum / samples;
       ck_assert_double_lt (temperature (sim), 0.7 * t_tr);
       /* the statistics of 1e4 disks: ~1% on the mean of 20 correlated
        * samples; molecular chaos: ~1-2% here; what is left of the start */

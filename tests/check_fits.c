@@ -120,6 +120,15 @@ pull_spread (const double *pull, int n)
   return sqrt ((s2 / n - mean * mean) * n / (n - 1.0));
 }
 
+/* The NSETS pulls of the parameter NAME spread as a unit normal's. */
+static void
+assert_calibrated (const double *pull, const char *name)
+{
+  double spread = pull_spread (pull, NSETS);
+  ck_assert_msg (spread > 0.85 && spread < 1.15, "pull spread of %s %g",
+                 name, spread);
+}
+
 /* Unweighted fits: the chi^2/dof scaling must make the errors match the
  * scatter of the estimates. */
 START_TEST (power_law_errors_calibrated)
@@ -138,9 +147,8 @@ START_TEST (power_law_errors_calibrated)
       pull_D[k] = (r.D - 0.5) / r.D_err;
       pull_b[k] = (r.b - 0.6) / r.b_err;
     }
-  double sD = pull_spread (pull_D, NSETS), sb = pull_spread (pull_b, NSETS);
-  ck_assert_msg (sD > 0.85 && sD < 1.15, "pull spread of D %g", sD);
-  ck_assert_msg (sb > 0.85 && sb < 1.15, "pull spread of b %g", sb);
+  assert_calibrated (pull_D, "D");
+  assert_calibrated (pull_b, "b");
   gsl_rng_free (rng);
 }
 END_TEST
@@ -159,9 +167,8 @@ START_TEST (exp_errors_calibrated)
       pull_D[k] = (r.D - 6.0) / r.D_err;
       pull_tau[k] = (r.tau - 4.0) / r.tau_err;
     }
-  double sD = pull_spread (pull_D, NSETS), st = pull_spread (pull_tau, NSETS);
-  ck_assert_msg (sD > 0.85 && sD < 1.15, "pull spread of D %g", sD);
-  ck_assert_msg (st > 0.85 && st < 1.15, "pull spread of tau %g", st);
+  assert_calibrated (pull_D, "D");
+  assert_calibrated (pull_tau, "tau");
   gsl_rng_free (rng);
 }
 END_TEST

@@ -525,6 +525,19 @@ fake_state (test_frame *t, couette_tally *tally, gsl_rng *r, double time)
   tally->virial[0] = tally->virial[3] = 5.0 * time;
 }
 
+/* Write what OBS measured to a new file at PATH. */
+static void
+write_observers (couette_observers *obs, const char *path)
+{
+  couette_status st;
+  char *argv[] = { "check_observe", NULL };
+  h5_provenance prov = { 1, argv, 1, NULL, NULL };
+  h5out *out = h5out_create (path, &prov, &st);
+  ck_assert_msg (out != NULL, "%s", st.msg);
+  ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
+  ck_assert_msg (h5out_commit (out, &st) == 0, "%s", st.msg);
+}
+
 /* Run the observers from T0 over T_MEASURE; with SPLIT > 0 save them at
  * time T0 + SPLIT, load them into a fresh set and go on. */
 static void
@@ -564,12 +577,7 @@ run_observers (const couette_scene *s, double t0, double t_measure, double split
       ck_assert (next > time);
       time = next;
     }
-  char *argv[] = { "check_observe", NULL };
-  h5_provenance prov = { 1, argv, 1, NULL, NULL };
-  h5out *out = h5out_create (target, &prov, &st);
-  ck_assert_ptr_nonnull (out);
-  ck_assert_msg (observe_write (obs, out, &st) == 0, "%s", st.msg);
-  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  write_observers (obs, target);
   observe_free (obs);
   frame_free (t);
   gsl_rng_free (r);
@@ -720,11 +728,7 @@ START_TEST (observers_run_an_ensemble)
     }
   char path[] = "/tmp/check_observe_ens.XXXXXX";
   close (mkstemp (path));
-  char *argv[] = { "check_observe", NULL };
-  h5_provenance prov = { 1, argv, 1, NULL, NULL };
-  h5out *out = h5out_create (path, &prov, &st);
-  ck_assert_int_eq (observe_write (obs, out, &st), 0);
-  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  write_observers (obs, path);
   hid_t f = h5in_open (path, &st);
   double members;
   ck_assert_int_eq (h5_read_attr_double (f, "/transport", "members", &members, &st), 0);
@@ -784,11 +788,7 @@ START_TEST (elastic_hard_disks)
   ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
   char path[] = "/tmp/check_observe_gas.XXXXXX";
   close (mkstemp (path));
-  char *argv[] = { "check_observe", NULL };
-  h5_provenance prov = { 1, argv, 1, NULL, NULL };
-  h5out *out = h5out_create (path, &prov, &st);
-  ck_assert_int_eq (observe_write (obs, out, &st), 0);
-  ck_assert_int_eq (h5out_commit (out, &st), 0);
+  write_observers (obs, path);
   hid_t file = h5in_open (path, &st);
   double nu = s->area_fraction, sigma = scene_sigma (s);
   double Z = result (file, "Z"), Z_err = result (file, "Z_err");

@@ -163,24 +163,6 @@ START_TEST (monte_carlo_matches_closed_form_when_sticking)
 END_TEST
 
 static double
-temperature (edmd_engine *sim)
-{
-  double e = 0;
-  for (size_t i = 0; i < sim->s.n; i++)
-    e += sim->s.m[i].vx * sim->s.m[i].vx + sim->s.m[i].vy * sim->s.m[i].vy;
-  return 0.5 * sim->mass * e / sim->s.n;
-}
-
-static double
-rot_temperature (edmd_engine *sim)
-{
-  double e = 0;
-  for (size_t i = 0; i < sim->s.n; i++)
-    e += sim->s.w[i] * sim->s.w[i];
-  return sim->inertia * e / sim->s.n;
-}
-
-static double
 luding_z (double nu)
 {
   double w = 1.0 - nu;
@@ -265,24 +247,9 @@ START_TEST (sliding_ratio_as_predicted)
       edmd_engine *sim = test_engine (sc, 51 + start_side);
       gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
       gsl_rng_set (rng, 61 + start_side);
-      double t_tr = temperature (sim);
       double start = start_side ? 1.2 * R : 0.8 * R;
-      for (size_t i = 0; i < sim->s.n; i++)
-        sim->s.w[i] = sqrt (3 * start * t_tr / sim->inertia)
-                      * (2 * gsl_rng_uniform (rng) - 1);
+      double measured = spin_ratio_from (sim, rng, start);
       gsl_rng_free (rng);
-      double sum = 0;
-      int samples = 0;
-      for (int k = 1; k <= 40; k++)
-        {
-          advance_ok (sim, 2 * k);
-          if (k > 20)
-            {
-              sum += rot_temperature (sim) / temperature (sim);
-              samples++;
-            }
-        }
-      double measured = sum / samples;
       /* the statistics of 1e4 disks, ~1.5 % on the mean of 20
        * correlated samples (the two starts end 1.5 % apart); molecular
        * chaos, which the prediction assumes: sliding contacts correlate

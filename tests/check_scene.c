@@ -15,6 +15,17 @@ static const char good[] =
   "[walls]\nU = 5\n"
   "[run]\ntime = 10\n";
 
+/* Parse TEXT expecting success; return the scene. */
+static couette_scene *
+parse_ok (const char *text)
+{
+  couette_status st;
+  couette_status_clear (&st);
+  couette_scene *s = scene_parse (text, "t.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  return s;
+}
+
 /* Parse TEXT expecting failure; return the message. */
 static const char *
 parse_error (const char *text)
@@ -30,9 +41,7 @@ parse_error (const char *text)
 
 START_TEST (test_good_scene_defaults)
 {
-  couette_status st;
-  couette_scene *s = scene_parse (good, "t.ini", &st);
-  ck_assert_ptr_nonnull (s);
+  couette_scene *s = parse_ok (good);
   ck_assert_uint_eq (s->n, 240);
   ck_assert_double_eq (s->radius, 1.0);
   /* touching wall disks by default: spacing = sigma */
@@ -54,12 +63,10 @@ END_TEST
 
 START_TEST (test_area_fraction_sets_n)
 {
-  couette_status st;
-  couette_scene *s = scene_parse ("[box]\nLx = 20\nLy = 20\n"
-                                  "[particles]\narea_fraction = 0.426\n"
-                                  "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n"
-                                  "[run]\ntime = 1\n", "t.ini", &st);
-  ck_assert_ptr_nonnull (s);
+  couette_scene *s = parse_ok ("[box]\nLx = 20\nLy = 20\n"
+                               "[particles]\narea_fraction = 0.426\n"
+                               "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n"
+                               "[run]\ntime = 1\n");
   /* the paper's N = 50 in 20 x 20 */
   ck_assert_uint_eq (s->n, 50);
   scene_free (s);
@@ -68,12 +75,9 @@ END_TEST
 
 START_TEST (test_frame_lower_at_rest)
 {
-  couette_status st;
-  couette_scene *s;
-  s = scene_parse ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
-                   "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n"
-                   "frame = lower_at_rest\n[run]\ntime = 1\n", "t.ini", &st);
-  ck_assert_ptr_nonnull (s);
+  couette_scene *s = parse_ok ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
+                               "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n"
+                               "frame = lower_at_rest\n[run]\ntime = 1\n");
   ck_assert_double_eq (scene_wall_speed (s, 0), 0.0);
   ck_assert_double_eq (scene_wall_speed (s, 1), 10.0);
   scene_free (s);
@@ -169,12 +173,10 @@ END_TEST
 
 START_TEST (test_wide_spacing_gets_backstop)
 {
-  couette_status st;
-  couette_scene *s = scene_parse ("[box]\nLx = 40\nLy = 40\n[particles]\n"
-                                  "N = 10\n[collisions]\ne_n = 0.9\n"
-                                  "[walls]\nU = 5\nspacing = 4\n"
-                                  "[run]\ntime = 1\n", "t.ini", &st);
-  ck_assert_ptr_nonnull (s);
+  couette_scene *s = parse_ok ("[box]\nLx = 40\nLy = 40\n[particles]\n"
+                               "N = 10\n[collisions]\ne_n = 0.9\n"
+                               "[walls]\nU = 5\nspacing = 4\n"
+                               "[run]\ntime = 1\n");
   ck_assert_int_eq (s->has_backstop, 1);
   scene_free (s);
 }

@@ -1,9 +1,10 @@
 /* Helpers shared by the edmd tests: scenes from text, engines from
- * explicit disks. */
+ * explicit disks, temperatures. */
 #ifndef COUETTE_TESTS_EDMD_TESTLIB_H
 #define COUETTE_TESTS_EDMD_TESTLIB_H
 
 #include <check.h>
+#include <math.h>
 #include <stdlib.h>
 #include <gsl/gsl_rng.h>
 #include "scene.h"
@@ -57,6 +58,50 @@ advance_ok (edmd_engine *sim, double t)
   int rc = edmd_advance (sim, t, &st);
   ck_assert_msg (rc == 0, "advance: %s", st.msg);
   return rc;
+}
+
+/* The translational temperature (two degrees of freedom). */
+static inline double
+temperature (edmd_engine *sim)
+{
+  double e = 0;
+  for (size_t i = 0; i < sim->s.n; i++)
+    e += sim->s.m[i].vx * sim->s.m[i].vx + sim->s.m[i].vy * sim->s.m[i].vy;
+  return 0.5 * sim->mass * e / sim->s.n;
+}
+
+/* The rotational temperature (one degree of freedom). */
+static inline double
+rot_temperature (edmd_engine *sim)
+{
+  double e = 0;
+  for (size_t i = 0; i < sim->s.n; i++)
+    e += sim->s.w[i] * sim->s.w[i];
+  return sim->inertia * e / sim->s.n;
+}
+
+/* Start the spins of SIM at START times the translational temperature
+ * (uniform spins drawn from RNG), run to t = 80 and return the mean of
+ * T_rot / T_tr over the 20 samples at t = 42, 44, ..., 80. */
+static inline double
+spin_ratio_from (edmd_engine *sim, gsl_rng *rng, double start)
+{
+  double t_tr = temperature (sim);
+  for (size_t i = 0; i < sim->s.n; i++)
+    sim->s.w[i] = sqrt (3 * start * t_tr / sim->inertia)
+                  * (2 * gsl_rng_uniform (rng) - 1);
+  double sum = 0;
+  int samples = 0;
+  for (int k = 1; k <= 40; k++)
+    {
+      advance_ok (sim, 2 * k);
+      if (k > 20)
+        {
+          sum += rot_temperature (sim) / temperature (sim);
+          samples++;
+        }
+    }
+  return sum / samples;
 }
 
 /* The cell lists hold every disk exactly once, each in the list of the
