@@ -31,12 +31,9 @@ couette_engine *
 engine_alloc_at (const couette_scene *scene, const couette_initial *initial,
                  couette_status *status)
 {
-  couette_engine *engine = malloc (sizeof *engine);
+  couette_engine *engine = couette_calloc (1, sizeof *engine, "engine", status);
   if (!engine)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "engine: out of memory");
-      return NULL;
-    }
+    return NULL;
   engine->type = couette_engine_types[scene->engine];
   engine->state = engine->type->alloc (scene, initial, status);
   if (!engine->state)

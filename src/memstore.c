@@ -128,10 +128,7 @@ store_count (void *ctx, const char *name, couette_status *status)
 memstore *
 memstore_alloc (couette_status *status)
 {
-  memstore *m = calloc (1, sizeof *m);
-  if (!m)
-    couette_fail (status, COUETTE_ENOMEM, "memstore: out of memory");
-  return m;
+  return couette_calloc (1, sizeof (memstore), "memstore", status);
 }
 
 void

@@ -4,6 +4,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 
@@ -29,6 +30,16 @@ couette_fail (couette_status *status, int code, const char *fmt, ...)
       status->code = code;
     }
   return code;
+}
+
+void *
+couette_calloc (size_t count, size_t size, const char *who,
+                couette_status *status)
+{
+  void *p = calloc (count, size);
+  if (!p)
+    couette_fail (status, COUETTE_ENOMEM, "%s: out of memory", who);
+  return p;
 }
 
 int

@@ -39,6 +39,11 @@ void couette_status_clear (couette_status *status);
 int couette_fail (couette_status *status, int code, const char *fmt, ...)
   __attribute__ ((format (printf, 3, 4)));
 
+/* calloc (COUNT, SIZE); on failure record "WHO: out of memory" in STATUS
+ * and return NULL. */
+void *couette_calloc (size_t count, size_t size, const char *who,
+                      couette_status *status);
+
 /* Prefix the message already in STATUS with more context ("reading FILE: ").
  * Returns status->code. */
 int couette_context (couette_status *status, const char *fmt, ...)

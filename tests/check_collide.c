@@ -61,6 +61,21 @@ contact_velocity (const pair_state *s, double r, double nx, double ny,
   *gt = dvx * tx + dvy * ty + r * (s->w[0] + s->w[1]);
 }
 
+/* Draw the coefficients of a random collision (e_n in [0, 1), e_t in
+ * [-1, 1), mu in [0, 1), q in [0.1, 1), the radius in [0.3, 3), in that
+ * order) and make C their contact (PAIR as for edmd_contact_init). */
+static void
+random_contact (gsl_rng *rng, int pair, edmd_contact *c, double *e_n,
+                double *e_t, double *mu, double *q, double *r)
+{
+  *e_n = uniform (rng, 0, 1);
+  *e_t = uniform (rng, -1, 1);
+  *mu = uniform (rng, 0, 1);
+  *q = uniform (rng, 0.1, 1);
+  *r = uniform (rng, 0.3, 3);
+  edmd_contact_init (c, *e_n, *e_t, *mu, *q, *r, pair);
+}
+
 static double
 energy (const pair_state *s, double m, double inertia)
 {
@@ -91,12 +106,10 @@ START_TEST (rough_pair_invariants)
   int n_stick = 0, n_slide = 0;
   for (int trial = 0; trial < 20000; trial++)
     {
-      double e_n = uniform (rng, 0, 1), e_t = uniform (rng, -1, 1);
-      double mu = uniform (rng, 0, 1), q = uniform (rng, 0.1, 1);
-      double r = uniform (rng, 0.3, 3), m = 1;
-      double inertia = q * m * r * r;
+      double e_n, e_t, mu, q, r, m = 1;
       edmd_contact c;
-      edmd_contact_init (&c, e_n, e_t, mu, q, r, 1);
+      random_contact (rng, 1, &c, &e_n, &e_t, &mu, &q, &r);
+      double inertia = q * m * r * r;
       pair_state s, s0;
       double nx, ny, gn, gt, gn1, gt1, p0[3], p1[3];
       random_pair (rng, r, &s, &nx, &ny);
@@ -241,12 +254,11 @@ START_TEST (wall_disk_rule)
   int n_stick = 0, n_slide = 0;
   for (int trial = 0; trial < 20000; trial++)
     {
-      double e_n = uniform (rng, 0, 1), e_t = uniform (rng, -1, 1);
-      double mu = uniform (rng, 0, 1), q = uniform (rng, 0.1, 1);
-      double r = uniform (rng, 0.3, 3), m = 1, inertia = q * m * r * r;
-      double ux = uniform (rng, -5, 5);
+      double e_n, e_t, mu, q, r, m = 1;
       edmd_contact c;
-      edmd_contact_init (&c, e_n, e_t, mu, q, r, 0);
+      random_contact (rng, 0, &c, &e_n, &e_t, &mu, &q, &r);
+      double inertia = q * m * r * r;
+      double ux = uniform (rng, -5, 5);
       pair_state s;
       double nx, ny;
       random_pair (rng, r, &s, &nx, &ny);

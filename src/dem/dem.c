@@ -74,12 +74,9 @@ dem_alloc (const couette_scene *scene, couette_status *status)
   size_t n = scene->n;
   int failed = 0, rough = scene->model != SCENE_MODEL_SMOOTH;
 
-  sim = calloc (1, sizeof *sim);
+  sim = couette_calloc (1, sizeof *sim, "dem", status);
   if (!sim)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "dem: no memory for the simulation");
-      return NULL;
-    }
+    return NULL;
   if (dem_params_resolve (scene, &sim->params, status))
     goto fail;
   sim->n = n;

@@ -38,12 +38,9 @@ corr_plan_alloc (size_t n, couette_status *status)
       couette_fail (status, COUETTE_EINVAL, "corr_plan_alloc: series length 0: need >= 1");
       return NULL;
     }
-  corr_plan *p = calloc (1, sizeof *p);
+  corr_plan *p = couette_calloc (1, sizeof *p, "corr_plan_alloc", status);
   if (!p)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "corr_plan_alloc: out of memory");
-      return NULL;
-    }
+    return NULL;
   p->n = n;
   p->nfft = smooth_size (2 * n);
   p->buf = fftw_alloc_real (p->nfft);

@@ -17,12 +17,9 @@ struct msd_plan
 msd_plan *
 msd_plan_alloc (size_t n, couette_status *status)
 {
-  msd_plan *p = calloc (1, sizeof *p);
+  msd_plan *p = couette_calloc (1, sizeof *p, "msd_plan_alloc", status);
   if (!p)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "msd_plan_alloc: out of memory");
-      return NULL;
-    }
+    return NULL;
   p->n = n;
   p->corr = corr_plan_alloc (n, status);
   if (!p->corr)

@@ -30,12 +30,9 @@ struct couette_observers
 couette_observers *
 observe_alloc (const couette_scene *scene, double t_measure, couette_status *status)
 {
-  couette_observers *obs = calloc (1, sizeof *obs);
+  couette_observers *obs = couette_calloc (1, sizeof *obs, "observe", status);
   if (!obs)
-    {
-      couette_fail (status, COUETTE_ENOMEM, "observe: out of memory");
-      return NULL;
-    }
+    return NULL;
   int sampled = scene->profiles || scene->pressure || scene->wall_sequences
                 || scene->msd || scene->vacf;
   if (sampled && !(scene->sample_every > 0.0))

@@ -21,10 +21,7 @@ struct observe_walls
 observe_walls *
 observe_walls_alloc (couette_status *status)
 {
-  observe_walls *w = calloc (1, sizeof *w);
-  if (!w)
-    couette_fail (status, COUETTE_ENOMEM, "walls: out of memory");
-  return w;
+  return couette_calloc (1, sizeof (observe_walls), "walls", status);
 }
 
 static void
