@@ -16,19 +16,15 @@
 #include "engine.h"
 #include "io/h5.h"
 #include "io/state.h"
+#include "scene_testlib.h"
 
 /* A scene from the text of its sections after [box] Lx = Ly = 40. */
 static couette_scene *
 make_scene (const char *box, const char *rest)
 {
   char text[4096];
-  couette_status status;
-  couette_scene *scene;
-
   snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n%s\n%s\n", box, rest);
-  scene = scene_parse (text, "check_dem", &status);
-  ck_assert_msg (scene != NULL, "scene: %s", status.msg);
-  return scene;
+  return test_scene (text);
 }
 
 static dem_engine *

@@ -20,6 +20,7 @@
 #include <gsl/gsl_rng.h>
 #include "engine.h"
 #include "memstore.h"
+#include "scene_testlib.h"
 
 /* Per engine: how exactly its laws hold (the numbers measured on these
  * scenes in brackets). */
@@ -74,8 +75,7 @@ engine_of (int k, const char *text, couette_scene **scene)
 {
   couette_status st;
   couette_status_clear (&st);
-  *scene = scene_parse (text, "(conformance)", &st);
-  ck_assert_msg (*scene != NULL, "%s", st.msg);
+  *scene = test_scene (text);
   (*scene)->engine = (scene_engine) k;
   gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
   gsl_rng_set (rng, (*scene)->seed);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "scene.h"
+#include "scene_testlib.h"
 
 static const char good[] =
   "[box]\nLx = 40\nLy = 40\n"
@@ -14,17 +15,6 @@ static const char good[] =
   "[collisions]\ne_n = 0.8\ne_t = -0.3\nmu = 0.2\n"
   "[walls]\nU = 5\n"
   "[run]\ntime = 10\n";
-
-/* Parse TEXT expecting success; return the scene. */
-static couette_scene *
-parse_ok (const char *text)
-{
-  couette_status st;
-  couette_status_clear (&st);
-  couette_scene *s = scene_parse (text, "t.ini", &st);
-  ck_assert_msg (s != NULL, "%s", st.msg);
-  return s;
-}
 
 /* Parse TEXT expecting failure; return the message. */
 static const char *
@@ -39,9 +29,17 @@ parse_error (const char *text)
   return st.msg;
 }
 
+/* Parse TEXT expecting failure with a message that contains PART. */
+static void
+parse_error_has (const char *text, const char *part)
+{
+  const char *m = parse_error (text);
+  ck_assert_msg (strstr (m, part) != NULL, "'%s' does not contain '%s'", m, part);
+}
+
 START_TEST (test_good_scene_defaults)
 {
-  couette_scene *s = parse_ok (good);
+  couette_scene *s = test_scene (good);
   ck_assert_uint_eq (s->n, 240);
   ck_assert_double_eq (s->radius, 1.0);
   /* touching wall disks by default: spacing = sigma */
@@ -63,10 +61,10 @@ END_TEST
 
 START_TEST (test_area_fraction_sets_n)
 {
-  couette_scene *s = parse_ok ("[box]\nLx = 20\nLy = 20\n"
-                               "[particles]\narea_fraction = 0.426\n"
-                               "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n"
-                               "[run]\ntime = 1\n");
+  couette_scene *s = test_scene ("[box]\nLx = 20\nLy = 20\n"
+                                 "[particles]\narea_fraction = 0.426\n"
+                                 "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n"
+                                 "[run]\ntime = 1\n");
   /* the paper's N = 50 in 20 x 20 */
   ck_assert_uint_eq (s->n, 50);
   scene_free (s);
@@ -75,9 +73,9 @@ END_TEST
 
 START_TEST (test_frame_lower_at_rest)
 {
-  couette_scene *s = parse_ok ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
-                               "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n"
-                               "frame = lower_at_rest\n[run]\ntime = 1\n");
+  couette_scene *s = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
+                                 "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n"
+                                 "frame = lower_at_rest\n[run]\ntime = 1\n");
   ck_assert_double_eq (scene_wall_speed (s, 0), 0.0);
   ck_assert_double_eq (scene_wall_speed (s, 1), 10.0);
   scene_free (s);
@@ -95,9 +93,9 @@ END_TEST
 
 START_TEST (test_unknown_key)
 {
-  const char *m = parse_error ("[box]\nLx = 40\nLz = 3\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:3: box.Lz: unknown key; [box] "
-                                    "allows: Lx, Ly, periodic"));
+  parse_error_has ("[box]\nLx = 40\nLz = 3\n",
+                   "t.ini:3: box.Lz: unknown key; [box] "
+                   "allows: Lx, Ly, periodic");
 }
 END_TEST
 
@@ -107,9 +105,9 @@ START_TEST (test_missing_required)
   const char *m = parse_error ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
                                "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n");
   ck_assert_str_eq (m, "t.ini:9: run.time: missing; required: a number > 0");
-  m = parse_error ("[box]\nLx = 40\nLy = 40\n[collisions]\ne_n = 0.9\n"
-                   "[walls]\nU = 5\n[run]\ntime = 1\n");
-  ck_assert_ptr_nonnull (strstr (m, "particles.N: missing"));
+  parse_error_has ("[box]\nLx = 40\nLy = 40\n[collisions]\ne_n = 0.9\n"
+                   "[walls]\nU = 5\n[run]\ntime = 1\n",
+                   "particles.N: missing");
 }
 END_TEST
 
@@ -118,13 +116,13 @@ START_TEST (test_wrong_type)
   const char *m = parse_error ("[box]\nLx = forty\n");
   ck_assert_str_eq (m, "t.ini:2: box.Lx: 'forty' is not a number; allowed: "
                     "a number > 0");
-  m = parse_error ("[particles]\nN = 2.5\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:2: particles.N: '2.5' is not an "
-                                    "integer"));
-  m = parse_error ("[observe]\nmsd = maybe\n");
-  ck_assert_ptr_nonnull (strstr (m, "observe.msd: 'maybe' is not a yes/no"));
-  m = parse_error ("[walls]\nframe = sideways\n");
-  ck_assert_ptr_nonnull (strstr (m, "allowed: one of symmetric | lower_at_rest"));
+  parse_error_has ("[particles]\nN = 2.5\n",
+                   "t.ini:2: particles.N: '2.5' is not an "
+                   "integer");
+  parse_error_has ("[observe]\nmsd = maybe\n",
+                   "observe.msd: 'maybe' is not a yes/no");
+  parse_error_has ("[walls]\nframe = sideways\n",
+                   "allowed: one of symmetric | lower_at_rest");
 }
 END_TEST
 
@@ -133,20 +131,19 @@ START_TEST (test_out_of_range)
   const char *m = parse_error ("[box]\nLx = 40\n[collisions]\ne_n = 1.2\n");
   ck_assert_str_eq (m, "t.ini:4: collisions.e_n: 1.2 is out of range; "
                     "allowed: a number in [0, 1]");
-  m = parse_error ("[collisions]\ne_n = -0.1\n");
-  ck_assert_ptr_nonnull (strstr (m, "collisions.e_n: -0.1 is out of range"));
-  m = parse_error ("[walls]\ne_t = 1.5\n");
-  ck_assert_ptr_nonnull (strstr (m, "walls.e_t: 1.5 is out of range"));
+  parse_error_has ("[collisions]\ne_n = -0.1\n",
+                   "collisions.e_n: -0.1 is out of range");
+  parse_error_has ("[walls]\ne_t = 1.5\n", "walls.e_t: 1.5 is out of range");
 }
 END_TEST
 
 START_TEST (test_n_does_not_fit)
 {
-  const char *m = parse_error ("[box]\nLx = 40\nLy = 40\n[particles]\n"
-                               "N = 500\n[collisions]\ne_n = 0.9\n"
-                               "[walls]\nU = 5\n[run]\ntime = 1\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:5: particles.N: 500 disks of "
-                                    "radius 1 do not fit"));
+  parse_error_has ("[box]\nLx = 40\nLy = 40\n[particles]\n"
+                   "N = 500\n[collisions]\ne_n = 0.9\n"
+                   "[walls]\nU = 5\n[run]\ntime = 1\n",
+                   "t.ini:5: particles.N: 500 disks of "
+                   "radius 1 do not fit");
 }
 END_TEST
 
@@ -163,20 +160,20 @@ END_TEST
 
 START_TEST (test_spacing_lets_disk_escape)
 {
-  const char *m = parse_error ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
-                               "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n"
-                               "spacing = 4\nbackstop = no\n[run]\ntime = 1\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:10: walls.spacing: 4 lets a disk "
-                                    "of diameter 2 pass"));
+  parse_error_has ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
+                   "[collisions]\ne_n = 0.9\n[walls]\nU = 5\n"
+                   "spacing = 4\nbackstop = no\n[run]\ntime = 1\n",
+                   "t.ini:10: walls.spacing: 4 lets a disk "
+                   "of diameter 2 pass");
 }
 END_TEST
 
 START_TEST (test_wide_spacing_gets_backstop)
 {
-  couette_scene *s = parse_ok ("[box]\nLx = 40\nLy = 40\n[particles]\n"
-                               "N = 10\n[collisions]\ne_n = 0.9\n"
-                               "[walls]\nU = 5\nspacing = 4\n"
-                               "[run]\ntime = 1\n");
+  couette_scene *s = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\n"
+                                 "N = 10\n[collisions]\ne_n = 0.9\n"
+                                 "[walls]\nU = 5\nspacing = 4\n"
+                                 "[run]\ntime = 1\n");
   ck_assert_int_eq (s->has_backstop, 1);
   scene_free (s);
 }
@@ -184,26 +181,25 @@ END_TEST
 
 START_TEST (test_conflicts)
 {
-  const char *m = parse_error ("[box]\nLx = 40\nLy = 40\nperiodic = xy\n"
-                               "[particles]\nN = 10\n[collisions]\ne_n = 0.9\n"
-                               "[walls]\nU = 5\n[run]\ntime = 1\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:10: walls.U: not used in a fully "
-                                    "periodic box"));
-  m = parse_error ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
+  parse_error_has ("[box]\nLx = 40\nLy = 40\nperiodic = xy\n"
+                   "[particles]\nN = 10\n[collisions]\ne_n = 0.9\n"
+                   "[walls]\nU = 5\n[run]\ntime = 1\n",
+                   "t.ini:10: walls.U: not used in a fully "
+                   "periodic box");
+  parse_error_has ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 10\n"
                    "[collisions]\nmodel = smooth\ne_n = 0.9\ne_t = 0.5\n"
-                   "[walls]\nU = 5\n[run]\ntime = 1\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:9: collisions.e_t: not used by "
-                                    "collisions.model = smooth"));
-  m = parse_error ("[box]\nLx = 40\nLx = 40\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:3: box.Lx: given twice (first at "
-                                    "line 2)"));
+                   "[walls]\nU = 5\n[run]\ntime = 1\n",
+                   "t.ini:9: collisions.e_t: not used by "
+                   "collisions.model = smooth");
+  parse_error_has ("[box]\nLx = 40\nLx = 40\n",
+                   "t.ini:3: box.Lx: given twice (first at "
+                   "line 2)");
 }
 END_TEST
 
 START_TEST (test_syntax_error)
 {
-  const char *m = parse_error ("[box]\nLx 40\n");
-  ck_assert_ptr_nonnull (strstr (m, "t.ini:2: syntax error"));
+  parse_error_has ("[box]\nLx 40\n", "t.ini:2: syntax error");
 }
 END_TEST
 

@@ -4,12 +4,12 @@ check_PROGRAMS += tests/check_corr tests/check_fits
 TESTS += tests/check_corr tests/check_fits
 
 tests_check_corr_SOURCES = tests/check_corr.c
-tests_check_corr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_corr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_corr_LDADD = $(TESTS_LDADD)
+tests_check_corr_CFLAGS = $(TESTS_CFLAGS)
 
 tests_check_fits_SOURCES = tests/check_fits.c
-tests_check_fits_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_fits_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_fits_LDADD = $(TESTS_LDADD)
+tests_check_fits_CFLAGS = $(TESTS_CFLAGS)
 
 # couette diffusion, on a file of known MSD and VACF.
 check_PROGRAMS += tests/make_transport_h5

@@ -1,5 +1,5 @@
-/* Helpers shared by the edmd tests: scenes from text, engines from
- * explicit disks, temperatures. */
+/* Helpers shared by the edmd tests: engines from scenes, their
+ * invariants, temperatures. */
 #ifndef COUETTE_TESTS_EDMD_TESTLIB_H
 #define COUETTE_TESTS_EDMD_TESTLIB_H
 
@@ -11,16 +11,7 @@
 #include "status.h"
 #include "edmd/edmd.h"
 #include "engine.h"
-
-static inline couette_scene *
-test_scene (const char *text)
-{
-  couette_status st;
-  couette_status_clear (&st);
-  couette_scene *s = scene_parse (text, "(test scene)", &st);
-  ck_assert_msg (s != NULL, "scene: %s", st.msg);
-  return s;
-}
+#include "scene_testlib.h"
 
 /* An engine with the scene's own initial conditions ([init]). */
 static inline edmd_engine *

@@ -3,8 +3,8 @@
 check_PROGRAMS += tests/check_ensemble
 TESTS += tests/check_ensemble
 tests_check_ensemble_SOURCES = tests/check_ensemble.c
-tests_check_ensemble_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_ensemble_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_ensemble_LDADD = $(TESTS_LDADD)
+tests_check_ensemble_CFLAGS = $(TESTS_CFLAGS)
 
 # End to end: an elastic fluid's MSD slope equals its VACF integral
 # through couette simulate (ensemble, workers) and couette diffusion.

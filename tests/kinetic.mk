@@ -6,19 +6,19 @@ TESTS += tests/check_jr tests/check_stability tests/check_constitutive \
   tests/check_cheb_steady tests/check_global tests/reproduce-kinetic.sh \
   tests/reproduce-global.sh tests/kinetic-cli.sh
 tests_check_jr_SOURCES = tests/check_jr.c
-tests_check_jr_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_jr_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_jr_LDADD = $(TESTS_LDADD)
+tests_check_jr_CFLAGS = $(TESTS_CFLAGS)
 tests_check_stability_SOURCES = tests/check_stability.c
-tests_check_stability_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_stability_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_stability_LDADD = $(TESTS_LDADD)
+tests_check_stability_CFLAGS = $(TESTS_CFLAGS)
 tests_check_constitutive_SOURCES = tests/check_constitutive.c
-tests_check_constitutive_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_constitutive_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_constitutive_LDADD = $(TESTS_LDADD)
+tests_check_constitutive_CFLAGS = $(TESTS_CFLAGS)
 tests_check_cheb_steady_SOURCES = tests/check_cheb_steady.c
-tests_check_cheb_steady_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_cheb_steady_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_cheb_steady_LDADD = $(TESTS_LDADD)
+tests_check_cheb_steady_CFLAGS = $(TESTS_CFLAGS)
 tests_check_global_SOURCES = tests/check_global.c
-tests_check_global_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_global_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_global_LDADD = $(TESTS_LDADD)
+tests_check_global_CFLAGS = $(TESTS_CFLAGS)
 EXTRA_DIST += tests/reproduce-kinetic.sh tests/reproduce-global.sh \
   tests/kinetic-cli.sh

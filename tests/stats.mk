@@ -3,8 +3,8 @@
 check_PROGRAMS += tests/check_stats
 TESTS += tests/check_stats
 tests_check_stats_SOURCES = tests/check_stats.c
-tests_check_stats_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_stats_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_stats_LDADD = $(TESTS_LDADD)
+tests_check_stats_CFLAGS = $(TESTS_CFLAGS)
 
 # couette stats on files of known statistics.
 check_PROGRAMS += tests/make_stats_h5
@@ -23,5 +23,5 @@ EXTRA_DIST += tests/reproduce-lib.sh
 check_PROGRAMS += tests/check_reference
 TESTS += tests/check_reference
 tests_check_reference_SOURCES = tests/check_reference.c tests/edmd_testlib.h
-tests_check_reference_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
-tests_check_reference_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+tests_check_reference_LDADD = $(TESTS_LDADD)
+tests_check_reference_CFLAGS = $(TESTS_CFLAGS)
