@@ -32,19 +32,6 @@
 #include "init.h"
 #include "edmd_testlib.h"
 
-static char *
-fluid_scene (double phi, size_t n, const char *collisions)
-{
-  static char text[1024];
-  double side = sqrt (n * M_PI * 0.25 / phi);
-  snprintf (text, sizeof text,
-            "[box]\nLx = %.17g\nLy = %.17g\nperiodic = xy\n"
-            "[particles]\nN = %zu\nradius = 0.5\n"
-            "[collisions]\n%s\n[observe]\npressure = yes\n[run]\ntime = 1\n",
-            side, side, n, collisions);
-  return text;
-}
-
 /* Elastic fluids at three area fractions: Z from the impulses against
  * Henderson, and against Z from the collision rate. */
 START_TEST (equation_of_state)

@@ -176,14 +176,8 @@ START_TEST (equation_of_state)
   enum { INTERVALS = 500 };
   for (int k = 0; k < 2; k++)
     {
-      double phi = phis[k], side = sqrt (n * M_PI * 0.25 / phi);
-      char text[512];
-      snprintf (text, sizeof text,
-                "[box]\nLx = %.17g\nLy = %.17g\nperiodic = xy\n"
-                "[particles]\nN = %zu\nradius = 0.5\n"
-                "[collisions]\nmodel = smooth\ne_n = 1\n"
-                "[observe]\npressure = yes\n[run]\ntime = 1\n", side, side, n);
-      couette_scene *sc = test_scene (text);
+      double phi = phis[k];
+      couette_scene *sc = test_scene (fluid_scene (phi, n, "model = smooth\ne_n = 1"));
       edmd_engine *sim = test_engine (sc, 71 + k);
       advance_ok (sim, 20);                       /* equilibrate */
       double T = temperature (sim), z[INTERVALS];
@@ -232,17 +226,11 @@ START_TEST (sliding_ratio_as_predicted)
   /* and sliding matters: the sticking closed form at these coefficients
    * (0.53) is far above the prediction (0.35), beyond any tolerance below */
   ck_assert_double_lt (R, 0.8 * sticking_ratio (e, et, q));
-  const size_t n = 10000;
-  double side = sqrt (n * M_PI * 0.25 / phi);
-  char text[512];
-  snprintf (text, sizeof text,
-            "[box]\nLx = %.17g\nLy = %.17g\nperiodic = xy\n"
-            "[particles]\nN = %zu\nradius = 0.5\n"
-            "[collisions]\ne_n = %g\ne_t = %g\nmu = %g\n[run]\ntime = 1\n",
-            side, side, n, e, et, mu);
+  char collisions[128];
+  snprintf (collisions, sizeof collisions, "e_n = %g\ne_t = %g\nmu = %g", e, et, mu);
   for (int start_side = 0; start_side < 2; start_side++)
     {
-      couette_scene *sc = test_scene (text);
+      couette_scene *sc = test_scene (fluid_scene (phi, 10000, collisions));
       sc->inertia_q = q;
       edmd_engine *sim = test_engine (sc, 51 + start_side);
       gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);

@@ -5,6 +5,7 @@
 
 #include <check.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <gsl/gsl_rng.h>
 #include "scene.h"
@@ -12,6 +13,22 @@
 #include "edmd/edmd.h"
 #include "engine.h"
 #include "scene_testlib.h"
+
+/* The text of a periodic square box of N disks of radius 1/2 at area
+ * fraction PHI, with the [collisions] keys COLLISIONS and the pressure
+ * tensor observed (a static buffer, overwritten by the next call). */
+static inline char *
+fluid_scene (double phi, size_t n, const char *collisions)
+{
+  static char text[1024];
+  double side = sqrt (n * M_PI * 0.25 / phi);
+  snprintf (text, sizeof text,
+            "[box]\nLx = %.17g\nLy = %.17g\nperiodic = xy\n"
+            "[particles]\nN = %zu\nradius = 0.5\n"
+            "[collisions]\n%s\n[observe]\npressure = yes\n[run]\ntime = 1\n",
+            side, side, n, collisions);
+  return text;
+}
 
 /* An engine with the scene's own initial conditions ([init]). */
 static inline edmd_engine *
