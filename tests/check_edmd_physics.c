@@ -26,7 +26,6 @@
 #include <check.h>
 #include "check_main.h"
 #include <math.h>
-#include <stdio.h>
 #include <string.h>
 #include <stdlib.h>
 #include "init.h"
