@@ -1,24 +1,33 @@
-/* Helpers shared by the edmd tests: scenes from text, engines from
- * explicit disks. */
+/* Helpers shared by the edmd tests: engines from scenes, their
+ * invariants, temperatures. */
 #ifndef COUETTE_TESTS_EDMD_TESTLIB_H
 #define COUETTE_TESTS_EDMD_TESTLIB_H
 
 #include <check.h>
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <gsl/gsl_rng.h>
 #include "scene.h"
 #include "status.h"
 #include "edmd/edmd.h"
 #include "engine.h"
+#include "scene_testlib.h"
 
-static inline couette_scene *
-test_scene (const char *text)
+/* The text of a periodic square box of N disks of radius 1/2 at area
+ * fraction PHI, with the [collisions] keys COLLISIONS and the pressure
+ * tensor observed (a static buffer, overwritten by the next call). */
+static inline char *
+fluid_scene (double phi, size_t n, const char *collisions)
 {
-  couette_status st;
-  couette_status_clear (&st);
-  couette_scene *s = scene_parse (text, "(test scene)", &st);
-  ck_assert_msg (s != NULL, "scene: %s", st.msg);
-  return s;
+  static char text[1024];
+  double side = sqrt (n * M_PI * 0.25 / phi);
+  snprintf (text, sizeof text,
+            "[box]\nLx = %.17g\nLy = %.17g\nperiodic = xy\n"
+            "[particles]\nN = %zu\nradius = 0.5\n"
+            "[collisions]\n%s\n[observe]\npressure = yes\n[run]\ntime = 1\n",
+            side, side, n, collisions);
+  return text;
 }
 
 /* An engine with the scene's own initial conditions ([init]). */
@@ -57,6 +66,50 @@ advance_ok (edmd_engine *sim, double t)
   int rc = edmd_advance (sim, t, &st);
   ck_assert_msg (rc == 0, "advance: %s", st.msg);
   return rc;
+}
+
+/* The translational temperature (two degrees of freedom). */
+static inline double
+temperature (edmd_engine *sim)
+{
+  double e = 0;
+  for (size_t i = 0; i < sim->s.n; i++)
+    e += sim->s.m[i].vx * sim->s.m[i].vx + sim->s.m[i].vy * sim->s.m[i].vy;
+  return 0.5 * sim->mass * e / sim->s.n;
+}
+
+/* The rotational temperature (one degree of freedom). */
+static inline double
+rot_temperature (edmd_engine *sim)
+{
+  double e = 0;
+  for (size_t i = 0; i < sim->s.n; i++)
+    e += sim->s.w[i] * sim->s.w[i];
+  return sim->inertia * e / sim->s.n;
+}
+
+/* Start the spins of SIM at START times the translational temperature
+ * (uniform spins drawn from RNG), run to t = 80 and return the mean of
+ * T_rot / T_tr over the 20 samples at t = 42, 44, ..., 80. */
+static inline double
+spin_ratio_from (edmd_engine *sim, gsl_rng *rng, double start)
+{
+  double t_tr = temperature (sim);
+  for (size_t i = 0; i < sim->s.n; i++)
+    sim->s.w[i] = sqrt (3 * start * t_tr / sim->inertia)
+                  * (2 * gsl_rng_uniform (rng) - 1);
+  double sum = 0;
+  int samples = 0;
+  for (int k = 1; k <= 40; k++)
+    {
+      advance_ok (sim, 2 * k);
+      if (k > 20)
+        {
+          sum += rot_temperature (sim) / temperature (sim);
+          samples++;
+        }
+    }
+  return sum / samples;
 }
 
 /* The cell lists hold every disk exactly once, each in the list of the
