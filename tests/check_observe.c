@@ -21,9 +21,12 @@
 #include "measure.h"
 #include "observe/blocks.h"
 #include "observe/observe.h"
+#include "observe/pressure.h"
 #include "observe/profiles.h"
+#include "observe/timeseries.h"
 #include "observe/transport.h"
 #include "scene.h"
+#include "stats/blocking.h"
 #include "status.h"
 
 /* A frame that owns its arrays. */
@@ -70,10 +73,10 @@ seeded (unsigned long seed)
 
 /* Mean and block error of a series fed through the block layout. */
 static void
-block_estimate (const double *x, size_t n, double *mean, double *err)
+block_estimate (const double *x, size_t n, double *mean, observe_error *err)
 {
   observe_block_layout l = observe_blocks_layout (n);
-  double sum[BLOCKS_COUNT] = { 0 }, cnt[BLOCKS_COUNT] = { 0 }, total = 0.0;
+  double sum[BLOCKS_MAX] = { 0 }, cnt[BLOCKS_MAX] = { 0 }, total = 0.0;
   for (size_t i = 0; i < n; i++)
     {
       size_t b = observe_blocks_of (&l, i);
@@ -84,56 +87,200 @@ block_estimate (const double *x, size_t n, double *mean, double *err)
   for (size_t b = 0; b < l.n_blocks; b++)
     sum[b] /= cnt[b];
   *mean = total / (double) n;
-  *err = observe_blocks_error (sum, l.n_blocks, 1);
+  ck_assert_int_eq (observe_blocks_error (sum, l.n_blocks, 1, l.block_len, err, NULL), 0);
 }
 
-/* 32 blocks estimate an error to 1/sqrt(2 * 31) = 13 %; the bounds allow
- * 3 of those (40 %). */
+/* AR(1) noise x_i = phi x_{i-1} + e_i, tau_int = (1 + phi) / (2 (1 - phi)). */
+static double *
+ar1 (size_t n, double phi, unsigned long seed)
+{
+  double *x = malloc (n * sizeof *x);
+  gsl_rng *r = seeded (seed);
+  x[0] = gsl_ran_gaussian (r, 1.0 / sqrt (1.0 - phi * phi));
+  for (size_t i = 1; i < n; i++)
+    x[i] = phi * x[i - 1] + gsl_ran_gaussian (r, 1.0);
+  gsl_rng_free (r);
+  return x;
+}
+
+/* 32000 samples in 1000 fine blocks of 32: the plateau the blocking
+ * analysis picks has about 60 blocks, so the error is uncertain by
+ * 1/sqrt(2 * 60) = 9 %; the bounds allow 4 of those (40 %). */
 START_TEST (block_error_of_white_noise)
 {
   size_t n = 32000;
-  double *x = malloc (n * sizeof *x), mean, err, sigma = 2.5;
+  double *x = malloc (n * sizeof *x), mean, sigma = 2.5;
+  observe_error err;
   gsl_rng *r = seeded (21);
   for (size_t i = 0; i < n; i++)
     x[i] = 1.0 + gsl_ran_gaussian (r, sigma);
   block_estimate (x, n, &mean, &err);
   double want = sigma / sqrt ((double) n);
-  ck_assert_msg (fabs (err / want - 1.0) < 0.4, "err %g, sigma/sqrt(n) %g", err, want);
+  ck_assert_msg (fabs (err.err / want - 1.0) < 0.4, "err %g, sigma/sqrt(n) %g", err.err, want);
+  ck_assert (err.converged);
   ck_assert (fabs (mean - 1.0) < 4.0 * want);
   free (x);
   gsl_rng_free (r);
 }
 END_TEST
 
-/* AR(1) noise x_i = phi x_{i-1} + e_i: the error of the mean is
- * sqrt((1 + phi)/(1 - phi)) = 4.4 times sigma_x/sqrt(n) for phi = 0.9.
- * Blocks of 1000 samples >> the correlation length 10 recover it (40 %),
- * where the naive estimate would be 4.4 times too small. */
+/* AR(1) with phi = 0.9: the error of the mean is sqrt((1 + phi)/(1 -
+ * phi)) = 4.4 times sigma_x/sqrt(n).  Fine blocks of 32 samples and the
+ * pairs of them recover it (40 %, as above), where the naive estimate
+ * would be 4.4 times too small. */
 START_TEST (block_error_of_correlated_noise)
 {
   size_t n = 32000;
-  double phi = 0.9, sigma_e = 1.0, *x = malloc (n * sizeof *x), mean, err;
-  gsl_rng *r = seeded (22);
-  x[0] = 0.0;
-  for (size_t i = 1; i < n; i++)
-    x[i] = phi * x[i - 1] + gsl_ran_gaussian (r, sigma_e);
+  double phi = 0.9, *x = ar1 (n, phi, 22), mean;
+  observe_error err;
   block_estimate (x, n, &mean, &err);
-  double sigma_x = sigma_e / sqrt (1.0 - phi * phi);
+  double sigma_x = 1.0 / sqrt (1.0 - phi * phi);
   double want = sigma_x / sqrt ((double) n) * sqrt ((1.0 + phi) / (1.0 - phi));
-  ck_assert_msg (fabs (err / want - 1.0) < 0.4, "err %g, want %g", err, want);
+  ck_assert_msg (fabs (err.err / want - 1.0) < 0.4, "err %g, want %g", err.err, want);
+  ck_assert (err.converged);
   free (x);
-  gsl_rng_free (r);
+}
+END_TEST
+
+/* One sample per block (1000 <= BLOCKS_MAX): the error, its flag and its
+ * tau are stats_blocking's on the series itself, bit for bit, and tau
+ * is tau_int = 1.5 for phi = 0.5: the plateau has about 30 blocks, so
+ * err is uncertain by 1/sqrt(60) = 13 % and tau = (err/err_0)^2 / 2 by
+ * twice that; the bound 60 % is 2.3 of those on a fixed seed. */
+START_TEST (block_error_is_the_blocking_analysis)
+{
+  size_t n = 1000;
+  double *x = ar1 (n, 0.5, 23), mean;
+  observe_error err;
+  block_estimate (x, n, &mean, &err);
+  stats_blocking_workspace *w = stats_blocking_alloc (n, NULL);
+  stats_blocking_result r;
+  ck_assert_int_eq (stats_blocking (x, n, w, &r, NULL), 0);
+  ck_assert (err.err == r.err);
+  ck_assert_int_eq (err.converged, r.converged);
+  ck_assert (err.tau == 0.5 * (r.err / w->err[0]) * (r.err / w->err[0]));
+  ck_assert_msg (fabs (err.tau / 1.5 - 1.0) < 0.6, "tau %g, want 1.5", err.tau);
+  ck_assert (err.converged);
+  stats_blocking_free (w);
+  free (x);
+}
+END_TEST
+
+/* tau_int = 19.5 (phi = 0.95) in 1000 samples: the plateau needs blocks
+ * of B^3 > 2 n (2 tau)^2, B = 128, of which there are 7 < 8: not
+ * converged, and the error is a lower bound below the true one. */
+START_TEST (block_error_of_a_short_run_is_not_converged)
+{
+  size_t n = 1000;
+  double phi = 0.95, *x = ar1 (n, phi, 24), mean;
+  observe_error err;
+  block_estimate (x, n, &mean, &err);
+  ck_assert (!err.converged);
+  double want = sqrt ((1.0 + phi) / (1.0 - phi) / (1.0 - phi * phi) / (double) n);
+  ck_assert_msg (err.err < want, "err %g, true %g", err.err, want);
+  free (x);
 }
 END_TEST
 
 START_TEST (block_error_needs_two_blocks)
 {
   double one = 3.0, two[2] = { NAN, 1.0 };
-  ck_assert (isnan (observe_blocks_error (&one, 1, 1)));
-  ck_assert (isnan (observe_blocks_error (two, 2, 1)));
+  observe_error e;
+  ck_assert_int_eq (observe_blocks_error (&one, 1, 1, 1, &e, NULL), 0);
+  ck_assert (isnan (e.err) && isnan (e.tau) && !e.converged);
+  ck_assert_int_eq (observe_blocks_error (two, 2, 1, 1, &e, NULL), 0);
+  ck_assert (isnan (e.err));
   observe_block_layout l = observe_blocks_layout (10);
   ck_assert_uint_eq (l.n_blocks, 10);
   ck_assert_uint_eq (observe_blocks_of (&l, 25), 9);
+  l = observe_blocks_layout (3000);
+  ck_assert_uint_eq (l.n_blocks, BLOCKS_MAX);
+  ck_assert_uint_eq (l.block_len, 3);
+}
+END_TEST
+
+/* The observers' own errors are the blocking analysis of their samples:
+ * 500 frames whose velocities scale with an AR(1) amplitude (phi = 0.5),
+ * so that the temperature of a frame is correlated with the last one.
+ * The pressure observer's temperature (one sample per fine block) and
+ * the time series' e_trans (one row per block) must carry the error,
+ * tau and flag of stats_blocking on the per-frame values the test
+ * computes itself, to round-off: the observer sums the same squares in
+ * another order, 1e-12 relative is 10^4 times the rounding of 200 terms. */
+START_TEST (observer_errors_are_blocking_errors)
+{
+  size_t n = 200, samples = 500;
+  double lx = 20, ly = 20, *amp = ar1 (samples, 0.5, 25);
+  double *temp = malloc (samples * sizeof *temp), *energy = malloc (samples * sizeof *energy);
+  test_frame *t = frame_new (n, lx, ly);
+  gsl_rng *r = seeded (26);
+  couette_status st;
+  couette_tally tally;
+  tally_reset (&tally);
+  observe_pressure *p = observe_pressure_alloc (lx * ly, 0, observe_blocks_layout (samples), &st);
+  observe_timeseries *ts = observe_timeseries_alloc (ly, samples, &st);
+  ck_assert (p && ts);
+  for (size_t s = 0; s < samples; s++)
+    {
+      double a = 1.0 + 0.3 * amp[s], vx = 0.0, vy = 0.0, c2 = 0.0, v2 = 0.0;
+      for (size_t i = 0; i < n; i++)
+        {
+          t->y[i] = (gsl_rng_uniform (r) - 0.5) * ly;
+          t->vx[i] = a * gsl_ran_gaussian (r, 1.0);
+          t->vy[i] = a * gsl_ran_gaussian (r, 1.0);
+          vx += t->vx[i] / (double) n;
+          vy += t->vy[i] / (double) n;
+          v2 += t->vx[i] * t->vx[i] + t->vy[i] * t->vy[i];
+        }
+      for (size_t i = 0; i < n; i++)
+        c2 += (t->vx[i] - vx) * (t->vx[i] - vx) + (t->vy[i] - vy) * (t->vy[i] - vy);
+      temp[s] = t->f.mass * c2 / (2.0 * (double) n);
+      energy[s] = 0.5 * t->f.mass * v2;
+      t->f.t = (double) s;
+      observe_pressure_sample (p, &t->f, &tally, s);
+      ck_assert_int_eq (observe_timeseries_sample (ts, &t->f, &tally, &st), 0);
+    }
+  char path[] = "/tmp/check_observe.XXXXXX";
+  close (mkstemp (path));
+  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  couette_store fs = h5_store (&file);
+  ck_assert_int_eq (observe_pressure_results (p, &fs, &st), 0);
+  ck_assert_int_eq (observe_timeseries_results (ts, &fs, &st), 0);
+  stats_blocking_workspace *w = stats_blocking_alloc (samples, NULL);
+  const struct { const char *name; const double *x; } cases[] = {
+    { "temperature", temp }, { "e_trans", energy } };
+  for (int c = 0; c < 2; c++)
+    {
+      stats_blocking_result br;
+      double err, tau, converged;
+      char name[48];
+      ck_assert_int_eq (stats_blocking (cases[c].x, samples, w, &br, NULL), 0);
+      double want_tau = 0.5 * (br.err / w->err[0]) * (br.err / w->err[0]);
+      snprintf (name, sizeof name, "%s_err", cases[c].name);
+      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &err, &st), 0);
+      snprintf (name, sizeof name, "%s_err_tau", cases[c].name);
+      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &tau, &st), 0);
+      snprintf (name, sizeof name, "%s_err_converged", cases[c].name);
+      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &converged, &st), 0);
+      ck_assert_msg (fabs (err / br.err - 1.0) < 1e-12, "%s: err %.17g, blocking %.17g",
+                     cases[c].name, err, br.err);
+      ck_assert_msg (fabs (tau / want_tau - 1.0) < 1e-12, "%s: tau %g, blocking %g",
+                     cases[c].name, tau, want_tau);
+      ck_assert (converged == br.converged);
+      /* the amplitude's correlation shows: tau above the 1/2 of
+       * independent samples (tau_int of the amplitude is 1.5) */
+      ck_assert_msg (tau > 0.75, "%s: tau %g", cases[c].name, tau);
+    }
+  stats_blocking_free (w);
+  H5Fclose (file);
+  unlink (path);
+  observe_pressure_free (p);
+  observe_timeseries_free (ts);
+  frame_free (t);
+  gsl_rng_free (r);
+  free (amp);
+  free (temp);
+  free (energy);
 }
 END_TEST
 
@@ -844,7 +991,10 @@ main (void)
   tcase_set_timeout (tc, 30);
   tcase_add_test (tc, block_error_of_white_noise);
   tcase_add_test (tc, block_error_of_correlated_noise);
+  tcase_add_test (tc, block_error_is_the_blocking_analysis);
+  tcase_add_test (tc, block_error_of_a_short_run_is_not_converged);
   tcase_add_test (tc, block_error_needs_two_blocks);
+  tcase_add_test (tc, observer_errors_are_blocking_errors);
   tcase_add_test (tc, profiles_of_a_sheared_uniform_gas);
   tcase_add_test (tc, profiles_without_spins_omit_T_rot);
   tcase_add_test (tc, transport_of_ballistic_disks);

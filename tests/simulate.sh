@@ -1,6 +1,7 @@
 #!/bin/sh
 # `couette simulate` as a user meets it: the paper's cell writes its
-# observables and `couette info` prints them; bad options give exit 2 and
+# observables and `couette info` prints them, errors with their tau and
+# convergence flag; bad options give exit 2 and
 # no file; inelastic collapse gives exit 3 and a file that records it.
 . "$srcdir/tests/testlib.sh"
 top=$(cd "$top_srcdir" && pwd)
@@ -13,6 +14,16 @@ for key in collisions cpu_s collisions_per_s power_in power_dissipated collapsed
   grep -q "^$key = " info.txt && pass "info prints $key" || fail "info lacks $key"
 done
 grep -q '^collapsed = 0$' info.txt || fail "paper cell reported a collapse"
+# each error comes with its correlation time and convergence flag; 20
+# time units are too short for the blocking analysis to converge
+for key in temperature pressure granular_temperature asymmetry; do
+  grep -Eq "^${key}_err_tau = [0-9.e+-]+$" info.txt && pass "info prints ${key}_err_tau" ||
+    fail "info lacks ${key}_err_tau"
+  grep -Eq "^${key}_err_converged = [01]$" info.txt && pass "info prints ${key}_err_converged" ||
+    fail "info lacks ${key}_err_converged"
+done
+grep -q '^temperature_err_converged = 0$' info.txt && pass "a short run flags its error" ||
+  fail "20 time units counted as converged"
 n=$("$COUETTE" export run.h5 /state/x | wc -l)
 [ "$n" -eq 240 ] && pass "/state holds 240 disks" || fail "/state holds $n disks"
 

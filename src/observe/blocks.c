@@ -1,8 +1,10 @@
-/* couette: block-averaged standard errors (see blocks.h). */
+/* couette: block errors by the blocking analysis (see blocks.h). */
 #include <config.h>
 #include "observe/blocks.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include "stats/blocking.h"
 
 observe_block_layout
 observe_blocks_layout (size_t expected)
@@ -10,7 +12,7 @@ observe_blocks_layout (size_t expected)
   observe_block_layout l;
   if (expected < 1)
     expected = 1;
-  l.n_blocks = expected < BLOCKS_COUNT ? expected : BLOCKS_COUNT;
+  l.n_blocks = expected < BLOCKS_MAX ? expected : BLOCKS_MAX;
   l.block_len = (expected + l.n_blocks - 1) / l.n_blocks;
   return l;
 }
@@ -22,28 +24,37 @@ observe_blocks_of (const observe_block_layout *l, size_t sample)
   return b < l->n_blocks ? b : l->n_blocks - 1;
 }
 
-double
-observe_blocks_error (const double *values, size_t n, size_t stride)
+int
+observe_blocks_error (const double *values, size_t n, size_t stride,
+                      size_t block_len, observe_error *error,
+                      couette_status *status)
 {
-  double sum = 0.0, sum2 = 0.0;
+  error->err = error->tau = NAN;
+  error->converged = 0;
+  double *x = malloc ((n ? n : 1) * sizeof *x);
+  if (!x)
+    return couette_fail (status, COUETTE_ENOMEM,
+                         "block error: no memory for %zu blocks", n);
   size_t used = 0;
   for (size_t i = 0; i < n; i++)
+    if (isfinite (values[i * stride]))
+      x[used++] = values[i * stride];
+  int rc = 0;
+  if (used >= 2)
     {
-      double v = values[i * stride];
-      if (isfinite (v))
+      stats_blocking_workspace *w = stats_blocking_alloc (used, status);
+      stats_blocking_result r;
+      if (!w)
+        rc = status ? status->code : COUETTE_ENOMEM;
+      else if (!(rc = stats_blocking (x, used, w, &r, status)))
         {
-          sum += v;
-          used++;
+          double ratio = w->err[0] > 0.0 ? r.err / w->err[0] : 1.0;
+          error->err = r.err;
+          error->tau = 0.5 * ratio * ratio * (double) block_len;
+          error->converged = r.converged;
         }
+      stats_blocking_free (w);
     }
-  if (used < 2)
-    return NAN;
-  double mean = sum / (double) used;
-  for (size_t i = 0; i < n; i++)
-    {
-      double v = values[i * stride];
-      if (isfinite (v))
-        sum2 += (v - mean) * (v - mean);
-    }
-  return sqrt (sum2 / ((double) used - 1.0) / (double) used);
+  free (x);
+  return rc;
 }

@@ -4,6 +4,7 @@
 #include "observe/type.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include "observe/checkpoint.h"
 
@@ -111,35 +112,49 @@ estimate (const observe_pressure *p, const double *s, double *e)
 }
 
 /* Whole-run estimates and their block errors. */
-static void
-estimates (const observe_pressure *p, double *value, double *err)
+static int
+estimates (const observe_pressure *p, double *value, observe_error *err,
+           couette_status *status)
 {
   size_t nb = p->layout.n_blocks;
   double total[B_N] = { 0 };
   double *per_block = malloc (nb * E_N * sizeof *per_block);
+  if (!per_block)
+    return couette_fail (status, COUETTE_ENOMEM, "pressure: out of memory");
   for (size_t b = 0; b < nb; b++)
     for (int k = 0; k < B_N; k++)
       total[k] += p->blocks[b * B_N + k];
   estimate (p, total, value);
-  for (int k = 0; k < E_N; k++)
-    err[k] = NAN;
-  if (!per_block)
-    return;
   for (size_t b = 0; b < nb; b++)
     estimate (p, p->blocks + b * B_N, per_block + b * E_N);
-  for (int k = 0; k < E_N; k++)
-    err[k] = observe_blocks_error (per_block + k, nb, E_N);
+  int rc = 0;
+  for (int k = 0; k < E_N && !rc; k++)
+    rc = observe_blocks_error (per_block + k, nb, E_N, p->layout.block_len,
+                               err + k, status);
   free (per_block);
+  return rc;
 }
 
 int
 observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status)
 {
-  double v[E_N], e[E_N];
-  estimates (p, v, e);
-  int rc = store_vector (store, "tensor", v + E_TENSOR, 4, status);
+  double v[E_N], e[4], tau[4], converged[4];
+  observe_error err[E_N];
+  int rc = estimates (p, v, err, status);
+  for (int a = 0; a < 4; a++)
+    {
+      e[a] = err[E_TENSOR + a].err;
+      tau[a] = err[E_TENSOR + a].tau;
+      converged[a] = err[E_TENSOR + a].converged;
+    }
   if (!rc)
-    rc = store_vector (store, "tensor_err", e + E_TENSOR, 4, status);
+    rc = store_vector (store, "tensor", v + E_TENSOR, 4, status);
+  if (!rc)
+    rc = store_vector (store, "tensor_err", e, 4, status);
+  if (!rc)
+    rc = store_vector (store, "tensor_err_tau", tau, 4, status);
+  if (!rc)
+    rc = store_vector (store, "tensor_err_converged", converged, 4, status);
   if (!rc)
     rc = store_vector (store, "kinetic", v + E_KIN, 4, status);
   if (!rc)
@@ -152,25 +167,34 @@ observe_pressure_write (const observe_pressure *p, const couette_store *store, c
 int
 observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status)
 {
-  static const struct { const char *name, *err; int k; } out[] = {
-    { "pressure", "pressure_err", E_P },
-    { "P_xx", "P_xx_err", E_TENSOR + 0 },
-    { "P_xy", "P_xy_err", E_TENSOR + 1 },
-    { "P_yy", "P_yy_err", E_TENSOR + 3 },
-    { "temperature", "temperature_err", E_T },
-    { "collision_rate", "collision_rate_err", E_RATE },
-    { "Z", "Z_err", E_Z },
+  static const struct { const char *name; int k; } out[] = {
+    { "pressure", E_P },
+    { "P_xx", E_TENSOR + 0 },
+    { "P_xy", E_TENSOR + 1 },
+    { "P_yy", E_TENSOR + 3 },
+    { "temperature", E_T },
+    { "collision_rate", E_RATE },
+    { "Z", E_Z },
   };
-  double v[E_N], e[E_N];
-  int rc = 0;
-  estimates (p, v, e);
+  double v[E_N];
+  observe_error e[E_N];
+  int rc = estimates (p, v, e, status);
   for (size_t i = 0; i < sizeof out / sizeof *out && !rc; i++)
     {
       if (out[i].k == E_Z && !p->want_z)
         continue;
+      char name[48];
+      const observe_error *ei = e + out[i].k;
       rc = store_scalar (results, out[i].name, v[out[i].k], status);
+      snprintf (name, sizeof name, "%s_err", out[i].name);
       if (!rc)
-        rc = store_scalar (results, out[i].err, e[out[i].k], status);
+        rc = store_scalar (results, name, ei->err, status);
+      snprintf (name, sizeof name, "%s_err_tau", out[i].name);
+      if (!rc)
+        rc = store_scalar (results, name, ei->tau, status);
+      snprintf (name, sizeof name, "%s_err_converged", out[i].name);
+      if (!rc)
+        rc = store_int (results, name, ei->converged, status);
     }
   return rc;
 }

@@ -16,7 +16,9 @@
  *                   per unit time
  *   Z               p A / (N T), the compressibility factor (periodic
  *                   boxes, where T is the granular temperature)
- * Each with a block-averaged standard error.  */
+ * Each as NAME with NAME_err, the error by the blocking analysis of the
+ * fine-block estimates, NAME_err_tau its correlation time in samples and
+ * NAME_err_converged (blocks.h).  */
 #ifndef COUETTE_OBSERVE_PRESSURE_H
 #define COUETTE_OBSERVE_PRESSURE_H
 
@@ -36,8 +38,8 @@ void observe_pressure_sample (observe_pressure *p, const couette_frame *frame,
                       const couette_tally *tally, size_t sample);
 /* The next sample opens a new measurement: no interval across the gap. */
 void observe_pressure_restart (observe_pressure *p);
-/* Datasets tensor, tensor_err, kinetic, collisional (xx, xy, yx, yy)
- * into GROUP. */
+/* Datasets tensor, tensor_err, tensor_err_tau, tensor_err_converged,
+ * kinetic, collisional (xx, xy, yx, yy) into GROUP. */
 int observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status);
 int observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status);
 void observe_pressure_free (observe_pressure *p);

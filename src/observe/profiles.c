@@ -144,7 +144,7 @@ observe_profiles_write (const observe_profiles *p, const couette_store *store, c
   size_t ns = p->n_stripes, nb = p->layout.n_blocks;
   double *y = malloc (ns * sizeof *y);
   double *total = calloc (ns * F_N, sizeof *total);
-  double *err = malloc (ns * F_N * sizeof *err);
+  observe_error *err = malloc (ns * F_N * sizeof *err);
   double *per_block = malloc (nb * F_N * sizeof *per_block);
   double *column = malloc (ns * sizeof *column);
   int rc = 0;
@@ -157,7 +157,7 @@ observe_profiles_write (const observe_profiles *p, const couette_store *store, c
   double all_samples = 0.0;
   for (size_t b = 0; b < nb; b++)
     all_samples += p->meta[1 + b];
-  for (size_t i = 0; i < ns; i++)
+  for (size_t i = 0; i < ns && !rc; i++)
     {
       double s[S_N] = { 0 };
       y[i] = -p->ly / 2.0 + ((double) i + 0.5) * p->width;
@@ -173,12 +173,13 @@ observe_profiles_write (const observe_profiles *p, const couette_store *store, c
               per_block[b * F_N + k] = NAN;
         }
       fields_of (p, s, all_samples, total + i * F_N);
-      for (int k = 0; k < F_N; k++)
-        err[i * F_N + k] = observe_blocks_error (per_block + k, nb, F_N);
+      for (int k = 0; k < F_N && !rc; k++)
+        rc = observe_blocks_error (per_block + k, nb, F_N, p->layout.block_len,
+                                   err + i * F_N + k, status);
     }
 
-  if ((rc = store_vector (store, "y", y, ns, status)))
-    goto done;
+  if (!rc)
+    rc = store_vector (store, "y", y, ns, status);
   int fields = p->meta[0] ? F_N : F_TROT;   /* no T_rot without spins */
   for (int k = 0; k < fields && !rc; k++)
     {
@@ -187,8 +188,18 @@ observe_profiles_write (const observe_profiles *p, const couette_store *store, c
         column[i] = total[i * F_N + k];
       rc = store_vector (store, field_names[k], column, ns, status);
       for (size_t i = 0; i < ns; i++)
-        column[i] = err[i * F_N + k];
+        column[i] = err[i * F_N + k].err;
       snprintf (name, sizeof name, "%s_err", field_names[k]);
+      if (!rc)
+        rc = store_vector (store, name, column, ns, status);
+      for (size_t i = 0; i < ns; i++)
+        column[i] = err[i * F_N + k].tau;
+      snprintf (name, sizeof name, "%s_err_tau", field_names[k]);
+      if (!rc)
+        rc = store_vector (store, name, column, ns, status);
+      for (size_t i = 0; i < ns; i++)
+        column[i] = err[i * F_N + k].converged;
+      snprintf (name, sizeof name, "%s_err_converged", field_names[k]);
       if (!rc)
         rc = store_vector (store, name, column, ns, status);
     }
@@ -207,18 +218,17 @@ done:
 }
 
 /* Disk-weighted mean of (T_x + T_y)/2 over the stripes, from the sums of
- * one block (or, with BLOCK = SIZE_MAX, of all blocks). */
+ * blocks FIRST .. END - 1. */
 static double
-granular_temperature (const observe_profiles *p, size_t block)
+granular_temperature (const observe_profiles *p, size_t first, size_t end)
 {
   double weighted = 0.0, disks = 0.0;
   for (size_t i = 0; i < p->n_stripes; i++)
     {
       double s[S_N] = { 0 }, f[F_N];
-      for (size_t b = 0; b < p->layout.n_blocks; b++)
-        if (block == SIZE_MAX || b == block)
-          for (int k = 0; k < S_N; k++)
-            s[k] += p->sums[(b * p->n_stripes + i) * S_N + k];
+      for (size_t b = first; b < end; b++)
+        for (int k = 0; k < S_N; k++)
+          s[k] += p->sums[(b * p->n_stripes + i) * S_N + k];
       if (s[S_COUNT] == 0)
         continue;
       fields_of (p, s, 1.0, f);
@@ -231,14 +241,24 @@ granular_temperature (const observe_profiles *p, size_t block)
 int
 observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status)
 {
-  double per_block[BLOCKS_COUNT];
-  for (size_t b = 0; b < p->layout.n_blocks; b++)
-    per_block[b] = granular_temperature (p, b);
-  int rc = store_scalar (results, "granular_temperature",
-                            granular_temperature (p, SIZE_MAX), status);
+  size_t nb = p->layout.n_blocks;
+  double *per_block = malloc (nb * sizeof *per_block);
+  if (!per_block)
+    return couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
+  for (size_t b = 0; b < nb; b++)
+    per_block[b] = granular_temperature (p, b, b + 1);
+  observe_error e;
+  int rc = observe_blocks_error (per_block, nb, 1, p->layout.block_len, &e, status);
+  free (per_block);
   if (!rc)
-    rc = store_scalar (results, "granular_temperature_err",
-                          observe_blocks_error (per_block, p->layout.n_blocks, 1), status);
+    rc = store_scalar (results, "granular_temperature",
+                       granular_temperature (p, 0, nb), status);
+  if (!rc)
+    rc = store_scalar (results, "granular_temperature_err", e.err, status);
+  if (!rc)
+    rc = store_scalar (results, "granular_temperature_err_tau", e.tau, status);
+  if (!rc)
+    rc = store_int (results, "granular_temperature_err_converged", e.converged, status);
   return rc;
 }
 

@@ -10,10 +10,12 @@
  *   T_x, T_y       m <(v_x - u_x)^2>, m <(v_y - u_y)^2>: the granular
  *                  temperature per direction (energy units, k_B = 1)
  *   T_rot          I <(omega - <omega>)^2> (only with spins)
- * Each with a block-averaged standard error (blocks.h).
+ * Each with FIELD_err, the error by the blocking analysis of the
+ * fine-block estimates, FIELD_err_tau, its correlation time in samples,
+ * and FIELD_err_converged, 1 or 0 (blocks.h).
  * Result: granular_temperature, the mean of (T_x + T_y)/2 over the disks
  * (each stripe weighted by its disks), the temperature relative to the
- * local flow u_x(y), with its block error.  */
+ * local flow u_x(y), with its _err, _err_tau and _err_converged.  */
 #ifndef COUETTE_OBSERVE_PROFILES_H
 #define COUETTE_OBSERVE_PROFILES_H
 
@@ -31,7 +33,7 @@ size_t observe_profiles_stripes (const observe_profiles *p);
 /* SAMPLE counts the samples of the whole measurement from 0. */
 void observe_profiles_sample (observe_profiles *p, const couette_frame *frame, size_t sample);
 /* The datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and their
- * *_err into GROUP. */
+ * *_err, *_err_tau, *_err_converged into GROUP. */
 int observe_profiles_write (const observe_profiles *p, const couette_store *store, couette_status *status);
 /* The result above as attributes of RESULTS. */
 int observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status);

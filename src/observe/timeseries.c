@@ -22,7 +22,6 @@ enum { P_HAVE, P_T, P_WORK, P_DISS, P_N };
 struct observe_timeseries
 {
   double ly;
-  size_t expected;
   size_t rows, capacity;
   double *data;          /* [row][C_N] */
   double prev[P_N];      /* the previous row's time and tally */
@@ -38,7 +37,6 @@ observe_timeseries_alloc (double ly, size_t expected_rows, couette_status *statu
       return NULL;
     }
   ts->ly = ly;
-  ts->expected = expected_rows;
   ts->capacity = expected_rows > 0 ? expected_rows : 1;
   ts->data = malloc (ts->capacity * C_N * sizeof *ts->data);
   if (!ts->data)
@@ -138,28 +136,24 @@ observe_timeseries_write (const observe_timeseries *ts, const couette_store *sto
   return rc;
 }
 
-/* Mean of column C over the rows where it is finite, and its block error. */
-static void
-column_mean (const observe_timeseries *ts, int c, double *mean, double *err)
+/* Mean of column C over the rows where it is finite, and its error by the
+ * blocking analysis of those rows (each row its own block: the series is
+ * kept whole anyway). */
+static int
+column_mean (const observe_timeseries *ts, int c, double *mean, observe_error *err,
+             couette_status *status)
 {
-  observe_block_layout layout = observe_blocks_layout (ts->expected > ts->rows ? ts->expected : ts->rows);
-  double sum[BLOCKS_COUNT] = { 0 }, count[BLOCKS_COUNT] = { 0 }, block[BLOCKS_COUNT];
   double total = 0.0, n = 0.0;
   for (size_t r = 0; r < ts->rows; r++)
     {
       double v = ts->data[r * C_N + c];
       if (!isfinite (v))
         continue;
-      size_t b = observe_blocks_of (&layout, r);
-      sum[b] += v;
-      count[b] += 1.0;
       total += v;
       n += 1.0;
     }
-  for (size_t b = 0; b < layout.n_blocks; b++)
-    block[b] = count[b] > 0 ? sum[b] / count[b] : NAN;
   *mean = n > 0 ? total / n : NAN;
-  *err = observe_blocks_error (block, layout.n_blocks, 1);
+  return observe_blocks_error (ts->data + c, ts->rows, C_N, 1, err, status);
 }
 
 int
@@ -169,13 +163,22 @@ observe_timeseries_results (const observe_timeseries *ts, const couette_store *r
   int rc = 0;
   for (size_t k = 0; k < sizeof wanted / sizeof *wanted && !rc; k++)
     {
-      double mean, err;
+      double mean;
+      observe_error err;
       char name[48];
-      column_mean (ts, wanted[k], &mean, &err);
-      rc = store_scalar (results, column_names[wanted[k]], mean, status);
-      snprintf (name, sizeof name, "%s_err", column_names[wanted[k]]);
+      const char *column = column_names[wanted[k]];
+      rc = column_mean (ts, wanted[k], &mean, &err, status);
       if (!rc)
-        rc = store_scalar (results, name, err, status);
+        rc = store_scalar (results, column, mean, status);
+      snprintf (name, sizeof name, "%s_err", column);
+      if (!rc)
+        rc = store_scalar (results, name, err.err, status);
+      snprintf (name, sizeof name, "%s_err_tau", column);
+      if (!rc)
+        rc = store_scalar (results, name, err.tau, status);
+      snprintf (name, sizeof name, "%s_err_converged", column);
+      if (!rc)
+        rc = store_int (results, name, err.converged, status);
     }
   return rc;
 }

@@ -14,7 +14,9 @@
  *                     mean_vx less the mean of the two wall speeds)
  * The powers are NaN on the first row of a measurement (no interval yet).
  * Results: the means of asymmetry, power_in, power_dissipated and e_trans
- * over the rows, each with a block-averaged standard error.  */
+ * over the rows (the finite ones), each as NAME with NAME_err, the error
+ * by the blocking analysis of the rows, NAME_err_tau its correlation time
+ * in rows and NAME_err_converged (blocks.h).  */
 #ifndef COUETTE_OBSERVE_TIMESERIES_H
 #define COUETTE_OBSERVE_TIMESERIES_H
 
