@@ -19,9 +19,10 @@
  * block is already averaged, and a tau near half a block says the
  * correlation is shorter than a fine block.
  *
- * BLOCKS_MAX = 1024 fine blocks resolve a plateau for correlation times
- * up to about 10 fine blocks (1 % of the run): at tau = 10 blocks the
- * rule of stats/blocking.h asks for blocks of 128, which leaves its 8.  */
+ * The rule of stats/blocking.h finds a plateau among n blocks with its 8
+ * left while tau < n/64 blocks: BLOCKS_MAX = 1024 fine blocks resolve
+ * correlation times up to 16 fine blocks, 1.6 % of the run, the same
+ * bound the analysis of every sample would have.  */
 #ifndef COUETTE_OBSERVE_BLOCKS_H
 #define COUETTE_OBSERVE_BLOCKS_H
 
