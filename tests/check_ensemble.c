@@ -153,7 +153,9 @@ START_TEST (parallel_equals_sequential)
     "/transport/msd_x_err", "/transport/vacf_x_err", "/transport/vacf_x_stripe",
     "/transport/vacf_y_stripe", "/transport/stripe_pairs", "/transport/pairs",
     "/transport/mean_dx", "/profiles/density", "/profiles/u_x", "/profiles/T_x",
-    "/profiles/T_x_err", "/profiles/T_rot", "/pressure/tensor", "/pressure/tensor_err",
+    "/profiles/T_x_err", "/profiles/T_x_err_tau", "/profiles/T_x_err_converged",
+    "/profiles/T_rot", "/pressure/tensor", "/pressure/tensor_err",
+    "/pressure/tensor_err_tau",
     "/walls/collisions", "/walls/sequences", "/walls/work", "/timeseries/t",
     "/timeseries/power_in", "/timeseries/asymmetry", "/snapshots/000002/vx",
     "/ensemble/T", "/state/vx" };
@@ -168,6 +170,8 @@ START_TEST (parallel_equals_sequential)
                          p + 2, sets[k], d);
         }
       static const char *const results[] = { "pressure", "temperature_err",
+                                              "temperature_err_tau",
+                                              "temperature_err_converged",
                                               "power_in", "granular_temperature",
                                               "samples" };
       for (size_t k = 0; k < sizeof results / sizeof *results; k++)

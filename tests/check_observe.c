@@ -804,8 +804,10 @@ START_TEST (observers_resume_exactly)
   couette_status st;
   hid_t fa = h5in_open (a, &st), fb = h5in_open (b, &st);
   const char *sets[] = { "/profiles/u_x", "/profiles/T_x_err", "/profiles/density",
+                         "/profiles/T_x_err_tau", "/profiles/T_x_err_converged",
                          "/timeseries/power_in", "/timeseries/asymmetry",
                          "/pressure/tensor", "/pressure/tensor_err",
+                         "/pressure/tensor_err_tau",
                          "/walls/collisions", "/transport/msd_x",
                          "/transport/vacf_x", "/transport/vacf_y_stripe",
                          "/snapshots/000003/vx" };
@@ -820,8 +822,11 @@ START_TEST (observers_resume_exactly)
       free (da);
       free (db);
     }
-  const char *results[] = { "pressure", "temperature_err", "power_in_err", "collision_rate" };
-  for (size_t k = 0; k < 4; k++)
+  const char *results[] = { "pressure", "temperature_err", "temperature_err_tau",
+                            "temperature_err_converged", "power_in_err",
+                            "power_in_err_tau", "granular_temperature_err_tau",
+                            "collision_rate" };
+  for (size_t k = 0; k < sizeof results / sizeof *results; k++)
     {
       double va = result (fa, results[k]), vb = result (fb, results[k]);
       ck_assert_msg (memcmp (&va, &vb, sizeof va) == 0, "%s: %.17g vs %.17g",
