@@ -256,13 +256,30 @@ zdiff () {
     s = sqrt(ea * ea + eb * eb); if (s > 0) printf "%.2f\n", (a - b) / s; else print "nan" }'
 }
 
-# zverdict Z: "supported" when Z > 2 (a difference of two standard errors
-# in the claimed direction), "contradicted" when Z < -2, else (or when Z
-# is not a number) "undecided".
+# zdof EA NA EB NB: Welch's degrees of freedom, rounded down, of a
+# difference of two means whose errors EA, EB come from the scatter of NA
+# and NB seeds (couette stats --welch); empty when they give none.
+zdof () {
+  "$COUETTE" stats --welch="0,$1,$2,0,$3,$4" 2>/dev/null | stat_value test_dof
+}
+
+# zverdict Z [DOF]: "supported" when Z > q (a difference beyond q
+# standard errors in the claimed direction), "contradicted" when Z < -q,
+# else (or when Z or DOF is not a number) "undecided".  q = 2, the
+# Gaussian two-sided 4.55 % point; with DOF (errors from a few seeds:
+# zdof), Student's t quantile at that level (couette stats --student:
+# 4.53 for 2 dof, 2.43 for 7), so that a verdict from 2 to 8 seeds is as
+# sure as the Gaussian 2 sigma.
 zverdict () {
-  if ! isnum "$1"; then echo undecided
-  elif awk -v z="$1" 'BEGIN { exit !(z > 2) }'; then echo supported
-  elif awk -v z="$1" 'BEGIN { exit !(z < -2) }'; then echo contradicted
+  if ! isnum "$1"; then echo undecided; return 0; fi
+  _zv_q=2
+  if [ $# -ge 2 ]; then
+    isnum "$2" || { echo undecided; return 0; }
+    _zv_q=$("$COUETTE" stats --student="$2" --alpha=0.0455 2>/dev/null | stat_value quantile)
+    isnum "$_zv_q" || { echo undecided; return 0; }
+  fi
+  if awk -v z="$1" -v q="$_zv_q" 'BEGIN { exit !(z > q) }'; then echo supported
+  elif awk -v z="$1" -v q="$_zv_q" 'BEGIN { exit !(z < -q) }'; then echo contradicted
   else echo undecided; fi
 }
 
@@ -273,22 +290,18 @@ zverdict () {
 # must agree within 3 combined standard errors: a false alarm has
 # probability 0.27 %.
 # With NQ NF, EX and EREF are errors from the scatter of NQ and NF seeds:
-# Welch's test, the difference over sqrt(EX^2 + EREF^2) against Student's
-# t with the Welch-Satterthwaite degrees of freedom, failing beyond the
-# two-sided 1 % point (couette stats --student).  A false alarm then has
-# probability 1 % when the quick runs are independent of the recorded
-# ones (as after any change of the engine's trajectories), and less when
-# they are the same seeds' unchanged runs (the difference of nested means
-# has the smaller variance EX^2 (1 - NQ/NF)).
+# Welch's test (couette stats --welch), the difference over sqrt(EX^2 +
+# EREF^2) against Student's t with the Welch-Satterthwaite degrees of
+# freedom rounded down, failing beyond the two-sided 1 % point.  A false
+# alarm then has probability at most 1 % when the quick runs are
+# independent of the recorded ones (as after any change of the engine's
+# trajectories), and less when they are the same seeds' unchanged runs
+# (the difference of nested means has the smaller variance EX^2 (1 -
+# NQ/NF)).
 agree () {
   if [ $# -ge 7 ]; then
-    _ag_nu=$(awk -v a="$3" -v b="$5" -v n="$6" -v m="$7" 'BEGIN {
-      if (n < 2 || m < 2) { print "nan"; exit }
-      a2 = a * a; b2 = b * b; if (a2 + b2 <= 0) { print "nan"; exit }
-      printf "%d\n", (a2 + b2)^2 / (a2 * a2 / (n - 1) + b2 * b2 / (m - 1)) }')
-    check "$1" 'd <= q * sqrt(ex * ex + er * er)' \
-      d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
-      q="$("$COUETTE" stats --student="$_ag_nu" --alpha=0.01 2>/dev/null | stat_value quantile)" \
+    check "$1" 'ok == 1' \
+      ok="$("$COUETTE" stats --welch="$2,$3,$6,$4,$5,$7" --alpha=0.01 2>/dev/null | stat_value agree)" \
       ex="$3" er="$5" nq="$6" nf="$7" x="$2" ref="$4"
   else
     check "$1" 'd <= 3 * sqrt(ex * ex + er * er)' \

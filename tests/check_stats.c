@@ -32,6 +32,7 @@
 #include "stats/hinge.h"
 #include "stats/jackknife.h"
 #include "stats/tau.h"
+#include "stats/welch.h"
 
 enum { REPLICAS = 400 };
 
@@ -586,6 +587,91 @@ START_TEST (binomial_defining_property)
 }
 END_TEST
 
+/* --- Welch ---------------------------------------------------------- */
+
+/* Cases the formula reduces to: equal errors from equal seed counts n
+ * give the pooled 2 (n - 1); a reference without scatter (error 0) gives
+ * the n - 1 of the other mean; and a swap changes only the sign of t.
+ * Round-off of a few operations: 1e-12 relative. */
+START_TEST (welch_limits)
+{
+  stats_welch_result r, q;
+  ck_assert_int_eq (stats_welch (1.0, 0.2, 5, 0.5, 0.2, 5, &r, NULL), 0);
+  ck_assert (fabs (r.dof - 8.0) < 1e-12 * 8.0);
+  ck_assert (fabs (r.t - 0.5 / sqrt (0.08)) < 1e-12 * r.t);
+  ck_assert_int_eq (stats_welch (1.0, 0.2, 4, 0.5, 0.0, 9, &r, NULL), 0);
+  ck_assert (fabs (r.dof - 3.0) < 1e-12 * 3.0);
+  ck_assert (fabs (r.t - 2.5) < 1e-12 * 2.5);
+  ck_assert_int_eq (stats_welch (0.5, 0.0, 9, 1.0, 0.2, 4, &q, NULL), 0);
+  ck_assert (q.t == -r.t && q.dof == r.dof && q.p == r.p);
+  /* between min(n) - 1 and n_x + n_y - 2 */
+  ck_assert_int_eq (stats_welch (0.10, 0.01, 4, 0.15, 0.005, 8, &r, NULL), 0);
+  ck_assert (r.dof > 3.0 && r.dof < 10.0);
+  /* t = 2.5 with 3 dof: P(|T| > 2.5) = 0.0877 (tables of Student's t
+   * give 0.0877 to their four places) */
+  ck_assert_int_eq (stats_welch (1.0, 0.2, 4, 0.5, 0.0, 9, &r, NULL), 0);
+  ck_assert_msg (fabs (r.p - 0.0877) < 1e-4, "p %g", r.p);
+}
+END_TEST
+
+/* The test holds its level: 20000 pairs of means of 3 and 6 Gaussian
+ * seeds with the same expectation and standard deviations 1 and 3 (the
+ * case where a pooled test would not).  The fraction with p < 0.05 is
+ * 0.05 to the binomial 0.0015 and Welch's approximation, which errs by
+ * less than 0.005 at these sizes (Best and Rayner, Comput. Stat. Data
+ * Anal. 5, 253 (1987)): bound 0.012. */
+START_TEST (welch_holds_its_level)
+{
+  gsl_rng *g = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (g, 71);
+  size_t trials = 20000, alarms = 0;
+  for (size_t k = 0; k < trials; k++)
+    {
+      double a[3], b[6];
+      for (int i = 0; i < 3; i++)
+        a[i] = gsl_ran_gaussian (g, 1.0);
+      for (int i = 0; i < 6; i++)
+        b[i] = gsl_ran_gaussian (g, 3.0);
+      double ea = gsl_stats_sd (a, 1, 3) / sqrt (3.0);
+      double eb = gsl_stats_sd (b, 1, 6) / sqrt (6.0);
+      stats_welch_result r;
+      ck_assert_int_eq (stats_welch (gsl_stats_mean (a, 1, 3), ea, 3,
+                                     gsl_stats_mean (b, 1, 6), eb, 6, &r, NULL), 0);
+      alarms += r.p < 0.05;
+    }
+  double f = (double) alarms / (double) trials;
+  ck_assert_msg (fabs (f - 0.05) < 0.012, "false alarms %g", f);
+  gsl_rng_free (g);
+}
+END_TEST
+
+/* P(|T| > 1) = 1/2 for one degree of freedom (the Cauchy distribution);
+ * 1.959964 for many (the normal 2.5 % point, to its six places). */
+START_TEST (student_quantile_known)
+{
+  double q;
+  ck_assert_int_eq (stats_student_quantile (1.0, 0.5, &q, NULL), 0);
+  ck_assert (fabs (q - 1.0) < 1e-10);
+  ck_assert_int_eq (stats_student_quantile (1e7, 0.05, &q, NULL), 0);
+  ck_assert (fabs (q - 1.959964) < 1e-6);
+}
+END_TEST
+
+START_TEST (welch_rejects_bad_input)
+{
+  stats_welch_result r;
+  couette_status st;
+  double q;
+  ck_assert_int_eq (stats_welch (1.0, 0.1, 1, 0.0, 0.1, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert (strstr (st.msg, "seeds") != NULL);
+  ck_assert_int_eq (stats_welch (1.0, 0.0, 3, 0.0, 0.0, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_welch (NAN, 0.1, 3, 0.0, 0.1, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_welch (1.0, -0.1, 3, 0.0, 0.1, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_student_quantile (0.0, 0.05, &q, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_student_quantile (3.0, 1.0, &q, &st), COUETTE_EINVAL);
+}
+END_TEST
+
 static Suite *
 stats_suite (void)
 {
@@ -612,6 +698,10 @@ stats_suite (void)
   tcase_add_test (tc, hinge_rejects_bad_input);
   tcase_add_test (tc, binomial_tabulated);
   tcase_add_test (tc, binomial_defining_property);
+  tcase_add_test (tc, welch_limits);
+  tcase_add_test (tc, welch_holds_its_level);
+  tcase_add_test (tc, student_quantile_known);
+  tcase_add_test (tc, welch_rejects_bad_input);
   suite_add_tcase (s, tc);
   return s;
 }

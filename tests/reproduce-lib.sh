@@ -1,8 +1,8 @@
 #!/bin/sh
 # reproduce/lib.sh's checks cannot pass by accident: check, agree and
 # binom_ok fail on an empty, nan, -nan or infinite input (awk reads an
-# empty value as 0 and mawk compares nan as true), and pass or fail on
-# numbers as their expressions say.
+# empty value as 0 and mawk compares nan as true), zverdict is undecided
+# on one, and they pass or fail on numbers as their expressions say.
 . "${srcdir:-.}/tests/testlib.sh"
 top=$(cd "$top_srcdir" && pwd)
 REPRODUCE_OUT=$work srcdir=$top
@@ -38,8 +38,9 @@ for bad in '' nan -nan inf; do
   expect_check FAILED agree "a_er$bad" 0.10 0.01 0.11 "$bad"
 done
 
-# Welch: errors 0.01 (4 seeds) and 0.005 (8 seeds) give nu = 4 (int of
-# 4.6) and the 1 % point 4.604 of t: |d| <= 4.604 * 0.01118 = 0.0515
+# Welch: errors 0.01 (4 seeds) and 0.005 (8 seeds) give nu = 4 (4.6
+# rounded down) and the 1 % point 4.604 of t: |d| <= 4.604 * 0.01118 =
+# 0.0515
 expect_check ok agree w1 0.10 0.01 0.15 0.005 4 8
 expect_check FAILED agree w2 0.10 0.01 0.16 0.005 4 8
 expect_check FAILED agree w3 0.10 0.01 0.13 0.005 1 8
@@ -68,4 +69,29 @@ done
 # meanerr: 1..4 have mean 2.5, standard error sqrt(5/3)/2 = 0.645497
 r=$(printf '1\n2\n3\n4\n' | meanerr)
 [ "$r" = "2.5 0.645497 4" ] && pass "meanerr $r" || fail "meanerr: '$r'"
+# zverdict: 2 sigma without degrees of freedom; with them Student's
+# two-sided 4.55 % point, 4.53 for 2 dof (3 seeds), 2.43 for 7; and
+# undecided on anything that is not a number
+expect_verdict () {
+  want=$1; shift
+  got=$(zverdict "$@")
+  [ "$got" = "$want" ] && pass "zverdict $*: $got" || fail "zverdict $*: $got, want $want"
+}
+expect_verdict supported 2.5
+expect_verdict contradicted -2.5
+expect_verdict undecided 1.9
+expect_verdict undecided 2.5 2
+expect_verdict supported 4.6 2
+expect_verdict contradicted -4.6 2
+expect_verdict supported 2.5 7
+expect_verdict undecided 2.4 7
+for bad in '' nan inf; do
+  expect_verdict undecided "$bad"
+  expect_verdict undecided 5 "$bad"
+done
+# zdof: equal errors of 5 seeds each pool to 8; 4 and 8 seeds with
+# errors 0.01 and 0.005 give 4.6, rounded down to 4; one seed gives none
+[ "$(zdof 0.1 5 0.1 5)" = 8 ] && pass "zdof pooled" || fail "zdof 0.1 5 0.1 5: $(zdof 0.1 5 0.1 5)"
+[ "$(zdof 0.01 4 0.005 8)" = 4 ] && pass "zdof 4 and 8" || fail "zdof 0.01 4 0.005 8: $(zdof 0.01 4 0.005 8)"
+[ -z "$(zdof 0.1 1 0.1 5)" ] && pass "zdof of one seed is empty" || fail "zdof of one seed: $(zdof 0.1 1 0.1 5)"
 done_testing

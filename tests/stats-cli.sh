@@ -94,6 +94,22 @@ expect_status 0 "$COUETTE" stats --student=3 --alpha=0.01 && within "$(v quantil
 expect_status 0 "$COUETTE" stats --student=5 --t=3 && within "$(v p)" 0.0301 5e-5 \
   && pass "t tail 5 dof" || fail "student 5: $(cat "$work/out")"
 
+# Welch: 0.10 +- 0.01 (4 seeds) against 0.15 +- 0.005 (8 seeds) has
+# t = -0.05 / sqrt(1.25e-4) = -4.472 and Welch's dof = 1.5625e-8 /
+# (1e-8 / 3 + 6.25e-10 / 7) = 4.565; the test at 4 dof: the two-sided
+# 1 % point is 4.604 (tables), so the two agree; the p is that of --student
+expect_status 0 "$COUETTE" stats --welch=0.10,0.01,4,0.15,0.005,8 --alpha=0.01 \
+  && within "$(v t)" -4.4721 5e-5 && within "$(v dof)" 4.5652 5e-5 \
+  && [ "$(v test_dof)" = 4 ] && within "$(v quantile)" 4.604 5e-4 && [ "$(v agree)" = 1 ] \
+  && p=$(v p) && "$COUETTE" stats --student=4 --t=4.4721360 > "$work/t4" \
+  && within "$p" "$(awk -F' = ' '$1 == "p" { print $2 }' "$work/t4")" 1e-6 \
+  && pass "welch 4 and 8 seeds" || fail "welch: $(cat "$work/out")"
+# equal errors of 5 seeds each: the pooled 8 dof; 3 sigma is beyond the
+# two-sided 5 % point 2.306 of 8 dof
+expect_status 0 "$COUETTE" stats --welch=1,0.1,5,0.5764,0.1,5 \
+  && within "$(v dof)" 8 1e-9 && [ "$(v agree)" = 0 ] \
+  && pass "welch pooled limit disagrees at 3 sigma" || fail "welch pooled: $(cat "$work/out")"
+
 # errors name their cause, exit 2
 expect_status 2 "$COUETTE" stats "$work/none.h5" && grep -q 'none.h5: No such file' "$work/err" \
   && pass "missing file named" || fail "missing file: $(cat "$work/err")"
@@ -113,5 +129,9 @@ expect_status 2 "$COUETTE" stats --binomial=5/4 && grep -q '5/4' "$work/err" \
   && pass "binomial K > N" || fail "binomial 5/4: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats --student=0 && grep -q -- '--student=0' "$work/err" \
   && pass "student 0 dof named" || fail "student 0: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --welch=1,0.1,1,0,0.1,5 && grep -q 'seed count 1' "$work/err" \
+  && pass "welch with one seed named" || fail "welch 1 seed: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --welch=1,0,3,0,0,5 && grep -q 'not both 0' "$work/err" \
+  && pass "welch without errors named" || fail "welch no errors: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats && pass "no FILE: exit 2"
 done_testing

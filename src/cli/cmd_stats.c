@@ -5,7 +5,8 @@
  * tau_int; with several files also the ensemble of their means); the
  * decay rate of the ensemble mean (--decay); a scalar over the runs
  * (--scalar); numbers from a text file (--mean); the hinge fit of a text
- * table (--hinge); binomial bounds (--binomial). */
+ * table (--hinge); binomial bounds (--binomial); Student's t (--student);
+ * Welch's test of two seed means (--welch). */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/h5.h"
@@ -14,6 +15,7 @@
 #include "stats/decay.h"
 #include "stats/hinge.h"
 #include "stats/tau.h"
+#include "stats/welch.h"
 #include "status.h"
 
 #include <errno.h>
@@ -74,9 +76,15 @@ stats_usage (FILE *out)
            "                      probability cdf of K or fewer successes\n"
            "      --alpha=A       (default 0.05)\n"
            "      --p=P\n"
-           "      --student=NU    Student's t with NU degrees of freedom: the\n"
+           "      --student=NU    Student's t with NU > 0 degrees of freedom: the\n"
            "                      two-sided quantile at level ALPHA (P(|T| >\n"
            "                      quantile) = ALPHA); with --t=X, p = P(|T| > |X|)\n"
+           "      --welch=X,EX,NX,Y,EY,NY  Welch's test of X +- EX (error from the\n"
+           "                      scatter of NX seeds) against Y +- EY (NY seeds):\n"
+           "                      diff, err, t, dof (Welch-Satterthwaite); at\n"
+           "                      test_dof, the whole number below it, the\n"
+           "                      two-sided p, the quantile at level ALPHA and\n"
+           "                      agree = 1 when |t| <= quantile\n"
            "\n"
            "  -h, --help          display this help and exit\n"
            "  -V, --version       output version information and exit\n"
@@ -86,6 +94,7 @@ stats_usage (FILE *out)
            "  couette stats --decay=300 --from=200 --sign=1,-1 run-s1.h5 "
            "run-s2.h5\n"
            "  couette stats --binomial=47/47\n"
+           "  couette stats --welch=0.10,0.01,4,0.15,0.005,8 --alpha=0.01\n"
            "\n"
            "Exit status: 0 on success (an estimate the data cannot give prints\n"
            "as nan, with a `note`), 1 on a run-time failure, 2 on bad options,\n"
@@ -94,7 +103,7 @@ stats_usage (FILE *out)
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT }
+  MODE_STUDENT, MODE_WELCH }
 stats_mode;
 
 typedef struct
@@ -102,9 +111,11 @@ typedef struct
   stats_mode mode;
   const char *dataset, *time, *scalar, *signs;
   double from, to, bin, step, alpha, p, t;
-  int have_p, have_t, dof;
+  int have_p, have_t;
+  double dof;
   stats_hinge_side side;
   unsigned k, n;
+  double welch[6];   /* x, ex, nx, y, ey, ny */
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -626,26 +637,84 @@ run_binomial (const stats_options *o)
   return 0;
 }
 
-/* Student's t with o->dof degrees of freedom: the two-sided quantile at
- * level alpha and, with --t, the two-sided tail probability of t. */
+/* Student's t with o->dof degrees of freedom (any > 0: Welch's are not
+ * whole): the two-sided quantile at level alpha and, with --t, the
+ * two-sided tail probability of t. */
 static int
 run_student (const stats_options *o)
 {
-  if (!(o->alpha > 0.0 && o->alpha < 1.0))
+  couette_status st;
+  double q;
+  if (stats_student_quantile (o->dof, o->alpha, &q, &st))
     {
-      cli_error (SUB, "--alpha=%g: allowed 0 < alpha < 1", o->alpha);
+      cli_error (SUB, "--student=%g --alpha=%g: %s", o->dof, o->alpha, st.msg);
       return 2;
     }
-  printf ("dof = %d\nalpha = %g\nquantile = %.6g\n", o->dof, o->alpha,
-          gsl_cdf_tdist_Qinv (o->alpha / 2.0, o->dof));
+  printf ("dof = %g\nalpha = %g\nquantile = %.6g\n", o->dof, o->alpha, q);
   if (o->have_t)
     printf ("p = %.6g\n", 2.0 * gsl_cdf_tdist_Q (fabs (o->t), o->dof));
   return 0;
 }
 
+/* Welch's test of o->welch at level o->alpha.  The test takes the whole
+ * number of degrees of freedom below Welch's (test_dof), the
+ * conservative rounding of the tables: the level is then at most
+ * alpha. */
+static int
+run_welch (const stats_options *o)
+{
+  const double *w = o->welch;
+  couette_status st;
+  stats_welch_result r;
+  double q;
+  if (stats_welch (w[0], w[1], (size_t) w[2], w[3], w[4], (size_t) w[5], &r, &st))
+    {
+      cli_error (SUB, "--welch: %s", st.msg);
+      return 2;
+    }
+  double dof = floor (r.dof);
+  if (stats_student_quantile (dof, o->alpha, &q, &st))
+    {
+      cli_error (SUB, "--welch --alpha=%g: %s", o->alpha, st.msg);
+      return 2;
+    }
+  double p = 2.0 * gsl_cdf_tdist_Q (fabs (r.t), dof);
+  printf ("diff = %.17g\nerr = %.17g\nt = %.6g\ndof = %.6g\ntest_dof = %g\n"
+          "p = %.6g\nalpha = %g\nquantile = %.6g\nagree = %d\n", r.diff, r.err,
+          r.t, r.dof, dof, p, o->alpha, q, fabs (r.t) <= q);
+  return 0;
+}
+
+/* TEXT as X,EX,NX,Y,EY,NY into W, the seed counts whole numbers >= 2. */
+static int
+parse_welch (const char *text, double *w)
+{
+  char *end;
+  const char *at = text;
+  for (int i = 0; i < 6; i++)
+    {
+      errno = 0;
+      w[i] = strtod (at, &end);
+      if (end == at || errno || !isfinite (w[i]) || *end != (i < 5 ? ',' : '\0'))
+        {
+          cli_error (SUB, "--welch=%s: allowed X,EX,NX,Y,EY,NY (six numbers)", text);
+          return 0;
+        }
+      at = end + 1;
+    }
+  for (int i = 2; i < 6; i += 3)
+    if (!(w[i] >= 2.0 && w[i] <= 1e9) || w[i] != floor (w[i]))
+      {
+        cli_error (SUB, "--welch=%s: seed count %g: allowed a whole number >= 2",
+                   text, w[i]);
+        return 0;
+      }
+  return 1;
+}
+
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
-  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T };
+  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH };
 
 int
 cmd_stats (int argc, char **argv)
@@ -666,13 +735,14 @@ cmd_stats (int argc, char **argv)
     { "p", required_argument, NULL, OPT_P },
     { "student", required_argument, NULL, OPT_STUDENT },
     { "t", required_argument, NULL, OPT_T },
+    { "welch", required_argument, NULL, OPT_WELCH },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
-                      0.0, 0, 0, 0, STATS_HINGE_BELOW, 0, 0 };
+                      0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 } };
   int c;
   char slash;
 
@@ -749,13 +819,18 @@ cmd_stats (int argc, char **argv)
         break;
       case OPT_STUDENT:
         o.mode = MODE_STUDENT;
-        if (!cli_parse_int (SUB, "student", optarg, 1, 1000000, &o.dof))
+        if (!parse_double ("student", optarg, &o.dof))
           return cli_usage_error (SUB);
         break;
       case OPT_T:
         if (!parse_double ("t", optarg, &o.t))
           return cli_usage_error (SUB);
         o.have_t = 1;
+        break;
+      case OPT_WELCH:
+        o.mode = MODE_WELCH;
+        if (!parse_welch (optarg, o.welch))
+          return cli_usage_error (SUB);
         break;
       case 'h':
         stats_usage (stdout);
@@ -768,16 +843,17 @@ cmd_stats (int argc, char **argv)
       }
   int nfiles = argc - optind;
   char **files = argv + optind;
-  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT)
+  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT || o.mode == MODE_WELCH)
     {
+      static const char *const names[] = { "binomial", "student", "welch" };
+      int which = o.mode == MODE_BINOMIAL ? 0 : o.mode == MODE_STUDENT ? 1 : 2;
       if (nfiles)
         {
-          cli_error (SUB, "--%s takes no FILE (got %s)",
-                     o.mode == MODE_BINOMIAL ? "binomial" : "student",
-                     files[0]);
+          cli_error (SUB, "--%s takes no FILE (got %s)", names[which], files[0]);
           return cli_usage_error (SUB);
         }
-      return o.mode == MODE_BINOMIAL ? run_binomial (&o) : run_student (&o);
+      return which == 0 ? run_binomial (&o) : which == 1 ? run_student (&o)
+        : run_welch (&o);
     }
   if (nfiles < 1)
     {

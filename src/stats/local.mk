@@ -6,4 +6,5 @@ src_libcouette_a_SOURCES += \
   src/stats/hinge.c src/stats/hinge.h \
   src/stats/binomial.c src/stats/binomial.h \
   src/stats/jackknife.c src/stats/jackknife.h \
-  src/stats/decay.c src/stats/decay.h
+  src/stats/decay.c src/stats/decay.h \
+  src/stats/welch.c src/stats/welch.h
