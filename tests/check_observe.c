@@ -103,6 +103,17 @@ ar1 (size_t n, double phi, unsigned long seed)
   return x;
 }
 
+/* The block error of N samples of AR(1) noise (PHI, SEED) into *ERR; the
+ * exact error of their mean, sigma_x sqrt(2 tau_int / n), returned. */
+static double
+ar1_block_error (size_t n, double phi, unsigned long seed, observe_error *err)
+{
+  double *x = ar1 (n, phi, seed), mean;
+  block_estimate (x, n, &mean, err);
+  free (x);
+  return sqrt ((1.0 + phi) / (1.0 - phi) / (1.0 - phi * phi) / (double) n);
+}
+
 /* 32000 samples in 1000 fine blocks of 32: the plateau the blocking
  * analysis picks has about 60 blocks, so the error is uncertain by
  * 1/sqrt(2 * 60) = 9 %; the bounds allow 4 of those (40 %). */
@@ -130,15 +141,10 @@ END_TEST
  * would be 4.4 times too small. */
 START_TEST (block_error_of_correlated_noise)
 {
-  size_t n = 32000;
-  double phi = 0.9, *x = ar1 (n, phi, 22), mean;
   observe_error err;
-  block_estimate (x, n, &mean, &err);
-  double sigma_x = 1.0 / sqrt (1.0 - phi * phi);
-  double want = sigma_x / sqrt ((double) n) * sqrt ((1.0 + phi) / (1.0 - phi));
+  double want = ar1_block_error (32000, 0.9, 22, &err);
   ck_assert_msg (fabs (err.err / want - 1.0) < 0.4, "err %g, want %g", err.err, want);
   ck_assert (err.converged);
-  free (x);
 }
 END_TEST
 
@@ -171,14 +177,10 @@ END_TEST
  * converged, and the error is a lower bound below the true one. */
 START_TEST (block_error_of_a_short_run_is_not_converged)
 {
-  size_t n = 1000;
-  double phi = 0.95, *x = ar1 (n, phi, 24), mean;
   observe_error err;
-  block_estimate (x, n, &mean, &err);
+  double want = ar1_block_error (1000, 0.95, 24, &err);
   ck_assert (!err.converged);
-  double want = sqrt ((1.0 + phi) / (1.0 - phi) / (1.0 - phi * phi) / (double) n);
   ck_assert_msg (err.err < want, "err %g, true %g", err.err, want);
-  free (x);
 }
 END_TEST
 
