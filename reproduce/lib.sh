@@ -198,18 +198,14 @@ decay_stats () {
 }
 
 # ensemble_stats: statistics over the runs whose "SIGN name=value..."
-# lines (SIGN = sign(v_d), then asym_stats' words) come on stdin
-# (reproduce/asymmetry/ensemble.awk), and the one-sided 95 % lower bound
-# follow_lo95 on the fraction of decided runs that follow sign(v_d)
-# (Clopper-Pearson, couette stats --binomial).
+# lines (SIGN = sign(v_d), then asym_stats' words) come on stdin, as one
+# line of name=value words (couette stats --seeds: means and their
+# seed-scatter errors, the runs that follow sign(v_d) with the
+# Clopper-Pearson bound follow_lo95, the chi^2 reference of a symmetric
+# flow).
 ensemble_stats () {
-  _es_l=$(awk -f "$srcdir/reproduce/asymmetry/ensemble.awk")
-  _es_k=$(kv followed $_es_l); _es_n=$(kv decided $_es_l)
-  _es_lo=0
-  if isnum "$_es_n" && [ "$_es_n" -gt 0 ]; then
-    _es_lo=$("$COUETTE" stats --binomial="$_es_k/$_es_n" | stat_value lower)
-  fi
-  echo "$_es_l follow_lo95=$_es_lo"
+  "$COUETTE" stats --seeds - |
+    awk -F' = ' '{ printf "%s%s=%s", sep, $1, $2; sep = " " } END { print "" }'
 }
 
 # hinge_fit SIDE FILE: the two-segment fit of the "x y err" lines of FILE

@@ -31,6 +31,7 @@
 #include "stats/fit.h"
 #include "stats/hinge.h"
 #include "stats/jackknife.h"
+#include "stats/seeds.h"
 #include "stats/tau.h"
 #include "stats/welch.h"
 
@@ -587,6 +588,74 @@ START_TEST (binomial_defining_property)
 }
 END_TEST
 
+/* --- seeds ---------------------------------------------------------- */
+
+/* Three runs and one without a finite A, by hand: |A| = 0.1, 0.2, 0.3
+ * (mean 0.2, sd 0.1, error 0.1/sqrt(3)); A sign(v_d) = 0.1, -0.2, 0.3;
+ * decided: |A| > 3 A_err for the first two (A_err 0.01, 0.05) but not
+ * the third (0.2); of those the first follows (A > 0, v_d > 0), the
+ * second does not (A < 0, v_d > 0).  chi2 = (100 + 16 + 2.25) / 3;
+ * t^2 moments of nu = 7: 7/5 and 2 49 6 / (25 3) = 7.84.  Round-off of
+ * a few operations: 1e-12. */
+START_TEST (seeds_by_hand)
+{
+  stats_seed_run r[4];
+  for (int i = 0; i < 4; i++)
+    r[i] = (stats_seed_run) { 1.0, NAN, NAN, 1, 8.0, NAN, 10.0, 5.0, 1.0, 100.0, 0.0, 0.0 };
+  r[0].a = 0.1; r[0].a_err = 0.01; r[0].dn = 4.0; r[0].tau_rise = 50.0;
+  r[1].a = -0.2; r[1].a_err = 0.05; r[1].dn = -6.0; r[1].a_converged = 0;
+  r[2].a = -0.3; r[2].a_err = 0.2; r[2].sign_vd = -1.0; r[2].dn = -8.0; r[2].tau_rise = 70.0;
+  stats_seeds_result e;
+  ck_assert_int_eq (stats_seeds (r, 4, &e, NULL), 0);
+  ck_assert_uint_eq (e.runs, 3);
+  ck_assert (fabs (e.abs_a - 0.2) < 1e-12);
+  ck_assert (fabs (e.abs_a_err - 0.1 / sqrt (3.0)) < 1e-12);
+  ck_assert (fabs (e.al_a - 0.2 / 3.0) < 1e-12);
+  ck_assert_uint_eq (e.decided, 2);
+  ck_assert_uint_eq (e.followed, 1);
+  ck_assert_uint_eq (e.unconverged, 1);
+  ck_assert (fabs (e.follow - 0.5) < 1e-12 && fabs (e.follow_err - 0.5 / sqrt (2.0)) < 1e-12);
+  ck_assert (e.follow_lo95 > 0.0 && e.follow_lo95 < 0.5);
+  ck_assert (fabs (e.chi2 - (100.0 + 16.0 + 2.25) / 3.0) < 1e-12);
+  ck_assert (fabs (e.chi2_ref - 1.4) < 1e-12);
+  ck_assert (fabs (e.chi2_sd - sqrt (3.0 * 7.84) / 3.0) < 1e-12);
+  ck_assert (fabs (e.dn - 6.0) < 1e-12 && fabs (e.dn_err - 2.0 / sqrt (3.0)) < 1e-12);
+  ck_assert (fabs (e.tau_rise - 60.0) < 1e-12);
+  ck_assert (fabs (e.tau_rise_err - 10.0) < 1e-12);
+  ck_assert_uint_eq (e.resolved, 2);
+  ck_assert (e.t_obs == 200.0 && e.switches == 2.0);
+  /* none left: no means */
+  ck_assert_int_eq (stats_seeds (r + 3, 1, &e, NULL), 0);
+  ck_assert_uint_eq (e.runs, 0);
+  ck_assert (isnan (e.abs_a) && isnan (e.chi2));
+}
+END_TEST
+
+/* The t^2 moments are those of t^2 itself: 200000 draws of z^2 /
+ * (chi^2_7 / 7) have mean 1.4 to sqrt(7.84 / 200000) = 0.0063; bound
+ * 0.03 (4.8 of those; the fourth moment of t_7 is finite, so the mean
+ * of t^2 is near Gaussian at this size). */
+START_TEST (t2_moments_are_student)
+{
+  gsl_rng *g = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (g, 81);
+  double mean, var, sum = 0.0;
+  size_t n = 200000;
+  ck_assert_int_eq (stats_t2_moments (7.0, &mean, &var, NULL), 0);
+  for (size_t i = 0; i < n; i++)
+    {
+      double t = gsl_ran_tdist (g, 7.0);
+      sum += t * t;
+    }
+  ck_assert_msg (fabs (sum / (double) n - mean) < 0.03, "mean t^2 %g, want %g",
+                 sum / (double) n, mean);
+  couette_status st;
+  ck_assert_int_eq (stats_t2_moments (4.0, &mean, &var, &st), COUETTE_EINVAL);
+  ck_assert (strstr (st.msg, "nu = 4") != NULL);
+  gsl_rng_free (g);
+}
+END_TEST
+
 /* --- Welch ---------------------------------------------------------- */
 
 /* Cases the formula reduces to: equal errors from equal seed counts n
@@ -698,6 +767,8 @@ stats_suite (void)
   tcase_add_test (tc, hinge_rejects_bad_input);
   tcase_add_test (tc, binomial_tabulated);
   tcase_add_test (tc, binomial_defining_property);
+  tcase_add_test (tc, seeds_by_hand);
+  tcase_add_test (tc, t2_moments_are_student);
   tcase_add_test (tc, welch_limits);
   tcase_add_test (tc, welch_holds_its_level);
   tcase_add_test (tc, student_quantile_known);

@@ -110,6 +110,15 @@ expect_status 0 "$COUETTE" stats --welch=1,0.1,5,0.5764,0.1,5 \
   && within "$(v dof)" 8 1e-9 && [ "$(v agree)" = 0 ] \
   && pass "welch pooled limit disagrees at 3 sigma" || fail "welch pooled: $(cat "$work/out")"
 
+# the asymmetry over seeds: |A| 0.1 and 0.3 (mean 0.2, error 0.1), both
+# decided and following sign(v_d): follow_lo95 = 0.05^(1/2) = 0.2236
+printf '1 A=0.1 A_err=0.01 A_conv=1 blocks=8 dn=3\n-1 A=-0.3 A_err=0.02 A_conv=1 blocks=8 dn=-5\n' > "$work/seeds"
+expect_status 0 "$COUETTE" stats --seeds "$work/seeds" && [ "$(v runs)" = 2 ] \
+  && within "$(v absA)" 0.2 1e-9 && within "$(v absA_err)" 0.1 1e-9 \
+  && [ "$(v followed)" = 2 ] && within "$(v follow_lo95)" 0.223607 1e-6 \
+  && within "$(v chi2_ref)" 1.4 1e-9 && within "$(v dn)" 4 1e-9 \
+  && pass "seeds" || fail "seeds: $(cat "$work/out")"
+
 # errors name their cause, exit 2
 expect_status 2 "$COUETTE" stats "$work/none.h5" && grep -q 'none.h5: No such file' "$work/err" \
   && pass "missing file named" || fail "missing file: $(cat "$work/err")"
@@ -133,5 +142,8 @@ expect_status 2 "$COUETTE" stats --welch=1,0.1,1,0,0.1,5 && grep -q 'seed count 
   && pass "welch with one seed named" || fail "welch 1 seed: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats --welch=1,0,3,0,0,5 && grep -q 'not both 0' "$work/err" \
   && pass "welch without errors named" || fail "welch no errors: $(cat "$work/err")"
+printf '0 A=0.1\n' > "$work/badseeds"
+expect_status 2 "$COUETTE" stats --seeds "$work/badseeds" && grep -q 'badseeds:1' "$work/err" \
+  && pass "seeds with a bad sign named by line" || fail "bad seeds: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats && pass "no FILE: exit 2"
 done_testing

@@ -6,7 +6,8 @@
  * decay rate of the ensemble mean (--decay); a scalar over the runs
  * (--scalar); numbers from a text file (--mean); the hinge fit of a text
  * table (--hinge); binomial bounds (--binomial); Student's t (--student);
- * Welch's test of two seed means (--welch). */
+ * Welch's test of two seed means (--welch); the asymmetry over seeds
+ * (--seeds). */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/h5.h"
@@ -14,6 +15,7 @@
 #include "stats/blocking.h"
 #include "stats/decay.h"
 #include "stats/hinge.h"
+#include "stats/seeds.h"
 #include "stats/tau.h"
 #include "stats/welch.h"
 #include "status.h"
@@ -79,6 +81,9 @@ stats_usage (FILE *out)
            "      --student=NU    Student's t with NU > 0 degrees of freedom: the\n"
            "                      two-sided quantile at level ALPHA (P(|T| >\n"
            "                      quantile) = ALPHA); with --t=X, p = P(|T| > |X|)\n"
+           "      --seeds         the asymmetry over seeds from the text FILE of\n"
+           "                      `SIGN key=value...` lines (reproduce/asymmetry/\n"
+           "                      series.awk with SIGN = sign(v_d) first)\n"
            "      --welch=X,EX,NX,Y,EY,NY  Welch's test of X +- EX (error from the\n"
            "                      scatter of NX seeds) against Y +- EY (NY seeds):\n"
            "                      diff, err, t, dof (Welch-Satterthwaite); at\n"
@@ -103,7 +108,7 @@ stats_usage (FILE *out)
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT, MODE_WELCH }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS }
 stats_mode;
 
 typedef struct
@@ -552,6 +557,129 @@ read_table (const char *path, int cols, double **data, size_t *rows)
   return 0;
 }
 
+/* The value of KEY in the KEY=VALUE words of LINE; NAN without one. */
+static double
+word_value (const char *line, const char *key)
+{
+  size_t len = strlen (key);
+  for (const char *p = line; *p;)
+    {
+      while (*p == ' ' || *p == '\t')
+        p++;
+      if (!strncmp (p, key, len) && p[len] == '=')
+        return strtod (p + len + 1, NULL);
+      while (*p && *p != ' ' && *p != '\t')
+        p++;
+    }
+  return NAN;
+}
+
+/* The runs of the text file PATH (`-`: stdin), one `SIGN key=value...`
+ * line each, into *RUNS (malloc'd), *N of them. */
+static int
+read_seeds (const char *path, stats_seed_run **runs, size_t *n)
+{
+  FILE *in = strcmp (path, "-") ? fopen (path, "r") : stdin;
+  if (!in)
+    {
+      cli_error (SUB, "%s: %s", path, strerror (errno));
+      return 2;
+    }
+  size_t cap = 16, line = 0;
+  stats_seed_run *r = malloc (cap * sizeof *r);
+  char buf[8192];
+  int rc = r ? 0 : 1;
+  *n = 0;
+  while (!rc && fgets (buf, sizeof buf, in))
+    {
+      line++;
+      char *end;
+      double sign = strtod (buf, &end);
+      if (end == buf && strspn (buf, " \t\n") == strlen (buf))
+        continue;
+      if (end == buf || (sign != 1.0 && sign != -1.0))
+        {
+          cli_error (SUB, "%s:%zu: allowed a line `SIGN key=value...`, SIGN 1 or -1",
+                     path, line);
+          rc = 2;
+          break;
+        }
+      if (*n == cap)
+        {
+          stats_seed_run *g = realloc (r, 2 * cap * sizeof *r);
+          if (!g)
+            {
+              rc = 1;
+              break;
+            }
+          r = g;
+          cap *= 2;
+        }
+      stats_seed_run *u = r + (*n)++;
+      u->sign_vd = sign;
+      u->a = word_value (end, "A");
+      u->a_err = word_value (end, "A_err");
+      u->a_converged = word_value (end, "A_conv") == 1.0;
+      u->blocks = word_value (end, "blocks");
+      u->tau_rise = word_value (end, "tau_rise");
+      u->tau_c = word_value (end, "tau_c");
+      u->h_noise = word_value (end, "h_noise");
+      u->switches = word_value (end, "switches");
+      u->t_plateau = word_value (end, "t_plateau");
+      u->reversed = word_value (end, "reversed");
+      u->dn = word_value (end, "dn");
+    }
+  if (!rc && ferror (in))
+    {
+      cli_error (SUB, "%s: read error", path);
+      rc = 2;
+    }
+  if (in != stdin)
+    fclose (in);
+  if (rc == 1)
+    cli_error (SUB, "out of memory");
+  if (rc)
+    {
+      free (r);
+      return rc;
+    }
+  *runs = r;
+  return 0;
+}
+
+static int
+run_seeds (const char *path)
+{
+  stats_seed_run *runs;
+  size_t n;
+  int rc = read_seeds (path, &runs, &n);
+  if (rc)
+    return rc;
+  couette_status st;
+  stats_seeds_result e;
+  if (stats_seeds (runs, n, &e, &st))
+    {
+      cli_error (SUB, "%s: %s", path, st.msg);
+      free (runs);
+      return couette_exit_code (st.code);
+    }
+  free (runs);
+  printf ("runs = %zu\n", e.runs);
+  if (!e.runs)
+    return 0;
+  printf ("absA = %.6g\nabsA_err = %.6g\nalA = %.6g\nalA_err = %.6g\n"
+          "decided = %zu\nunconverged = %zu\nfollowed = %zu\nfollow = %.6g\n"
+          "follow_err = %.6g\nfollow_lo95 = %.6g\nchi2 = %.6g\nchi2_ref = %.6g\n"
+          "chi2_sd = %.6g\ntau_rise = %.6g\ntau_rise_err = %.6g\ntau_c = %.6g\n"
+          "resolved = %zu\nswitches = %g\nt_obs = %g\nreversed = %.6g\n"
+          "dn = %.6g\ndn_err = %.6g\n",
+          e.abs_a, e.abs_a_err, e.al_a, e.al_a_err, e.decided, e.unconverged,
+          e.followed, e.follow, e.follow_err, e.follow_lo95, e.chi2, e.chi2_ref,
+          e.chi2_sd, e.tau_rise, e.tau_rise_err, e.tau_c, e.resolved, e.switches,
+          e.t_obs, e.reversed, e.dn, e.dn_err);
+  return 0;
+}
+
 static int
 run_mean (const char *path)
 {
@@ -714,7 +842,8 @@ parse_welch (const char *text, double *w)
 
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
-  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH };
+  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
+  OPT_SEEDS };
 
 int
 cmd_stats (int argc, char **argv)
@@ -728,6 +857,7 @@ cmd_stats (int argc, char **argv)
     { "decay", required_argument, NULL, OPT_DECAY },
     { "scalar", required_argument, NULL, OPT_SCALAR },
     { "mean", no_argument, NULL, OPT_MEAN },
+    { "seeds", no_argument, NULL, OPT_SEEDS },
     { "hinge", required_argument, NULL, OPT_HINGE },
     { "step", required_argument, NULL, OPT_STEP },
     { "binomial", required_argument, NULL, OPT_BINOMIAL },
@@ -783,6 +913,9 @@ cmd_stats (int argc, char **argv)
         break;
       case OPT_MEAN:
         o.mode = MODE_MEAN;
+        break;
+      case OPT_SEEDS:
+        o.mode = MODE_SEEDS;
         break;
       case OPT_HINGE:
         o.mode = MODE_HINGE;
@@ -860,10 +993,12 @@ cmd_stats (int argc, char **argv)
       cli_error (SUB, "expected at least one FILE");
       return cli_usage_error (SUB);
     }
-  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE) && nfiles != 1)
+  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE || o.mode == MODE_SEEDS)
+      && nfiles != 1)
     {
       cli_error (SUB, "--%s takes one text FILE (got %d)",
-                 o.mode == MODE_MEAN ? "mean" : "hinge", nfiles);
+                 o.mode == MODE_MEAN ? "mean" : o.mode == MODE_HINGE ? "hinge" : "seeds",
+                 nfiles);
       return cli_usage_error (SUB);
     }
   if (o.from > o.to)
@@ -874,6 +1009,8 @@ cmd_stats (int argc, char **argv)
   int rc;
   if (o.mode == MODE_MEAN)
     rc = run_mean (files[0]);
+  else if (o.mode == MODE_SEEDS)
+    rc = run_seeds (files[0]);
   else if (o.mode == MODE_HINGE)
     rc = run_hinge (files[0], &o);
   else if (o.mode == MODE_SCALAR)

@@ -7,4 +7,5 @@ src_libcouette_a_SOURCES += \
   src/stats/binomial.c src/stats/binomial.h \
   src/stats/jackknife.c src/stats/jackknife.h \
   src/stats/decay.c src/stats/decay.h \
-  src/stats/welch.c src/stats/welch.h
+  src/stats/welch.c src/stats/welch.h \
+  src/stats/seeds.c src/stats/seeds.h
