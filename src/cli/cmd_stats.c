@@ -488,6 +488,23 @@ run_scalar (int nfiles, char **files, const stats_options *o)
   return rc;
 }
 
+/* The end of reading the text file PATH from IN with status RC so far (1:
+ * out of memory): a read error counts, IN is closed; the status. */
+static int
+close_input (FILE *in, const char *path, int rc)
+{
+  if (!rc && ferror (in))
+    {
+      cli_error (SUB, "%s: read error", path);
+      rc = 2;
+    }
+  if (in != stdin)
+    fclose (in);
+  if (rc == 1)
+    cli_error (SUB, "out of memory");
+  return rc;
+}
+
 /* Rows of COLS finite numbers from the text file PATH (`-`: stdin) into
  * *DATA (malloc'd), *ROWS of them; blank lines and `#` comments skipped. */
 static int
@@ -538,16 +555,7 @@ read_table (const char *path, int cols, double **data, size_t *rows)
         }
       n++;
     }
-  if (!rc && ferror (in))
-    {
-      cli_error (SUB, "%s: read error", path);
-      rc = 2;
-    }
-  if (in != stdin)
-    fclose (in);
-  if (rc == 1)
-    cli_error (SUB, "out of memory");
-  if (rc)
+  if ((rc = close_input (in, path, rc)))
     {
       free (d);
       return rc;
@@ -629,16 +637,7 @@ read_seeds (const char *path, stats_seed_run **runs, size_t *n)
       u->reversed = word_value (end, "reversed");
       u->dn = word_value (end, "dn");
     }
-  if (!rc && ferror (in))
-    {
-      cli_error (SUB, "%s: read error", path);
-      rc = 2;
-    }
-  if (in != stdin)
-    fclose (in);
-  if (rc == 1)
-    cli_error (SUB, "out of memory");
-  if (rc)
+  if ((rc = close_input (in, path, rc)))
     {
       free (r);
       return rc;
