@@ -31,7 +31,9 @@
 #include "stats/fit.h"
 #include "stats/hinge.h"
 #include "stats/jackknife.h"
+#include "stats/seeds.h"
 #include "stats/tau.h"
+#include "stats/welch.h"
 
 enum { REPLICAS = 400 };
 
@@ -586,6 +588,159 @@ START_TEST (binomial_defining_property)
 }
 END_TEST
 
+/* --- seeds ---------------------------------------------------------- */
+
+/* Three runs and one without a finite A, by hand: |A| = 0.1, 0.2, 0.3
+ * (mean 0.2, sd 0.1, error 0.1/sqrt(3)); A sign(v_d) = 0.1, -0.2, 0.3;
+ * decided: |A| > 3 A_err for the first two (A_err 0.01, 0.05) but not
+ * the third (0.2); of those the first follows (A > 0, v_d > 0), the
+ * second does not (A < 0, v_d > 0).  chi2 = (100 + 16 + 2.25) / 3;
+ * t^2 moments of nu = 7: 7/5 and 2 49 6 / (25 3) = 7.84.  Round-off of
+ * a few operations: 1e-12. */
+START_TEST (seeds_by_hand)
+{
+  stats_seed_run r[4];
+  for (int i = 0; i < 4; i++)
+    r[i] = (stats_seed_run) { 1.0, NAN, NAN, 1, 8.0, NAN, 10.0, 5.0, 1.0, 100.0, 0.0, 0.0 };
+  r[0].a = 0.1; r[0].a_err = 0.01; r[0].dn = 4.0; r[0].tau_rise = 50.0;
+  r[1].a = -0.2; r[1].a_err = 0.05; r[1].dn = -6.0; r[1].a_converged = 0;
+  r[2].a = -0.3; r[2].a_err = 0.2; r[2].sign_vd = -1.0; r[2].dn = -8.0; r[2].tau_rise = 70.0;
+  stats_seeds_result e;
+  ck_assert_int_eq (stats_seeds (r, 4, &e, NULL), 0);
+  ck_assert_uint_eq (e.runs, 3);
+  ck_assert (fabs (e.abs_a - 0.2) < 1e-12);
+  ck_assert (fabs (e.abs_a_err - 0.1 / sqrt (3.0)) < 1e-12);
+  ck_assert (fabs (e.al_a - 0.2 / 3.0) < 1e-12);
+  ck_assert_uint_eq (e.decided, 2);
+  ck_assert_uint_eq (e.followed, 1);
+  ck_assert_uint_eq (e.unconverged, 1);
+  ck_assert (fabs (e.follow - 0.5) < 1e-12 && fabs (e.follow_err - 0.5 / sqrt (2.0)) < 1e-12);
+  ck_assert (e.follow_lo95 > 0.0 && e.follow_lo95 < 0.5);
+  ck_assert (fabs (e.chi2 - (100.0 + 16.0 + 2.25) / 3.0) < 1e-12);
+  ck_assert (fabs (e.chi2_ref - 1.4) < 1e-12);
+  ck_assert (fabs (e.chi2_sd - sqrt (3.0 * 7.84) / 3.0) < 1e-12);
+  ck_assert (fabs (e.dn - 6.0) < 1e-12 && fabs (e.dn_err - 2.0 / sqrt (3.0)) < 1e-12);
+  ck_assert (fabs (e.tau_rise - 60.0) < 1e-12);
+  ck_assert (fabs (e.tau_rise_err - 10.0) < 1e-12);
+  ck_assert_uint_eq (e.resolved, 2);
+  ck_assert (e.t_obs == 200.0 && e.switches == 2.0);
+  /* none left: no means */
+  ck_assert_int_eq (stats_seeds (r + 3, 1, &e, NULL), 0);
+  ck_assert_uint_eq (e.runs, 0);
+  ck_assert (isnan (e.abs_a) && isnan (e.chi2));
+}
+END_TEST
+
+/* The t^2 moments are those of t^2 itself: 200000 draws of z^2 /
+ * (chi^2_7 / 7) have mean 1.4 to sqrt(7.84 / 200000) = 0.0063; bound
+ * 0.03 (4.8 of those; the fourth moment of t_7 is finite, so the mean
+ * of t^2 is near Gaussian at this size). */
+START_TEST (t2_moments_are_student)
+{
+  gsl_rng *g = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (g, 81);
+  double mean, var, sum = 0.0;
+  size_t n = 200000;
+  ck_assert_int_eq (stats_t2_moments (7.0, &mean, &var, NULL), 0);
+  for (size_t i = 0; i < n; i++)
+    {
+      double t = gsl_ran_tdist (g, 7.0);
+      sum += t * t;
+    }
+  ck_assert_msg (fabs (sum / (double) n - mean) < 0.03, "mean t^2 %g, want %g",
+                 sum / (double) n, mean);
+  couette_status st;
+  ck_assert_int_eq (stats_t2_moments (4.0, &mean, &var, &st), COUETTE_EINVAL);
+  ck_assert (strstr (st.msg, "nu = 4") != NULL);
+  gsl_rng_free (g);
+}
+END_TEST
+
+/* --- Welch ---------------------------------------------------------- */
+
+/* Cases the formula reduces to: equal errors from equal seed counts n
+ * give the pooled 2 (n - 1); a reference without scatter (error 0) gives
+ * the n - 1 of the other mean; and a swap changes only the sign of t.
+ * Round-off of a few operations: 1e-12 relative. */
+START_TEST (welch_limits)
+{
+  stats_welch_result r, q;
+  ck_assert_int_eq (stats_welch (1.0, 0.2, 5, 0.5, 0.2, 5, &r, NULL), 0);
+  ck_assert (fabs (r.dof - 8.0) < 1e-12 * 8.0);
+  ck_assert (fabs (r.t - 0.5 / sqrt (0.08)) < 1e-12 * r.t);
+  ck_assert_int_eq (stats_welch (1.0, 0.2, 4, 0.5, 0.0, 9, &r, NULL), 0);
+  ck_assert (fabs (r.dof - 3.0) < 1e-12 * 3.0);
+  ck_assert (fabs (r.t - 2.5) < 1e-12 * 2.5);
+  ck_assert_int_eq (stats_welch (0.5, 0.0, 9, 1.0, 0.2, 4, &q, NULL), 0);
+  ck_assert (q.t == -r.t && q.dof == r.dof && q.p == r.p);
+  /* between min(n) - 1 and n_x + n_y - 2 */
+  ck_assert_int_eq (stats_welch (0.10, 0.01, 4, 0.15, 0.005, 8, &r, NULL), 0);
+  ck_assert (r.dof > 3.0 && r.dof < 10.0);
+  /* t = 2.5 with 3 dof: P(|T| > 2.5) = 0.0877 (tables of Student's t
+   * give 0.0877 to their four places) */
+  ck_assert_int_eq (stats_welch (1.0, 0.2, 4, 0.5, 0.0, 9, &r, NULL), 0);
+  ck_assert_msg (fabs (r.p - 0.0877) < 1e-4, "p %g", r.p);
+}
+END_TEST
+
+/* The test holds its level: 20000 pairs of means of 3 and 6 Gaussian
+ * seeds with the same expectation and standard deviations 1 and 3 (the
+ * case where a pooled test would not).  The fraction with p < 0.05 is
+ * 0.05 to the binomial 0.0015 and Welch's approximation, which errs by
+ * less than 0.005 at these sizes (Best and Rayner, Comput. Stat. Data
+ * Anal. 5, 253 (1987)): bound 0.012. */
+START_TEST (welch_holds_its_level)
+{
+  gsl_rng *g = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (g, 71);
+  size_t trials = 20000, alarms = 0;
+  for (size_t k = 0; k < trials; k++)
+    {
+      double a[3], b[6];
+      for (int i = 0; i < 3; i++)
+        a[i] = gsl_ran_gaussian (g, 1.0);
+      for (int i = 0; i < 6; i++)
+        b[i] = gsl_ran_gaussian (g, 3.0);
+      double ea = gsl_stats_sd (a, 1, 3) / sqrt (3.0);
+      double eb = gsl_stats_sd (b, 1, 6) / sqrt (6.0);
+      stats_welch_result r;
+      ck_assert_int_eq (stats_welch (gsl_stats_mean (a, 1, 3), ea, 3,
+                                     gsl_stats_mean (b, 1, 6), eb, 6, &r, NULL), 0);
+      alarms += r.p < 0.05;
+    }
+  double f = (double) alarms / (double) trials;
+  ck_assert_msg (fabs (f - 0.05) < 0.012, "false alarms %g", f);
+  gsl_rng_free (g);
+}
+END_TEST
+
+/* P(|T| > 1) = 1/2 for one degree of freedom (the Cauchy distribution);
+ * 1.959964 for many (the normal 2.5 % point, to its six places). */
+START_TEST (student_quantile_known)
+{
+  double q;
+  ck_assert_int_eq (stats_student_quantile (1.0, 0.5, &q, NULL), 0);
+  ck_assert (fabs (q - 1.0) < 1e-10);
+  ck_assert_int_eq (stats_student_quantile (1e7, 0.05, &q, NULL), 0);
+  ck_assert (fabs (q - 1.959964) < 1e-6);
+}
+END_TEST
+
+START_TEST (welch_rejects_bad_input)
+{
+  stats_welch_result r;
+  couette_status st;
+  double q;
+  ck_assert_int_eq (stats_welch (1.0, 0.1, 1, 0.0, 0.1, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert (strstr (st.msg, "seeds") != NULL);
+  ck_assert_int_eq (stats_welch (1.0, 0.0, 3, 0.0, 0.0, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_welch (NAN, 0.1, 3, 0.0, 0.1, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_welch (1.0, -0.1, 3, 0.0, 0.1, 5, &r, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_student_quantile (0.0, 0.05, &q, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_student_quantile (3.0, 1.0, &q, &st), COUETTE_EINVAL);
+}
+END_TEST
+
 static Suite *
 stats_suite (void)
 {
@@ -612,6 +767,12 @@ stats_suite (void)
   tcase_add_test (tc, hinge_rejects_bad_input);
   tcase_add_test (tc, binomial_tabulated);
   tcase_add_test (tc, binomial_defining_property);
+  tcase_add_test (tc, seeds_by_hand);
+  tcase_add_test (tc, t2_moments_are_student);
+  tcase_add_test (tc, welch_limits);
+  tcase_add_test (tc, welch_holds_its_level);
+  tcase_add_test (tc, student_quantile_known);
+  tcase_add_test (tc, welch_rejects_bad_input);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -5,7 +5,9 @@
  * tau_int; with several files also the ensemble of their means); the
  * decay rate of the ensemble mean (--decay); a scalar over the runs
  * (--scalar); numbers from a text file (--mean); the hinge fit of a text
- * table (--hinge); binomial bounds (--binomial). */
+ * table (--hinge); binomial bounds (--binomial); Student's t (--student);
+ * Welch's test of two seed means (--welch); the asymmetry over seeds
+ * (--seeds). */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/h5.h"
@@ -13,7 +15,9 @@
 #include "stats/blocking.h"
 #include "stats/decay.h"
 #include "stats/hinge.h"
+#include "stats/seeds.h"
 #include "stats/tau.h"
+#include "stats/welch.h"
 #include "status.h"
 
 #include <errno.h>
@@ -74,9 +78,18 @@ stats_usage (FILE *out)
            "                      probability cdf of K or fewer successes\n"
            "      --alpha=A       (default 0.05)\n"
            "      --p=P\n"
-           "      --student=NU    Student's t with NU degrees of freedom: the\n"
+           "      --student=NU    Student's t with NU > 0 degrees of freedom: the\n"
            "                      two-sided quantile at level ALPHA (P(|T| >\n"
            "                      quantile) = ALPHA); with --t=X, p = P(|T| > |X|)\n"
+           "      --seeds         the asymmetry over seeds from the text FILE of\n"
+           "                      `SIGN key=value...` lines (reproduce/asymmetry/\n"
+           "                      series.awk with SIGN = sign(v_d) first)\n"
+           "      --welch=X,EX,NX,Y,EY,NY  Welch's test of X +- EX (error from the\n"
+           "                      scatter of NX seeds) against Y +- EY (NY seeds):\n"
+           "                      diff, err, t, dof (Welch-Satterthwaite); at\n"
+           "                      test_dof, the whole number below it, the\n"
+           "                      two-sided p, the quantile at level ALPHA and\n"
+           "                      agree = 1 when |t| <= quantile\n"
            "\n"
            "  -h, --help          display this help and exit\n"
            "  -V, --version       output version information and exit\n"
@@ -86,6 +99,7 @@ stats_usage (FILE *out)
            "  couette stats --decay=300 --from=200 --sign=1,-1 run-s1.h5 "
            "run-s2.h5\n"
            "  couette stats --binomial=47/47\n"
+           "  couette stats --welch=0.10,0.01,4,0.15,0.005,8 --alpha=0.01\n"
            "\n"
            "Exit status: 0 on success (an estimate the data cannot give prints\n"
            "as nan, with a `note`), 1 on a run-time failure, 2 on bad options,\n"
@@ -94,7 +108,7 @@ stats_usage (FILE *out)
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS }
 stats_mode;
 
 typedef struct
@@ -102,9 +116,11 @@ typedef struct
   stats_mode mode;
   const char *dataset, *time, *scalar, *signs;
   double from, to, bin, step, alpha, p, t;
-  int have_p, have_t, dof;
+  int have_p, have_t;
+  double dof;
   stats_hinge_side side;
   unsigned k, n;
+  double welch[6];   /* x, ex, nx, y, ey, ny */
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -472,6 +488,23 @@ run_scalar (int nfiles, char **files, const stats_options *o)
   return rc;
 }
 
+/* The end of reading the text file PATH from IN with status RC so far (1:
+ * out of memory): a read error counts, IN is closed; the status. */
+static int
+close_input (FILE *in, const char *path, int rc)
+{
+  if (!rc && ferror (in))
+    {
+      cli_error (SUB, "%s: read error", path);
+      rc = 2;
+    }
+  if (in != stdin)
+    fclose (in);
+  if (rc == 1)
+    cli_error (SUB, "out of memory");
+  return rc;
+}
+
 /* Rows of COLS finite numbers from the text file PATH (`-`: stdin) into
  * *DATA (malloc'd), *ROWS of them; blank lines and `#` comments skipped. */
 static int
@@ -522,22 +555,127 @@ read_table (const char *path, int cols, double **data, size_t *rows)
         }
       n++;
     }
-  if (!rc && ferror (in))
-    {
-      cli_error (SUB, "%s: read error", path);
-      rc = 2;
-    }
-  if (in != stdin)
-    fclose (in);
-  if (rc == 1)
-    cli_error (SUB, "out of memory");
-  if (rc)
+  if ((rc = close_input (in, path, rc)))
     {
       free (d);
       return rc;
     }
   *data = d;
   *rows = n;
+  return 0;
+}
+
+/* The value of KEY in the KEY=VALUE words of LINE; NAN without one. */
+static double
+word_value (const char *line, const char *key)
+{
+  size_t len = strlen (key);
+  for (const char *p = line; *p;)
+    {
+      while (*p == ' ' || *p == '\t')
+        p++;
+      if (!strncmp (p, key, len) && p[len] == '=')
+        return strtod (p + len + 1, NULL);
+      while (*p && *p != ' ' && *p != '\t')
+        p++;
+    }
+  return NAN;
+}
+
+/* The runs of the text file PATH (`-`: stdin), one `SIGN key=value...`
+ * line each, into *RUNS (malloc'd), *N of them. */
+static int
+read_seeds (const char *path, stats_seed_run **runs, size_t *n)
+{
+  FILE *in = strcmp (path, "-") ? fopen (path, "r") : stdin;
+  if (!in)
+    {
+      cli_error (SUB, "%s: %s", path, strerror (errno));
+      return 2;
+    }
+  size_t cap = 16, line = 0;
+  stats_seed_run *r = malloc (cap * sizeof *r);
+  char buf[8192];
+  int rc = r ? 0 : 1;
+  *n = 0;
+  while (!rc && fgets (buf, sizeof buf, in))
+    {
+      line++;
+      char *end;
+      double sign = strtod (buf, &end);
+      if (end == buf && strspn (buf, " \t\n") == strlen (buf))
+        continue;
+      if (end == buf || (sign != 1.0 && sign != -1.0))
+        {
+          cli_error (SUB, "%s:%zu: allowed a line `SIGN key=value...`, SIGN 1 or -1",
+                     path, line);
+          rc = 2;
+          break;
+        }
+      if (*n == cap)
+        {
+          stats_seed_run *g = realloc (r, 2 * cap * sizeof *r);
+          if (!g)
+            {
+              rc = 1;
+              break;
+            }
+          r = g;
+          cap *= 2;
+        }
+      stats_seed_run *u = r + (*n)++;
+      u->sign_vd = sign;
+      u->a = word_value (end, "A");
+      u->a_err = word_value (end, "A_err");
+      u->a_converged = word_value (end, "A_conv") == 1.0;
+      u->blocks = word_value (end, "blocks");
+      u->tau_rise = word_value (end, "tau_rise");
+      u->tau_c = word_value (end, "tau_c");
+      u->h_noise = word_value (end, "h_noise");
+      u->switches = word_value (end, "switches");
+      u->t_plateau = word_value (end, "t_plateau");
+      u->reversed = word_value (end, "reversed");
+      u->dn = word_value (end, "dn");
+    }
+  if ((rc = close_input (in, path, rc)))
+    {
+      free (r);
+      return rc;
+    }
+  *runs = r;
+  return 0;
+}
+
+static int
+run_seeds (const char *path)
+{
+  stats_seed_run *runs;
+  size_t n;
+  int rc = read_seeds (path, &runs, &n);
+  if (rc)
+    return rc;
+  couette_status st;
+  stats_seeds_result e;
+  if (stats_seeds (runs, n, &e, &st))
+    {
+      cli_error (SUB, "%s: %s", path, st.msg);
+      free (runs);
+      return couette_exit_code (st.code);
+    }
+  free (runs);
+  printf ("runs = %zu\n", e.runs);
+  if (!e.runs)
+    return 0;
+  printf ("absA = %.6g\nabsA_err = %.6g\nalA = %.6g\nalA_err = %.6g\n"
+          "decided = %zu\nunconverged = %zu\nfollowed = %zu\nfollow = %.6g\n"
+          "follow_err = %.6g\nfollow_lo95 = %.6g\nchi2 = %.6g\nchi2_ref = %.6g\n"
+          "chi2_sd = %.6g\ntau_rise = %.6g\ntau_rise_err = %.6g\ntau_c = %.6g\n"
+          "resolved = %zu\nswitches = %g\nt_obs = %g\nreversed = %.6g\n"
+          "dn = %.6g\ndn_err = %.6g\n",
+          e.abs_a, e.abs_a_err, e.al_a, e.al_a_err, e.decided, e.unconverged,
+          e.followed, e.follow, e.follow_err, e.follow_lo95, e.chi2, e.chi2_ref,
+          e.chi2_sd, e.tau_rise, e.tau_rise_err, e.tau_c, e.resolved, e.switches,
+          e.t_obs, e.reversed, e.dn, e.dn_err);
   return 0;
 }
 
@@ -626,26 +764,85 @@ run_binomial (const stats_options *o)
   return 0;
 }
 
-/* Student's t with o->dof degrees of freedom: the two-sided quantile at
- * level alpha and, with --t, the two-sided tail probability of t. */
+/* Student's t with o->dof degrees of freedom (any > 0: Welch's are not
+ * whole): the two-sided quantile at level alpha and, with --t, the
+ * two-sided tail probability of t. */
 static int
 run_student (const stats_options *o)
 {
-  if (!(o->alpha > 0.0 && o->alpha < 1.0))
+  couette_status st;
+  double q;
+  if (stats_student_quantile (o->dof, o->alpha, &q, &st))
     {
-      cli_error (SUB, "--alpha=%g: allowed 0 < alpha < 1", o->alpha);
+      cli_error (SUB, "--student=%g --alpha=%g: %s", o->dof, o->alpha, st.msg);
       return 2;
     }
-  printf ("dof = %d\nalpha = %g\nquantile = %.6g\n", o->dof, o->alpha,
-          gsl_cdf_tdist_Qinv (o->alpha / 2.0, o->dof));
+  printf ("dof = %g\nalpha = %g\nquantile = %.6g\n", o->dof, o->alpha, q);
   if (o->have_t)
     printf ("p = %.6g\n", 2.0 * gsl_cdf_tdist_Q (fabs (o->t), o->dof));
   return 0;
 }
 
+/* Welch's test of o->welch at level o->alpha.  The test takes the whole
+ * number of degrees of freedom below Welch's (test_dof), the
+ * conservative rounding of the tables: the level is then at most
+ * alpha. */
+static int
+run_welch (const stats_options *o)
+{
+  const double *w = o->welch;
+  couette_status st;
+  stats_welch_result r;
+  double q;
+  if (stats_welch (w[0], w[1], (size_t) w[2], w[3], w[4], (size_t) w[5], &r, &st))
+    {
+      cli_error (SUB, "--welch: %s", st.msg);
+      return 2;
+    }
+  double dof = floor (r.dof);
+  if (stats_student_quantile (dof, o->alpha, &q, &st))
+    {
+      cli_error (SUB, "--welch --alpha=%g: %s", o->alpha, st.msg);
+      return 2;
+    }
+  double p = 2.0 * gsl_cdf_tdist_Q (fabs (r.t), dof);
+  printf ("diff = %.17g\nerr = %.17g\nt = %.6g\ndof = %.6g\ntest_dof = %g\n"
+          "p = %.6g\nalpha = %g\nquantile = %.6g\nagree = %d\n", r.diff, r.err,
+          r.t, r.dof, dof, p, o->alpha, q, fabs (r.t) <= q);
+  return 0;
+}
+
+/* TEXT as X,EX,NX,Y,EY,NY into W, the seed counts whole numbers >= 2. */
+static int
+parse_welch (const char *text, double *w)
+{
+  char *end;
+  const char *at = text;
+  for (int i = 0; i < 6; i++)
+    {
+      errno = 0;
+      w[i] = strtod (at, &end);
+      if (end == at || errno || !isfinite (w[i]) || *end != (i < 5 ? ',' : '\0'))
+        {
+          cli_error (SUB, "--welch=%s: allowed X,EX,NX,Y,EY,NY (six numbers)", text);
+          return 0;
+        }
+      at = end + 1;
+    }
+  for (int i = 2; i < 6; i += 3)
+    if (!(w[i] >= 2.0 && w[i] <= 1e9) || w[i] != floor (w[i]))
+      {
+        cli_error (SUB, "--welch=%s: seed count %g: allowed a whole number >= 2",
+                   text, w[i]);
+        return 0;
+      }
+  return 1;
+}
+
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
-  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T };
+  OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
+  OPT_SEEDS };
 
 int
 cmd_stats (int argc, char **argv)
@@ -659,6 +856,7 @@ cmd_stats (int argc, char **argv)
     { "decay", required_argument, NULL, OPT_DECAY },
     { "scalar", required_argument, NULL, OPT_SCALAR },
     { "mean", no_argument, NULL, OPT_MEAN },
+    { "seeds", no_argument, NULL, OPT_SEEDS },
     { "hinge", required_argument, NULL, OPT_HINGE },
     { "step", required_argument, NULL, OPT_STEP },
     { "binomial", required_argument, NULL, OPT_BINOMIAL },
@@ -666,13 +864,14 @@ cmd_stats (int argc, char **argv)
     { "p", required_argument, NULL, OPT_P },
     { "student", required_argument, NULL, OPT_STUDENT },
     { "t", required_argument, NULL, OPT_T },
+    { "welch", required_argument, NULL, OPT_WELCH },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
-                      0.0, 0, 0, 0, STATS_HINGE_BELOW, 0, 0 };
+                      0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 } };
   int c;
   char slash;
 
@@ -714,6 +913,9 @@ cmd_stats (int argc, char **argv)
       case OPT_MEAN:
         o.mode = MODE_MEAN;
         break;
+      case OPT_SEEDS:
+        o.mode = MODE_SEEDS;
+        break;
       case OPT_HINGE:
         o.mode = MODE_HINGE;
         if (!strcmp (optarg, "below"))
@@ -749,13 +951,18 @@ cmd_stats (int argc, char **argv)
         break;
       case OPT_STUDENT:
         o.mode = MODE_STUDENT;
-        if (!cli_parse_int (SUB, "student", optarg, 1, 1000000, &o.dof))
+        if (!parse_double ("student", optarg, &o.dof))
           return cli_usage_error (SUB);
         break;
       case OPT_T:
         if (!parse_double ("t", optarg, &o.t))
           return cli_usage_error (SUB);
         o.have_t = 1;
+        break;
+      case OPT_WELCH:
+        o.mode = MODE_WELCH;
+        if (!parse_welch (optarg, o.welch))
+          return cli_usage_error (SUB);
         break;
       case 'h':
         stats_usage (stdout);
@@ -768,26 +975,29 @@ cmd_stats (int argc, char **argv)
       }
   int nfiles = argc - optind;
   char **files = argv + optind;
-  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT)
+  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT || o.mode == MODE_WELCH)
     {
+      static const char *const names[] = { "binomial", "student", "welch" };
+      int which = o.mode == MODE_BINOMIAL ? 0 : o.mode == MODE_STUDENT ? 1 : 2;
       if (nfiles)
         {
-          cli_error (SUB, "--%s takes no FILE (got %s)",
-                     o.mode == MODE_BINOMIAL ? "binomial" : "student",
-                     files[0]);
+          cli_error (SUB, "--%s takes no FILE (got %s)", names[which], files[0]);
           return cli_usage_error (SUB);
         }
-      return o.mode == MODE_BINOMIAL ? run_binomial (&o) : run_student (&o);
+      return which == 0 ? run_binomial (&o) : which == 1 ? run_student (&o)
+        : run_welch (&o);
     }
   if (nfiles < 1)
     {
       cli_error (SUB, "expected at least one FILE");
       return cli_usage_error (SUB);
     }
-  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE) && nfiles != 1)
+  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE || o.mode == MODE_SEEDS)
+      && nfiles != 1)
     {
       cli_error (SUB, "--%s takes one text FILE (got %d)",
-                 o.mode == MODE_MEAN ? "mean" : "hinge", nfiles);
+                 o.mode == MODE_MEAN ? "mean" : o.mode == MODE_HINGE ? "hinge" : "seeds",
+                 nfiles);
       return cli_usage_error (SUB);
     }
   if (o.from > o.to)
@@ -798,6 +1008,8 @@ cmd_stats (int argc, char **argv)
   int rc;
   if (o.mode == MODE_MEAN)
     rc = run_mean (files[0]);
+  else if (o.mode == MODE_SEEDS)
+    rc = run_seeds (files[0]);
   else if (o.mode == MODE_HINGE)
     rc = run_hinge (files[0], &o);
   else if (o.mode == MODE_SCALAR)
