@@ -17,13 +17,10 @@ grep -q '^collapsed = 0$' info.txt || fail "paper cell reported a collapse"
 # each error comes with its correlation time and convergence flag; 20
 # time units are too short for the blocking analysis to converge
 for key in temperature pressure granular_temperature asymmetry; do
-  grep -Eq "^${key}_err_tau = [0-9.e+-]+$" info.txt && pass "info prints ${key}_err_tau" ||
-    fail "info lacks ${key}_err_tau"
-  grep -Eq "^${key}_err_converged = [01]$" info.txt && pass "info prints ${key}_err_converged" ||
-    fail "info lacks ${key}_err_converged"
+  grep -Eq "^${key}_err_tau = [0-9.e+-]+$" info.txt && pass "info prints ${key}_err_tau" || fail "info lacks ${key}_err_tau"
+  grep -Eq "^${key}_err_converged = [01]$" info.txt && pass "info prints ${key}_err_converged" || fail "info lacks ${key}_err_converged"
 done
-grep -q '^temperature_err_converged = 0$' info.txt && pass "a short run flags its error" ||
-  fail "20 time units counted as converged"
+grep -q '^temperature_err_converged = 0$' info.txt && pass "a short run flags its error" || fail "20 time units counted as converged"
 n=$("$COUETTE" export run.h5 /state/x | wc -l)
 [ "$n" -eq 240 ] && pass "/state holds 240 disks" || fail "/state holds $n disks"
 
@@ -55,8 +52,6 @@ e_n = 0.05
 time = 100
 INI
 expect_status 3 "$COUETTE" simulate collapse.ini -o c.h5 -q && pass "collapse: exit 3"
-grep -q "inelastic collapse at t = " "$work/err" && pass "collapse: message names the time" ||
-  fail "collapse message: $(cat "$work/err")"
-"$COUETTE" info c.h5 | grep -q '^collapsed = 1$' && pass "collapse recorded in the file" ||
-  fail "collapse not recorded"
+grep -q "inelastic collapse at t = " "$work/err" && pass "collapse: message names the time" || fail "collapse message: $(cat "$work/err")"
+"$COUETTE" info c.h5 | grep -q '^collapsed = 1$' && pass "collapse recorded in the file" || fail "collapse not recorded"
 done_testing
