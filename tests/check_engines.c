@@ -89,10 +89,12 @@ engine_of (int k, const char *text, couette_scene **scene)
 /* CHECK on every engine of the table, each on scene TEXT. */
 typedef void (*engine_check) (couette_engine *e, const couette_scene *s);
 
-static void
+/* CHECK on every row of the engine table; the number of rows checked */
+static int
 for_each_engine (const char *text, engine_check check)
 {
-  for (int k = 0; couette_engine_types[k]; k++)
+  int k;
+  for (k = 0; couette_engine_types[k]; k++)
     {
       couette_scene *s;
       couette_engine *e = engine_of (k, text, &s);
@@ -100,7 +102,11 @@ for_each_engine (const char *text, engine_check check)
       engine_free (e);
       scene_free (s);
     }
+  return k;
 }
+
+/* both engines, edmd and dem, are in the table and were checked */
+#define ENGINES 2
 
 static void
 step (couette_engine *e, double t)
@@ -166,8 +172,8 @@ check_frames (couette_engine *e, const couette_scene *s)
 
 START_TEST (frame_and_time)
 {
-  for_each_engine (gas_ini, check_frames);
-  for_each_engine (cell_ini, check_frames);
+  ck_assert_int_eq (for_each_engine (gas_ini, check_frames), ENGINES);
+  ck_assert_int_eq (for_each_engine (cell_ini, check_frames), ENGINES);
 }
 END_TEST
 
@@ -195,7 +201,7 @@ check_conservation (couette_engine *e, const couette_scene *s)
 
 START_TEST (elastic_gas_conserves)
 {
-  for_each_engine (gas_ini, check_conservation);
+  ck_assert_int_eq (for_each_engine (gas_ini, check_conservation), ENGINES);
 }
 END_TEST
 
@@ -221,7 +227,8 @@ check_power_balance (couette_engine *e, const couette_scene *s)
 
 START_TEST (sheared_cell_power_balance)
 {
-  for_each_engine (cell_ini, check_power_balance);
+  ck_assert_int_eq (for_each_engine (cell_ini, check_power_balance),
+                    ENGINES);
 }
 END_TEST
 
@@ -272,7 +279,7 @@ check_resume (couette_engine *e, const couette_scene *s)
 
 START_TEST (exact_resume)
 {
-  for_each_engine (cell_ini, check_resume);
+  ck_assert_int_eq (for_each_engine (cell_ini, check_resume), ENGINES);
 }
 END_TEST
 
