@@ -87,7 +87,7 @@ START_TEST (enskog_pitchfork)
      determinant of the steady Jacobian located by bisection to 1e-12 of a
      step, and the eigenvalue of the dynamics bisected to 1e-8 in
      log(1 - e_n) with the neutral filter limiting it near the crossing
-     (global_scan.h): measured 0.9500292414 and 0.9500292383; asserted
+     (global_scan.h): measured 0.9501259659 and 0.9501259627; asserted
      1e-7 of (1 - e_n) = 5e-9. */
   record *r = run (&constitutive_enskog, 0.99, 0.9, 0);
   steady_problem p = paper (&constitutive_enskog, 0.9);
@@ -123,7 +123,7 @@ START_TEST (enskog_banded_branch)
      the branch point where it starts at 0), and the symmetric branch below
      e_c is unstable (negative) -- an exchange of stability.  The branch
      ends where its band reaches close packing (nu_max = 0.9069, measured
-     at e_n = 0.8825). */
+     at e_n = 0.8815). */
   record *r = run (&constitutive_enskog, 0.99, 0.85, 1);
   double e_c = NAN, last_a = 0;
   size_t i, on_branch = 0;
@@ -168,7 +168,7 @@ START_TEST (dense_no_bifurcation)
 {
   /* The paper's relations: no steady bifurcation on the symmetric branch
      from e_n = 0.9999 down to 0.7 (the Hopf point of the odd mode at
-     0.7527 is not one: a complex pair crosses, det J keeps its sign), and
+     0.7565 is not one: a complex pair crosses, det J keeps its sign), and
      the branch stays symmetric (|A| at round-off, measured 1e-12). */
   record *r = run (&constitutive_dense, 0.9999, 0.7, 0);
   size_t i;

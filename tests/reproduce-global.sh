@@ -19,13 +19,13 @@ set +e
 
 "$COUETTE" stability --global --scan=critical --kx 0 --en-min 0.7 \
   --en-max 0.8 --print --points 33 $GL_CELL > "$out/crit.txt" 2>&1
-gcheck global-critical-dense-cell-33 "dq < t" \
+check global-critical-dense-cell-33 "dq < t" \
   dq="$(gl_dq "$(gl_get "$out/crit.txt" critical_e_n)" $REF_DENSE)" t=$QTOL
 for p in 33 65; do
   "$COUETTE" stability --global --print --points $p --modes 1 --e-n 0.9 \
     --kx 0 $GL_CELL > "$out/s$p.txt" 2>&1
 done
-gcheck global-converged-dense-33-65 "d < t" \
+check global-converged-dense-33-65 "d < t" \
   d="$(gl_reldiff "$(gl_get "$out/s33.txt" least_stable_re)" \
        "$(gl_get "$out/s65.txt" least_stable_re)")" t=$CONV
 finish

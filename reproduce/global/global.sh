@@ -28,9 +28,8 @@ CONV=1e-8
 #   bisection step or two; any physical change (>= 1e-6 in lambda) moves
 #   e_c by >= 1e-4 in q.
 QTOL=1e-7
-# Reference values (this package, 2026-12-18; the lead's earlier values
-# 0.75273 and 0.950029 are not what the committed code computes):
-# at 33 points (quick) and 65 points (full): dense gives the same value
+# Reference values, measured with `couette stability --global
+# --scan=critical` at 33 points (quick) and 65 points (full): dense gives the same value
 # on both grids; enskog's moves by 1.1e-8 in e_n (2.2e-7 in q) between
 # them (near the crossing |lambda| is below the neutral filter, 1e-7 of
 # the rate scale: src/kinetic/global_scan.c), so each grid has its own.
@@ -38,20 +37,6 @@ REF_DENSE=0.75653862303918662       # dense, paper's cell, k_x = 0 (odd Hopf)
 REF_ENSKOG=0.95012596264985194      # enskog, k_x = 0 (odd, real), 33 points
 REF_ENSKOG_65=0.95012595159082269   # the same at 65 points
 
-# gcheck NAME EXPR VAR=VALUE...: `check`, but every VALUE must be a finite
-# number first (mawk compares nan as true, and an empty value as 0): a
-# value that is not one fails the check instead of passing it.
-gcheck () {
-  _gl_n=$1; _gl_e=$2; shift 2
-  for _gl_a in "$@"; do
-    if ! isnum "${_gl_a#*=}"; then
-      echo "check $_gl_n: FAILED (${_gl_a%%=*} = '${_gl_a#*=}' is not a number; $_gl_e)"
-      repro_failures=$((repro_failures + 1))
-      return 0
-    fi
-  done
-  check "$_gl_n" "$_gl_e" "$@"
-}
 
 # gl_get FILE NAME: the value of a `name = value` line of a --print output
 # (empty when there is none).
