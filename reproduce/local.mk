@@ -11,10 +11,11 @@ REPRODUCE_ENV = COUETTE='$(COUETTE)' GNUPLOT='$(GNUPLOT)' \
 REPRODUCE_FIGS =
 
 include reproduce/kinetic.mk
-include reproduce/global.mk
 include reproduce/simulation.mk
 include reproduce/transport.mk
 include reproduce/speed-error/rules.mk
+# after the simulations: its bifurcation diagram draws their measured |A|
+include reproduce/global.mk
 
 reproduce: $(REPRODUCE_FIGS)
 	@echo "reproduce ($(REPRODUCE_MODE)): $(REPRODUCE_FIGS): done; figures in $(REPRODUCE_OUT)"
