@@ -55,4 +55,36 @@ expect_status 2 "$COUETTE" stability --scan nonsense --print \
 expect_status 1 "$COUETTE" stability --scene /nonexistent.ini --print \
   && grep -q '/nonexistent.ini' "$work/err" && pass "stability missing scene" \
   || fail "missing scene"
+# jr --steady: the steady state of the discretised channel, its residual at
+# round-off (relative to its terms: 3e-16 measured, 1e-12 asserted) and a
+# symmetric state; /steady read back
+expect_status 0 "$COUETTE" jr --steady --e-n 0.99 --points 33 --print \
+  -o "$work/steady.h5" || true
+for name in constitutive residual_max asymmetry points rcond T_center; do
+  [ "$(grep -c "^$name = " "$work/out")" -eq 1 ] && pass "jr --steady prints $name" || fail "jr --steady lacks $name"
+done
+r=$(awk -F' = ' '$1 == "residual_max" { print $2 }' "$work/out")
+a=$(awk -F' = ' '$1 == "asymmetry" { print $2 }' "$work/out")
+# numbers first: mawk compares nan as true
+num='^-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?$'
+printf '%s\n%s\n' "$r" "$a" | grep -Evq "$num" && fail "jr --steady: residual '$r', asymmetry '$a' not numbers"
+awk -v r="$r" -v a="$a" 'BEGIN { exit !(r < 1e-12 && a < 1e-9 && -a < 1e-9) }' \
+  && pass "jr --steady: residual $r, asymmetry $a" || fail "jr --steady: residual '$r', asymmetry '$a'"
+expect_status 0 "$COUETTE" export "$work/steady.h5" /steady/y /steady/T \
+  && [ "$(wc -l < "$work/out")" -eq 33 ] && pass "/steady: 33 points" || fail "/steady export"
+# stability --global: eigenvalue lines and an odd least stable mode at k_x = 0
+expect_status 0 "$COUETTE" stability --global --e-n 0.9 --points 33 --modes 3 --print \
+  && [ "$(grep -c '^eigenvalue = ' "$work/out")" -eq 3 ] \
+  && grep -q '^parity = odd$' "$work/out" && pass "stability --global" || fail "stability --global: $(cat "$work/out" "$work/err")"
+# jr --continue: the table's rows and a bad range
+expect_status 0 "$COUETTE" jr --continue --no-spectrum --en-min 0.95 --en-max 0.99 --table \
+  && [ "$(grep -vc '^#' "$work/out")" -ge 3 ] && pass "jr --continue --table" || fail "jr --continue: $(cat "$work/err")"
+expect_status 2 "$COUETTE" jr --continue --en-min 0.99 --en-max 0.9 --table \
+  && grep -q 'allowed 0 < min < max < 1' "$work/err" && pass "jr --continue bad range" || fail "bad range: $(cat "$work/err")"
+expect_status 2 "$COUETTE" jr --print --constitutive nonsense \
+  && grep -q 'allowed dense, enskog' "$work/err" && pass "bad constitutive" || fail "bad constitutive: $(cat "$work/err")"
+expect_status 2 "$COUETTE" jr --print --constitutive enskog \
+  && grep -q 'use the steady state' "$work/err" && pass "analytic JR needs dense" || fail "enskog analytic: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stability --global --points 5 --print \
+  && grep -q 'allowed 9..683' "$work/err" && pass "stability --global bad points" || fail "global points: $(cat "$work/err")"
 done_testing

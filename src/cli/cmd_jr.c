@@ -314,6 +314,12 @@ cmd_jr (int argc, char **argv)
     }
   if (bo.parameter == BRANCH_EN)
     {
+      if (!(en_min > 0 && en_min < en_max && en_max < 1))
+        {
+          cli_error ("jr", "--en-min = %g, --en-max = %g: allowed 0 < min "
+                     "< max < 1", en_min, en_max);
+          return cli_usage_error ("jr");
+        }
       bo.from = en_max;
       bo.to = en_min;
       if (!isnan (from) || !isnan (to))
