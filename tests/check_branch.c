@@ -6,6 +6,7 @@
 #include <config.h>
 #include <check.h>
 #include "check_main.h"
+#include "kinetic_testlib.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,14 +24,6 @@ typedef struct
   double worst_residual;   /* the largest |F| of the states reported */
 } record;
 
-static steady_problem
-paper (const constitutive_type *law, double e_n)
-{
-  jr_params par = { 2.0, 1.0, 38.5, M_PI / 6, e_n, 0.486, 5.0, NULL };
-  steady_problem p;
-  steady_problem_from_jr (&par, law, &p);
-  return p;
-}
 
 /* keeps the points; measures each state's residual on its own grid */
 static int
@@ -57,7 +50,7 @@ static record *
 run (const constitutive_type *law, double from, double to, int spectrum)
 {
   record *r = calloc (1, sizeof *r);
-  steady_problem p = paper (law, from);
+  steady_problem p = paper_problem (law, from, PAPER_WIDTH);
   branch_options o;
   couette_status st;
   branch_options_default (&o);
@@ -90,7 +83,8 @@ START_TEST (enskog_pitchfork)
      (global_scan.h): measured 0.9501259659 and 0.9501259627; asserted
      1e-7 of (1 - e_n) = 5e-9. */
   record *r = run (&constitutive_enskog, 0.99, 0.9, 0);
-  steady_problem p = paper (&constitutive_enskog, 0.9);
+  steady_problem p = paper_problem (&constitutive_enskog, 0.9,
+                                    PAPER_WIDTH);
   global_mode mode;
   couette_status st;
   double e_branch = NAN, e_global, e_scanned;
@@ -209,7 +203,7 @@ END_TEST
 
 START_TEST (bad_options)
 {
-  steady_problem p = paper (&constitutive_dense, 0.9);
+  steady_problem p = paper_problem (&constitutive_dense, 0.9, PAPER_WIDTH);
   branch_options o;
   couette_status st;
   branch_options_default (&o);

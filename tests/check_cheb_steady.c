@@ -9,6 +9,7 @@
 #include <config.h>
 #include <check.h>
 #include "check_main.h"
+#include "kinetic_testlib.h"
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -23,13 +24,12 @@
 
 /* ---------------------------------------------------------------- cheb */
 
-#define WIDTH 38.5
 
 /* f = sum_k c_k x^k, x = 2 y / L, degree DEG, and its derivatives in y */
 static void
 poly (int deg, double y, double *f, double *f1, double *f2)
 {
-  double x = 2 * y / WIDTH, s = 0, s1 = 0, s2 = 0;
+  double x = 2 * y / PAPER_WIDTH, s = 0, s1 = 0, s2 = 0;
   int k;
   for (k = deg; k >= 0; k--)
     {
@@ -39,8 +39,8 @@ poly (int deg, double y, double *f, double *f1, double *f2)
       s = s * x + c;
     }
   *f = s;
-  *f1 = s1 * 2 / WIDTH;
-  *f2 = s2 * 4 / (WIDTH * WIDTH);
+  *f1 = s1 * 2 / PAPER_WIDTH;
+  *f2 = s2 * 4 / (PAPER_WIDTH * PAPER_WIDTH);
 }
 
 static const size_t cheb_points[] = { 3, 9, 17, 33, 65 };
@@ -55,8 +55,8 @@ START_TEST (cheb_polynomials)
      (N = 2..64); asserted 1e-14 N^2 and 2e-15 N^4 (20x margin). */
   couette_status st;
   size_t n = cheb_points[_i], N = n - 1, j, k;
-  cheb_grid *g = cheb_alloc (n, WIDTH, &st);
-  double *f, e1 = 0, e2 = 0, h = WIDTH / 2;
+  cheb_grid *g = cheb_alloc (n, PAPER_WIDTH, &st);
+  double *f, e1 = 0, e2 = 0, h = PAPER_WIDTH / 2;
   ck_assert_ptr_nonnull (g);
   ck_assert_uint_eq (g->n, n);
   f = malloc (n * sizeof *f);
@@ -102,8 +102,8 @@ START_TEST (cheb_spectral)
   for (is = 0; is < 2; is++)
     {
       size_t n = sizes[is];
-      cheb_grid *g = cheb_alloc (n, WIDTH, &st);
-      double *f = malloc (n * sizeof *f), h = WIDTH / 2, e1 = 0, e2 = 0;
+      cheb_grid *g = cheb_alloc (n, PAPER_WIDTH, &st);
+      double *f = malloc (n * sizeof *f), h = PAPER_WIDTH / 2, e1 = 0, e2 = 0;
       ck_assert_ptr_nonnull (g);
       for (j = 0; j < n; j++)
         f[j] = cosh (3 * g->y[j] / h) + exp (g->y[j] / h);
@@ -141,15 +141,15 @@ START_TEST (cheb_quadrature)
   couette_status st;
   size_t n = cheb_points[_i], N = n - 1, j;
   int k;
-  cheb_grid *g = cheb_alloc (n, WIDTH, &st);
+  cheb_grid *g = cheb_alloc (n, PAPER_WIDTH, &st);
   double worst = 0;
   ck_assert_ptr_nonnull (g);
   for (k = 0; k <= (int) N; k++)
     {
-      double s = 0, exact = k % 2 ? 0 : WIDTH / (k + 1);
+      double s = 0, exact = k % 2 ? 0 : PAPER_WIDTH / (k + 1);
       for (j = 0; j < n; j++)
-        s += g->weights[j] * pow (2 * g->y[j] / WIDTH, k);
-      worst = fmax (worst, fabs (s - exact) / WIDTH);
+        s += g->weights[j] * pow (2 * g->y[j] / PAPER_WIDTH, k);
+      worst = fmax (worst, fabs (s - exact) / PAPER_WIDTH);
     }
   /* beyond degree N the rule is not exact: with 3 points it is Simpson's,
      which gives 2/3 for int x^4 instead of 2/5 (for more points CC is
@@ -159,14 +159,14 @@ START_TEST (cheb_quadrature)
       double s = 0;
       int kk = N % 2 ? (int) N + 1 : (int) N + 2;
       for (j = 0; j < n; j++)
-        s += g->weights[j] * pow (2 * g->y[j] / WIDTH, kk);
-      ck_assert_double_ge (fabs (s - WIDTH / (kk + 1)) / WIDTH, 1e-6);
+        s += g->weights[j] * pow (2 * g->y[j] / PAPER_WIDTH, kk);
+      ck_assert_double_ge (fabs (s - PAPER_WIDTH / (kk + 1)) / PAPER_WIDTH, 1e-6);
     }
   for (j = 0; j < n; j++)
     {
       ck_assert_double_gt (g->weights[j], 0);
       ck_assert_double_le (fabs (g->weights[j] - g->weights[N - j]),
-                           4 * DBL_EPSILON * WIDTH);
+                           4 * DBL_EPSILON * PAPER_WIDTH);
     }
   if (VERBOSE)
     printf ("cc n = %zu: %.3g\n", n, worst);
@@ -181,11 +181,11 @@ START_TEST (cheb_symmetry)
      N - j under the reflection); the ends are the walls exactly */
   couette_status st;
   size_t n = cheb_points[_i], N = n - 1, j;
-  cheb_grid *g = cheb_alloc (n, WIDTH, &st);
+  cheb_grid *g = cheb_alloc (n, PAPER_WIDTH, &st);
   ck_assert_ptr_nonnull (g);
-  ck_assert_double_eq (g->width, WIDTH);
-  ck_assert_double_eq (g->y[0], WIDTH / 2);
-  ck_assert_double_eq (g->y[N], -WIDTH / 2);
+  ck_assert_double_eq (g->width, PAPER_WIDTH);
+  ck_assert_double_eq (g->y[0], PAPER_WIDTH / 2);
+  ck_assert_double_eq (g->y[N], -PAPER_WIDTH / 2);
   for (j = 0; j < n; j++)
     {
       ck_assert_double_eq (g->y[N - j], -g->y[j]);
@@ -207,7 +207,7 @@ START_TEST (cheb_interpolation)
      ~ 4e-20, i.e. round-off (asserted 1e-13). */
   couette_status st;
   size_t n = 17, N = n - 1, j;
-  cheb_grid *g = cheb_alloc (n, WIDTH, &st);
+  cheb_grid *g = cheb_alloc (n, PAPER_WIDTH, &st);
   double f[17], e[17], worst = 0;
   const double ys[] = { 0.1234, -3.3, 19.2499, -19.24, 7.0, 0.0, 19.25,
                         -19.25 };
@@ -216,7 +216,7 @@ START_TEST (cheb_interpolation)
     {
       double a, b;
       poly ((int) N, g->y[j], &f[j], &a, &b);
-      e[j] = exp (2 * g->y[j] / WIDTH);
+      e[j] = exp (2 * g->y[j] / PAPER_WIDTH);
     }
   for (j = 0; j < n; j++)
     ck_assert_double_eq (cheb_interpolate (g, f, g->y[j]), f[j]);
@@ -226,7 +226,7 @@ START_TEST (cheb_interpolation)
       poly ((int) N, ys[j], &a, &b, &c);
       worst = fmax (worst, fabs (cheb_interpolate (g, f, ys[j]) - a));
       ck_assert_double_le (fabs (cheb_interpolate (g, e, ys[j])
-                                 - exp (2 * ys[j] / WIDTH)), 1e-13);
+                                 - exp (2 * ys[j] / PAPER_WIDTH)), 1e-13);
     }
   if (VERBOSE)
     printf ("interp: %.3g\n", worst);
@@ -239,7 +239,7 @@ START_TEST (cheb_bad_input)
 {
   couette_status st;
   couette_status_clear (&st);
-  ck_assert_ptr_null (cheb_alloc (2, WIDTH, &st));
+  ck_assert_ptr_null (cheb_alloc (2, PAPER_WIDTH, &st));
   ck_assert_int_eq (st.code, COUETTE_EINVAL);
   ck_assert_ptr_nonnull (strstr (st.msg, "points = 2"));
   couette_status_clear (&st);
@@ -254,14 +254,6 @@ END_TEST
 
 /* -------------------------------------------------------------- steady */
 
-static steady_problem
-problem (const constitutive_type *law, double e_n, double width)
-{
-  jr_params par = { 2.0, 1.0, width, M_PI / 6, e_n, 0.486, 5.0, 0 };
-  steady_problem p;
-  steady_problem_from_jr (&par, law, &p);
-  return p;
-}
 
 /* a solver and its state on N points */
 typedef struct
@@ -309,7 +301,7 @@ START_TEST (steady_newton)
   const constitutive_type *law = constitutive_types[_i / 9];
   double e = en_newton[(_i / 3) % 3];
   size_t n = pts_newton[_i % 3];
-  steady_problem p = problem (law, e, WIDTH);
+  steady_problem p = paper_problem (law, e, PAPER_WIDTH);
   solver r = solver_new (n);
   couette_status st;
   int rc = newton (&r, &p, &st);
@@ -341,7 +333,7 @@ START_TEST (steady_spectral_convergence)
   const constitutive_type *law = constitutive_types[_i / 3];
   double e = en_newton[_i % 3], d[3][2];
   size_t pts[] = { 17, 33, 65 }, i;
-  steady_problem p = problem (law, e, WIDTH);
+  steady_problem p = paper_problem (law, e, PAPER_WIDTH);
   couette_status st;
   for (i = 0; i < 3; i++)
     {
@@ -376,7 +368,7 @@ START_TEST (steady_symmetry_and_conservation)
      p(nu, T) = P_yy pointwise: the solved equation, to 1e-12. */
   const constitutive_type *law = constitutive_types[_i];
   size_t n = 33, N = n - 1, j, k;
-  steady_problem p = problem (law, 0.9, WIDTH);
+  steady_problem p = paper_problem (law, 0.9, PAPER_WIDTH);
   solver r = solver_new (n);
   couette_status st;
   const cheb_grid *g;
@@ -437,7 +429,7 @@ START_TEST (steady_jacobian_fd)
      solution the residual vanishes and so does that term. */
   const constitutive_type *law = constitutive_types[_i];
   size_t n = 17, m = 3 * n + 1, i, j, pass;
-  steady_problem p = problem (law, 0.9, WIDTH);
+  steady_problem p = paper_problem (law, 0.9, PAPER_WIDTH);
   solver r = solver_new (n);
   couette_status st;
   double *jac = malloc (m * m * sizeof *jac), *fp = malloc (m * sizeof *fp),
@@ -509,7 +501,8 @@ START_TEST (steady_jr_limit)
   couette_status st;
   for (i = 0; i < 3; i++)
     {
-      steady_problem p = problem (&constitutive_dense, 0.9999, widths[i]);
+      steady_problem p = paper_problem (&constitutive_dense, 0.9999,
+                                        widths[i]);
       solver r = solver_new (n);
       double tjr;
       ck_assert_int_eq (steady_guess_jr (r.w, &p, r.s, &st), 0);
@@ -538,7 +531,7 @@ START_TEST (steady_find_hard)
      (dense row, e_n = 0.7: measured nu(0) = 0.7866). */
   couette_status st;
   solver r = solver_new (33);
-  steady_problem p = problem (&constitutive_enskog, 0.8, WIDTH);
+  steady_problem p = paper_problem (&constitutive_enskog, 0.8, PAPER_WIDTH);
   int direct = newton (&r, &p, &st);
   if (VERBOSE)
     printf ("enskog 0.8 direct: %d %s\n", direct, direct ? st.msg : "");
@@ -550,7 +543,7 @@ START_TEST (steady_find_hard)
     printf ("enskog 0.8: resid %.3g T0 %.6g\n", r.s->residual_max,
             r.s->T[16]);
   /* nearly uniform shear */
-  p = problem (&constitutive_enskog, 0.9999, WIDTH);
+  p = paper_problem (&constitutive_enskog, 0.9999, PAPER_WIDTH);
   ck_assert_int_eq (steady_find (r.w, &p, r.s, &st), 0);
   ck_assert_double_le (r.s->residual_max, 1e-14);
   /* T nearly uniform: w = A cosh(lambda y / L), lambda ~ 0.1 */
@@ -559,7 +552,7 @@ START_TEST (steady_find_hard)
     printf ("enskog 0.9999: resid %.3g Tw/T0 %.6g\n", r.s->residual_max,
             r.s->T[0] / r.s->T[16]);
   /* a dense centre: the dense row at e_n = 0.7 */
-  p = problem (&constitutive_dense, 0.7, WIDTH);
+  p = paper_problem (&constitutive_dense, 0.7, PAPER_WIDTH);
   ck_assert_int_eq (steady_find (r.w, &p, r.s, &st), 0);
   ck_assert_double_le (r.s->residual_max, 1e-14);
   if (VERBOSE)
@@ -584,7 +577,7 @@ START_TEST (steady_many_points)
      would stop no absolute test. */
   couette_status st;
   solver a = solver_new (256), b = solver_new (65);
-  steady_problem p = problem (&constitutive_dense, 0.9, WIDTH);
+  steady_problem p = paper_problem (&constitutive_dense, 0.9, PAPER_WIDTH);
   double ta, tb;
   ck_assert_msg (steady_find (b.w, &p, b.s, &st) == 0, "%s", st.msg);
   ck_assert_msg (steady_find (a.w, &p, a.s, &st) == 0, "%s", st.msg);
@@ -614,7 +607,7 @@ START_TEST (steady_cold_centre)
      4e-4), so the test does not go below 97.  residual_max stays at
      round-off (measured 1.6e-14; asserted 1e-12). */
   solver a = solver_new (97), b = solver_new (129);
-  steady_problem p = problem (&constitutive_dense, 0.5, WIDTH);
+  steady_problem p = paper_problem (&constitutive_dense, 0.5, PAPER_WIDTH);
   couette_status st;
   double ta, tb;
   p.area_fraction = 0.2;
@@ -640,7 +633,7 @@ START_TEST (steady_bad_input)
 {
   couette_status st;
   solver r = solver_new (9);
-  steady_problem p = problem (&constitutive_dense, 0.9, WIDTH);
+  steady_problem p = paper_problem (&constitutive_dense, 0.9, PAPER_WIDTH);
   steady_state *s5 = steady_state_alloc (17, &st);
   couette_status_clear (&st);
   ck_assert_ptr_null (steady_alloc (4, &st));

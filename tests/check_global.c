@@ -8,6 +8,7 @@
 #include <config.h>
 #include <check.h>
 #include "check_main.h"
+#include "kinetic_testlib.h"
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -23,16 +24,7 @@
 #include "status.h"
 
 #define VERBOSE (getenv ("COUETTE_TEST_VERBOSE") != NULL)
-#define WIDTH 38.5
 
-static steady_problem
-problem (const constitutive_type *law, double e_n)
-{
-  jr_params par = { 2.0, 1.0, WIDTH, M_PI / 6, e_n, 0.486, 5.0, 0 };
-  steady_problem p;
-  steady_problem_from_jr (&par, law, &p);
-  return p;
-}
 
 /* the steady state of P on N points and its spectrum at KX */
 typedef struct
@@ -79,7 +71,7 @@ START_TEST (least_stable_converges)
      are counted.  The least stable at k_x = 0 is odd (a band at one
      wall) with lambda = 6.1585581e-05 (to 1e-8, the same figure). */
   double kx = kx_paper[_i];
-  steady_problem p = problem (&constitutive_dense, 0.9);
+  steady_problem p = paper_problem (&constitutive_dense, 0.9, PAPER_WIDTH);
   channel a, b;
   double complex la, lb;
   size_t i;
@@ -136,7 +128,7 @@ START_TEST (parity_and_conjugates)
      |Im| > 1e-9 |lambda|.  Both rows: 28 of dense's 49 modes and 18 of
      enskog's 33 are in pairs. */
   const constitutive_type *law = constitutive_types[_i];
-  steady_problem p = problem (law, 0.9);
+  steady_problem p = paper_problem (law, 0.9, PAPER_WIDTH);
   channel a;
   size_t i, j, pairs = 0;
   channel_solve (&a, &p, 33, 0.0);
@@ -243,11 +235,11 @@ START_TEST (elastic_shear_modes)
   steady_problem p;
   steady_state *s = steady_state_alloc (n, &st);
   global_workspace *gw = global_alloc (n, &st);
-  cheb_grid *g = cheb_alloc (n, WIDTH, &st);
+  cheb_grid *g = cheb_alloc (n, PAPER_WIDTH, &st);
   double complex *ev = malloc (4 * n * sizeof *ev);
   constitutive_coeffs cc;
   double nu = 0.3, T = 1, rho, eta, chi, c, br, h, worst = 0;
-  jr_params par = { 2.0, 1.0, WIDTH, M_PI / 6, 0.9, nu, 0.0, 0 };
+  jr_params par = { 2.0, 1.0, PAPER_WIDTH, M_PI / 6, 0.9, nu, 0.0, 0 };
   ck_assert (s && gw && g && ev);
   steady_problem_from_jr (&par, law, &p);
   p.model.e_n = 1.0;          /* steady_problem_check rejects it: by hand */
@@ -273,8 +265,9 @@ START_TEST (elastic_shear_modes)
   ck_assert_double_gt (h, 0);
   for (m = 0; m < 6; m++)
     {
-      double z = robin_root (0.5 * h * WIDTH, (int) (m % 2), (int) (m / 2)),
-             k = 2 * z / WIDTH, lam = eta / rho * k * k, best = INFINITY;
+      double z = robin_root (0.5 * h * PAPER_WIDTH, (int) (m % 2),
+                             (int) (m / 2)),
+             k = 2 * z / PAPER_WIDTH, lam = eta / rho * k * k, best = INFINITY;
       for (j = 0; j < count; j++)
         best = fmin (best, cabs (ev[j] - lam) / lam);
       worst = fmax (worst, best);
@@ -318,7 +311,7 @@ START_TEST (short_wave_local)
   const double kx[] = { 0.5, 1.0, 2.0 };
   const size_t pts[] = { 33, 33, 65 };
   double ratio[3];
-  steady_problem p = problem (&constitutive_enskog, 0.9);
+  steady_problem p = paper_problem (&constitutive_enskog, 0.9, PAPER_WIDTH);
   couette_status st;
   size_t ik;
   int i;
@@ -330,7 +323,7 @@ START_TEST (short_wave_local)
       ck_assert_uint_gt (a.sp.count, 0);
       for (i = 0; i <= 400; i++)
         {
-          double y = -0.5 * WIDTH + WIDTH * i / 400.0;
+          double y = -0.5 * PAPER_WIDTH + PAPER_WIDTH * i / 400.0;
           jr_fields f;
           double complex mat[16], ev[4];
           ck_assert_int_eq (steady_fields_at (a.sw, &p, a.s, y, &f, &st), 0);
@@ -357,7 +350,7 @@ END_TEST
 START_TEST (bad_input)
 {
   couette_status st;
-  steady_problem p = problem (&constitutive_dense, 0.9);
+  steady_problem p = paper_problem (&constitutive_dense, 0.9, PAPER_WIDTH);
   channel a;
   steady_state *s = steady_state_alloc (17, &st);
   global_spectrum sp;

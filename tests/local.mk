@@ -12,7 +12,7 @@ AM_TESTS_ENVIRONMENT = \
   top_builddir_tests='$(abs_top_builddir)/tests'; export top_builddir_tests;
 
 TESTS_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-EXTRA_DIST += tests/check_main.h tests/scene_testlib.h
+EXTRA_DIST += tests/check_main.h tests/scene_testlib.h tests/kinetic_testlib.h
 TESTS_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
 
 check_PROGRAMS += tests/check_scene tests/check_h5 tests/make_sample_h5

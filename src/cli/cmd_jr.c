@@ -117,15 +117,8 @@ jr_scalars (const jr_solution *s, h5_scalar *out)
   PUT ("resid_tangential", s->resid_tangential);
   PUT ("resid_energy", s->resid_energy);
   PUT ("iterations", s->iterations);
-  PUT ("sigma", p->sigma);
-  PUT ("width", p->width);
-  PUT ("L_over_sigma", p->width / p->sigma);
-  PUT ("theta", p->theta);
-  PUT ("e_n", p->e_n);
-  PUT ("area_fraction", p->area_fraction);
-  PUT ("U", p->wall_u);
 #undef PUT
-  return n;
+  return n + jr_input_scalars (p, out + n);
 }
 
 static int

@@ -9,6 +9,10 @@
 #include "kinetic/jr.h"
 #include "status.h"
 
+/* The inputs of PAR as results (sigma, width, L_over_sigma, theta, e_n,
+ * area_fraction, U): their number. */
+size_t jr_input_scalars (const jr_params *par, h5_scalar *out);
+
 /* The steady state of PAR on POINTS Chebyshev points: its scalars printed
  * as `name = value` lines when PRINT, group /steady written to OUTPUT when
  * not NULL. */

@@ -12,6 +12,20 @@
 
 #define STEADY_SCALARS 32
 
+size_t
+jr_input_scalars (const jr_params *par, h5_scalar *out)
+{
+  size_t n = 0;
+  out[n++] = h5_number ("sigma", par->sigma);
+  out[n++] = h5_number ("width", par->width);
+  out[n++] = h5_number ("L_over_sigma", par->width / par->sigma);
+  out[n++] = h5_number ("theta", par->theta);
+  out[n++] = h5_number ("e_n", par->e_n);
+  out[n++] = h5_number ("area_fraction", par->area_fraction);
+  out[n++] = h5_number ("U", par->wall_u);
+  return n;
+}
+
 static size_t
 steady_scalars (steady_workspace *w, const steady_problem *p,
                 const jr_params *par, const steady_state *s, h5_scalar *out,
@@ -42,15 +56,8 @@ steady_scalars (steady_workspace *w, const steady_problem *p,
   PUT ("rcond", s->rcond);
   PUT ("points", (double) s->n);
   PUT ("iterations", s->iterations);
-  PUT ("sigma", par->sigma);
-  PUT ("width", par->width);
-  PUT ("L_over_sigma", par->width / par->sigma);
-  PUT ("theta", par->theta);
-  PUT ("e_n", par->e_n);
-  PUT ("area_fraction", par->area_fraction);
-  PUT ("U", par->wall_u);
 #undef PUT
-  return n;
+  return n + jr_input_scalars (par, out + n);
 }
 
 int
