@@ -6,7 +6,7 @@
 #include "engine.h"
 #include "simulate.h"
 #include "status.h"
-#include "io/h5.h"
+#include "io/file.h"
 
 #include <errno.h>
 #include <getopt.h>

@@ -10,7 +10,7 @@
  * (--seeds). */
 #include <config.h>
 #include "cli/commands.h"
-#include "io/h5.h"
+#include "io/read.h"
 #include "stats/binomial.h"
 #include "stats/blocking.h"
 #include "stats/decay.h"
@@ -167,11 +167,11 @@ read_series (const char *path, const stats_options *o, double sign,
 
   couette_status_clear (&st);
   memset (s, 0, sizeof *s);
-  hid_t file = h5in_open (path, &st);
-  if (file < 0)
+  h5file *file = h5file_open (path, &st);
+  if (!file)
     return input_error (&st);
-  if (h5_read_dataset (file, o->time, &t, &rt, &ct, &st)
-      || h5_read_dataset (file, o->dataset, &x, &rx, &cx, &st))
+  if (h5file_read (file, o->time, &t, &rt, &ct, &st)
+      || h5file_read (file, o->dataset, &x, &rx, &cx, &st))
     {
       couette_context (&st, "%s: ", path);
       rc = input_error (&st);
@@ -208,7 +208,7 @@ read_series (const char *path, const stats_options *o, double sign,
 done:
   free (t);
   free (x);
-  h5in_close (file);
+  h5file_close (file);
   return rc;
 }
 
@@ -461,12 +461,12 @@ run_scalar (int nfiles, char **files, const stats_options *o)
     {
       couette_status st;
       couette_status_clear (&st);
-      hid_t file = h5in_open (files[k], &st);
-      if (file < 0
-          || h5_read_attr_double (file, group[0] ? group : "/", slash + 1,
-                                  &v[k], &st))
+      h5file *file = h5file_open (files[k], &st);
+      if (!file
+          || h5file_scalar (file, group[0] ? group : "/", slash + 1, &v[k],
+                            &st))
         {
-          if (file >= 0)
+          if (file)
             couette_context (&st, "%s: ", files[k]);
           rc = input_error (&st);
         }
@@ -476,8 +476,7 @@ run_scalar (int nfiles, char **files, const stats_options *o)
                      o->scalar, v[k]);
           rc = 2;
         }
-      if (file >= 0)
-        h5in_close (file);
+      h5file_close (file);
       if (!rc && nfiles > 1)
         printf ("value[%d] = %.10g\n", k, v[k]);
     }

@@ -1,7 +1,7 @@
 /* couette: the program.  `couette SUBCOMMAND [OPTION]... [ARG]...` */
 #include <config.h>
 #include "cli/commands.h"
-#include "io/h5.h"
+#include "io/file.h"
 #include "status.h"
 
 #include <stdio.h>

@@ -55,6 +55,13 @@ h5file_read (h5file *f, const char *path, double **data, size_t *rows,
   return h5_read_dataset (f->id, path, data, rows, cols, status);
 }
 
+int
+h5file_scalar (h5file *f, const char *group, const char *name, double *value,
+               couette_status *status)
+{
+  return h5_read_attr_double (f->id, group, name, value, status);
+}
+
 typedef struct
 {
   int strings;

@@ -20,6 +20,10 @@ int h5file_has (h5file *file, const char *path);
 int h5file_read (h5file *file, const char *path, double **data, size_t *rows,
                  size_t *cols, couette_status *status);
 
+/* The number attribute NAME of GROUP ("/" or "/a/b"). */
+int h5file_scalar (h5file *file, const char *group, const char *name,
+                   double *value, couette_status *status);
+
 /* Each scalar attribute of each group, groups and names in name order:
  * VISIT (CTX, GROUP, NAME, TEXT), GROUP "/" or "/a/b", numbers as text
  * (%lld for integers, %.17g for doubles); STRINGS = 1: the fixed-length
