@@ -5,22 +5,39 @@ set -eu
 : "${COUETTE:?}" "${REPRODUCE_OUT:?}" "${REPRODUCE_MODE:=quick}" "${srcdir:?}"
 GNUPLOT=${GNUPLOT:-}
 
-# check NAME EXPR VAR=VALUE...: one regression check.  EXPR is an awk
-# expression in the variables; each check prints one line, and `finish`
-# fails the script if any check failed.  Every VALUE must be a finite
-# number (isnum): an empty, nan, -nan or inf value fails the check before
-# EXPR is looked at, since awk reads an empty value as 0 and mawk
-# (Debian's awk) compares nan as true.
+# The numbers behind every verdict come from couette stats (tested C:
+# means, errors, z-scores, fits); awk here only formats them and, through
+# `holds`, compares them once they are known to be numbers.
+
+# not_numbers VAR=VALUE...: the names of the VARs whose VALUE is not a
+# finite number (empty when all are).
+not_numbers () {
+  _nn=
+  for _nn_a in "$@"; do isnum "${_nn_a#*=}" || _nn="$_nn ${_nn_a%%=*}"; done
+  printf '%s' "$_nn"
+}
+
+# holds EXPR VAR=VALUE...: true when every VALUE is a finite number
+# (isnum) and the awk comparison EXPR in the variables holds; false
+# otherwise, since awk reads an empty value as 0 and mawk (Debian's awk)
+# compares nan as true.
+holds () {
+  _ho_e=$1; shift
+  [ -z "$(not_numbers "$@")" ] || return 1
+  _ho_a=
+  for _ho_v in "$@"; do _ho_a="$_ho_a -v $_ho_v"; done
+  # shellcheck disable=SC2086
+  awk $_ho_a "BEGIN { exit !($_ho_e) }" </dev/null
+}
+
+# check NAME EXPR VAR=VALUE...: one regression check, EXPR as in holds;
+# each check prints one line, and `finish` fails the script if any check
+# failed.  A VALUE that is not a finite number fails the check.
 repro_failures=0
 check () {
   name=$1; expr=$2; shift 2
-  args=; bad=
-  for a in "$@"; do
-    isnum "${a#*=}" || bad="$bad ${a%%=*}"
-    args="$args -v $a"
-  done
-  # shellcheck disable=SC2086
-  if [ -z "$bad" ] && awk $args "BEGIN { exit !($expr) }" </dev/null; then
+  bad=$(not_numbers "$@")
+  if [ -z "$bad" ] && holds "$expr" "$@"; then
     echo "check $name: ok ($expr; $*)"
   else
     echo "check $name: FAILED (${bad:+not a finite number:$bad; }$expr; $*)"
@@ -160,18 +177,17 @@ plot_with () {
 
 # asym_stats FILE TSKIP [TMAX]: statistics of a run's asymmetry time series
 # A(t) on the window TSKIP <= t <= TMAX (default: to the end): one line of
-# name=value words.  From couette stats: A, A_err (blocking error),
-# A_conv (1: the blocking reached a plateau; 0: A_err is a lower bound),
-# blocks (at the plateau), tau_c (tau_int of A), tau_conv (1: its window
-# was found), A_err_tau (the error sqrt(2 tau_c var / n) that tau_c
-# implies), dn, dn_err; from
-# reproduce/asymmetry/series.awk, which looks at the series with those:
-# tau_rise, switches, h_noise, reversed, t_plateau.  A=nan with a note
-# where the run does not reach TMAX or the window is too short.
+# name=value words, from couette stats --plateau: A, A_err (blocking
+# error), A_conv (1: the blocking reached a plateau; 0: A_err is a lower
+# bound), blocks (at the plateau), tau_c (tau_int of A), tau_conv (1: its
+# window was found), A_err_tau (the error sqrt(2 tau_c var / n) that tau_c
+# implies), dn, dn_err, and what A does on the window: tau_rise,
+# switches, h_noise, reversed, t_plateau.  A=nan with a note where the
+# run does not reach TMAX or the window is too short.
 asym_stats () {
   _as_w="--from=$2"; [ -z "${3:-}" ] || _as_w="$_as_w --to=$3"
   # shellcheck disable=SC2086
-  _as_a=$("$COUETTE" stats $_as_w -d /timeseries/asymmetry "$1")
+  _as_a=$("$COUETTE" stats $_as_w --plateau -d /timeseries/asymmetry "$1")
   # shellcheck disable=SC2086
   _as_d=$("$COUETTE" stats $_as_w -d /timeseries/dn "$1")
   _as_m=$(printf '%s\n' "$_as_a" | stat_value mean)
@@ -179,10 +195,13 @@ asym_stats () {
     echo "A=nan A_err=nan note=$(printf '%s\n' "$_as_a" | stat_value window_reached | sed 's/^0$/window_not_reached/; s/^1$/plateau_too_short/')"
     return 0
   fi
-  _as_words="A=$_as_m A_err=$(printf '%s\n' "$_as_a" | stat_value err) A_conv=$(printf '%s\n' "$_as_a" | stat_value err_converged) blocks=$(printf '%s\n' "$_as_a" | stat_value blocks) tau_c=$(printf '%s\n' "$_as_a" | stat_value tau_int) tau_conv=$(printf '%s\n' "$_as_a" | stat_value tau_converged) A_err_tau=$(printf '%s\n' "$_as_a" | stat_value err_tau) dn=$(printf '%s\n' "$_as_d" | stat_value mean) dn_err=$(printf '%s\n' "$_as_d" | stat_value err)"
-  # shellcheck disable=SC2086
-  echo "$_as_words $("$COUETTE" export "$1" /timeseries/t /timeseries/asymmetry |
-    awk -v tskip="$2" -v tmax="${3:-}" $(printf ' -v %s' $_as_words) -f "$srcdir/reproduce/asymmetry/series.awk")"
+  _as_s=
+  for _as_k in mean:A err:A_err err_converged:A_conv blocks:blocks tau_int:tau_c \
+      tau_converged:tau_conv err_tau:A_err_tau tau_rise:tau_rise switches:switches \
+      h_noise:h_noise reversed:reversed t_plateau:t_plateau; do
+    _as_s="$_as_s ${_as_k#*:}=$(printf '%s\n' "$_as_a" | stat_value "${_as_k%%:*}")"
+  done
+  echo "${_as_s# } dn=$(printf '%s\n' "$_as_d" | stat_value mean) dn_err=$(printf '%s\n' "$_as_d" | stat_value err)"
 }
 
 # decay_stats TSKIP BIN DATASET SIGNS FILE...: the decay of the ensemble
@@ -242,14 +261,23 @@ isnum () {
   printf '%s\n' "$1" | grep -Eqx '[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?'
 }
 
+# compare A EA B EB: couette stats --compare of A +- EA against B +- EB
+# (an error 0: a value known exactly) as name=value words: diff, err, z,
+# rel, rel_err, q, side; z=nan when an input is not a finite number or
+# both errors are 0 (so that missing data never reads as "no
+# difference").
+compare () {
+  if [ -n "$(not_numbers a="$1" ea="$2" b="$3" eb="$4")" ]; then
+    echo "z=nan rel=nan rel_err=nan side=nan"; return 0
+  fi
+  "$COUETTE" stats --compare="$1,$2,$3,$4" |
+    awk -F' = ' '$1 != "note" { printf "%s%s=%s", sep, $1, $2; sep = " " } END { print "" }'
+}
+
 # zdiff A EA B EB: (A - B) / sqrt(EA^2 + EB^2), the difference in
-# combined standard errors, to two decimals; nan when an input is not a
-# finite number or both errors are 0 (so that missing data never reads
-# as "no difference").
+# combined standard errors (compare's z).
 zdiff () {
-  for _zd_x in "$1" "$2" "$3" "$4"; do isnum "$_zd_x" || { echo nan; return 0; }; done
-  awk -v a="$1" -v ea="$2" -v b="$3" -v eb="$4" 'BEGIN {
-    s = sqrt(ea * ea + eb * eb); if (s > 0) printf "%.2f\n", (a - b) / s; else print "nan" }'
+  kv z $(compare "$@")
 }
 
 # zdof EA NA EB NB: Welch's degrees of freedom, rounded down, of a
@@ -274,8 +302,8 @@ zverdict () {
     _zv_q=$("$COUETTE" stats --student="$2" --alpha=0.0455 2>/dev/null | stat_value quantile)
     isnum "$_zv_q" || { echo undecided; return 0; }
   fi
-  if awk -v z="$1" -v q="$_zv_q" 'BEGIN { exit !(z > q) }'; then echo supported
-  elif awk -v z="$1" -v q="$_zv_q" 'BEGIN { exit !(z < -q) }'; then echo contradicted
+  if holds 'z > q' z="$1" q="$_zv_q"; then echo supported
+  elif holds 'z < -q' z="$1" q="$_zv_q"; then echo contradicted
   else echo undecided; fi
 }
 
@@ -300,8 +328,7 @@ agree () {
       ok="$("$COUETTE" stats --welch="$2,$3,$6,$4,$5,$7" --alpha=0.01 2>/dev/null | stat_value agree)" \
       ex="$3" er="$5" nq="$6" nf="$7" x="$2" ref="$4"
   else
-    check "$1" 'd <= 3 * sqrt(ex * ex + er * er)' \
-      d="$(awk -v x="$2" -v r="$4" 'BEGIN { d = x - r; print d < 0 ? -d : d }')" \
+    check "$1" 'z <= 3 && z >= -3' z="$(zdiff "$2" "$3" "$4" "$5")" \
       ex="$3" er="$5" x="$2" ref="$4"
   fi
 }

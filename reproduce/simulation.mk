@@ -18,7 +18,6 @@ EXTRA_DIST += reproduce/fig01/run reproduce/fig01/fig01.gp \
   reproduce/fig02/vdpos.ini \
   reproduce/fig03/run reproduce/fig03/fig03.gp reproduce/fig03/en090.ini \
   reproduce/asymmetry/run reproduce/asymmetry/asymmetry.gp \
-  reproduce/asymmetry/series.awk \
   reproduce/asymmetry/base.ini reproduce/asymmetry/spacing4.ini \
   reproduce/asymmetry/smooth.ini reproduce/asymmetry/elastic-walls.ini \
   doc/results-symmetry.md

@@ -89,6 +89,24 @@ for bad in '' nan inf; do
   expect_verdict undecided "$bad"
   expect_verdict undecided 5 "$bad"
 done
+# holds: a comparison of numbers only
+holds 'a > b' a=2 b=1 && pass "holds 2 > 1" || fail "holds 2 > 1 false"
+holds 'a > b' a=1 b=2 && fail "holds 1 > 2 true" || pass "holds 1 > 2 false"
+for bad in '' nan -nan inf; do
+  holds 'a > b' "a=$bad" b=1 && fail "holds '$bad' > 1 true" || pass "holds '$bad' > 1 false"
+  holds 'a <= b' a=1 "b=$bad" && fail "holds 1 <= '$bad' true" || pass "holds 1 <= '$bad' false"
+done
+# compare / zdiff: 3 +- 0.3 against 1 +- 0.4 is 4 errors apart, 100 %
+# relative (4 sqrt(0.09 + 1.44) / 16 = 0.3092); no errors or a
+# non-number: nan, never a difference of 0
+w=$(compare 3 0.3 1 0.4)
+[ "$(kv z $w)" = 4 ] && [ "$(kv rel $w)" = 1 ] && [ "$(kv rel_err $w)" = 0.3092 ] &&
+  [ "$(kv side $w)" = 1 ] && pass "compare: $w" || fail "compare 3 0.3 1 0.4: $w"
+[ "$(zdiff 1 0.5 3 0)" = -4 ] && pass "zdiff against an exact value" || fail "zdiff 1 0.5 3 0: $(zdiff 1 0.5 3 0)"
+for args in "1 0 1 0" "nan 1 1 1" "1 1 '' 1" "1 inf 1 1"; do
+  eval "set -- $args"
+  [ "$(zdiff "$@")" = nan ] && pass "zdiff $args: nan" || fail "zdiff $args: $(zdiff "$@")"
+done
 # zdof: equal errors of 5 seeds each pool to 8; 4 and 8 seeds with
 # errors 0.01 and 0.005 give 4.6, rounded down to 4; one seed gives none
 [ "$(zdof 0.1 5 0.1 5)" = 8 ] && pass "zdof pooled" || fail "zdof 0.1 5 0.1 5: $(zdof 0.1 5 0.1 5)"

@@ -146,4 +146,24 @@ printf '0 A=0.1\n' > "$work/badseeds"
 expect_status 2 "$COUETTE" stats --seeds "$work/badseeds" && grep -q 'badseeds:1' "$work/err" \
   && pass "seeds with a bad sign named by line" || fail "bad seeds: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stats && pass "no FILE: exit 2"
+# --plateau: an AR(1) series around 0.3 with sd 1 switches often and its
+# state's h over the running mean's noise is below 1 (h = 0.15, noise
+# sqrt(2 * 1.5 / 20) = 0.39); the window's length is exact
+if expect_status 0 "$COUETTE" stats -d /timeseries/ar --from=100 --to=19999 --plateau "$work/r1.h5"; then
+  [ "$(v t_plateau)" = 19899 ] && pass "plateau length" || fail "t_plateau $(v t_plateau)"
+  within "$(v h_noise)" 0.38 0.1 && pass "h_noise $(v h_noise)" || fail "h_noise $(v h_noise), about 0.38"
+  [ "$(v switches)" -gt 10 ] && pass "switches $(v switches)" || fail "switches $(v switches)"
+fi
+expect_status 2 "$COUETTE" stats --plateau "$work/r1.h5" "$work/r2.h5" \
+  && grep -q -- '--plateau' "$work/err" && pass "--plateau wants one FILE" || fail "--plateau with two files"
+# --compare: the numbers, and a refusal of what is not a number
+if expect_status 0 "$COUETTE" stats --compare=0.62,0.05,0.5,0 --q=3; then
+  [ "$(v z)" = 2.4 ] && [ "$(v side)" = 0 ] && pass "compare z 2.4 within 3" || fail "compare: z $(v z) side $(v side)"
+fi
+expect_status 0 "$COUETTE" stats --compare=1,0,1,0 && [ "$(v side)" = nan ] \
+  && pass "compare without errors: side nan" || fail "compare 1,0,1,0: side $(v side)"
+expect_status 2 "$COUETTE" stats --compare=1,nan,1,0 && grep -q -- '--compare' "$work/err" \
+  && pass "compare refuses nan" || fail "compare 1,nan,1,0"
+expect_status 2 "$COUETTE" stats --compare=1,1,1,1 --q=-1 && grep -q -- '--q' "$work/err" \
+  && pass "compare refuses q <= 0" || fail "compare --q=-1"
 done_testing

@@ -6,6 +6,13 @@ tests_check_stats_SOURCES = tests/check_stats.c
 tests_check_stats_LDADD = $(TESTS_LDADD)
 tests_check_stats_CFLAGS = $(TESTS_CFLAGS)
 
+# The comparisons and plateau statistics behind the scripts' verdicts.
+check_PROGRAMS += tests/check_verdicts
+TESTS += tests/check_verdicts
+tests_check_verdicts_SOURCES = tests/check_verdicts.c
+tests_check_verdicts_LDADD = $(TESTS_LDADD)
+tests_check_verdicts_CFLAGS = $(TESTS_CFLAGS)
+
 # couette stats on files of known statistics.
 check_PROGRAMS += tests/make_stats_h5
 tests_make_stats_h5_SOURCES = tests/make_stats_h5.c

@@ -6,15 +6,17 @@
  * decay rate of the ensemble mean (--decay); a scalar over the runs
  * (--scalar); numbers from a text file (--mean); the hinge fit of a text
  * table (--hinge); binomial bounds (--binomial); Student's t (--student);
- * Welch's test of two seed means (--welch); the asymmetry over seeds
- * (--seeds). */
+ * Welch's test of two seed means (--welch); two estimates in their
+ * errors (--compare); the asymmetry over seeds (--seeds). */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/read.h"
 #include "stats/binomial.h"
 #include "stats/blocking.h"
+#include "stats/compare.h"
 #include "stats/decay.h"
 #include "stats/hinge.h"
+#include "stats/plateau.h"
 #include "stats/seeds.h"
 #include "stats/tau.h"
 #include "stats/welch.h"
@@ -55,6 +57,9 @@ stats_usage (FILE *out)
            "                      that stops before T - 1 row does not count\n"
            "  -s, --sign=LIST     multiply each file's series by its sign in\n"
            "                      the comma-separated LIST of +1 and -1\n"
+           "      --plateau       (one FILE) also what the series does on the\n"
+           "                      window: tau_rise (from the start), switches,\n"
+           "                      h_noise, reversed, t_plateau (see the manual)\n"
            "\n"
            "Other modes:\n"
            "      --decay=BIN     the decay rate of the ensemble mean of the\n"
@@ -67,7 +72,8 @@ stats_usage (FILE *out)
            "                      each FILE: runs, mean, err (the scatter of the\n"
            "                      runs over sqrt(runs)), sd\n"
            "      --mean          the numbers of the text FILE (one a line,\n"
-           "                      `-`: standard input): n, mean, err, sd\n"
+           "                      `-`: standard input): n, mean, err, sd, min,\n"
+           "                      max\n"
            "      --hinge=SIDE    the two-segment fit of the text FILE of `x y\n"
            "                      err` lines: SIDE below (a plateau above the\n"
            "                      knee, a rise below it) or above (the mirror);\n"
@@ -82,14 +88,22 @@ stats_usage (FILE *out)
            "                      two-sided quantile at level ALPHA (P(|T| >\n"
            "                      quantile) = ALPHA); with --t=X, p = P(|T| > |X|)\n"
            "      --seeds         the asymmetry over seeds from the text FILE of\n"
-           "                      `SIGN key=value...` lines (reproduce/asymmetry/\n"
-           "                      series.awk with SIGN = sign(v_d) first)\n"
+           "                      `SIGN key=value...` lines (reproduce/lib.sh\n"
+           "                      asym_stats, with SIGN = sign(v_d) first)\n"
            "      --welch=X,EX,NX,Y,EY,NY  Welch's test of X +- EX (error from the\n"
            "                      scatter of NX seeds) against Y +- EY (NY seeds):\n"
            "                      diff, err, t, dof (Welch-Satterthwaite); at\n"
            "                      test_dof, the whole number below it, the\n"
            "                      two-sided p, the quantile at level ALPHA and\n"
            "                      agree = 1 when |t| <= quantile\n"
+           "      --compare=X,EX,Y,EY  X +- EX against Y +- EY (independent;\n"
+           "                      an error 0: a value known exactly): diff, err,\n"
+           "                      z = diff / err, rel = 2 diff / (X + Y), rel_err,\n"
+           "                      q and side = 1, -1 or 0 as z > q, z < -q or\n"
+           "                      neither (nan when both errors are 0)\n"
+           "      --q=Q           the threshold of --compare (default 2), or\n"
+           "      --dof=NU        Student's two-sided quantile at level ALPHA\n"
+           "                      with NU degrees of freedom as the threshold\n"
            "\n"
            "  -h, --help          display this help and exit\n"
            "  -V, --version       output version information and exit\n"
@@ -100,6 +114,7 @@ stats_usage (FILE *out)
            "run-s2.h5\n"
            "  couette stats --binomial=47/47\n"
            "  couette stats --welch=0.10,0.01,4,0.15,0.005,8 --alpha=0.01\n"
+           "  couette stats --compare=0.62,0.05,0.50,0 --q=3\n"
            "\n"
            "Exit status: 0 on success (an estimate the data cannot give prints\n"
            "as nan, with a `note`), 1 on a run-time failure, 2 on bad options,\n"
@@ -108,7 +123,7 @@ stats_usage (FILE *out)
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT, MODE_WELCH, MODE_SEEDS }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE }
 stats_mode;
 
 typedef struct
@@ -121,6 +136,9 @@ typedef struct
   stats_hinge_side side;
   unsigned k, n;
   double welch[6];   /* x, ex, nx, y, ey, ny */
+  double compare[4]; /* x, ex, y, ey */
+  double q, compare_dof;
+  int have_compare_dof, plateau;
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -255,19 +273,63 @@ print_run (const char *name, int k, int several, const char *fmt, double v)
   printf ("\n");
 }
 
-/* Mean, standard error and standard deviation of V[0..N-1]. */
+/* Mean, standard error, standard deviation and range of V[0..N-1]. */
 static void
 print_ensemble (const double *v, size_t n, const char *count_name)
 {
-  double s = 0.0, ss = 0.0;
+  double s = 0.0, ss = 0.0, lo = INFINITY, hi = -INFINITY;
   for (size_t i = 0; i < n; i++)
-    s += v[i];
+    {
+      s += v[i];
+      lo = fmin (lo, v[i]);
+      hi = fmax (hi, v[i]);
+    }
   double m = n > 0 ? s / (double) n : NAN;
   for (size_t i = 0; i < n; i++)
     ss += (v[i] - m) * (v[i] - m);
   double sd = n > 1 ? sqrt (ss / (double) (n - 1)) : NAN;
-  printf ("%s = %zu\nmean = %.10g\nerr = %.6g\nsd = %.6g\n", count_name, n, m,
-          n > 1 ? sd / sqrt ((double) n) : NAN, sd);
+  printf ("%s = %zu\nmean = %.10g\nerr = %.6g\nsd = %.6g\nmin = %.10g\n"
+          "max = %.10g\n", count_name, n, m, n > 1 ? sd / sqrt ((double) n) : NAN,
+          sd, n > 0 ? lo : NAN, n > 0 ? hi : NAN);
+}
+
+/* What FILE's series does on the window, after its mean MEAN +- ERR and
+ * tau_int TAU (time units): the series from its start to --to, the
+ * plateau from --from on (stats/plateau.h). */
+static int
+print_plateau (const char *file, const stats_options *o, double sign,
+               double mean, double err, double tau)
+{
+  if (!isfinite (tau))
+    {
+      printf ("tau_rise = nan\nswitches = nan\nh_noise = nan\nreversed = nan\n"
+              "t_plateau = nan\n");
+      return 0;
+    }
+  stats_options whole = *o;
+  whole.from = -INFINITY;
+  series s;
+  int rc = read_series (file, &whole, sign, &s);
+  if (rc)
+    return rc;
+  size_t i0 = 0;
+  while (i0 < s.n && s.t[i0] < o->from)
+    i0++;
+  couette_status st;
+  stats_plateau_result p;
+  couette_status_clear (&st);
+  if (stats_plateau (s.t, s.x, s.n, i0, mean, err, tau, &p, &st))
+    {
+      cli_error (SUB, "%s: %s", file, st.msg);
+      rc = couette_exit_code (st.code);
+    }
+  else
+    printf ("tau_rise = %.6g\nswitches = %zu\nh_noise = %.4g\n"
+            "reversed = %.4f\nt_plateau = %.6g\n", p.tau_rise, p.switches,
+            p.h_noise, p.reversed, p.t_plateau);
+  free (s.t);
+  free (s.x);
+  return rc;
 }
 
 static int
@@ -330,6 +392,9 @@ run_series (int nfiles, char **files, const stats_options *o,
                                           * gsl_stats_variance (s.x, 1, s.n)
                                           / (double) s.n) : NAN);
               means[used++] = b.mean;
+              if (o->plateau)
+                rc = print_plateau (files[k], o, signs[k], b.mean, b.err,
+                                    have_tau ? tr.tau * dt : NAN);
             }
           stats_blocking_free (w);
         }
@@ -811,23 +876,36 @@ run_welch (const stats_options *o)
   return 0;
 }
 
-/* TEXT as X,EX,NX,Y,EY,NY into W, the seed counts whole numbers >= 2. */
+/* TEXT as N comma-separated finite numbers into W; else a message naming
+ * --OPT and its FORM. */
 static int
-parse_welch (const char *text, double *w)
+parse_numbers (const char *opt, const char *form, const char *text, int n,
+               double *w)
 {
   char *end;
   const char *at = text;
-  for (int i = 0; i < 6; i++)
+  for (int i = 0; i < n; i++)
     {
       errno = 0;
       w[i] = strtod (at, &end);
-      if (end == at || errno || !isfinite (w[i]) || *end != (i < 5 ? ',' : '\0'))
+      if (end == at || errno || !isfinite (w[i])
+          || *end != (i < n - 1 ? ',' : '\0'))
         {
-          cli_error (SUB, "--welch=%s: allowed X,EX,NX,Y,EY,NY (six numbers)", text);
+          cli_error (SUB, "--%s=%s: allowed %s (%d finite numbers)", opt, text,
+                     form, n);
           return 0;
         }
       at = end + 1;
     }
+  return 1;
+}
+
+/* TEXT as X,EX,NX,Y,EY,NY into W, the seed counts whole numbers >= 2. */
+static int
+parse_welch (const char *text, double *w)
+{
+  if (!parse_numbers ("welch", "X,EX,NX,Y,EY,NY", text, 6, w))
+    return 0;
   for (int i = 2; i < 6; i += 3)
     if (!(w[i] >= 2.0 && w[i] <= 1e9) || w[i] != floor (w[i]))
       {
@@ -838,10 +916,41 @@ parse_welch (const char *text, double *w)
   return 1;
 }
 
+/* --compare at the threshold --q, or Student's quantile with --dof. */
+static int
+run_compare (const stats_options *o)
+{
+  const double *c = o->compare;
+  couette_status st;
+  stats_compare_result r;
+  double q = o->q;
+  couette_status_clear (&st);
+  if (o->have_compare_dof
+      && stats_student_quantile (o->compare_dof, o->alpha, &q, &st))
+    {
+      cli_error (SUB, "--compare --dof=%g --alpha=%g: %s", o->compare_dof,
+                 o->alpha, st.msg);
+      return 2;
+    }
+  int rc = stats_compare (c[0], c[1], c[2], c[3], &r, &st);
+  if (rc == COUETTE_EINVAL)
+    {
+      cli_error (SUB, "--compare: %s", st.msg);
+      return 2;
+    }
+  printf ("diff = %.10g\nerr = %.6g\nz = %.4g\nrel = %.6g\nrel_err = %.4g\n"
+          "q = %.6g\n", r.diff, r.err, r.z, r.rel, r.rel_err, q);
+  if (rc == COUETTE_OK)
+    printf ("side = %d\n", stats_side (r.z, q));
+  else
+    printf ("side = nan\nnote = %s\n", st.msg);
+  return 0;
+}
+
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
   OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
-  OPT_SEEDS };
+  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU };
 
 int
 cmd_stats (int argc, char **argv)
@@ -864,13 +973,18 @@ cmd_stats (int argc, char **argv)
     { "student", required_argument, NULL, OPT_STUDENT },
     { "t", required_argument, NULL, OPT_T },
     { "welch", required_argument, NULL, OPT_WELCH },
+    { "compare", required_argument, NULL, OPT_COMPARE },
+    { "q", required_argument, NULL, OPT_Q },
+    { "dof", required_argument, NULL, OPT_DOF },
+    { "plateau", no_argument, NULL, OPT_PLATEAU },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
-                      0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 } };
+                      0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 }, { 0 },
+                      2.0, 0.0, 0, 0 };
   int c;
   char slash;
 
@@ -963,6 +1077,28 @@ cmd_stats (int argc, char **argv)
         if (!parse_welch (optarg, o.welch))
           return cli_usage_error (SUB);
         break;
+      case OPT_COMPARE:
+        o.mode = MODE_COMPARE;
+        if (!parse_numbers ("compare", "X,EX,Y,EY", optarg, 4, o.compare))
+          return cli_usage_error (SUB);
+        break;
+      case OPT_Q:
+        if (!parse_double ("q", optarg, &o.q))
+          return cli_usage_error (SUB);
+        if (!(o.q > 0.0))
+          {
+            cli_error (SUB, "--q=%s: allowed a threshold > 0", optarg);
+            return cli_usage_error (SUB);
+          }
+        break;
+      case OPT_DOF:
+        if (!parse_double ("dof", optarg, &o.compare_dof))
+          return cli_usage_error (SUB);
+        o.have_compare_dof = 1;
+        break;
+      case OPT_PLATEAU:
+        o.plateau = 1;
+        break;
       case 'h':
         stats_usage (stdout);
         return 0;
@@ -974,17 +1110,25 @@ cmd_stats (int argc, char **argv)
       }
   int nfiles = argc - optind;
   char **files = argv + optind;
-  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT || o.mode == MODE_WELCH)
+  if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT || o.mode == MODE_WELCH
+      || o.mode == MODE_COMPARE)
     {
-      static const char *const names[] = { "binomial", "student", "welch" };
-      int which = o.mode == MODE_BINOMIAL ? 0 : o.mode == MODE_STUDENT ? 1 : 2;
+      static const char *const names[] = { "binomial", "student", "welch",
+                                           "compare" };
+      int which = o.mode == MODE_BINOMIAL ? 0 : o.mode == MODE_STUDENT ? 1
+        : o.mode == MODE_WELCH ? 2 : 3;
       if (nfiles)
         {
           cli_error (SUB, "--%s takes no FILE (got %s)", names[which], files[0]);
           return cli_usage_error (SUB);
         }
       return which == 0 ? run_binomial (&o) : which == 1 ? run_student (&o)
-        : run_welch (&o);
+        : which == 2 ? run_welch (&o) : run_compare (&o);
+    }
+  if (o.plateau && (o.mode != MODE_SERIES || nfiles != 1))
+    {
+      cli_error (SUB, "--plateau: allowed with one FILE's series only");
+      return cli_usage_error (SUB);
     }
   if (nfiles < 1)
     {

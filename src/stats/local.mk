@@ -8,4 +8,6 @@ src_libcouette_a_SOURCES += \
   src/stats/jackknife.c src/stats/jackknife.h \
   src/stats/decay.c src/stats/decay.h \
   src/stats/welch.c src/stats/welch.h \
-  src/stats/seeds.c src/stats/seeds.h
+  src/stats/seeds.c src/stats/seeds.h \
+  src/stats/compare.c src/stats/compare.h \
+  src/stats/plateau.c src/stats/plateau.h

@@ -1,6 +1,6 @@
 /* couette: the statistics of the asymmetry A over independent seeds, for
- * the reproduction scripts' verdicts (reproduce/asymmetry/series.awk
- * measures each run; couette stats --seeds prints these).
+ * the reproduction scripts' verdicts (couette stats --plateau measures
+ * each run; couette stats --seeds prints these).
  *
  * Over the N runs with a finite A, with s = sign(A) and g = sign(v_d) of
  * a run:

@@ -1,0 +1,205 @@
+/* couette: the comparisons behind the reproduction scripts' verdicts
+ * (stats/compare.h) and what a series does on its plateau
+ * (stats/plateau.h), against answers worked by hand and, for the errors,
+ * against the scatter of many replicas.
+ *
+ * Replicas come from gsl_rng_mt19937 with fixed seeds, so each assertion
+ * is a deterministic statement about those numbers.  For R replicas of an
+ * honest error the pulls have mean 0 within sd / sqrt(R) and standard
+ * deviation 1 within sd / sqrt(2 (R - 1)); both are asserted to 3 of
+ * those errors (a false alarm about 3 times in 1000).  */
+#include <config.h>
+#include <check.h>
+#include "check_main.h"
+#include <math.h>
+#include <stdlib.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include "status.h"
+#include "stats/compare.h"
+#include "stats/plateau.h"
+
+enum { REPLICAS = 400 };
+
+/* the arithmetic of compare.h is exact to rounding */
+static const double EXACT = 1e-12;
+
+START_TEST (compare_by_hand)
+{
+  couette_status st;
+  stats_compare_result r;
+  /* 3 +- 0.3 against 1 +- 0.4: d = 2, s = 0.5, z = 4, rel = 1,
+   * rel_err = 4 sqrt(1 * 0.09 + 9 * 0.16) / 16 */
+  ck_assert_int_eq (stats_compare (3.0, 0.3, 1.0, 0.4, &r, &st), COUETTE_OK);
+  ck_assert_double_eq_tol (r.diff, 2.0, EXACT);
+  ck_assert_double_eq_tol (r.err, 0.5, EXACT);
+  ck_assert_double_eq_tol (r.z, 4.0, EXACT);
+  ck_assert_double_eq_tol (r.rel, 1.0, EXACT);
+  ck_assert_double_eq_tol (r.rel_err, 4.0 * sqrt (0.09 + 1.44) / 16.0, EXACT);
+  /* a theory without error: only the measurement's error counts */
+  ck_assert_int_eq (stats_compare (1.0, 0.5, 3.0, 0.0, &r, &st), COUETTE_OK);
+  ck_assert_double_eq_tol (r.z, -4.0, EXACT);
+  ck_assert_int_eq (stats_side (2.5, 2.0), 1);
+  ck_assert_int_eq (stats_side (-2.5, 2.0), -1);
+  ck_assert_int_eq (stats_side (1.9, 2.0), 0);
+  ck_assert_int_eq (stats_side (NAN, 2.0), 0);
+}
+END_TEST
+
+START_TEST (compare_rejects_what_cannot_be_compared)
+{
+  couette_status st;
+  stats_compare_result r;
+  const double bad[] = { NAN, -NAN, INFINITY, -INFINITY };
+  for (size_t i = 0; i < sizeof bad / sizeof *bad; i++)
+    {
+      ck_assert_int_eq (stats_compare (bad[i], 1, 0, 1, &r, &st), COUETTE_EINVAL);
+      ck_assert_int_eq (stats_compare (0, bad[i], 0, 1, &r, &st), COUETTE_EINVAL);
+      ck_assert_int_eq (stats_compare (0, 1, bad[i], 1, &r, &st), COUETTE_EINVAL);
+      ck_assert_int_eq (stats_compare (0, 1, 0, bad[i], &r, &st), COUETTE_EINVAL);
+    }
+  ck_assert_int_eq (stats_compare (0, -1, 0, 1, &r, &st), COUETTE_EINVAL);
+  /* no error at all: no z, and never "within errors" */
+  ck_assert_int_eq (stats_compare (1, 0, 1, 0, &r, &st), COUETTE_ENUMERIC);
+  ck_assert (isnan (r.z));
+}
+END_TEST
+
+/* Two Gaussian estimates of one value: z is a standard normal, and the
+ * relative difference's propagated error is its scatter (linear
+ * propagation is exact to O(e^2) = 1e-4 relative at errors of 1 %). */
+START_TEST (compare_errors_calibrated)
+{
+  gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (rng, 17);
+  double *z = malloc (REPLICAS * sizeof *z), *pr = malloc (REPLICAS * sizeof *pr);
+  const double x0 = 10.0, ex = 0.1, ey = 0.05;
+  for (size_t k = 0; k < REPLICAS; k++)
+    {
+      double x = x0 + gsl_ran_gaussian (rng, ex);
+      double y = x0 + gsl_ran_gaussian (rng, ey);
+      couette_status st;
+      stats_compare_result r;
+      ck_assert_int_eq (stats_compare (x, ex, y, ey, &r, &st), COUETTE_OK);
+      z[k] = r.z;
+      pr[k] = r.rel / r.rel_err;
+    }
+  for (int pass = 0; pass < 2; pass++)
+    {
+      double *p = pass ? pr : z;
+      double m = gsl_stats_mean (p, 1, REPLICAS), sd = gsl_stats_sd (p, 1, REPLICAS);
+      double em = sd / sqrt ((double) REPLICAS);
+      double esd = sd / sqrt (2.0 * (REPLICAS - 1));
+      ck_assert_msg (fabs (m) <= 3.0 * em, "pull mean %g +- %g", m, em);
+      ck_assert_msg (fabs (sd - 1.0) <= 3.0 * esd, "pull sd %g +- %g", sd, esd);
+    }
+  free (z);
+  free (pr);
+  gsl_rng_free (rng);
+}
+END_TEST
+
+/* A series 0 up to row 99, then a three-state plateau: rows 100..499 at
+ * +1, 500..899 at -1, 900..1299 at +1. */
+enum { ROWS = 1300, STEP = 100 };
+
+static void
+three_states (double *t, double *a)
+{
+  for (size_t i = 0; i < ROWS; i++)
+    {
+      t[i] = (double) i;
+      a[i] = i < STEP ? 0.0 : (i >= 500 && i < 900) ? -1.0 : 1.0;
+    }
+}
+
+START_TEST (plateau_by_hand)
+{
+  double t[ROWS], a[ROWS];
+  three_states (t, a);
+  /* the plateau from row 100: 800 rows at +1 and 400 at -1, mean 1/3,
+   * variance about it (800 (2/3)^2 + 400 (4/3)^2) / 1200 = 8/9 */
+  const double mean = 1.0 / 3.0, var = 8.0 / 9.0, tau = 1.0;
+  couette_status st;
+  stats_plateau_result p;
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, STEP, mean, 0.01, tau, &p, &st),
+                    COUETTE_OK);
+  /* the running mean over +-10 rows is 0 at row 0 and (i - 89) / 21
+   * from row 90; it first reaches (1 - 1/e) / 3 = 0.2107 at row 94 */
+  ck_assert_double_eq_tol (p.tau_rise, 94.0, EXACT);
+  /* states: W = max(20, 10 tau) = 20 rows, h = 1/6: +1, -1, +1 */
+  ck_assert_uint_eq (p.switches, 2);
+  ck_assert_double_eq_tol (p.reversed, 400.0 / 1200.0, EXACT);
+  ck_assert_double_eq_tol (p.t_plateau, 1199.0, EXACT);
+  ck_assert_double_eq_tol (p.h_noise, (1.0 / 6.0) / sqrt (var * 2.0 * tau / 20.0),
+                           EXACT);
+  /* a plateau within 3 errors of 0 has no rise time */
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, STEP, mean, 0.2, tau, &p, &st),
+                    COUETTE_OK);
+  ck_assert (isnan (p.tau_rise));
+}
+END_TEST
+
+/* The first row counts: a series that starts at 1 and stays there has
+ * risen at once (an awk version stored row 0 under the key "" and read
+ * it as 0, a rise of 10 rows). */
+START_TEST (plateau_counts_the_first_row)
+{
+  double t[ROWS], a[ROWS];
+  for (size_t i = 0; i < ROWS; i++)
+    {
+      t[i] = 2.0 * (double) i;
+      a[i] = 1.0;
+    }
+  couette_status st;
+  stats_plateau_result p;
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, 0, 1.0, 0.01, 1.0, &p, &st),
+                    COUETTE_OK);
+  ck_assert_double_eq_tol (p.tau_rise, 0.0, EXACT);
+  ck_assert_uint_eq (p.switches, 0);
+  ck_assert_double_eq_tol (p.reversed, 0.0, EXACT);
+  ck_assert_double_eq_tol (p.t_plateau, 2.0 * (ROWS - 1), EXACT);
+}
+END_TEST
+
+START_TEST (plateau_rejects_bad_input)
+{
+  double t[ROWS], a[ROWS];
+  three_states (t, a);
+  couette_status st;
+  stats_plateau_result p;
+  ck_assert_int_eq (stats_plateau (t, a, 1, 0, 0.3, 0.01, 1, &p, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, ROWS, 0.3, 0.01, 1, &p, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, 0, NAN, 0.01, 1, &p, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, 0, 0.3, -1, 1, &p, &st), COUETTE_EINVAL);
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, 0, 0.3, 0.01, NAN, &p, &st), COUETTE_EINVAL);
+  a[700] = NAN;
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, 0, 0.3, 0.01, 1, &p, &st), COUETTE_EINVAL);
+  three_states (t, a);
+  t[1] = t[0];
+  ck_assert_int_eq (stats_plateau (t, a, ROWS, 0, 0.3, 0.01, 1, &p, &st), COUETTE_EINVAL);
+}
+END_TEST
+
+static Suite *
+verdicts_suite (void)
+{
+  Suite *s = suite_create ("verdicts");
+  TCase *tc = tcase_create ("core");
+  tcase_add_test (tc, compare_by_hand);
+  tcase_add_test (tc, compare_rejects_what_cannot_be_compared);
+  tcase_add_test (tc, compare_errors_calibrated);
+  tcase_add_test (tc, plateau_by_hand);
+  tcase_add_test (tc, plateau_counts_the_first_row);
+  tcase_add_test (tc, plateau_rejects_bad_input);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+int
+main (void)
+{
+  return check_run (verdicts_suite ());
+}
