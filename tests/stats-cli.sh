@@ -156,6 +156,15 @@ if expect_status 0 "$COUETTE" stats -d /timeseries/ar --from=100 --to=19999 --pl
 fi
 expect_status 2 "$COUETTE" stats --plateau "$work/r1.h5" "$work/r2.h5" \
   && grep -q -- '--plateau' "$work/err" && pass "--plateau wants one FILE" || fail "--plateau with two files"
+# --weighted: weights 1, 3 on 0, 4: mean 3, variance (9 + 3) / 4 = 3
+printf '1 0\n3 4\n' > "$work/w.txt"
+if expect_status 0 "$COUETTE" stats --weighted "$work/w.txt"; then
+  [ "$(v mean)" = 3 ] && [ "$(v var)" = 3 ] && [ "$(v weight)" = 4 ] \
+    && pass "weighted mean and variance" || fail "weighted: mean $(v mean) var $(v var)"
+fi
+printf '%s\n' '-1 0' > "$work/wneg.txt"
+expect_status 2 "$COUETTE" stats --weighted "$work/wneg.txt" && grep -q 'weight' "$work/err" \
+  && pass "weighted refuses a negative weight" || fail "weighted with weight -1"
 # --compare: the numbers, and a refusal of what is not a number
 if expect_status 0 "$COUETTE" stats --compare=0.62,0.05,0.5,0 --q=3; then
   [ "$(v z)" = 2.4 ] && [ "$(v side)" = 0 ] && pass "compare z 2.4 within 3" || fail "compare: z $(v z) side $(v side)"

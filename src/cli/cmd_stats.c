@@ -73,7 +73,10 @@ stats_usage (FILE *out)
            "                      runs over sqrt(runs)), sd\n"
            "      --mean          the numbers of the text FILE (one a line,\n"
            "                      `-`: standard input): n, mean, err, sd, min,\n"
-           "                      max\n"
+           "                      max, sum\n"
+           "      --weighted      the `w x` lines of the text FILE: n, weight\n"
+           "                      (sum of w), the weighted mean and var, the\n"
+           "                      weighted variance about it\n"
            "      --hinge=SIDE    the two-segment fit of the text FILE of `x y\n"
            "                      err` lines: SIDE below (a plateau above the\n"
            "                      knee, a rise below it) or above (the mirror);\n"
@@ -123,7 +126,7 @@ stats_usage (FILE *out)
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE, MODE_WEIGHTED }
 stats_mode;
 
 typedef struct
@@ -273,7 +276,7 @@ print_run (const char *name, int k, int several, const char *fmt, double v)
   printf ("\n");
 }
 
-/* Mean, standard error, standard deviation and range of V[0..N-1]. */
+/* Mean, standard error, standard deviation, range and sum of V[0..N-1]. */
 static void
 print_ensemble (const double *v, size_t n, const char *count_name)
 {
@@ -289,8 +292,9 @@ print_ensemble (const double *v, size_t n, const char *count_name)
     ss += (v[i] - m) * (v[i] - m);
   double sd = n > 1 ? sqrt (ss / (double) (n - 1)) : NAN;
   printf ("%s = %zu\nmean = %.10g\nerr = %.6g\nsd = %.6g\nmin = %.10g\n"
-          "max = %.10g\n", count_name, n, m, n > 1 ? sd / sqrt ((double) n) : NAN,
-          sd, n > 0 ? lo : NAN, n > 0 ? hi : NAN);
+          "max = %.10g\nsum = %.10g\n", count_name, n, m,
+          n > 1 ? sd / sqrt ((double) n) : NAN, sd, n > 0 ? lo : NAN,
+          n > 0 ? hi : NAN, s);
 }
 
 /* What FILE's series does on the window, after its mean MEAN +- ERR and
@@ -756,6 +760,40 @@ run_mean (const char *path)
   return 0;
 }
 
+/* The `w x` lines of PATH: the weighted mean of x and its weighted
+ * variance about it, sum w (x - mean)^2 / sum w (the variance of the
+ * distribution the weights describe, as of a profile's stripes). */
+static int
+run_weighted (const char *path)
+{
+  double *d;
+  size_t n;
+  int rc = read_table (path, 2, &d, &n);
+  if (rc)
+    return rc;
+  double w = 0.0, wx = 0.0, wv = 0.0;
+  for (size_t i = 0; i < n; i++)
+    if (d[2 * i] < 0.0)
+      {
+        cli_error (SUB, "%s: weight %g on row %zu: allowed weights >= 0", path,
+                   d[2 * i], i + 1);
+        free (d);
+        return 2;
+      }
+    else
+      {
+        w += d[2 * i];
+        wx += d[2 * i] * d[2 * i + 1];
+      }
+  double m = w > 0.0 ? wx / w : NAN;
+  for (size_t i = 0; i < n; i++)
+    wv += d[2 * i] * (d[2 * i + 1] - m) * (d[2 * i + 1] - m);
+  printf ("n = %zu\nweight = %.10g\nmean = %.10g\nvar = %.10g\n", n, w, m,
+          w > 0.0 ? wv / w : NAN);
+  free (d);
+  return 0;
+}
+
 static int
 run_hinge (const char *path, const stats_options *o)
 {
@@ -950,7 +988,7 @@ run_compare (const stats_options *o)
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
   OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
-  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU };
+  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU, OPT_WEIGHTED };
 
 int
 cmd_stats (int argc, char **argv)
@@ -977,6 +1015,7 @@ cmd_stats (int argc, char **argv)
     { "q", required_argument, NULL, OPT_Q },
     { "dof", required_argument, NULL, OPT_DOF },
     { "plateau", no_argument, NULL, OPT_PLATEAU },
+    { "weighted", no_argument, NULL, OPT_WEIGHTED },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -1096,6 +1135,9 @@ cmd_stats (int argc, char **argv)
           return cli_usage_error (SUB);
         o.have_compare_dof = 1;
         break;
+      case OPT_WEIGHTED:
+        o.mode = MODE_WEIGHTED;
+        break;
       case OPT_PLATEAU:
         o.plateau = 1;
         break;
@@ -1135,12 +1177,12 @@ cmd_stats (int argc, char **argv)
       cli_error (SUB, "expected at least one FILE");
       return cli_usage_error (SUB);
     }
-  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE || o.mode == MODE_SEEDS)
-      && nfiles != 1)
+  if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE || o.mode == MODE_SEEDS
+       || o.mode == MODE_WEIGHTED) && nfiles != 1)
     {
       cli_error (SUB, "--%s takes one text FILE (got %d)",
-                 o.mode == MODE_MEAN ? "mean" : o.mode == MODE_HINGE ? "hinge" : "seeds",
-                 nfiles);
+                 o.mode == MODE_MEAN ? "mean" : o.mode == MODE_HINGE ? "hinge"
+                 : o.mode == MODE_SEEDS ? "seeds" : "weighted", nfiles);
       return cli_usage_error (SUB);
     }
   if (o.from > o.to)
@@ -1151,6 +1193,8 @@ cmd_stats (int argc, char **argv)
   int rc;
   if (o.mode == MODE_MEAN)
     rc = run_mean (files[0]);
+  else if (o.mode == MODE_WEIGHTED)
+    rc = run_weighted (files[0]);
   else if (o.mode == MODE_SEEDS)
     rc = run_seeds (files[0]);
   else if (o.mode == MODE_HINGE)
