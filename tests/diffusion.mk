@@ -3,17 +3,11 @@
 check_PROGRAMS += tests/check_corr tests/check_fits
 TESTS += tests/check_corr tests/check_fits
 
-tests_check_corr_SOURCES = tests/check_corr.c
-tests_check_corr_LDADD = $(TESTS_LDADD)
 tests_check_corr_CFLAGS = $(TESTS_CFLAGS)
-
-tests_check_fits_SOURCES = tests/check_fits.c
-tests_check_fits_LDADD = $(TESTS_LDADD)
 tests_check_fits_CFLAGS = $(TESTS_CFLAGS)
 
 # couette diffusion, on a file of known MSD and VACF.
 check_PROGRAMS += tests/make_transport_h5
-tests_make_transport_h5_SOURCES = tests/make_transport_h5.c
 tests_make_transport_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
 TESTS += tests/diffusion.sh
 EXTRA_DIST += tests/diffusion.sh

@@ -6,20 +6,9 @@ TESTS += tests/check_collide tests/check_edmd tests/check_edmd_physics \
   tests/check_edmd_init
 EXTRA_DIST += tests/edmd_testlib.h
 
-tests_check_collide_SOURCES = tests/check_collide.c
-tests_check_collide_LDADD = $(TESTS_LDADD)
 tests_check_collide_CFLAGS = $(TESTS_CFLAGS)
-
-tests_check_edmd_SOURCES = tests/check_edmd.c tests/edmd_testlib.h
-tests_check_edmd_LDADD = $(TESTS_LDADD)
 tests_check_edmd_CFLAGS = $(TESTS_CFLAGS)
-
-tests_check_edmd_physics_SOURCES = tests/check_edmd_physics.c tests/edmd_testlib.h
-tests_check_edmd_physics_LDADD = $(TESTS_LDADD)
 tests_check_edmd_physics_CFLAGS = $(TESTS_CFLAGS)
-
-tests_check_edmd_init_SOURCES = tests/check_edmd_init.c tests/edmd_testlib.h
-tests_check_edmd_init_LDADD = $(TESTS_LDADD)
 tests_check_edmd_init_CFLAGS = $(TESTS_CFLAGS)
 
 # `couette simulate`: the command line, collapse, and bit-for-bit resume.

@@ -2,8 +2,6 @@
 # transport checks (included from tests/local.mk).
 check_PROGRAMS += tests/check_ensemble
 TESTS += tests/check_ensemble
-tests_check_ensemble_SOURCES = tests/check_ensemble.c
-tests_check_ensemble_LDADD = $(TESTS_LDADD)
 tests_check_ensemble_CFLAGS = $(TESTS_CFLAGS)
 
 # End to end: an elastic fluid's MSD slope equals its VACF integral

@@ -7,23 +7,11 @@ TESTS += tests/check_jr tests/check_stability tests/check_constitutive \
   tests/check_cheb_steady tests/check_global tests/check_branch \
   tests/reproduce-kinetic.sh \
   tests/reproduce-global.sh tests/kinetic-cli.sh
-tests_check_jr_SOURCES = tests/check_jr.c
-tests_check_jr_LDADD = $(TESTS_LDADD)
 tests_check_jr_CFLAGS = $(TESTS_CFLAGS)
-tests_check_stability_SOURCES = tests/check_stability.c
-tests_check_stability_LDADD = $(TESTS_LDADD)
 tests_check_stability_CFLAGS = $(TESTS_CFLAGS)
-tests_check_constitutive_SOURCES = tests/check_constitutive.c
-tests_check_constitutive_LDADD = $(TESTS_LDADD)
 tests_check_constitutive_CFLAGS = $(TESTS_CFLAGS)
-tests_check_cheb_steady_SOURCES = tests/check_cheb_steady.c
-tests_check_cheb_steady_LDADD = $(TESTS_LDADD)
 tests_check_cheb_steady_CFLAGS = $(TESTS_CFLAGS)
-tests_check_global_SOURCES = tests/check_global.c
-tests_check_global_LDADD = $(TESTS_LDADD)
 tests_check_global_CFLAGS = $(TESTS_CFLAGS)
-tests_check_branch_SOURCES = tests/check_branch.c
-tests_check_branch_LDADD = $(TESTS_LDADD)
 tests_check_branch_CFLAGS = $(TESTS_CFLAGS)
 EXTRA_DIST += tests/reproduce-kinetic.sh tests/reproduce-global.sh \
   tests/kinetic-cli.sh

@@ -14,17 +14,16 @@ AM_TESTS_ENVIRONMENT = \
 TESTS_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 EXTRA_DIST += tests/check_main.h tests/scene_testlib.h tests/kinetic_testlib.h
 TESTS_LDADD = src/libcouette.a $(CHECK_LIBS) $(COUETTE_LIBS)
+# A test program is tests/NAME.c (automake's default source) linked with
+# the library and Check (LDADD, the default of programs that name none);
+# only its compiler flags must be named per program.
+LDADD = $(TESTS_LDADD)
 
 check_PROGRAMS += tests/check_scene tests/check_h5 tests/make_sample_h5
-tests_make_sample_h5_SOURCES = tests/make_sample_h5.c
 tests_make_sample_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
 TESTS += tests/check_scene tests/check_h5
-tests_check_scene_SOURCES = tests/check_scene.c
 tests_check_scene_CFLAGS = $(TESTS_CFLAGS)
-tests_check_scene_LDADD = $(TESTS_LDADD)
-tests_check_h5_SOURCES = tests/check_h5.c
 tests_check_h5_CFLAGS = $(TESTS_CFLAGS)
-tests_check_h5_LDADD = $(TESTS_LDADD)
 
 # The program as a user meets it: bad scenes, help, info and export.
 TESTS += tests/cli-basics.sh tests/bad-scenes.sh
@@ -44,13 +43,9 @@ include tests/stats.mk
 # against one contract.
 check_PROGRAMS += tests/check_engines
 TESTS += tests/check_engines
-tests_check_engines_SOURCES = tests/check_engines.c
 tests_check_engines_CFLAGS = $(TESTS_CFLAGS)
-tests_check_engines_LDADD = $(TESTS_LDADD)
 
 # Statistics over runs from independent seeds (src/seeds.c).
 check_PROGRAMS += tests/check_seeds
 TESTS += tests/check_seeds
-tests_check_seeds_SOURCES = tests/check_seeds.c
 tests_check_seeds_CFLAGS = $(TESTS_CFLAGS)
-tests_check_seeds_LDADD = $(TESTS_LDADD)

@@ -2,13 +2,10 @@
 # tests/local.mk).
 check_PROGRAMS += tests/check_stats
 TESTS += tests/check_stats
-tests_check_stats_SOURCES = tests/check_stats.c
-tests_check_stats_LDADD = $(TESTS_LDADD)
 tests_check_stats_CFLAGS = $(TESTS_CFLAGS)
 
 # couette stats on files of known statistics.
 check_PROGRAMS += tests/make_stats_h5
-tests_make_stats_h5_SOURCES = tests/make_stats_h5.c
 tests_make_stats_h5_LDADD = src/libcouette.a $(COUETTE_LIBS)
 TESTS += tests/stats-cli.sh
 EXTRA_DIST += tests/stats-cli.sh
@@ -22,6 +19,4 @@ EXTRA_DIST += tests/reproduce-lib.sh
 # Carlo average of the collision rule.
 check_PROGRAMS += tests/check_reference
 TESTS += tests/check_reference
-tests_check_reference_SOURCES = tests/check_reference.c tests/edmd_testlib.h
-tests_check_reference_LDADD = $(TESTS_LDADD)
 tests_check_reference_CFLAGS = $(TESTS_CFLAGS)
