@@ -4,6 +4,8 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
+#include "stats/mean.h"
 
 /* Levels of a series of NMAX values that keep at least two. */
 static size_t
@@ -64,17 +66,10 @@ stats_blocking (const double *x, size_t n, stats_blocking_workspace *w,
     return couette_fail (status, COUETTE_EINVAL,
                          "stats_blocking: %zu values: allowed 2..%zu", n,
                          w->nmax);
-  double sum = 0.0;
-  for (size_t i = 0; i < n; i++)
-    {
-      if (!isfinite (x[i]))
-        return couette_fail (status, COUETTE_EINVAL,
-                             "stats_blocking: value %zu is %g: allowed a "
-                             "finite number", i, x[i]);
-      sum += x[i];
-      w->work[i] = x[i];
-    }
-  result->mean = sum / (double) n;
+  int rc = stats_mean_finite ("stats_blocking", x, n, &result->mean, status);
+  if (rc)
+    return rc;
+  memcpy (w->work, x, n * sizeof *x);
 
   size_t m = n, k = 0;
   while (m >= 2)

@@ -1,5 +1,6 @@
 # stats: the statistics every verdict rests on (GSL).
 src_libcouette_a_SOURCES += \
+  src/stats/mean.h \
   src/stats/blocking.c src/stats/blocking.h \
   src/stats/tau.c src/stats/tau.h \
   src/stats/fit.c src/stats/fit.h \

@@ -3,6 +3,7 @@
 #include "stats/tau.h"
 
 #include <math.h>
+#include "stats/mean.h"
 
 int
 stats_tau (const double *x, size_t n, stats_tau_result *result,
@@ -13,15 +14,9 @@ stats_tau (const double *x, size_t n, stats_tau_result *result,
                          "stats_tau: %zu values: allowed >= %d", n,
                          2 * STATS_TAU_MAX_FRACTION);
   double mu = 0.0;
-  for (size_t i = 0; i < n; i++)
-    {
-      if (!isfinite (x[i]))
-        return couette_fail (status, COUETTE_EINVAL,
-                             "stats_tau: value %zu is %g: allowed a finite "
-                             "number", i, x[i]);
-      mu += x[i];
-    }
-  mu /= (double) n;
+  int rc = stats_mean_finite ("stats_tau", x, n, &mu, status);
+  if (rc)
+    return rc;
   double c0 = 0.0;
   for (size_t i = 0; i < n; i++)
     c0 += (x[i] - mu) * (x[i] - mu);
