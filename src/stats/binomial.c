@@ -5,9 +5,12 @@
 #include <math.h>
 #include <gsl/gsl_cdf.h>
 
+/* The one-sided bound at confidence 1 - ALPHA: the ALPHA quantile of
+ * Beta(k, n - k + 1) below, the 1 - ALPHA quantile of Beta(k + 1, n - k)
+ * above; 0 and 1 where no success or no failure leaves room. */
 static int
-check_args (const char *who, unsigned k, unsigned n, double alpha,
-            couette_status *status)
+bound (const char *who, unsigned k, unsigned n, double alpha, int upper,
+       double *p, couette_status *status)
 {
   if (n < 1 || k > n)
     return couette_fail (status, COUETTE_EINVAL,
@@ -17,6 +20,10 @@ check_args (const char *who, unsigned k, unsigned n, double alpha,
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: alpha = %g: allowed 0 < alpha < 1/2", who,
                          alpha);
+  if (upper)
+    *p = k == n ? 1.0 : gsl_cdf_beta_Pinv (1.0 - alpha, k + 1.0, n - k);
+  else
+    *p = k == 0 ? 0.0 : gsl_cdf_beta_Pinv (alpha, k, n - k + 1.0);
   return COUETTE_OK;
 }
 
@@ -24,22 +31,14 @@ int
 stats_binomial_lower (unsigned k, unsigned n, double alpha, double *p,
                       couette_status *status)
 {
-  int rc = check_args ("stats_binomial_lower", k, n, alpha, status);
-  if (rc)
-    return rc;
-  *p = k == 0 ? 0.0 : gsl_cdf_beta_Pinv (alpha, k, n - k + 1.0);
-  return COUETTE_OK;
+  return bound ("stats_binomial_lower", k, n, alpha, 0, p, status);
 }
 
 int
 stats_binomial_upper (unsigned k, unsigned n, double alpha, double *p,
                       couette_status *status)
 {
-  int rc = check_args ("stats_binomial_upper", k, n, alpha, status);
-  if (rc)
-    return rc;
-  *p = k == n ? 1.0 : gsl_cdf_beta_Pinv (1.0 - alpha, k + 1.0, n - k);
-  return COUETTE_OK;
+  return bound ("stats_binomial_upper", k, n, alpha, 1, p, status);
 }
 
 int
