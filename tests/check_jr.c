@@ -34,16 +34,26 @@ ws (void)
 static const double en_list[] = { 0.8, 0.9, 0.95, 0.997, 0.999, 0.999999 };
 #define N_EN (sizeof en_list / sizeof en_list[0])
 
+/* The paper's cell at e_n = en_list[I] and mean nu = 0.486, solved into
+ * *P and *S; the workspace is the caller's to free. */
+static jr_workspace *
+paper_solved (size_t i, jr_params *p, jr_solution *s)
+{
+  couette_status st;
+  jr_workspace *w = ws ();
+  *p = paper (en_list[i], 0.486);
+  ck_assert_int_eq (jr_solve (w, p, s, &st), 0);
+  return w;
+}
+
 START_TEST (lambda_equation)
 {
   /* (lambda/2) tanh(lambda/2) = (1-e) L K / (2 sqrt2 sigma): a root found
      to 4 eps relative; the residual is then a few eps of the right side. */
-  jr_workspace *w = ws ();
-  couette_status st;
-  jr_params p = paper (en_list[_i], 0.486);
+  jr_params p;
   jr_solution s;
+  jr_workspace *w = paper_solved (_i, &p, &s);
   double rhs, lhs;
-  ck_assert_int_eq (jr_solve (w, &p, &s, &st), 0);
   rhs = (1 - p.e_n) * p.width * jr_geometry_factor (p.theta)
         / (2 * M_SQRT2 * p.sigma);
   lhs = 0.5 * s.lambda * tanh (0.5 * s.lambda);
@@ -56,12 +66,10 @@ START_TEST (bulk_balance)
 {
   /* (S/N)^2 = (2 (1-e) - (lambda sigma/L)^2) / pi makes w'' = (lambda/L)^2 w
      an exact bulk solution: closed-form arithmetic, so 1e-13. */
-  jr_workspace *w = ws ();
-  couette_status st;
-  jr_params p = paper (en_list[_i], 0.486);
+  jr_params p;
   jr_solution s;
+  jr_workspace *w = paper_solved (_i, &p, &s);
   double lhs, rhs;
-  ck_assert_int_eq (jr_solve (w, &p, &s, &st), 0);
   lhs = M_PI * s.s_over_n * s.s_over_n;
   rhs = 2 * (1 - p.e_n) - pow (s.lambda * p.sigma / p.width, 2);
   ck_assert_double_le (fabs (lhs - rhs), 1e-13 * rhs);
@@ -73,13 +81,12 @@ START_TEST (stresses_constant)
 {
   /* N = 2 rho nu g0 T and S = (kappa/2) du/dy at several y equal the
      solution's N and S; nu(y) comes from a root solve to 4 eps, so 1e-13. */
-  jr_workspace *w = ws ();
-  couette_status st;
-  jr_params p = paper (en_list[_i], 0.486);
+  jr_params p;
   jr_solution s;
+  jr_workspace *w = paper_solved (_i, &p, &s);
+  couette_status st;
   const double ys[] = { 0, 3.3, -10, 19.25, -19.25 };
   size_t i;
-  ck_assert_int_eq (jr_solve (w, &p, &s, &st), 0);
   for (i = 0; i < 5; i++)
     {
       jr_fields f;
@@ -113,15 +120,13 @@ START_TEST (particle_number)
   /* The mean of nu over the width is the target: checked with an
      independent adaptive quadrature (QAG, 1e-12 requested) over the whole
      channel, so the tolerance is 1e-11. */
-  jr_workspace *w = ws ();
-  couette_status st;
-  jr_params p = paper (en_list[_i], 0.486);
+  jr_params p;
   jr_solution s;
+  jr_workspace *w = paper_solved (_i, &p, &s);
   gsl_integration_workspace *q = gsl_integration_workspace_alloc (200);
   void *pp[2];
   gsl_function f = { nu_of_y, pp };
   double integral, err;
-  ck_assert_int_eq (jr_solve (w, &p, &s, &st), 0);
   pp[0] = w;
   pp[1] = &s;
   ck_assert_int_eq (gsl_integration_qag (&f, -0.5 * p.width, 0.5 * p.width,
@@ -140,13 +145,12 @@ START_TEST (wall_conditions)
      S/N (1 - (4 sqrt2/3) sin^2) = sqrt(2/pi) (theta/sin - cos) v / w_wall;
      the normal condition with chi = 2 nu g0 is off by -(1 - e_n)/2 exactly;
      u(L/2) = U - v. */
-  jr_workspace *w = ws ();
-  couette_status st;
-  jr_params p = paper (en_list[_i], 0.486);
+  jr_params p;
   jr_solution s;
+  jr_workspace *w = paper_solved (_i, &p, &s);
+  couette_status st;
   jr_fields f;
   double sn = sin (p.theta), lhs, rhs;
-  ck_assert_int_eq (jr_solve (w, &p, &s, &st), 0);
   ck_assert_int_eq (jr_fields_at (w, &s, 0.5 * p.width, &f, &st), 0);
   lhs = s.s_over_n * (1 - 4 * M_SQRT2 / 3 * sn * sn);
   rhs = sqrt (2 / M_PI) * jr_wall_bracket (p.theta) * s.slip / sqrt (f.T);
