@@ -120,36 +120,64 @@ pull_spread (const double *pull, int n)
   return sqrt ((s2 / n - mean * mean) * n / (n - 1.0));
 }
 
-/* The NSETS pulls of the parameter NAME spread as a unit normal's. */
+/* One data set drawn from RNG and fitted: the pulls (estimate - truth) /
+ * error of the fit's two parameters. */
+typedef void pulls_fn (gsl_rng *rng, double pull[2]);
+
+/* NSETS pulls of each of the two parameters NAMES, from data sets drawn
+ * with SEED, spread as a unit normal's (the window: see the top). */
 static void
-assert_calibrated (const double *pull, const char *name)
+assert_calibrated (pulls_fn *one_set, unsigned long seed,
+                   const char *const names[2])
 {
-  double spread = pull_spread (pull, NSETS);
-  ck_assert_msg (spread > 0.85 && spread < 1.15, "pull spread of %s %g",
-                 name, spread);
+  double pull[2][NSETS];
+  gsl_rng *rng = seeded (seed);
+  for (int k = 0; k < NSETS; k++)
+    {
+      double p[2];
+      one_set (rng, p);
+      pull[0][k] = p[0];
+      pull[1][k] = p[1];
+    }
+  for (int j = 0; j < 2; j++)
+    {
+      double spread = pull_spread (pull[j], NSETS);
+      ck_assert_msg (spread > 0.85 && spread < 1.15, "pull spread of %s %g",
+                     names[j], spread);
+    }
+  gsl_rng_free (rng);
+}
+
+/* constant absolute noise, so equal weights are the right ones */
+static void
+power_pulls (gsl_rng *rng, double pull[2])
+{
+  double t[NPOINTS], y[NPOINTS], err[NPOINTS];
+  power_data (rng, 0.5, 0.6, 0.0, t, y, err);
+  for (int i = 0; i < NPOINTS; i++)
+    y[i] += gsl_ran_gaussian (rng, 0.2);
+  fit_power_result r;
+  ck_assert_int_eq (fit_power (t, y, NULL, NPOINTS, &r, NULL), 0);
+  pull[0] = (r.D - 0.5) / r.D_err;
+  pull[1] = (r.b - 0.6) / r.b_err;
+}
+
+static void
+exp_pulls (gsl_rng *rng, double pull[2])
+{
+  double t[NPOINTS], y[NPOINTS];
+  exp_data (rng, 1.5, 4.0, 0.05, t, y);
+  fit_exp_result r;
+  ck_assert_int_eq (fit_exp (t, y, NULL, NPOINTS, &r, NULL), 0);
+  pull[0] = (r.D - 6.0) / r.D_err;
+  pull[1] = (r.tau - 4.0) / r.tau_err;
 }
 
 /* Unweighted fits: the chi^2/dof scaling must make the errors match the
  * scatter of the estimates. */
 START_TEST (power_law_errors_calibrated)
 {
-  double t[NPOINTS], y[NPOINTS], err[NPOINTS];
-  double pull_D[NSETS], pull_b[NSETS];
-  gsl_rng *rng = seeded (4);
-  for (int k = 0; k < NSETS; k++)
-    {
-      /* constant absolute noise, so equal weights are the right ones */
-      power_data (rng, 0.5, 0.6, 0.0, t, y, err);
-      for (int i = 0; i < NPOINTS; i++)
-        y[i] += gsl_ran_gaussian (rng, 0.2);
-      fit_power_result r;
-      ck_assert_int_eq (fit_power (t, y, NULL, NPOINTS, &r, NULL), 0);
-      pull_D[k] = (r.D - 0.5) / r.D_err;
-      pull_b[k] = (r.b - 0.6) / r.b_err;
-    }
-  assert_calibrated (pull_D, "D");
-  assert_calibrated (pull_b, "b");
-  gsl_rng_free (rng);
+  assert_calibrated (power_pulls, 4, (const char *const[]) { "D", "b" });
 }
 END_TEST
 
@@ -157,19 +185,7 @@ END_TEST
  * the scatter of D; dropping the covariance term would not. */
 START_TEST (exp_errors_calibrated)
 {
-  double t[NPOINTS], y[NPOINTS], pull_D[NSETS], pull_tau[NSETS];
-  gsl_rng *rng = seeded (5);
-  for (int k = 0; k < NSETS; k++)
-    {
-      exp_data (rng, 1.5, 4.0, 0.05, t, y);
-      fit_exp_result r;
-      ck_assert_int_eq (fit_exp (t, y, NULL, NPOINTS, &r, NULL), 0);
-      pull_D[k] = (r.D - 6.0) / r.D_err;
-      pull_tau[k] = (r.tau - 4.0) / r.tau_err;
-    }
-  assert_calibrated (pull_D, "D");
-  assert_calibrated (pull_tau, "tau");
-  gsl_rng_free (rng);
+  assert_calibrated (exp_pulls, 5, (const char *const[]) { "D", "tau" });
 }
 END_TEST
 
