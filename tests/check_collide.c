@@ -61,19 +61,48 @@ contact_velocity (const pair_state *s, double r, double nx, double ny,
   *gt = dvx * tx + dvy * ty + r * (s->w[0] + s->w[1]);
 }
 
-/* Draw the coefficients of a random collision (e_n in [0, 1), e_t in
- * [-1, 1), mu in [0, 1), q in [0.1, 1), the radius in [0.3, 3), in that
- * order) and make C their contact (PAIR as for edmd_contact_init). */
-static void
-random_contact (gsl_rng *rng, int pair, edmd_contact *c, double *e_n,
-                double *e_t, double *mu, double *q, double *r)
+/* The coefficients of a random collision and the moment of inertia of
+ * its disks, of mass 1. */
+typedef struct
 {
-  *e_n = uniform (rng, 0, 1);
-  *e_t = uniform (rng, -1, 1);
-  *mu = uniform (rng, 0, 1);
-  *q = uniform (rng, 0.1, 1);
-  *r = uniform (rng, 0.3, 3);
-  edmd_contact_init (c, *e_n, *e_t, *mu, *q, *r, pair);
+  double e_n, e_t, mu, q, r, inertia;
+} coefficients;
+
+/* Draw K (e_n in [0, 1), e_t in [-1, 1), mu in [0, 1), q in [0.1, 1), the
+ * radius in [0.3, 3), in that order) and make C their contact (PAIR as
+ * for edmd_contact_init). */
+static void
+random_contact (gsl_rng *rng, int pair, edmd_contact *c, coefficients *k)
+{
+  k->e_n = uniform (rng, 0, 1);
+  k->e_t = uniform (rng, -1, 1);
+  k->mu = uniform (rng, 0, 1);
+  k->q = uniform (rng, 0.1, 1);
+  k->r = uniform (rng, 0.3, 3);
+  k->inertia = k->q * k->r * k->r;
+  edmd_contact_init (c, k->e_n, k->e_t, k->mu, k->q, k->r, pair);
+}
+
+/* One collision of contact C, drawn with K, checked; returns whether it
+ * slid. */
+typedef int collision_check (gsl_rng *rng, const edmd_contact *c,
+                             const coefficients *k);
+
+/* CHECK over 20000 random contacts (PAIR as for edmd_contact_init); both
+ * sticking and sliding must be exercised, each more than 1000 times. */
+static void
+over_random_contacts (gsl_rng *rng, int pair, collision_check *check)
+{
+  int n_slide = 0, n = 20000;
+  for (int trial = 0; trial < n; trial++)
+    {
+      coefficients k;
+      edmd_contact c;
+      random_contact (rng, pair, &c, &k);
+      n_slide += check (rng, &c, &k);
+    }
+  ck_assert_int_gt (n - n_slide, 1000);
+  ck_assert_int_gt (n_slide, 1000);
 }
 
 static double
@@ -100,61 +129,56 @@ momentum (const pair_state *s, double m, double inertia, double p[3])
  * angular momentum, g_n' = -e_n g_n, g_t' = e_t g_t when sticking, the
  * Coulomb bound when sliding, and the reported loss equal to the change
  * of kinetic energy. */
+static int
+rough_pair_check (gsl_rng *rng, const edmd_contact *c, const coefficients *k)
+{
+  double m = 1, r = k->r, inertia = k->inertia;
+  pair_state s, s0;
+  double nx, ny, gn, gt, gn1, gt1, p0[3], p1[3];
+  random_pair (rng, r, &s, &nx, &ny);
+  s0 = s;
+  contact_velocity (&s, r, nx, ny, &gn, &gt);
+  edmd_impulse imp;
+  edmd_collide_rough (c, nx, ny, &s.vx[0], &s.vy[0], &s.w[0],
+                      &s.vx[1], &s.vy[1], &s.w[1], &imp);
+  contact_velocity (&s, r, nx, ny, &gn1, &gt1);
+  momentum (&s0, m, inertia, p0);
+  momentum (&s, m, inertia, p1);
+  double vscale = 10, lscale = 20 * vscale;
+  ck_assert_double_eq_tol (p1[0], p0[0], ROUNDOFF * vscale);
+  ck_assert_double_eq_tol (p1[1], p0[1], ROUNDOFF * vscale);
+  ck_assert_double_eq_tol (p1[2], p0[2], ROUNDOFF * lscale);
+  ck_assert_double_eq_tol (gn1, -k->e_n * gn, ROUNDOFF * vscale);
+  if (imp.sliding)
+    {
+      ck_assert_double_eq_tol (fabs (imp.j_t), k->mu * imp.j_n, ROUNDOFF * vscale);
+      /* Sliding removes less tangential velocity than sticking
+       * would, and friction opposes the slip. */
+      ck_assert (fabs (gt1 - gt) < (1 - k->e_t) * fabs (gt));
+      ck_assert ((gt1 - gt) * gt < 0);
+    }
+  else
+    {
+      ck_assert_double_eq_tol (gt1, k->e_t * gt, ROUNDOFF * vscale);
+      ck_assert (fabs (imp.j_t) <= k->mu * imp.j_n * (1 + 1e-12));
+    }
+  double loss = energy (&s0, m, inertia) - energy (&s, m, inertia);
+  ck_assert_double_eq_tol (imp.loss * m, loss, ROUNDOFF * vscale * vscale);
+  ck_assert (imp.loss >= -ROUNDOFF * vscale * vscale);
+  /* The analytic loss of the normal part alone, (m/4)(1-e_n^2) g_n^2,
+   * plus the tangential part with the reduced tangential mass
+   * m q / (2 (1+q)). */
+  double mt = m * k->q / (2 * (1 + k->q));
+  double expected = 0.25 * m * (1 - k->e_n * k->e_n) * gn * gn
+                    + 0.5 * mt * (gt * gt - gt1 * gt1);
+  ck_assert_double_eq_tol (imp.loss * m, expected, ROUNDOFF * vscale * vscale);
+  return imp.sliding;
+}
+
 START_TEST (rough_pair_invariants)
 {
   gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
-  int n_stick = 0, n_slide = 0;
-  for (int trial = 0; trial < 20000; trial++)
-    {
-      double e_n, e_t, mu, q, r, m = 1;
-      edmd_contact c;
-      random_contact (rng, 1, &c, &e_n, &e_t, &mu, &q, &r);
-      double inertia = q * m * r * r;
-      pair_state s, s0;
-      double nx, ny, gn, gt, gn1, gt1, p0[3], p1[3];
-      random_pair (rng, r, &s, &nx, &ny);
-      s0 = s;
-      contact_velocity (&s, r, nx, ny, &gn, &gt);
-      edmd_impulse imp;
-      edmd_collide_rough (&c, nx, ny, &s.vx[0], &s.vy[0], &s.w[0],
-                          &s.vx[1], &s.vy[1], &s.w[1], &imp);
-      contact_velocity (&s, r, nx, ny, &gn1, &gt1);
-      momentum (&s0, m, inertia, p0);
-      momentum (&s, m, inertia, p1);
-      double vscale = 10, lscale = 20 * vscale;
-      ck_assert_double_eq_tol (p1[0], p0[0], ROUNDOFF * vscale);
-      ck_assert_double_eq_tol (p1[1], p0[1], ROUNDOFF * vscale);
-      ck_assert_double_eq_tol (p1[2], p0[2], ROUNDOFF * lscale);
-      ck_assert_double_eq_tol (gn1, -e_n * gn, ROUNDOFF * vscale);
-      if (imp.sliding)
-        {
-          n_slide++;
-          ck_assert_double_eq_tol (fabs (imp.j_t), mu * imp.j_n, ROUNDOFF * vscale);
-          /* Sliding removes less tangential velocity than sticking
-           * would, and friction opposes the slip. */
-          ck_assert (fabs (gt1 - gt) < (1 - e_t) * fabs (gt));
-          ck_assert ((gt1 - gt) * gt < 0);
-        }
-      else
-        {
-          n_stick++;
-          ck_assert_double_eq_tol (gt1, e_t * gt, ROUNDOFF * vscale);
-          ck_assert (fabs (imp.j_t) <= mu * imp.j_n * (1 + 1e-12));
-        }
-      double loss = energy (&s0, m, inertia) - energy (&s, m, inertia);
-      ck_assert_double_eq_tol (imp.loss * m, loss, ROUNDOFF * vscale * vscale);
-      ck_assert (imp.loss >= -ROUNDOFF * vscale * vscale);
-      /* The analytic loss of the normal part alone, (m/4)(1-e_n^2) g_n^2,
-       * plus the tangential part with the reduced tangential mass
-       * m q / (2 (1+q)). */
-      double mt = m * q / (2 * (1 + q));
-      double expected = 0.25 * m * (1 - e_n * e_n) * gn * gn
-                        + 0.5 * mt * (gt * gt - gt1 * gt1);
-      ck_assert_double_eq_tol (imp.loss * m, expected, ROUNDOFF * vscale * vscale);
-    }
-  /* Both branches were exercised. */
-  ck_assert_int_gt (n_stick, 1000);
-  ck_assert_int_gt (n_slide, 1000);
+  over_random_contacts (rng, 1, rough_pair_check);
   gsl_rng_free (rng);
 }
 END_TEST
@@ -248,56 +272,48 @@ END_TEST
  * g_n' = -e_n g_n, g_t' = e_t g_t when sticking, the disk's angular
  * momentum about the contact point is conserved (the impulse acts there),
  * and the loss equals the drop of kinetic energy in the wall's frame. */
+static int
+wall_disk_check (gsl_rng *rng, const edmd_contact *c, const coefficients *k)
+{
+  double m = 1, r = k->r, inertia = k->inertia;
+  double ux = uniform (rng, -5, 5);
+  pair_state s;
+  double nx, ny;
+  random_pair (rng, r, &s, &nx, &ny);
+  /* j is the wall disk: make the relative velocity approach. */
+  double vx = s.vx[0], vy = s.vy[0], w = s.w[0];
+  double gn = (vx - ux) * nx + vy * ny;
+  if (gn <= 0.1)
+    {
+      vx += (0.2 - gn) * nx;
+      vy += (0.2 - gn) * ny;
+      gn = (vx - ux) * nx + vy * ny;
+    }
+  double tx = -ny, ty = nx;
+  double gt = (vx - ux) * tx + vy * ty + r * w;
+  double e0 = 0.5 * m * ((vx - ux) * (vx - ux) + vy * vy) + 0.5 * inertia * w * w;
+  /* angular momentum about the contact point c = r_i + r n (wall frame) */
+  double l0 = m * (-r * nx * vy + r * ny * (vx - ux)) + inertia * w;
+  edmd_impulse imp;
+  edmd_collide_wall (c, nx, ny, ux, 0, &vx, &vy, &w, &imp);
+  double gn1 = (vx - ux) * nx + vy * ny;
+  double gt1 = (vx - ux) * tx + vy * ty + r * w;
+  double e1 = 0.5 * m * ((vx - ux) * (vx - ux) + vy * vy) + 0.5 * inertia * w * w;
+  double l1 = m * (-r * nx * vy + r * ny * (vx - ux)) + inertia * w;
+  ck_assert_double_eq_tol (gn1, -k->e_n * gn, ROUNDOFF * 10);
+  ck_assert_double_eq_tol (l1, l0, ROUNDOFF * 100);
+  ck_assert_double_eq_tol (imp.loss * m, e0 - e1, ROUNDOFF * 100);
+  if (imp.sliding)
+    ck_assert_double_eq_tol (fabs (imp.j_t), k->mu * imp.j_n, ROUNDOFF * 10);
+  else
+    ck_assert_double_eq_tol (gt1, k->e_t * gt, ROUNDOFF * 10);
+  return imp.sliding;
+}
+
 START_TEST (wall_disk_rule)
 {
   gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
-  int n_stick = 0, n_slide = 0;
-  for (int trial = 0; trial < 20000; trial++)
-    {
-      double e_n, e_t, mu, q, r, m = 1;
-      edmd_contact c;
-      random_contact (rng, 0, &c, &e_n, &e_t, &mu, &q, &r);
-      double inertia = q * m * r * r;
-      double ux = uniform (rng, -5, 5);
-      pair_state s;
-      double nx, ny;
-      random_pair (rng, r, &s, &nx, &ny);
-      /* j is the wall disk: make the relative velocity approach. */
-      double vx = s.vx[0], vy = s.vy[0], w = s.w[0];
-      double gn = (vx - ux) * nx + vy * ny;
-      if (gn <= 0.1)
-        {
-          vx += (0.2 - gn) * nx;
-          vy += (0.2 - gn) * ny;
-          gn = (vx - ux) * nx + vy * ny;
-        }
-      double tx = -ny, ty = nx;
-      double gt = (vx - ux) * tx + vy * ty + r * w;
-      double e0 = 0.5 * m * ((vx - ux) * (vx - ux) + vy * vy) + 0.5 * inertia * w * w;
-      /* angular momentum about the contact point c = r_i + r n (wall frame) */
-      double l0 = m * (-r * nx * vy + r * ny * (vx - ux)) + inertia * w;
-      edmd_impulse imp;
-      edmd_collide_wall (&c, nx, ny, ux, 0, &vx, &vy, &w, &imp);
-      double gn1 = (vx - ux) * nx + vy * ny;
-      double gt1 = (vx - ux) * tx + vy * ty + r * w;
-      double e1 = 0.5 * m * ((vx - ux) * (vx - ux) + vy * vy) + 0.5 * inertia * w * w;
-      double l1 = m * (-r * nx * vy + r * ny * (vx - ux)) + inertia * w;
-      ck_assert_double_eq_tol (gn1, -e_n * gn, ROUNDOFF * 10);
-      ck_assert_double_eq_tol (l1, l0, ROUNDOFF * 100);
-      ck_assert_double_eq_tol (imp.loss * m, e0 - e1, ROUNDOFF * 100);
-      if (imp.sliding)
-        {
-          n_slide++;
-          ck_assert_double_eq_tol (fabs (imp.j_t), mu * imp.j_n, ROUNDOFF * 10);
-        }
-      else
-        {
-          n_stick++;
-          ck_assert_double_eq_tol (gt1, e_t * gt, ROUNDOFF * 10);
-        }
-    }
-  ck_assert_int_gt (n_stick, 1000);
-  ck_assert_int_gt (n_slide, 1000);
+  over_random_contacts (rng, 0, wall_disk_check);
   /* Elastic wall collisions, smooth and perfectly rough, conserve the
    * energy in the wall's frame. */
   for (int trial = 0; trial < 2000; trial++)
