@@ -201,31 +201,36 @@ START_TEST (cold_end_unresolved)
 }
 END_TEST
 
+/* branch_continue refuses O with COUETTE_EINVAL, naming NAMES where given. */
+static void
+assert_refused (const steady_problem *p, const branch_options *o,
+                const char *names)
+{
+  couette_status st;
+  ck_assert_int_eq (branch_continue (p, 33, o, NULL, NULL, &st),
+                    COUETTE_EINVAL);
+  if (names)
+    ck_assert_ptr_nonnull (strstr (st.msg, names));
+}
+
 START_TEST (bad_options)
 {
   steady_problem p = paper_problem (&constitutive_dense, 0.9, PAPER_WIDTH);
   branch_options o;
-  couette_status st;
   branch_options_default (&o);
   o.to = o.from;
-  ck_assert_int_eq (branch_continue (&p, 33, &o, NULL, NULL, &st),
-                    COUETTE_EINVAL);
-  ck_assert_ptr_nonnull (strstr (st.msg, "e_n"));
+  assert_refused (&p, &o, "e_n");
   branch_options_default (&o);
   o.to = 1.2;
-  ck_assert_int_eq (branch_continue (&p, 33, &o, NULL, NULL, &st),
-                    COUETTE_EINVAL);
+  assert_refused (&p, &o, NULL);
   branch_options_default (&o);
   o.parameter = BRANCH_AREA;
   o.from = 0.3;
   o.to = 0.95;
-  ck_assert_int_eq (branch_continue (&p, 33, &o, NULL, NULL, &st),
-                    COUETTE_EINVAL);
-  ck_assert_ptr_nonnull (strstr (st.msg, "area fraction"));
+  assert_refused (&p, &o, "area fraction");
   branch_options_default (&o);
   o.step = 0;
-  ck_assert_int_eq (branch_continue (&p, 33, &o, NULL, NULL, &st),
-                    COUETTE_EINVAL);
+  assert_refused (&p, &o, NULL);
 }
 END_TEST
 
