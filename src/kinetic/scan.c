@@ -48,25 +48,42 @@ scan_eigenvalues (const scan_base *b, double kx, double ky,
   return eigen_values (STABILITY_N, a, ev, status);
 }
 
+/* The least stable eigenvalue of the base B for the GSL callbacks: along
+ * the direction (c, s) as a function of |k|, or at |k| = kabs as a function
+ * of the angle.  A failed eigen solve sets FAILED (STATUS says why) and
+ * gives NaN. */
 typedef struct
 {
   const scan_base *b;
-  double c, s;
+  double c, s, kabs;
   int failed;
   couette_status *status;
-} dir_ctx;
+} least_ctx;
+
+static double
+least_stable_at (least_ctx *x, double kx, double ky)
+{
+  double complex ev[STABILITY_N];
+  if (scan_eigenvalues (x->b, kx, ky, ev, x->status))
+    {
+      x->failed = 1;
+      return GSL_NAN;
+    }
+  return creal (ev[0]);
+}
 
 static double
 least_stable (double k, void *p)
 {
-  dir_ctx *d = p;
-  double complex ev[STABILITY_N];
-  if (scan_eigenvalues (d->b, k * d->c, k * d->s, ev, d->status))
-    {
-      d->failed = 1;
-      return GSL_NAN;
-    }
-  return creal (ev[0]);
+  least_ctx *d = p;
+  return least_stable_at (d, k * d->c, k * d->s);
+}
+
+static double
+least_stable_at_angle (double alpha, void *p)
+{
+  least_ctx *a = p;
+  return least_stable_at (a, a->kabs * cos (alpha), a->kabs * sin (alpha));
 }
 
 /* Brent to full precision on a bracket of F */
@@ -108,7 +125,8 @@ scan_upper_zero (const scan_base *b, double alpha, double *k0,
   const jr_params *p = &b->par;
   double klo = SCAN_KMIN_PI * M_PI / p->width, khi = M_PI / p->sigma,
          ratio = pow (khi / klo, 1.0 / (SCAN_GRID - 1)), k, kprev, f;
-  dir_ctx d = { b, cos (alpha), sin (alpha), 0, status };
+  least_ctx d = { .b = b, .c = cos (alpha), .s = sin (alpha),
+                  .status = status };
   gsl_function fn = { least_stable, &d };
   int i;
 
@@ -134,33 +152,11 @@ scan_upper_zero (const scan_base *b, double alpha, double *k0,
   return 0;
 }
 
-typedef struct
-{
-  const scan_base *b;
-  double kabs;
-  int failed;
-  couette_status *status;
-} angle_ctx;
-
-static double
-least_stable_at_angle (double alpha, void *p)
-{
-  angle_ctx *a = p;
-  double complex ev[STABILITY_N];
-  if (scan_eigenvalues (a->b, a->kabs * cos (alpha), a->kabs * sin (alpha),
-                        ev, a->status))
-    {
-      a->failed = 1;
-      return GSL_NAN;
-    }
-  return creal (ev[0]);
-}
-
 int
 scan_most_unstable_angle (const scan_base *b, double kabs, double *alpha,
                           double *re_min, couette_status *status)
 {
-  angle_ctx a = { b, kabs, 0, status };
+  least_ctx a = { .b = b, .kabs = kabs, .status = status };
   gsl_function fn = { least_stable_at_angle, &a };
   gsl_min_fminimizer *m;
   const int grid = 72;
