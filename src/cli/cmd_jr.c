@@ -184,12 +184,7 @@ cmd_jr (int argc, char **argv)
     { "from", required_argument, NULL, OPT_FROM },
     { "to", required_argument, NULL, OPT_TO },
     { "no-spectrum", no_argument, NULL, OPT_NO_SPECTRUM },
-    { "table", no_argument, NULL, 't' },
-    { "output", required_argument, NULL, 'o' },
-    { "print", no_argument, NULL, 'p' },
-    { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
-    { NULL, 0, NULL, 0 }
+    CLI_RESULT_OPTIONS
   };
   couette_status status;
   jr_input in;

@@ -281,12 +281,7 @@ cmd_stability (int argc, char **argv)
     { "scan", required_argument, NULL, OPT_SCAN },
     { "global", no_argument, NULL, OPT_GLOBAL },
     { "modes", required_argument, NULL, OPT_MODES },
-    { "output", required_argument, NULL, 'o' },
-    { "print", no_argument, NULL, 'p' },
-    { "table", no_argument, NULL, 't' },
-    { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
-    { NULL, 0, NULL, 0 }
+    CLI_RESULT_OPTIONS
   };
   couette_status status;
   jr_input in;

@@ -36,6 +36,17 @@ int cli_usage_error (const char *sub);
 /* When ARGV holds an operand at OPTIND, say so and return 2; else 0. */
 int cli_no_operands (const char *sub, int optind, int argc, char **argv);
 
+/* The end of the option table of a command that computes results:
+ * --output=FILE, --print, --table, --help, --version (struct option rows,
+ * <getopt.h>). */
+#define CLI_RESULT_OPTIONS \
+  { "output", required_argument, NULL, 'o' }, \
+  { "print", no_argument, NULL, 'p' }, \
+  { "table", no_argument, NULL, 't' }, \
+  { "help", no_argument, NULL, 'h' }, \
+  { "version", no_argument, NULL, 'V' }, \
+  { NULL, 0, NULL, 0 }
+
 /* Results as `name = value` lines (string results unquoted). */
 #include "io/h5group.h"
 void cli_print_scalars (const h5_scalar *s, size_t n);
