@@ -7,8 +7,6 @@ tests_check_stats_CFLAGS = $(TESTS_CFLAGS)
 # The comparisons and plateau statistics behind the scripts' verdicts.
 check_PROGRAMS += tests/check_verdicts
 TESTS += tests/check_verdicts
-tests_check_verdicts_SOURCES = tests/check_verdicts.c
-tests_check_verdicts_LDADD = $(TESTS_LDADD)
 tests_check_verdicts_CFLAGS = $(TESTS_CFLAGS)
 
 # couette stats on files of known statistics.
