@@ -1,12 +1,10 @@
 # Tests of the statistics module and couette stats (included from
 # tests/local.mk).
-check_PROGRAMS += tests/check_stats
-TESTS += tests/check_stats
+# check_verdicts: the comparisons and plateau statistics behind the
+# scripts' verdicts.
+check_PROGRAMS += tests/check_stats tests/check_verdicts
+TESTS += tests/check_stats tests/check_verdicts
 tests_check_stats_CFLAGS = $(TESTS_CFLAGS)
-
-# The comparisons and plateau statistics behind the scripts' verdicts.
-check_PROGRAMS += tests/check_verdicts
-TESTS += tests/check_verdicts
 tests_check_verdicts_CFLAGS = $(TESTS_CFLAGS)
 
 # couette stats on files of known statistics.
