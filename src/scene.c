@@ -10,6 +10,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <inttypes.h>
 #include <ini.h>
 #include <math.h>
 #include <stdarg.h>
@@ -866,6 +867,72 @@ scene_fields (const couette_scene *s, scene_field_table *t)
           break;
         }
       t->n++;
+    }
+}
+
+size_t
+scene_key_count (void)
+{
+  return N_KEYS;
+}
+
+static scene_key_role
+key_role (const couette_scene *s, const scene_key *key)
+{
+  const int tangential = !strcmp (key->name, "e_t") || !strcmp (key->name, "mu");
+  if (key->offset == OFF (area_fraction))
+    return SCENE_KEY_DERIVED;
+  if (!strcmp (key->section, "walls") && s->periodic == SCENE_PERIODIC_XY)
+    return SCENE_KEY_UNUSED;
+  if (tangential && s->model == SCENE_MODEL_SMOOTH)
+    return SCENE_KEY_UNUSED;
+  if (key->type == KEY_STRING
+      && !*(char *const *) ((const char *) s + key->offset))
+    return SCENE_KEY_UNUSED;
+  return SCENE_KEY_SET;
+}
+
+void
+scene_key_show (const couette_scene *s, size_t i, scene_key_view *view)
+{
+  const scene_key *key = &scene_keys[i];
+  const char *field = (const char *) s + key->offset;
+  const size_t size = sizeof view->value;
+
+  view->section = key->section;
+  view->name = key->name;
+  view->role = key_role (s, key);
+  view->value[0] = '\0';
+  switch (key->type)
+    {
+    case KEY_DOUBLE:
+      /* the shortest text that reads back as the same double */
+      for (int digits = 15; digits <= 17; digits++)
+        {
+          snprintf (view->value, size, "%.*g", digits, *(const double *) field);
+          if (strtod (view->value, NULL) == *(const double *) field)
+            break;
+        }
+      break;
+    case KEY_SIZE:
+      if (key->offset == OFF (ensemble))
+        snprintf (view->value, size, "%d", *(const int *) field);
+      else
+        snprintf (view->value, size, "%zu", *(const size_t *) field);
+      break;
+    case KEY_UINT64:
+      snprintf (view->value, size, "%" PRIu64, *(const uint64_t *) field);
+      break;
+    case KEY_BOOL:
+      snprintf (view->value, size, "%s", *(const int *) field ? "yes" : "no");
+      break;
+    case KEY_ENUM:
+      snprintf (view->value, size, "%s", key->words[*(const int *) field]);
+      break;
+    case KEY_STRING:
+      if (*(char *const *) field)
+        snprintf (view->value, size, "%s", *(char *const *) field);
+      break;
     }
 }
 

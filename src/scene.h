@@ -138,6 +138,26 @@ typedef struct
 
 void scene_fields (const couette_scene *scene, scene_field_table *table);
 
+/* The schema's rows one by one, as the resolved scene gives them (what
+ * `couette simulate --dry-run` prints): row I < scene_key_count () of
+ * SCENE, its section, key name and value as the file would write it
+ * (numbers to the last bit, words, yes/no).  ROLE says whether a file may
+ * give the key in this scene: SET (it may), DERIVED (its value follows from
+ * other keys: particles.area_fraction from N), UNUSED (the scene forbids
+ * it, e.g. walls.* in a fully periodic box, or an absent restart file). */
+typedef enum { SCENE_KEY_SET, SCENE_KEY_DERIVED, SCENE_KEY_UNUSED }
+  scene_key_role;
+typedef struct
+{
+  const char *section, *name;
+  char value[256];
+  scene_key_role role;
+} scene_key_view;
+
+size_t scene_key_count (void);
+void scene_key_show (const couette_scene *scene, size_t i,
+                     scene_key_view *view);
+
 /* Derived quantities. */
 double scene_sigma (const couette_scene *scene);       /* 2 r */
 double scene_free_area (const couette_scene *scene);   /* area the fraction refers to */

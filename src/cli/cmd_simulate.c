@@ -3,6 +3,7 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "scene.h"
+#include "scene_override.h"
 #include "engine.h"
 #include "simulate.h"
 #include "status.h"
@@ -16,7 +17,8 @@
 #include <string.h>
 #include <unistd.h>
 
-enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED };
+enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED,
+       OPT_SET, OPT_DRY_RUN };
 
 static void
 simulate_usage (FILE *out)
@@ -29,7 +31,13 @@ simulate_usage (FILE *out)
     "write everything to an HDF5 file (written under a temporary name and\n"
     "renamed when complete, so it is never half-written).\n"
     "\n"
-    "  -o, --output=FILE       HDF5 file to write (required)\n"
+    "  -o, --output=FILE       HDF5 file to write (required unless --dry-run)\n"
+    "      --set=SECTION.KEY=VALUE\n"
+    "                          set one key of the scene as if the file gave it\n"
+    "                          (repeatable, applied in order, validated like\n"
+    "                          the file; the output's scene text has it)\n"
+    "  -n, --dry-run           print the resolved scene, every default filled\n"
+    "                          in, as a scene file on stdout, and exit\n"
     "      --resume=CKPT       continue the run saved in checkpoint CKPT bit for\n"
     "                          bit (the scene comes from the checkpoint)\n"
     "      --checkpoint=FILE   where checkpoints go every run.checkpoint_every\n"
@@ -67,8 +75,31 @@ parse_double (const char *text, double *out)
   return errno || end == text || *end || !isfinite (*out) ? -1 : 0;
 }
 
-int
-cmd_simulate (int argc, char **argv)
+/* The resolved scene as a scene file: every key with its value, a key
+ * that follows from others as a comment. */
+static void
+print_scene (const couette_scene *scene)
+{
+  const char *section = "";
+  scene_key_view v;
+
+  printf ("; the scene %s resolved by couette simulate --dry-run\n",
+          scene->path);
+  for (size_t i = 0; i < scene_key_count (); i++)
+    {
+      scene_key_show (scene, i, &v);
+      if (v.role == SCENE_KEY_UNUSED)
+        continue;
+      if (strcmp (v.section, section))
+        printf ("%s[%s]\n", i ? "\n" : "", section = v.section);
+      printf ("%s%s = %s\n", v.role == SCENE_KEY_DERIVED ? "; " : "", v.name,
+              v.value);
+    }
+}
+
+/* SETS has room for every argument: the --set assignments, in order. */
+static int
+simulate_main (int argc, char **argv, const char **sets)
 {
   static const struct option longopts[] = {
     { "output", required_argument, NULL, 'o' },
@@ -79,6 +110,8 @@ cmd_simulate (int argc, char **argv)
     { "seed", required_argument, NULL, OPT_SEED },
     { "jobs", required_argument, NULL, 'j' },
     { "quiet", no_argument, NULL, 'q' },
+    { "set", required_argument, NULL, OPT_SET },
+    { "dry-run", no_argument, NULL, 'n' },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -88,12 +121,13 @@ cmd_simulate (int argc, char **argv)
   scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
   unsigned long long seed = 0;
-  int have_seed = 0, quiet = 0, c;
+  int have_seed = 0, quiet = 0, dry_run = 0, c;
+  size_t n_sets = 0;
 
   couette_gsl_quiet ();
   h5_quiet ();
   optind = 1;
-  while ((c = getopt_long (argc, argv, "o:j:qhV", longopts, NULL)) != -1)
+  while ((c = getopt_long (argc, argv, "o:j:qnhV", longopts, NULL)) != -1)
     switch (c)
       {
       case 'o':
@@ -140,6 +174,12 @@ cmd_simulate (int argc, char **argv)
       case 'q':
         quiet = 1;
         break;
+      case OPT_SET:
+        sets[n_sets++] = optarg;
+        break;
+      case 'n':
+        dry_run = 1;
+        break;
       case 'h':
         simulate_usage (stdout);
         return 0;
@@ -150,7 +190,7 @@ cmd_simulate (int argc, char **argv)
         return cli_usage_error ("simulate");
       }
   int positional = argc - optind;
-  if (!opt.output)
+  if (!opt.output && !dry_run)
     {
       cli_error ("simulate", "no output file: give -o FILE");
       return cli_usage_error ("simulate");
@@ -160,6 +200,11 @@ cmd_simulate (int argc, char **argv)
       cli_error ("simulate", opt.resume
                  ? "--resume takes the scene from the checkpoint: give no SCENE"
                  : positional ? "one SCENE file only" : "no SCENE file given");
+      return cli_usage_error ("simulate");
+    }
+  if (opt.resume && n_sets)
+    {
+      cli_error ("simulate", "--set cannot change a resumed run");
       return cli_usage_error ("simulate");
     }
   if (opt.resume && have_seed)
@@ -178,6 +223,13 @@ cmd_simulate (int argc, char **argv)
       cli_error ("simulate", "%s", status.msg);
       return 2;
     }
+  for (size_t i = 0; i < n_sets; i++)
+    if (scene_override_apply (scene, sets[i], &status))
+      {
+        cli_error ("simulate", "--set %s", status.msg);
+        scene_free (scene);
+        return 2;
+      }
   if (engine)
     {
       scene_engine e = engine_kind;
@@ -205,6 +257,12 @@ cmd_simulate (int argc, char **argv)
     scene->time = time;
   if (have_seed)
     scene->seed = seed;
+  if (dry_run)
+    {
+      print_scene (scene);
+      scene_free (scene);
+      return 0;
+    }
   opt.progress = !quiet && isatty (STDERR_FILENO);
 
   int rc = simulate_run (scene, argc, argv, &opt, &status);
@@ -212,4 +270,20 @@ cmd_simulate (int argc, char **argv)
     cli_error ("simulate", "%s", status.msg);
   scene_free (scene);
   return rc ? couette_exit_code (rc) : 0;
+}
+
+int
+cmd_simulate (int argc, char **argv)
+{
+  const char **sets = calloc ((size_t) argc, sizeof *sets);
+  int rc;
+
+  if (!sets)
+    {
+      cli_error ("simulate", "out of memory");
+      return 1;
+    }
+  rc = simulate_main (argc, argv, sets);
+  free (sets);
+  return rc;
 }
