@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "init.h"
+#include "init_lattice.h"
 #include "io/state.h"
 
 /* Random sequential placement gives up after this many tries per disk
@@ -139,7 +140,7 @@ place_random (const couette_scene *s, gsl_rng *rng, double *x, double *y,
                                  "init.placement = random: placed only %zu of %zu "
                                  "disks after %.0f tries (area fraction %.3g is "
                                  "too dense for random placement; try "
-                                 "placement = stripe or a restart)",
+                                 "placement = lattice or a restart)",
                                  i, s->n, tries - 1, s->area_fraction);
               goto done;
             }
@@ -289,6 +290,11 @@ init_place (const couette_scene *scene, gsl_rng *rng, double *x, double *y,
       return place_stripe (scene, u_mean, x, y, vx, vy, status);
     case SCENE_PLACE_RESTART:
       return place_restart (scene, x, y, vx, vy, omega, status);
+    case SCENE_PLACE_LATTICE:
+      if (init_lattice_place (scene, rng, x, y, status))
+        return status->code;
+      draw_velocities (scene, rng, u_mean, vx, vy);
+      return 0;
     default:
       if (place_random (scene, rng, x, y, status))
         return status->code;

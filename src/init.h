@@ -8,6 +8,8 @@
  * stripe:  the paper's test: disks on a square lattice in a stripe about
  *          y = 0 moving with the mean wall speed, two of them shot at the
  *          two walls with velocities Galilei-symmetric to the wall motion.
+ * lattice: disks on a triangular lattice (init_lattice.h), velocities as
+ *          for random; the relaxation melts it.
  * restart: positions, velocities and spins from the /state group of an
  *          earlier run (init.restart_file).  */
 #ifndef COUETTE_INIT_H

@@ -43,7 +43,8 @@ static const char *const w_periodic[] = { "x", "xy", NULL };
 static const char *const w_model[] = { "walton", "smooth", NULL };
 static const char *const w_frame[] = { "symmetric", "lower_at_rest", NULL };
 static const char *const w_collapse[] = { "stop", "tc", NULL };
-static const char *const w_placement[] = { "random", "stripe", "restart", NULL };
+static const char *const w_placement[] = { "random", "stripe", "restart",
+                                           "lattice", NULL };
 static const char *const w_engine[] = { "edmd", "dem", NULL };
 static const char *const w_backstop[] = { "auto", "yes", "no", NULL };
 

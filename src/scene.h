@@ -25,8 +25,8 @@ typedef enum { SCENE_PERIODIC_X, SCENE_PERIODIC_XY } scene_periodic;
 typedef enum { SCENE_MODEL_WALTON, SCENE_MODEL_SMOOTH } scene_model;
 typedef enum { SCENE_FRAME_SYMMETRIC, SCENE_FRAME_LOWER_AT_REST } scene_frame;
 typedef enum { SCENE_COLLAPSE_STOP, SCENE_COLLAPSE_TC } scene_collapse;
-typedef enum { SCENE_PLACE_RANDOM, SCENE_PLACE_STRIPE, SCENE_PLACE_RESTART }
-  scene_placement;
+typedef enum { SCENE_PLACE_RANDOM, SCENE_PLACE_STRIPE, SCENE_PLACE_RESTART,
+               SCENE_PLACE_LATTICE } scene_placement;
 typedef enum { SCENE_ENGINE_EDMD, SCENE_ENGINE_DEM } scene_engine;
 typedef enum { SCENE_BACKSTOP_AUTO, SCENE_BACKSTOP_YES, SCENE_BACKSTOP_NO }
   scene_backstop;

@@ -61,3 +61,10 @@ TESTS += tests/check_scene_override
 tests_check_scene_override_SOURCES = tests/check_scene_override.c
 tests_check_scene_override_CFLAGS = $(TESTS_CFLAGS)
 tests_check_scene_override_LDADD = $(TESTS_LDADD)
+
+# init.placement = lattice (src/init_lattice.h).
+check_PROGRAMS += tests/check_lattice
+TESTS += tests/check_lattice
+tests_check_lattice_SOURCES = tests/check_lattice.c
+tests_check_lattice_CFLAGS = $(TESTS_CFLAGS)
+tests_check_lattice_LDADD = $(TESTS_LDADD)
