@@ -734,7 +734,7 @@ scene_load (const char *path, couette_status *status)
 
   if (!f)
     {
-      couette_fail (status, COUETTE_EIO, "%s: %s", path, strerror (errno));
+      couette_fail (status, COUETTE_ENOINPUT, "%s: %s", path, strerror (errno));
       return NULL;
     }
   do
@@ -759,7 +759,7 @@ scene_load (const char *path, couette_status *status)
   while (got == 4096);
   if (ferror (f))
     {
-      couette_fail (status, COUETTE_EIO, "%s: read error", path);
+      couette_fail (status, COUETTE_ENOINPUT, "%s: read error", path);
       fclose (f);
       free (text);
       return NULL;

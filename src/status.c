@@ -75,6 +75,7 @@ couette_exit_code (int code)
       return 0;
     case COUETTE_EINVAL:
     case COUETTE_EFORMAT:
+    case COUETTE_ENOINPUT:
       return 2;
     case COUETTE_ECOLLAPSE:
       return 3;

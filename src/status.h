@@ -19,7 +19,8 @@ enum couette_code
   COUETTE_EFORMAT = 4,   /* a file that is not a couette file, or is corrupt */
   COUETTE_ENUMERIC = 5,  /* a numerical method failed (no root, no convergence) */
   COUETTE_ECOLLAPSE = 6, /* inelastic collapse stopped a simulation */
-  COUETTE_EINTERNAL = 7  /* an invariant of the program itself was broken */
+  COUETTE_EINTERNAL = 7, /* an invariant of the program itself was broken */
+  COUETTE_ENOINPUT = 8   /* an input file is missing or cannot be read */
 };
 
 #define COUETTE_STATUS_MSG_MAX 1024
@@ -49,9 +50,9 @@ void *couette_calloc (size_t count, size_t size, const char *who,
 int couette_context (couette_status *status, const char *fmt, ...)
   __attribute__ ((format (printf, 2, 3)));
 
-/* Exit code the program uses for a status code: 2 for bad input and
- * format errors (usage errors, as GNU tools do), 3 for inelastic collapse,
- * 1 for everything else. */
+/* Exit code the program uses for a status code: 2 for bad input, a
+ * missing or unreadable input file and format errors (usage errors, as GNU
+ * tools do), 3 for inelastic collapse, 1 for everything else. */
 int couette_exit_code (int code);
 
 /* Switch GSL's abort-on-error handler off (the library reports errors

@@ -201,7 +201,7 @@ START_TEST (test_foreign_and_damaged_files)
   ck_assert_int_eq (st.code, COUETTE_EFORMAT);
 
   ck_assert_int_lt (h5in_open ("/nonexistent.h5", &st), 0);
-  ck_assert_int_eq (st.code, COUETTE_EIO);
+  ck_assert_int_eq (st.code, COUETTE_ENOINPUT);
 }
 END_TEST
 

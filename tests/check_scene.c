@@ -208,7 +208,7 @@ START_TEST (test_load_missing_file)
   couette_status st;
   couette_scene *s = scene_load ("/nonexistent/scene.ini", &st);
   ck_assert_ptr_null (s);
-  ck_assert_int_eq (st.code, COUETTE_EIO);
+  ck_assert_int_eq (st.code, COUETTE_ENOINPUT);
   ck_assert_ptr_nonnull (strstr (st.msg, "/nonexistent/scene.ini"));
 }
 END_TEST

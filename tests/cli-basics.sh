@@ -9,10 +9,7 @@ expect_status 0 "$COUETTE" --version && grep -q '^couette (couette) ' "$work/out
 expect_status 2 "$COUETTE" && pass "no subcommand: exit 2"
 expect_status 2 "$COUETTE" frobnicate && grep -q "unknown subcommand 'frobnicate'" "$work/err" \
   && pass "unknown subcommand" || fail "unknown subcommand message"
-for sub in simulate jr stability diffusion export info stats bench; do
-  expect_status 0 "$COUETTE" $sub --help && grep -q "Usage: couette $sub" "$work/out" \
-    && pass "$sub --help" || fail "$sub --help"
-done
+# every subcommand's --help and --version: tests/cli-consistency.sh
 expect_status 2 "$COUETTE" info --no-such-option && pass "bad option: exit 2"
 
 # info and export on a file written by the library's own HDF5 helpers
@@ -36,6 +33,6 @@ expect_status 2 "$COUETTE" info "$work/plain.h5" \
   && expect_in "$work/err" 'not an HDF5 file' "info refuses a non-HDF5 file"
 head -c 700 "$work/s.h5" > "$work/cut.h5"
 expect_status 2 "$COUETTE" info "$work/cut.h5" && pass "info refuses a truncated file"
-expect_status 1 "$COUETTE" info "$work/none.h5" \
+expect_status 2 "$COUETTE" info "$work/none.h5" \
   && expect_in "$work/err" 'none.h5: No such file' "info on a missing file"
 done_testing

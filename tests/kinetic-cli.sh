@@ -51,8 +51,8 @@ expect_status 2 "$COUETTE" jr && grep -q 'nothing to do' "$work/err" \
 expect_status 2 "$COUETTE" stability --scan nonsense --print \
   && grep -q "scan = 'nonsense'" "$work/err" && pass "stability bad scan" \
   || fail "bad scan"
-# a missing scene is an I/O error: exit 1 (status.h), naming the file
-expect_status 1 "$COUETTE" stability --scene /nonexistent.ini --print \
+# a missing input is bad input: exit 2 (status.h), naming the file
+expect_status 2 "$COUETTE" stability --scene /nonexistent.ini --print \
   && grep -q '/nonexistent.ini' "$work/err" && pass "stability missing scene" \
   || fail "missing scene"
 # jr --steady: the steady state of the discretised channel, its residual at

@@ -52,10 +52,7 @@ diffusion_usage (FILE *out)
            "\n"
            "Without -o, RUN.h5 is rewritten as a copy with /fits added (a\n"
            "previous /fits replaced) and renamed over the original only when\n"
-           "complete, so an interrupted command leaves the old file.\n"
-           "\n"
-           "Exit status: 0 on success, 2 for bad options, a file that is not a\n"
-           "couette run or one without /transport, 1 if a fit fails.\n");
+           "complete, so an interrupted command leaves the old file.\n");
 }
 
 static int

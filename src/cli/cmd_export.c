@@ -24,10 +24,7 @@ export_usage (FILE *out)
            "  -h, --help    display this help and exit\n"
            "\n"
            "Example: couette export run.h5 /profiles/y /profiles/T_x "
-           "/profiles/T_x_err\n"
-           "\n"
-           "Exit status: 0 on success, 2 if FILE is not a couette file or a\n"
-           "DATASET is missing or of another length.\n");
+           "/profiles/T_x_err\n");
 }
 
 int

@@ -51,9 +51,7 @@ info_usage (FILE *out)
            "\n"
            "  -p, --provenance  print the provenance instead: package version,\n"
            "                    command line, creation time, seed\n"
-           "  -h, --help        display this help and exit\n"
-           "\n"
-           "Exit status: 0 on success, 2 if FILE is not a couette file.\n");
+           "  -h, --help        display this help and exit\n");
 }
 
 int

@@ -72,7 +72,6 @@ jr_usage (FILE *out)
     "  -o, --output=FILE         HDF5 file to write (group /jr)\n"
     "  -p, --print               print the scalars as `name = value` lines\n"
     "  -h, --help                display this help and exit\n"
-    "  -V, --version             output version information and exit\n"
     "\n"
     "Scalars: lambda, lambda_scaled (lambda/sqrt(1-e_n)), S_over_N, slip,\n"
     "T_center, T_wall, nu_center, nu_wall, shear_rate_center, normal_stress,\n"
@@ -88,8 +87,7 @@ jr_usage (FILE *out)
     "rcond (of the Newton matrix), points, iterations and the inputs; its\n"
     "datasets are y, nu, rho, T, u, shear_rate on the Chebyshev points.\n"
     "\n"
-    "At least one of --output and --print must be given.\n"
-    "Exit status: 0 on success, 2 on bad input, 1 on numerical failure.\n");
+    "At least one of --output and --print must be given.\n");
 }
 
 /* The scalar results, in the order printed. */
@@ -188,7 +186,6 @@ cmd_jr (int argc, char **argv)
     { "output", required_argument, NULL, 'o' },
     { "print", no_argument, NULL, 'p' },
     { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   couette_status status;
@@ -210,7 +207,7 @@ cmd_jr (int argc, char **argv)
   jr_input_init (&in);
   branch_options_default (&bo);
   optind = 1;
-  while ((c = getopt_long (argc, argv, "o:tphV", longopts, &idx)) != -1)
+  while ((c = getopt_long (argc, argv, "o:tph", longopts, &idx)) != -1)
     switch (c)
       {
       case OPT_INPUT:
@@ -280,9 +277,6 @@ cmd_jr (int argc, char **argv)
         break;
       case 'h':
         jr_usage (stdout);
-        return 0;
-      case 'V':
-        cli_version ();
         return 0;
       default:
         return cli_usage_error ("jr");

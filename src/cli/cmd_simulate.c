@@ -53,17 +53,13 @@ simulate_usage (FILE *out)
     "  -q, --quiet             no progress report (progress is printed on\n"
     "                          stderr only when stderr is a terminal)\n"
     "  -h, --help              display this help and exit\n"
-    "  -V, --version           output version information and exit\n"
     "\n"
     "The file holds /scene, /state (final positions, velocities, spins), the\n"
     "observables and, as root attributes, the run's scalars (collisions,\n"
     "cpu_s, collisions_per_s, power_in, power_dissipated, ...): see\n"
-    "`couette info FILE`.\n"
-    "\n"
-    "Exit status: 0 on success, 2 on bad input (options, an unreadable scene\n"
-    "or checkpoint), 3 when inelastic collapse\n"
-    "stopped the run (the file is written, with the collapse recorded in its\n"
-    "attributes collapsed, collapse_time and collapse_message), 1 otherwise.\n");
+    "`couette info FILE`.  When inelastic collapse stops the run (exit\n"
+    "status 3), the file is still written, with the collapse recorded in its\n"
+    "attributes collapsed, collapse_time and collapse_message.\n");
 }
 
 static int
@@ -113,7 +109,6 @@ simulate_main (int argc, char **argv, const char **sets)
     { "set", required_argument, NULL, OPT_SET },
     { "dry-run", no_argument, NULL, 'n' },
     { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   simulate_options opt = { NULL, NULL, NULL, 0, 0 };
@@ -127,7 +122,7 @@ simulate_main (int argc, char **argv, const char **sets)
   couette_gsl_quiet ();
   h5_quiet ();
   optind = 1;
-  while ((c = getopt_long (argc, argv, "o:j:qnhV", longopts, NULL)) != -1)
+  while ((c = getopt_long (argc, argv, "o:j:qnh", longopts, NULL)) != -1)
     switch (c)
       {
       case 'o':
@@ -182,9 +177,6 @@ simulate_main (int argc, char **argv, const char **sets)
         break;
       case 'h':
         simulate_usage (stdout);
-        return 0;
-      case 'V':
-        cli_version ();
         return 0;
       default:
         return cli_usage_error ("simulate");

@@ -84,7 +84,6 @@ stability_usage (FILE *out)
     "                            then RE IM of each eigenvalue in order (edge:\n"
     "                            e_n, upper zero, upper zero in pi/L)\n"
     "  -h, --help                display this help and exit\n"
-    "  -V, --version             output version information and exit\n"
     "\n"
     "Datasets: param (the scanned variable), param_L_over_pi (k scans in\n"
     "units of pi/L), kx, ky, re and im (N x 4), least_stable; edge: e_n,\n"
@@ -98,8 +97,7 @@ stability_usage (FILE *out)
     "spurious, neutral at kx = 0); /global holds re, im, parity (-1 odd, 1 even, 0\n"
     "mixed), convergence, the base state y, nu, u, T and the eigenfunctions\n"
     "drho, dux, duy, dT (_re, _im; one row per mode) of the least stable\n"
-    "modes.\n"
-    "Exit status: 0 on success, 2 on bad input, 1 on numerical failure.\n");
+    "modes.\n");
 }
 
 typedef struct
@@ -285,7 +283,6 @@ cmd_stability (int argc, char **argv)
     { "print", no_argument, NULL, 'p' },
     { "table", no_argument, NULL, 't' },
     { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   couette_status status;
@@ -308,7 +305,7 @@ cmd_stability (int argc, char **argv)
   jr_input_init (&in);
   memset (&t, 0, sizeof t);
   optind = 1;
-  while ((c = getopt_long (argc, argv, "o:pthV", longopts, &idx)) != -1)
+  while ((c = getopt_long (argc, argv, "o:pth", longopts, &idx)) != -1)
     {
       switch (c)
         {
@@ -343,9 +340,6 @@ cmd_stability (int argc, char **argv)
           continue;
         case 'h':
           stability_usage (stdout);
-          return 0;
-        case 'V':
-          cli_version ();
           return 0;
         default:
           if (c < OPT_Y)

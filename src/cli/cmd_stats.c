@@ -92,7 +92,6 @@ stats_usage (FILE *out)
            "                      agree = 1 when |t| <= quantile\n"
            "\n"
            "  -h, --help          display this help and exit\n"
-           "  -V, --version       output version information and exit\n"
            "\n"
            "Examples:\n"
            "  couette stats --from=200 --to=2000 run-s1.h5 run-s2.h5\n"
@@ -101,9 +100,8 @@ stats_usage (FILE *out)
            "  couette stats --binomial=47/47\n"
            "  couette stats --welch=0.10,0.01,4,0.15,0.005,8 --alpha=0.01\n"
            "\n"
-           "Exit status: 0 on success (an estimate the data cannot give prints\n"
-           "as nan, with a `note`), 1 on a run-time failure, 2 on bad options,\n"
-           "a missing or foreign FILE, or a missing DATASET.\n");
+           "An estimate the data cannot give prints as nan, with a `note`, and\n"
+           "is no failure.\n");
 }
 
 typedef enum
@@ -866,7 +864,6 @@ cmd_stats (int argc, char **argv)
     { "t", required_argument, NULL, OPT_T },
     { "welch", required_argument, NULL, OPT_WELCH },
     { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
@@ -876,7 +873,7 @@ cmd_stats (int argc, char **argv)
   char slash;
 
   optind = 1;
-  while ((c = getopt_long (argc, argv, "d:t:s:hV", longopts, NULL)) != -1)
+  while ((c = getopt_long (argc, argv, "d:t:s:h", longopts, NULL)) != -1)
     switch (c)
       {
       case 'd':
@@ -966,9 +963,6 @@ cmd_stats (int argc, char **argv)
         break;
       case 'h':
         stats_usage (stdout);
-        return 0;
-      case 'V':
-        cli_version ();
         return 0;
       default:
         return cli_usage_error (SUB);

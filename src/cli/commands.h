@@ -1,5 +1,6 @@
 /* couette: the subcommands of the program.  Each takes the argument vector
- * with argv[0] = the subcommand's name and returns the exit status. */
+ * with argv[0] = "couette NAME" and returns the exit status; --version and
+ * the end of --help (the exit statuses) are the program's (couette.c). */
 #ifndef COUETTE_CLI_COMMANDS_H
 #define COUETTE_CLI_COMMANDS_H
 

@@ -29,6 +29,35 @@ static const subcommand subcommands[] = {
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])
 
+/* Every subcommand's --help ends with this, and the program's. */
+static const char common_help[] =
+  "  -V, --version  output version information and exit (every subcommand)\n"
+  "\n"
+  "Exit status (the same for every subcommand):\n"
+  "  0  success\n"
+  "  1  a run-time failure: an output file that cannot be written, a\n"
+  "     numerical method that does not converge, out of memory\n"
+  "  2  bad input: a bad option or argument, a missing or unreadable input\n"
+  "     file, a bad scene, a file that is not a couette file or lacks what\n"
+  "     the command reads\n"
+  "  3  inelastic collapse stopped a simulation (its file is still written)\n";
+
+typedef enum { ASKS_NOTHING, ASKS_HELP, ASKS_VERSION } common_request;
+
+/* --version anywhere among a subcommand's options (before "--") is
+ * answered here for every subcommand, and --help gets the common end. */
+static common_request
+common_option (int argc, char **argv)
+{
+  common_request asked = ASKS_NOTHING;
+  for (int i = 1; i < argc && strcmp (argv[i], "--"); i++)
+    if (!strcmp (argv[i], "--version") || !strcmp (argv[i], "-V"))
+      return ASKS_VERSION;
+    else if (!strcmp (argv[i], "--help") || !strcmp (argv[i], "-h"))
+      asked = ASKS_HELP;
+  return asked;
+}
+
 static void
 usage (FILE *out)
 {
@@ -41,14 +70,11 @@ usage (FILE *out)
   for (i = 0; i < N_SUBCOMMANDS; i++)
     fprintf (out, "  %-10s  %s\n", subcommands[i].name, subcommands[i].summary);
   fprintf (out,
+           "\n'couette SUBCOMMAND --help' describes each subcommand.\n"
            "\nOptions:\n"
            "  -h, --help     display this help and exit\n"
-           "  -V, --version  output version information and exit\n"
-           "\n'couette SUBCOMMAND --help' describes each subcommand.\n"
-           "Exit status: 0 on success, 1 on a run-time failure, 2 on bad "
-           "input\n(options, scene files, foreign files), 3 when inelastic "
-           "collapse stopped\na simulation.\n"
-           "\nReport bugs to: %s\n", PACKAGE_BUGREPORT);
+           "%s"
+           "\nReport bugs to: %s\n", common_help, PACKAGE_BUGREPORT);
 }
 
 int
@@ -75,7 +101,22 @@ main (int argc, char **argv)
     }
   for (i = 0; i < N_SUBCOMMANDS; i++)
     if (!strcmp (argv[1], subcommands[i].name))
-      return subcommands[i].run (argc - 1, argv + 1);
+      {
+        common_request asked = common_option (argc - 1, argv + 1);
+        if (asked == ASKS_VERSION)
+          {
+            cli_version ();
+            return 0;
+          }
+        /* getopt's messages start with argv[0]: "couette NAME: ..." */
+        char program[64];
+        snprintf (program, sizeof program, "couette %s", subcommands[i].name);
+        argv[1] = program;
+        int rc = subcommands[i].run (argc - 1, argv + 1);
+        if (asked == ASKS_HELP && rc == 0)
+          printf ("%s", common_help);
+        return rc;
+      }
   fprintf (stderr, "couette: unknown subcommand '%s'\n"
            "Try 'couette --help' for the list of subcommands.\n", argv[1]);
   return 2;

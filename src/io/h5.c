@@ -393,7 +393,7 @@ h5in_open (const char *path, couette_status *status)
 
   if (access (path, R_OK) != 0)
     {
-      couette_fail (status, COUETTE_EIO, "%s: %s", path, strerror (errno));
+      couette_fail (status, COUETTE_ENOINPUT, "%s: %s", path, strerror (errno));
       return H5I_INVALID_HID;
     }
   if (!is_hdf5 (path))
