@@ -1,7 +1,7 @@
 # The manual (texinfo), the man page (help2man) and the errata.
 AM_DISTCHECK_DVI_TARGET = html
 info_TEXINFOS = doc/couette.texi
-doc_couette_TEXINFOS = doc/scene.texi doc/simulate.texi doc/kinetic.texi \
+doc_couette_TEXINFOS = doc/tutorial.texi doc/scene.texi doc/simulate.texi doc/kinetic.texi \
   doc/observe.texi doc/dem.texi doc/reproduce.texi doc/stats.texi
 dist_doc_DATA += doc/errata.md README.md HACKING.md
 

@@ -52,42 +52,17 @@ finish () {
 # ---- helpers for the simulation figures (fig01-03, asymmetry) ----------
 # (their variables carry a _xx_ prefix: sh functions share the caller's)
 
-# scene_set IN OUT SECTION.KEY=VALUE...: copy the scene IN to OUT with the
-# given keys set (replaced where IN has them, added to their section, or
-# in a new section at the end, otherwise).
-scene_set () {
-  _ss_in=$1; _ss_out=$2; shift 2
-  printf '%s\n' "$@" | awk -v scene="$_ss_in" '
-    { i = index($0, "="); k = substr($0, 1, i - 1); want[k] = substr($0, i + 1)
-      order[++n] = k }
-    END {
-      sec = ""
-      while ((getline line < scene) > 0) {
-        if (match(line, /^[ \t]*\[[^]]*\]/)) {
-          flush(sec); s = line; sub(/^[ \t]*\[/, "", s); sub(/\].*$/, "", s)
-          sec = s; print line; continue }
-        if (match(line, /^[ \t]*[A-Za-z_0-9]+[ \t]*=/)) {
-          k = line; sub(/^[ \t]*/, "", k); sub(/[ \t]*=.*$/, "", k)
-          if ((sec "." k) in want) { print k " = " want[sec "." k]; done[sec "." k] = 1; continue }
-        }
-        print line
-      }
-      flush(sec)
-      for (j = 1; j <= n; j++) if (!(order[j] in done)) {
-        split(order[j], p, "."); print "[" p[1] "]"; flush(p[1]) }
-    }
-    function flush(s,   j, p) {
-      if (s == "") return
-      for (j = 1; j <= n; j++) {
-        split(order[j], p, ".")
-        if (p[1] == s && !(order[j] in done)) {
-          print p[2] " = " want[order[j]]; done[order[j]] = 1 }
-      }
-    }' > "$_ss_out"
+# queue_run LIST SCENE OUT SECTION.KEY=VALUE...: add to LIST the run of
+# SCENE into OUT with the given keys set (`couette simulate --set`).
+queue_run () {
+  _qr_list=$1; _qr_line="$2 $3"; shift 3
+  for _qr_a in "$@"; do _qr_line="$_qr_line --set $_qr_a"; done
+  echo "$_qr_line" >> "$_qr_list"
 }
 
-# simulate_all LIST: run `couette simulate SCENE -o OUT` for every
-# "SCENE OUT" line of the file LIST, REPRODUCE_JOBS (default 2) at a time.
+# simulate_all LIST: run `couette simulate SCENE -o OUT OPTION...` for
+# every "SCENE OUT OPTION..." line of the file LIST (queue_run), REPRODUCE_JOBS
+# (default 2) at a time.
 # Each run's stderr goes to OUT.log and its exit status to OUT.rc; a run
 # that ends in inelastic collapse (exit 3) is kept as data, any other
 # failure stops the script.
@@ -95,10 +70,11 @@ REPRODUCE_JOBS=${REPRODUCE_JOBS:-2}
 simulate_all () {
   # shellcheck disable=SC2016
   xargs -P "$REPRODUCE_JOBS" -L 1 sh -c \
-    '"$0" simulate "$1" -o "$2" >"$2.log" 2>&1; echo $? >"$2.rc"' \
+    '_sa_s=$1 _sa_o=$2; shift 2
+     "$0" simulate "$_sa_s" -o "$_sa_o" "$@" >"$_sa_o.log" 2>&1; echo $? >"$_sa_o.rc"' \
     "$COUETTE" < "$1"
   _sa_bad=0
-  while read -r _sa_s _sa_o; do
+  while read -r _sa_s _sa_o _sa_set; do
     _sa_rc=$(cat "$_sa_o.rc" 2>/dev/null || echo 99)
     case $_sa_rc in
       0) ;;

@@ -10,6 +10,7 @@ REPRODUCE_ENV = COUETTE='$(COUETTE)' GNUPLOT='$(GNUPLOT)' \
   srcdir='$(abs_top_srcdir)'
 REPRODUCE_FIGS =
 
+include reproduce/examples.mk
 include reproduce/kinetic.mk
 include reproduce/simulation.mk
 include reproduce/transport.mk

@@ -28,9 +28,9 @@ tests_check_h5_LDADD = $(TESTS_LDADD)
 
 # The program as a user meets it: bad scenes, help, info and export.
 TESTS += tests/cli-basics.sh tests/bad-scenes.sh tests/scene-set.sh \
-  tests/cli-consistency.sh
+  tests/cli-consistency.sh tests/tutorial.sh
 EXTRA_DIST += tests/cli-basics.sh tests/bad-scenes.sh tests/scene-set.sh \
-  tests/cli-consistency.sh \
+  tests/cli-consistency.sh tests/tutorial.sh \
   tests/testlib.sh tests/scenes
 
 include tests/kinetic.mk
