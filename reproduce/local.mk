@@ -26,3 +26,11 @@ clean-local: clean-reproduce
 clean-reproduce:
 	-rm -rf $(REPRODUCE_OUT)
 EXTRA_DIST += reproduce/lib.sh
+
+# The tarball holds every file the reproduction scripts read (make
+# distcheck does not run them): reproduce/dist-files.sh.
+EXTRA_DIST += reproduce/dist-files.sh
+dist-hook: dist-reproduce-files
+dist-reproduce-files:
+	$(AM_V_GEN)$(SHELL) $(srcdir)/reproduce/dist-files.sh $(srcdir) "$$(cd $(distdir) && pwd)"
+.PHONY: dist-reproduce-files

@@ -70,3 +70,7 @@ TESTS += tests/check_lattice
 tests_check_lattice_SOURCES = tests/check_lattice.c
 tests_check_lattice_CFLAGS = $(TESTS_CFLAGS)
 tests_check_lattice_LDADD = $(TESTS_LDADD)
+
+# The tarball's completeness check (reproduce/dist-files.sh) detects.
+TESTS += tests/dist-files.sh
+EXTRA_DIST += tests/dist-files.sh
