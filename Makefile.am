@@ -23,6 +23,8 @@ dist_doc_DATA =
 EXTRA_DIST += README.md HACKING.md NEWS bootstrap install-deps .ci/run \
   debian/control debian/rules debian/changelog debian/copyright \
   debian/source/format
+EXTRA_DIST += debian/tests/control debian/tests/installed-example \
+  debian/upstream/metadata
 ARFLAGS = cr
 
 include src/local.mk

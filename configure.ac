@@ -57,8 +57,6 @@ AM_CONDITIONAL([HAVE_GNUPLOT], [test -n "$GNUPLOT"])
 AC_PATH_PROG([HELP2MAN], [help2man])
 AM_CONDITIONAL([HAVE_HELP2MAN], [test -n "$HELP2MAN"])
 
-AC_PATH_PROG([NUMDIFF], [numdiff])
-
 AC_CONFIG_FILES([Makefile])
 AC_OUTPUT
 
@@ -73,5 +71,4 @@ AC_MSG_NOTICE([
     Check:      ${CHECK_LIBS:-no (tests disabled)}
     gnuplot:    ${GNUPLOT:-no (figures are not drawn)}
     help2man:   ${HELP2MAN:-no (no man page)}
-    numdiff:    ${NUMDIFF:-no}
 ])
