@@ -7,6 +7,7 @@
  * allowed".  */
 #include <config.h>
 #include "scene.h"
+#include "ini_text.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -319,32 +320,14 @@ note_section_header (parse_ctx *ctx, const char *line)
   remember_section (ctx, name);
 }
 
-/* inih reads line by line through this, so the line number of the key the
- * handler sees next is the count of lines read. */
-typedef struct
+/* Each line as inih reads it: the line number of the key the handler sees
+ * next is the count of lines read. */
+static void
+count_line (void *user, const char *line)
 {
-  const char *text;
-  parse_ctx *ctx;
-} string_stream;
-
-static char *
-read_line (char *buf, int size, void *stream)
-{
-  string_stream *s = stream;
-  int n = 0;
-
-  if (*s->text == '\0')
-    return NULL;
-  while (n < size - 1 && s->text[n] != '\0' && s->text[n] != '\n')
-    n++;
-  if (s->text[n] == '\n' && n < size - 1)
-    n++;
-  memcpy (buf, s->text, (size_t) n);
-  buf[n] = '\0';
-  s->text += n;
-  s->ctx->line++;
-  note_section_header (s->ctx, buf);
-  return buf;
+  parse_ctx *ctx = user;
+  ctx->line++;
+  note_section_header (ctx, line);
 }
 
 static int
@@ -675,7 +658,7 @@ scene_parse (const char *text, const char *path, couette_status *status)
 {
   couette_scene *s = calloc (1, sizeof *s);
   parse_ctx ctx;
-  string_stream stream;
+  ini_text stream = { text, 0, count_line, NULL };
   int rc;
 
   if (!s)
@@ -688,9 +671,8 @@ scene_parse (const char *text, const char *path, couette_status *status)
   ctx.scene = s;
   ctx.path = path;
   ctx.status = status;
-  stream.text = text;
-  stream.ctx = &ctx;
-  rc = ini_parse_stream (read_line, &stream, handle_key, &ctx);
+  stream.user = &ctx;
+  rc = ini_parse_stream (ini_text_read, &stream, handle_key, &ctx);
   if (!ctx.failed && rc > 0)
     fail_at (&ctx, rc, NULL, NULL,
              "syntax error: expected '[section]', 'key = value' or a "

@@ -2,6 +2,7 @@
  * scene_override.h). */
 #include <config.h>
 #include "scene_override.h"
+#include "ini_text.h"
 
 #include <ctype.h>
 #include <ini.h>
@@ -11,34 +12,12 @@
 
 #define PART_MAX 64
 
-/* inih reads the text line by line through this, so that the handler
- * knows the line of each key. */
 typedef struct
 {
-  const char *rest;
-  int line;
+  ini_text text;
   const char *section, *name;  /* the key looked for */
   int found;                   /* its line, 0 = not in the text */
 } key_search;
-
-static char *
-read_line (char *buf, int size, void *stream)
-{
-  key_search *k = stream;
-  int n = 0;
-
-  if (*k->rest == '\0')
-    return NULL;
-  while (n < size - 1 && k->rest[n] != '\0' && k->rest[n] != '\n')
-    n++;
-  if (k->rest[n] == '\n' && n < size - 1)
-    n++;
-  memcpy (buf, k->rest, (size_t) n);
-  buf[n] = '\0';
-  k->rest += n;
-  k->line++;
-  return buf;
-}
 
 static int
 note_key (void *user, const char *section, const char *name,
@@ -48,7 +27,7 @@ note_key (void *user, const char *section, const char *name,
   (void) value;
   if (name && !k->found && !strcmp (section, k->section)
       && !strcmp (name, k->name))
-    k->found = k->line;
+    k->found = k->text.line;
   return 1;
 }
 
@@ -56,8 +35,8 @@ note_key (void *user, const char *section, const char *name,
 static int
 key_line (const char *text, const char *section, const char *name)
 {
-  key_search k = { text, 0, section, name, 0 };
-  ini_parse_stream (read_line, &k, note_key, &k);
+  key_search k = { { text, 0, NULL, NULL }, section, name, 0 };
+  ini_parse_stream (ini_text_read, &k.text, note_key, &k);
   return k.found;
 }
 

@@ -30,6 +30,14 @@ override_error (couette_scene *s, const char *assignment)
   return st.msg;
 }
 
+/* The same, and the message contains PART. */
+static void
+override_error_has (couette_scene *s, const char *assignment, const char *part)
+{
+  const char *m = override_error (s, assignment);
+  ck_assert_msg (strstr (m, part) != NULL, "'%s' does not contain '%s'", m, part);
+}
+
 static void
 override_ok (couette_scene *s, const char *assignment)
 {
@@ -76,33 +84,23 @@ END_TEST
 START_TEST (test_errors_name_the_assignment)
 {
   couette_scene *s = test_scene (cell);
-  const char *m;
-  m = override_error (s, "collisions.e_n=2");
-  ck_assert_ptr_nonnull (strstr (m, "collisions.e_n=2: (test scene):7: "
-                                    "collisions.e_n: 2 is out of range; "
-                                    "allowed: a number in [0, 1]"));
-  m = override_error (s, "box.Lx=wide");
-  ck_assert_ptr_nonnull (strstr (m, "box.Lx=wide: "));
-  ck_assert_ptr_nonnull (strstr (m, "'wide' is not a number"));
-  m = override_error (s, "box.depth=3");
-  ck_assert_ptr_nonnull (strstr (m, "box.depth=3: "));
-  ck_assert_ptr_nonnull (strstr (m, "unknown key; [box] allows: Lx, Ly, periodic"));
-  m = override_error (s, "colisions.e_n=0.5");
-  ck_assert_ptr_nonnull (strstr (m, "unknown section [colisions]"));
+  override_error_has (s, "collisions.e_n=2", "collisions.e_n=2: (test scene):7: "
+                      "collisions.e_n: 2 is out of range; allowed: a number "
+                      "in [0, 1]");
+  override_error_has (s, "box.Lx=wide", "box.Lx=wide: (test scene):2: box.Lx: "
+                      "'wide' is not a number");
+  override_error_has (s, "box.depth=3", "box.depth=3: (test scene):15: "
+                      "box.depth: unknown key; [box] allows: Lx, Ly, periodic");
+  override_error_has (s, "colisions.e_n=0.5", "unknown section [colisions]");
   /* cross-key rules too: the file gives N, so not area_fraction */
-  m = override_error (s, "particles.area_fraction=0.3");
-  ck_assert_ptr_nonnull (strstr (m, "given together with particles.area_fraction"));
-  m = override_error (s, "e_n=0.5");
-  ck_assert_ptr_nonnull (strstr (m, "e_n=0.5: not an assignment; allowed: "
-                                    "section.key=value"));
-  m = override_error (s, "collisions.e_n");
-  ck_assert_ptr_nonnull (strstr (m, "not an assignment"));
-  m = override_error (s, ".e_n=1");
-  ck_assert_ptr_nonnull (strstr (m, "not an assignment"));
-  m = override_error (s, "collisions.e_n=");
-  ck_assert_ptr_nonnull (strstr (m, "the value is empty"));
-  m = override_error (s, "collisions.e_n=0.5\n[box]");
-  ck_assert_ptr_nonnull (strstr (m, "spans lines"));
+  override_error_has (s, "particles.area_fraction=0.3",
+                      "given together with particles.area_fraction");
+  override_error_has (s, "e_n=0.5", "e_n=0.5: not an assignment; allowed: "
+                      "section.key=value");
+  override_error_has (s, "collisions.e_n", "not an assignment");
+  override_error_has (s, ".e_n=1", "not an assignment");
+  override_error_has (s, "collisions.e_n=", "the value is empty");
+  override_error_has (s, "collisions.e_n=0.5\n[box]", "spans lines");
   /* the failures left the scene whole */
   ck_assert_double_eq (s->gas.e_n, 0.8);
   ck_assert_uint_eq (s->n, 240);

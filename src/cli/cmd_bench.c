@@ -40,11 +40,18 @@ cmd_bench (int argc, char **argv)
       bench_usage (stdout);
       return 0;
     }
-  if (argc >= 2 && !strcmp (argv[1], "--kinetic"))
+  if (argc < 2)
+    return bench_edmd (argc, argv);
+  /* the selector's arguments follow "couette bench", which getopt's
+   * messages then start with */
+  char *selector = argv[1];
+  argv[1] = argv[0];
+  if (!strcmp (selector, "--kinetic"))
     return bench_kinetic (argc - 1, argv + 1);
-  if (argc >= 2 && !strcmp (argv[1], "--dem"))
+  if (!strcmp (selector, "--dem"))
     return bench_dem (argc - 1, argv + 1);
-  if (argc >= 2 && !strcmp (argv[1], "--speed-error"))
+  if (!strcmp (selector, "--speed-error"))
     return bench_speed_error (argc - 1, argv + 1);
+  argv[1] = selector;
   return bench_edmd (argc, argv);
 }
