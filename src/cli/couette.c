@@ -31,7 +31,8 @@ static const subcommand subcommands[] = {
 
 /* Every subcommand's --help ends with this, and the program's. */
 static const char common_help[] =
-  "  -V, --version  output version information and exit (every subcommand)\n"
+  "\nEvery subcommand also takes:\n"
+  "  -V, --version  output version information and exit\n"
   "\n"
   "Exit status (the same for every subcommand):\n"
   "  0  success\n"
