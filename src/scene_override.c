@@ -112,6 +112,10 @@ scene_override_apply (couette_scene *scene, const char *assignment,
                          "allowed: one value of up to %d characters",
                          assignment, PART_MAX - 1);
 
+  if (!scene->text)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "%s: the scene has no text to set it in (only a "
+                         "parsed scene can take an assignment)", assignment);
   at = key_line (scene->text, section, name);
   line = malloc (2 * PART_MAX + strlen (value) + 16);
   if (!line)
