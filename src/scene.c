@@ -7,9 +7,11 @@
  * allowed".  */
 #include <config.h>
 #include "scene.h"
+#include "ini_text.h"
 
 #include <ctype.h>
 #include <errno.h>
+#include <inttypes.h>
 #include <ini.h>
 #include <math.h>
 #include <stdarg.h>
@@ -42,7 +44,8 @@ static const char *const w_periodic[] = { "x", "xy", NULL };
 static const char *const w_model[] = { "walton", "smooth", NULL };
 static const char *const w_frame[] = { "symmetric", "lower_at_rest", NULL };
 static const char *const w_collapse[] = { "stop", "tc", NULL };
-static const char *const w_placement[] = { "random", "stripe", "restart", NULL };
+static const char *const w_placement[] = { "random", "stripe", "restart",
+                                           "lattice", NULL };
 static const char *const w_engine[] = { "edmd", "dem", NULL };
 static const char *const w_backstop[] = { "auto", "yes", "no", NULL };
 
@@ -317,32 +320,14 @@ note_section_header (parse_ctx *ctx, const char *line)
   remember_section (ctx, name);
 }
 
-/* inih reads line by line through this, so the line number of the key the
- * handler sees next is the count of lines read. */
-typedef struct
+/* Each line as inih reads it: the line number of the key the handler sees
+ * next is the count of lines read. */
+static void
+count_line (void *user, const char *line)
 {
-  const char *text;
-  parse_ctx *ctx;
-} string_stream;
-
-static char *
-read_line (char *buf, int size, void *stream)
-{
-  string_stream *s = stream;
-  int n = 0;
-
-  if (*s->text == '\0')
-    return NULL;
-  while (n < size - 1 && s->text[n] != '\0' && s->text[n] != '\n')
-    n++;
-  if (s->text[n] == '\n' && n < size - 1)
-    n++;
-  memcpy (buf, s->text, (size_t) n);
-  buf[n] = '\0';
-  s->text += n;
-  s->ctx->line++;
-  note_section_header (s->ctx, buf);
-  return buf;
+  parse_ctx *ctx = user;
+  ctx->line++;
+  note_section_header (ctx, line);
 }
 
 static int
@@ -673,7 +658,7 @@ scene_parse (const char *text, const char *path, couette_status *status)
 {
   couette_scene *s = calloc (1, sizeof *s);
   parse_ctx ctx;
-  string_stream stream;
+  ini_text stream = { text, 0, count_line, NULL };
   int rc;
 
   if (!s)
@@ -686,9 +671,8 @@ scene_parse (const char *text, const char *path, couette_status *status)
   ctx.scene = s;
   ctx.path = path;
   ctx.status = status;
-  stream.text = text;
-  stream.ctx = &ctx;
-  rc = ini_parse_stream (read_line, &stream, handle_key, &ctx);
+  stream.user = &ctx;
+  rc = ini_parse_stream (ini_text_read, &stream, handle_key, &ctx);
   if (!ctx.failed && rc > 0)
     fail_at (&ctx, rc, NULL, NULL,
              "syntax error: expected '[section]', 'key = value' or a "
@@ -732,7 +716,7 @@ scene_load (const char *path, couette_status *status)
 
   if (!f)
     {
-      couette_fail (status, COUETTE_EIO, "%s: %s", path, strerror (errno));
+      couette_fail (status, COUETTE_ENOINPUT, "%s: %s", path, strerror (errno));
       return NULL;
     }
   do
@@ -757,7 +741,7 @@ scene_load (const char *path, couette_status *status)
   while (got == 4096);
   if (ferror (f))
     {
-      couette_fail (status, COUETTE_EIO, "%s: read error", path);
+      couette_fail (status, COUETTE_ENOINPUT, "%s: read error", path);
       fclose (f);
       free (text);
       return NULL;
@@ -866,6 +850,72 @@ scene_fields (const couette_scene *s, scene_field_table *t)
           break;
         }
       t->n++;
+    }
+}
+
+size_t
+scene_key_count (void)
+{
+  return N_KEYS;
+}
+
+static scene_key_role
+key_role (const couette_scene *s, const scene_key *key)
+{
+  const int tangential = !strcmp (key->name, "e_t") || !strcmp (key->name, "mu");
+  if (key->offset == OFF (area_fraction))
+    return SCENE_KEY_DERIVED;
+  if (!strcmp (key->section, "walls") && s->periodic == SCENE_PERIODIC_XY)
+    return SCENE_KEY_UNUSED;
+  if (tangential && s->model == SCENE_MODEL_SMOOTH)
+    return SCENE_KEY_UNUSED;
+  if (key->type == KEY_STRING
+      && !*(char *const *) ((const char *) s + key->offset))
+    return SCENE_KEY_UNUSED;
+  return SCENE_KEY_SET;
+}
+
+void
+scene_key_show (const couette_scene *s, size_t i, scene_key_view *view)
+{
+  const scene_key *key = &scene_keys[i];
+  const char *field = (const char *) s + key->offset;
+  const size_t size = sizeof view->value;
+
+  view->section = key->section;
+  view->name = key->name;
+  view->role = key_role (s, key);
+  view->value[0] = '\0';
+  switch (key->type)
+    {
+    case KEY_DOUBLE:
+      /* the shortest text that reads back as the same double */
+      for (int digits = 15; digits <= 17; digits++)
+        {
+          snprintf (view->value, size, "%.*g", digits, *(const double *) field);
+          if (strtod (view->value, NULL) == *(const double *) field)
+            break;
+        }
+      break;
+    case KEY_SIZE:
+      if (key->offset == OFF (ensemble))
+        snprintf (view->value, size, "%d", *(const int *) field);
+      else
+        snprintf (view->value, size, "%zu", *(const size_t *) field);
+      break;
+    case KEY_UINT64:
+      snprintf (view->value, size, "%" PRIu64, *(const uint64_t *) field);
+      break;
+    case KEY_BOOL:
+      snprintf (view->value, size, "%s", *(const int *) field ? "yes" : "no");
+      break;
+    case KEY_ENUM:
+      snprintf (view->value, size, "%s", key->words[*(const int *) field]);
+      break;
+    case KEY_STRING:
+      if (*(char *const *) field)
+        snprintf (view->value, size, "%s", *(char *const *) field);
+      break;
     }
 }
 

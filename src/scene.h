@@ -25,8 +25,8 @@ typedef enum { SCENE_PERIODIC_X, SCENE_PERIODIC_XY } scene_periodic;
 typedef enum { SCENE_MODEL_WALTON, SCENE_MODEL_SMOOTH } scene_model;
 typedef enum { SCENE_FRAME_SYMMETRIC, SCENE_FRAME_LOWER_AT_REST } scene_frame;
 typedef enum { SCENE_COLLAPSE_STOP, SCENE_COLLAPSE_TC } scene_collapse;
-typedef enum { SCENE_PLACE_RANDOM, SCENE_PLACE_STRIPE, SCENE_PLACE_RESTART }
-  scene_placement;
+typedef enum { SCENE_PLACE_RANDOM, SCENE_PLACE_STRIPE, SCENE_PLACE_RESTART,
+               SCENE_PLACE_LATTICE } scene_placement;
 typedef enum { SCENE_ENGINE_EDMD, SCENE_ENGINE_DEM } scene_engine;
 typedef enum { SCENE_BACKSTOP_AUTO, SCENE_BACKSTOP_YES, SCENE_BACKSTOP_NO }
   scene_backstop;
@@ -137,6 +137,26 @@ typedef struct
 } scene_field_table;
 
 void scene_fields (const couette_scene *scene, scene_field_table *table);
+
+/* The schema's rows one by one, as the resolved scene gives them (what
+ * `couette simulate --dry-run` prints): row I < scene_key_count () of
+ * SCENE, its section, key name and value as the file would write it
+ * (numbers to the last bit, words, yes/no).  ROLE says whether a file may
+ * give the key in this scene: SET (it may), DERIVED (its value follows from
+ * other keys: particles.area_fraction from N), UNUSED (the scene forbids
+ * it, e.g. walls.* in a fully periodic box, or an absent restart file). */
+typedef enum { SCENE_KEY_SET, SCENE_KEY_DERIVED, SCENE_KEY_UNUSED }
+  scene_key_role;
+typedef struct
+{
+  const char *section, *name;
+  char value[256];
+  scene_key_role role;
+} scene_key_view;
+
+size_t scene_key_count (void);
+void scene_key_show (const couette_scene *scene, size_t i,
+                     scene_key_view *view);
 
 /* Derived quantities. */
 double scene_sigma (const couette_scene *scene);       /* 2 r */

@@ -26,8 +26,10 @@ tests_check_scene_CFLAGS = $(TESTS_CFLAGS)
 tests_check_h5_CFLAGS = $(TESTS_CFLAGS)
 
 # The program as a user meets it: bad scenes, help, info and export.
-TESTS += tests/cli-basics.sh tests/bad-scenes.sh
-EXTRA_DIST += tests/cli-basics.sh tests/bad-scenes.sh \
+TESTS += tests/cli-basics.sh tests/bad-scenes.sh tests/scene-set.sh \
+  tests/cli-consistency.sh tests/tutorial.sh
+EXTRA_DIST += tests/cli-basics.sh tests/bad-scenes.sh tests/scene-set.sh \
+  tests/cli-consistency.sh tests/tutorial.sh \
   tests/testlib.sh tests/scenes
 
 include tests/kinetic.mk
@@ -49,3 +51,17 @@ tests_check_engines_CFLAGS = $(TESTS_CFLAGS)
 check_PROGRAMS += tests/check_seeds
 TESTS += tests/check_seeds
 tests_check_seeds_CFLAGS = $(TESTS_CFLAGS)
+
+# One key of a scene set from outside its file (src/scene_override.h).
+check_PROGRAMS += tests/check_scene_override
+TESTS += tests/check_scene_override
+tests_check_scene_override_CFLAGS = $(TESTS_CFLAGS)
+
+# init.placement = lattice (src/init_lattice.h).
+check_PROGRAMS += tests/check_lattice
+TESTS += tests/check_lattice
+tests_check_lattice_CFLAGS = $(TESTS_CFLAGS)
+
+# The tarball's completeness check (reproduce/dist-files.sh) detects.
+TESTS += tests/dist-files.sh
+EXTRA_DIST += tests/dist-files.sh

@@ -1,5 +1,6 @@
 /* couette: the subcommands of the program.  Each takes the argument vector
- * with argv[0] = the subcommand's name and returns the exit status. */
+ * with argv[0] = "couette NAME" and returns the exit status; --version and
+ * the end of --help (the exit statuses) are the program's (couette.c). */
 #ifndef COUETTE_CLI_COMMANDS_H
 #define COUETTE_CLI_COMMANDS_H
 
@@ -37,14 +38,13 @@ int cli_usage_error (const char *sub);
 int cli_no_operands (const char *sub, int optind, int argc, char **argv);
 
 /* The end of the option table of a command that computes results:
- * --output=FILE, --print, --table, --help, --version (struct option rows,
- * <getopt.h>). */
+ * --output=FILE, --print, --table, --help (struct option rows,
+ * <getopt.h>; couette.c answers --version for every subcommand). */
 #define CLI_RESULT_OPTIONS \
   { "output", required_argument, NULL, 'o' }, \
   { "print", no_argument, NULL, 'p' }, \
   { "table", no_argument, NULL, 't' }, \
   { "help", no_argument, NULL, 'h' }, \
-  { "version", no_argument, NULL, 'V' }, \
   { NULL, 0, NULL, 0 }
 
 /* Results as `name = value` lines (string results unquoted). */
