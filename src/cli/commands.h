@@ -9,6 +9,7 @@ int cmd_stability (int argc, char **argv);
 int cmd_diffusion (int argc, char **argv);
 int cmd_export (int argc, char **argv);
 int cmd_info (int argc, char **argv);
+int cmd_ls (int argc, char **argv);
 int cmd_stats (int argc, char **argv);
 int cmd_bench (int argc, char **argv);
 

@@ -24,6 +24,7 @@ static const subcommand subcommands[] = {
     "self-diffusion from mean square displacement and VACF" },
   { "export", cmd_export, "print datasets of a file as text columns" },
   { "info", cmd_info, "print a file's scalar results" },
+  { "ls", cmd_ls, "list a file's groups and datasets with shapes and units" },
   { "stats", cmd_stats, "statistics of runs: errors, correlation times, fits" },
   { "bench", cmd_bench, "benchmarks: speed against error" },
 };

@@ -17,6 +17,12 @@
 
 typedef struct h5out h5out;
 
+/* The version of the file layout (root attribute format_version), raised
+ * when a path, a shape or a dataset's meaning changes: 2 has units,
+ * descriptions, dimension scales, UTF-8 strings and a 2 x 2 pressure
+ * tensor; files without the attribute are version 1. */
+#define COUETTE_FORMAT_VERSION 2
+
 /* Provenance recorded on the root of every file. */
 typedef struct
 {

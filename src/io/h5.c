@@ -60,6 +60,8 @@ write_provenance (hid_t root, const h5_provenance *prov,
   gmtime_r (&now, &tm);
   strftime (when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
   if ((rc = h5_write_attr_string (root, H5_MARK, PACKAGE_VERSION, status))
+      || (rc = h5_write_attr_int (root, "format_version", COUETTE_FORMAT_VERSION,
+                                  status))
       || (rc = h5_write_attr_string (root, "created", when, status)))
     return rc;
   if (!prov)
@@ -122,6 +124,11 @@ begin (const char *target, int *fd, couette_status *status)
       h5out_abort (out);
       return NULL;
     }
+  /* mkstemp makes the file private (0600); a result is a file like any
+   * other, readable as the umask allows */
+  mode_t mask = umask (0);
+  umask (mask);
+  fchmod (*fd, 0666 & ~mask);
   return out;
 }
 
@@ -311,16 +318,22 @@ h5_write_attr_int (hid_t loc, const char *name, long long value,
   return write_attr (loc, name, H5T_NATIVE_LLONG, &value, status);
 }
 
+/* Variable-length UTF-8: what h5py and netCDF read as str. */
+static hid_t
+text_type (void)
+{
+  hid_t type = H5Tcopy (H5T_C_S1);
+  H5Tset_size (type, H5T_VARIABLE);
+  H5Tset_cset (type, H5T_CSET_UTF8);
+  return type;
+}
+
 int
 h5_write_attr_string (hid_t loc, const char *name, const char *value,
                       couette_status *status)
 {
-  hid_t type = H5Tcopy (H5T_C_S1);
-  int rc;
-
-  H5Tset_size (type, strlen (value) + 1);
-  H5Tset_strpad (type, H5T_STR_NULLTERM);
-  rc = write_attr (loc, name, type, value, status);
+  hid_t type = text_type ();
+  int rc = write_attr (loc, name, type, &value, status);
   H5Tclose (type);
   return rc;
 }
@@ -557,46 +570,52 @@ h5_read_attr_double (hid_t loc, const char *obj, const char *name,
   return 0;
 }
 
+char *
+h5_attr_text (hid_t attr)
+{
+  hid_t type = H5Aget_type (attr);
+  int is_string = H5Tget_class (type) == H5T_STRING;
+  char *s = NULL;
+  if (is_string && H5Tis_variable_str (type) > 0)
+    {
+      char *v = NULL;
+      hid_t mem = text_type ();
+      if (H5Aread (attr, mem, &v) >= 0 && v)
+        s = strdup (v);
+      H5free_memory (v);
+      H5Tclose (mem);
+    }
+  else if (is_string)
+    {
+      /* fixed-length: files of earlier versions */
+      size_t size = H5Tget_size (type);
+      hid_t mem = H5Tcopy (H5T_C_S1);
+      H5Tset_size (mem, size);
+      s = calloc (size + 1, 1);
+      if (s && H5Aread (attr, mem, s) < 0)
+        {
+          free (s);
+          s = NULL;
+        }
+      H5Tclose (mem);
+    }
+  H5Tclose (type);
+  return s;
+}
+
 int
 h5_read_attr_string (hid_t loc, const char *obj, const char *name,
                      char **value, couette_status *status)
 {
   hid_t attr = open_attr (loc, obj, name, status);
-  hid_t type, mem;
-  size_t size;
-  herr_t err;
 
   *value = NULL;
   if (attr < 0)
     return status ? status->code : COUETTE_EINVAL;
-  type = H5Aget_type (attr);
-  if (H5Tget_class (type) != H5T_STRING || H5Tis_variable_str (type) > 0)
-    {
-      H5Tclose (type);
-      H5Aclose (attr);
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "attribute %s on %s is not a fixed-length string",
-                           name, obj);
-    }
-  size = H5Tget_size (type);
-  H5Tclose (type);
-  *value = calloc (size + 1, 1);
-  if (!*value)
-    {
-      H5Aclose (attr);
-      return couette_fail (status, COUETTE_ENOMEM, "out of memory");
-    }
-  mem = H5Tcopy (H5T_C_S1);
-  H5Tset_size (mem, size);
-  err = H5Aread (attr, mem, *value);
-  H5Tclose (mem);
+  *value = h5_attr_text (attr);
   H5Aclose (attr);
-  if (err < 0)
-    {
-      free (*value);
-      *value = NULL;
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "attribute %s on %s cannot be read", name, obj);
-    }
+  if (!*value)
+    return couette_fail (status, COUETTE_EFORMAT,
+                         "attribute %s on %s is not a string", name, obj);
   return 0;
 }

@@ -56,6 +56,9 @@ int h5_read_attr_double (hid_t loc, const char *obj, const char *name,
 int h5_read_attr_string (hid_t loc, const char *obj, const char *name,
                          char **value, couette_status *status);
 int h5_has (hid_t file, const char *path);
+/* A string attribute's text (variable or fixed length), malloc'd; NULL
+ * if ATTR holds no string. */
+char *h5_attr_text (hid_t attr);
 
 /* A store (field.h) that keeps fields in the open group *GROUP
  * (io/state.c). */

@@ -84,29 +84,6 @@ number_text (hid_t attr, char *text, size_t size)
   return ok;
 }
 
-/* A fixed-length string attribute; malloc'd, NULL if ATTR is none. */
-static char *
-string_text (hid_t attr)
-{
-  hid_t type = H5Aget_type (attr);
-  char *s = NULL;
-  if (H5Tget_class (type) == H5T_STRING && H5Tis_variable_str (type) <= 0)
-    {
-      size_t size = H5Tget_size (type);
-      hid_t mem = H5Tcopy (H5T_C_S1);
-      H5Tset_size (mem, size);
-      s = calloc (size + 1, 1);
-      if (s && H5Aread (attr, mem, s) < 0)
-        {
-          free (s);
-          s = NULL;
-        }
-      H5Tclose (mem);
-    }
-  H5Tclose (type);
-  return s;
-}
-
 static herr_t
 visit_attr (hid_t loc, const char *name, const H5A_info_t *info, void *data)
 {
@@ -116,7 +93,7 @@ visit_attr (hid_t loc, const char *name, const H5A_info_t *info, void *data)
     return 0;
   if (w->strings)
     {
-      char *s = string_text (attr);
+      char *s = h5_attr_text (attr);
       if (s)
         w->visit (w->ctx, w->group, name, s);
       free (s);
@@ -154,6 +131,60 @@ h5file_scalars (h5file *f, int strings, h5file_visit visit, void *ctx,
 {
   walk w = { strings, visit, ctx, "/" };
   if (H5Ovisit2 (f->id, H5_INDEX_NAME, H5_ITER_INC, visit_group, &w,
+                 H5O_INFO_BASIC) < 0)
+    return couette_fail (status, COUETTE_EFORMAT, "%s: cannot walk the file (damaged?)",
+                         f->path);
+  return 0;
+}
+
+typedef struct
+{
+  h5file_list_visit visit;
+  void *ctx;
+} lister;
+
+static herr_t
+list_object (hid_t obj, const char *name, const H5O_info_t *info, void *data)
+{
+  const lister *l = data;
+  char path[1024];
+  h5file_entry e = { path, info->type == H5O_TYPE_GROUP, 0, { 0 }, NULL };
+  char *units = NULL;
+  if (info->type != H5O_TYPE_GROUP && info->type != H5O_TYPE_DATASET)
+    return 0;
+  snprintf (path, sizeof path, "/%s", strcmp (name, ".") ? name : "");
+  if (!e.is_group)
+    {
+      hid_t set = H5Dopen2 (obj, name, H5P_DEFAULT);
+      hid_t space = set < 0 ? -1 : H5Dget_space (set);
+      hsize_t dims[H5S_MAX_RANK];
+      int rank = space < 0 ? -1 : H5Sget_simple_extent_dims (space, dims, NULL);
+      for (int k = 0; k < rank && k < 8; k++)
+        e.dims[k] = dims[k];
+      e.rank = rank < 0 ? 0 : rank > 8 ? 8 : rank;
+      if (set >= 0 && H5Aexists (set, "units") > 0)
+        {
+          hid_t attr = H5Aopen (set, "units", H5P_DEFAULT);
+          units = attr < 0 ? NULL : h5_attr_text (attr);
+          if (attr >= 0)
+            H5Aclose (attr);
+        }
+      e.units = units;
+      if (space >= 0)
+        H5Sclose (space);
+      if (set >= 0)
+        H5Dclose (set);
+    }
+  l->visit (l->ctx, &e);
+  free (units);
+  return 0;
+}
+
+int
+h5file_list (h5file *f, h5file_list_visit visit, void *ctx, couette_status *status)
+{
+  lister l = { visit, ctx };
+  if (H5Ovisit2 (f->id, H5_INDEX_NAME, H5_ITER_INC, list_object, &l,
                  H5O_INFO_BASIC) < 0)
     return couette_fail (status, COUETTE_EFORMAT, "%s: cannot walk the file (damaged?)",
                          f->path);

@@ -22,11 +22,25 @@ int h5file_read (h5file *file, const char *path, double **data, size_t *rows,
 
 /* Each scalar attribute of each group, groups and names in name order:
  * VISIT (CTX, GROUP, NAME, TEXT), GROUP "/" or "/a/b", numbers as text
- * (%lld for integers, %.17g for doubles); STRINGS = 1: the fixed-length
- * string attributes instead of the numbers. */
+ * (%lld for integers, %.17g for doubles); STRINGS = 1: the string
+ * attributes instead of the numbers. */
 typedef void (*h5file_visit) (void *ctx, const char *group, const char *name,
                               const char *text);
 int h5file_scalars (h5file *file, int strings, h5file_visit visit, void *ctx,
                     couette_status *status);
+
+/* One object of a file, as `couette ls` shows it. */
+typedef struct
+{
+  const char *path;    /* "/" or "/a/b" */
+  int is_group;
+  int rank;            /* datasets: the number of dimensions (up to 8 given) */
+  unsigned long long dims[8];
+  const char *units;   /* datasets: the units attribute, NULL if none */
+} h5file_entry;
+typedef void (*h5file_list_visit) (void *ctx, const h5file_entry *entry);
+/* Every group and dataset, in name order (a group before its members). */
+int h5file_list (h5file *file, h5file_list_visit visit, void *ctx,
+                 couette_status *status);
 
 #endif
