@@ -30,6 +30,15 @@ COUETTE_REQUIRE([FFTW3], [fftw3 >= 3.3], [FFTW3], [libfftw3-dev])
 PKG_CHECK_MODULES([HDF5], [hdf5-serial >= 1.10], [],
   [PKG_CHECK_MODULES([HDF5], [hdf5 >= 1.10], [],
     [AC_MSG_ERROR([HDF5 not found (hdf5-serial or hdf5 via pkg-config).  On Debian: apt-get install libhdf5-dev])])])
+# The high-level library's dimension scales (H5DS), beside the library
+# pkg-config names: hdf5_serial_hl on Debian, hdf5_hl elsewhere.
+couette_save_LIBS=$LIBS
+LIBS="$HDF5_LIBS $LIBS"
+AC_SEARCH_LIBS([H5DSattach_scale], [hdf5_serial_hl hdf5_hl], [],
+  [AC_MSG_ERROR([HDF5's high-level library (H5DS) not found.  On Debian: apt-get install libhdf5-dev])])
+AS_IF([test "x$ac_cv_search_H5DSattach_scale" != "xnone required"],
+  [HDF5_LIBS="$ac_cv_search_H5DSattach_scale $HDF5_LIBS"])
+LIBS=$couette_save_LIBS
 COUETTE_REQUIRE([LAPACKE], [lapacke >= 3.8], [LAPACKE], [liblapacke-dev])
 COUETTE_REQUIRE([INIH], [inih], [libinih], [libinih-dev])
 

@@ -3,6 +3,7 @@ AM_DISTCHECK_DVI_TARGET = html
 info_TEXINFOS = doc/couette.texi
 doc_couette_TEXINFOS = doc/scene.texi doc/simulate.texi doc/kinetic.texi \
   doc/observe.texi doc/dem.texi doc/reproduce.texi doc/stats.texi
+doc_couette_TEXINFOS += doc/layout.texi
 dist_doc_DATA += doc/errata.md README.md HACKING.md
 
 if HAVE_HELP2MAN
@@ -12,6 +13,7 @@ CLEANFILES += doc/couette.1 doc/subcommands.h2m
 # every subcommand's --help (roff-escaped: a leading '.' or "'" and
 # backslashes would otherwise be read as requests).
 COUETTE_SUBCOMMANDS = simulate jr stability diffusion info export stats bench
+COUETTE_SUBCOMMANDS += ls
 doc/subcommands.h2m: src/couette$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) doc && { \
 	  echo '[SUBCOMMANDS]'; \

@@ -54,3 +54,12 @@ TESTS += tests/check_seeds
 tests_check_seeds_SOURCES = tests/check_seeds.c
 tests_check_seeds_CFLAGS = $(TESTS_CFLAGS)
 tests_check_seeds_LDADD = $(TESTS_LDADD)
+
+# Files as a colleague meets them: their mode, their listing, their units
+# and scales through h5py, and the manual's file layout against the
+# tables the files are written from.
+check_PROGRAMS += tests/print_layout
+tests_print_layout_SOURCES = tests/print_layout.c
+tests_print_layout_LDADD = src/libcouette.a $(COUETTE_LIBS)
+TESTS += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
+EXTRA_DIST += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh

@@ -19,6 +19,10 @@ Lx = 20
 Ly = 20
 [particles]
 N = 40
+[collisions]
+e_n = 0.9
+[walls]
+U = 1
 [run]
 relax = 0
 time = 5

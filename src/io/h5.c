@@ -249,9 +249,9 @@ h5out_group (h5out *out, const char *path, couette_status *status)
 int
 h5out_commit (h5out *out, couette_status *status)
 {
-  int rc = 0;
+  int rc = h5_layout_apply (out->file, status);
 
-  if (H5Fclose (out->file) < 0)
+  if (H5Fclose (out->file) < 0 && !rc)
     rc = couette_fail (status, COUETTE_EIO, "%s: closing the file failed",
                        out->tmp);
   out->file = H5I_INVALID_HID;

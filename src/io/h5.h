@@ -39,6 +39,11 @@ int h5_write_ivector (hid_t loc, const char *name, const int64_t *data,
  * what `couette info` prints. */
 #define h5_write_scalar h5_write_attr_double
 
+/* Units, descriptions and dimension scales from the layout tables
+ * (io/layout.h) on every dataset of FILE they document; h5out_commit
+ * calls it. */
+int h5_layout_apply (hid_t file, couette_status *status);
+
 /* Reading. */
 hid_t h5in_open (const char *path, couette_status *status);
 void h5in_close (hid_t file);

@@ -148,17 +148,17 @@ observe_pressure_write (const observe_pressure *p, const couette_store *store, c
       converged[a] = err[E_TENSOR + a].converged;
     }
   if (!rc)
-    rc = store_vector (store, "tensor", v + E_TENSOR, 4, status);
+    rc = store_matrix (store, "tensor", v + E_TENSOR, 2, 2, status);
   if (!rc)
-    rc = store_vector (store, "tensor_err", e, 4, status);
+    rc = store_matrix (store, "tensor_err", e, 2, 2, status);
   if (!rc)
-    rc = store_vector (store, "tensor_err_tau", tau, 4, status);
+    rc = store_matrix (store, "tensor_err_tau", tau, 2, 2, status);
   if (!rc)
-    rc = store_vector (store, "tensor_err_converged", converged, 4, status);
+    rc = store_matrix (store, "tensor_err_converged", converged, 2, 2, status);
   if (!rc)
-    rc = store_vector (store, "kinetic", v + E_KIN, 4, status);
+    rc = store_matrix (store, "kinetic", v + E_KIN, 2, 2, status);
   if (!rc)
-    rc = store_vector (store, "collisional", v + E_COLL, 4, status);
+    rc = store_matrix (store, "collisional", v + E_COLL, 2, 2, status);
   if (!rc)
     rc = store_scalar (store, "area", p->area, status);
   return rc;

@@ -39,7 +39,8 @@ void observe_pressure_sample (observe_pressure *p, const couette_frame *frame,
 /* The next sample opens a new measurement: no interval across the gap. */
 void observe_pressure_restart (observe_pressure *p);
 /* Datasets tensor, tensor_err, tensor_err_tau, tensor_err_converged,
- * kinetic, collisional (xx, xy, yx, yy) into GROUP. */
+ * kinetic, collisional, each a 2 x 2 matrix P_ab (row a, column b: x, y)
+ * into GROUP. */
 int observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status);
 int observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status);
 void observe_pressure_free (observe_pressure *p);

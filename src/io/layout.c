@@ -1,0 +1,173 @@
+/* couette io: the layout tables applied to a file (see layout.h). */
+#include <config.h>
+#include "io/layout.h"
+#include "io/h5.h"
+
+#include <fnmatch.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <hdf5_hl.h>
+
+static const char *const error_suffixes[] = { "_err_converged", "_err_tau", "_err" };
+
+static const h5_layout_group *
+find_group (const char *group)
+{
+  size_t n;
+  const h5_layout_group *g = h5_layout_groups (&n);
+  for (size_t k = 0; k < n; k++)
+    if (!fnmatch (g[k].group, group, FNM_PATHNAME))
+      return &g[k];
+  return NULL;
+}
+
+static const h5_layout_row *
+find_row (const h5_layout_group *g, const char *name, size_t len)
+{
+  for (size_t k = 0; k < g->n_rows; k++)
+    if (strlen (g->rows[k].name) == len && !strncmp (g->rows[k].name, name, len))
+      return &g->rows[k];
+  return NULL;
+}
+
+const h5_layout_row *
+h5_layout_find (const char *group, const char *name, const char **suffix)
+{
+  const h5_layout_group *g = find_group (group);
+  const h5_layout_row *row = g ? find_row (g, name, strlen (name)) : NULL;
+  *suffix = "";
+  if (row || !g || !g->has_errors)
+    return row;
+  size_t len = strlen (name);
+  for (size_t k = 0; k < sizeof error_suffixes / sizeof *error_suffixes; k++)
+    {
+      size_t ls = strlen (error_suffixes[k]);
+      if (len > ls && !strcmp (name + len - ls, error_suffixes[k])
+          && (row = find_row (g, name, len - ls)))
+        {
+          *suffix = error_suffixes[k];
+          return row;
+        }
+    }
+  return NULL;
+}
+
+/* What an error column holds, given the row of its value. */
+static void
+describe (const h5_layout_row *row, const char *suffix, char *units, size_t nu,
+          char *text, size_t nt)
+{
+  if (!strcmp (suffix, "_err"))
+    {
+      snprintf (units, nu, "%s", row->units);
+      snprintf (text, nt, "standard error (blocking) of: %s", row->description);
+    }
+  else if (*suffix)
+    {
+      snprintf (units, nu, "1");
+      snprintf (text, nt, strcmp (suffix, "_err_tau")
+                ? "1 if the blocking analysis of the error of %s converged, else 0"
+                : "integrated correlation time of %s, in samples", row->name);
+    }
+  else
+    {
+      snprintf (units, nu, "%s", row->units);
+      snprintf (text, nt, "%s", row->description);
+    }
+}
+
+/* Attach SCALE of the same group to dimension DIM of SET, making SCALE a
+ * dimension scale first, where its length equals that dimension's. */
+static void
+attach_scale (hid_t group, hid_t set, const char *scale, int dim)
+{
+  if (H5Lexists (group, scale, H5P_DEFAULT) <= 0)
+    return;
+  hid_t sc = H5Dopen2 (group, scale, H5P_DEFAULT);
+  hid_t ss = H5Dget_space (sc), ds = H5Dget_space (set);
+  hsize_t sdims[H5S_MAX_RANK], dims[H5S_MAX_RANK];
+  int srank = H5Sget_simple_extent_dims (ss, sdims, NULL);
+  int rank = H5Sget_simple_extent_dims (ds, dims, NULL);
+  if (srank == 1 && dim < rank && sdims[0] == dims[dim])
+    {
+      if (H5DSis_scale (sc) <= 0)
+        H5DSset_scale (sc, scale);
+      if (H5DSis_attached (set, sc, (unsigned) dim) <= 0)
+        H5DSattach_scale (set, sc, (unsigned) dim);
+    }
+  H5Sclose (ds);
+  H5Sclose (ss);
+  H5Dclose (sc);
+}
+
+static int
+apply_one (hid_t file, const char *path, couette_status *status)
+{
+  const char *slash = strrchr (path, '/');
+  char group[1024], units[256], text[1024];
+  const char *suffix;
+  snprintf (group, sizeof group, "%.*s", (int) (slash - path), path);
+  const h5_layout_row *row = h5_layout_find (*group ? group : "/", slash + 1, &suffix);
+  if (!row)
+    return 0;
+  describe (row, suffix, units, sizeof units, text, sizeof text);
+  hid_t g = H5Gopen2 (file, *group ? group : "/", H5P_DEFAULT);
+  hid_t set = g < 0 ? -1 : H5Dopen2 (g, slash + 1, H5P_DEFAULT);
+  int rc = set < 0 ? couette_fail (status, COUETTE_EIO, "cannot open %s", path)
+           : h5_write_attr_string (set, "units", units, status)
+             || h5_write_attr_string (set, "description", text, status);
+  for (int d = 0; d < 2 && !rc; d++)
+    if (row->scale[d] && strcmp (row->scale[d], slash + 1))
+      attach_scale (g, set, row->scale[d], d);
+  if (set >= 0)
+    H5Dclose (set);
+  if (g >= 0)
+    H5Gclose (g);
+  return rc ? status->code : 0;
+}
+
+typedef struct
+{
+  char **paths;
+  size_t n, size;
+} path_list;
+
+static herr_t
+collect (hid_t obj, const char *name, const H5O_info_t *info, void *data)
+{
+  path_list *l = data;
+  if (info->type != H5O_TYPE_DATASET)
+    return 0;
+  if (l->n == l->size)
+    {
+      size_t size = l->size ? 2 * l->size : 64;
+      char **p = realloc (l->paths, size * sizeof *p);
+      if (!p)
+        return -1;
+      l->paths = p;
+      l->size = size;
+    }
+  size_t len = strlen (name) + 2;
+  if (!(l->paths[l->n] = malloc (len)))
+    return -1;
+  snprintf (l->paths[l->n++], len, "/%s", name);
+  return 0;
+}
+
+int
+h5_layout_apply (hid_t file, couette_status *status)
+{
+  /* the paths first: no attribute is written while the file is walked */
+  path_list l = { NULL, 0, 0 };
+  int rc = H5Ovisit2 (file, H5_INDEX_NAME, H5_ITER_INC, collect, &l, H5O_INFO_BASIC) < 0
+           ? couette_fail (status, COUETTE_ENOMEM, "out of memory listing the file") : 0;
+  for (size_t k = 0; k < l.n; k++)
+    {
+      if (!rc)
+        rc = apply_one (file, l.paths[k], status);
+      free (l.paths[k]);
+    }
+  free (l.paths);
+  return rc;
+}
