@@ -30,6 +30,8 @@ typedef struct
   double collapse_time;
   char *checkpoint_path;
   ensemble_result *ensemble; /* the ensemble protocol ran (ensemble.h) */
+  h5out *out;              /* the output, open from the start: streams go there */
+  int checkpointed;        /* a checkpoint names the partial output */
 } run;
 
 static double
@@ -156,13 +158,18 @@ write_observers (run *r, h5out *out, couette_status *status)
   return rc;
 }
 
+/* The checkpoint's fields, and where the partial output (with the
+ * snapshots and time series streamed so far) lives. */
 static int
 write_checkpoint_group (run *r, h5out *out, couette_status *status)
 {
   checkpoint_fields c;
   checkpoint_fields_of (r, &c);
+  couette_field stream = { "stream", FIELD_TEXT, (void *) h5out_partial (r->out), 0, 0 };
   couette_store *store = h5_store_create (out, "/checkpoint", status);
   int rc = store ? store->put (store->ctx, c.f, 9, status) : status->code;
+  if (!rc)
+    rc = store->put (store->ctx, &stream, 1, status);
   h5_store_close (store);
   return rc;
 }
@@ -178,7 +185,9 @@ create (const run *r, const char *path, couette_status *status)
 static int
 write_checkpoint (run *r, couette_status *status)
 {
-  h5out *out = create (r, r->checkpoint_path, status);
+  /* what the checkpoint counts of the streams is on the disk first */
+  h5out *out = h5out_flush (r->out, status) ? NULL
+               : create (r, r->checkpoint_path, status);
   if (!out)
     return status->code;
   if (write_state (r, out, "/state", status)
@@ -189,15 +198,41 @@ write_checkpoint (run *r, couette_status *status)
       h5out_abort (out);
       return couette_context (status, "checkpoint %s: ", r->checkpoint_path);
     }
+  r->checkpointed = 1;
   return 0;
+}
+
+static char *read_text (const couette_store *store, const char *name,
+                        couette_status *status);
+
+/* The output, opened before the run: the partial one a resumed run's
+ * checkpoint names, or a new one. */
+static int
+open_output (run *r, couette_status *status)
+{
+  char *partial = NULL;
+  if (r->options->resume)
+    {
+      couette_store *ck = h5_store_open (r->options->resume, "/checkpoint", status);
+      partial = ck ? read_text (ck, "stream", status) : NULL;
+      h5_store_close (ck);
+      if (!partial)
+        return couette_context (status, "resuming from %s: ", r->options->resume);
+    }
+  r->out = partial ? h5out_resume (r->options->output, partial, status)
+                   : create (r, r->options->output, status);
+  free (partial);
+  /* an ensemble's members hand their observers on in memory */
+  if (r->out && !ensemble_wanted (r->scene) && observe_stream (r->obs, r->out, status))
+    return couette_context (status, "%s: ", r->options->output);
+  return r->out ? 0 : status->code;
 }
 
 static int
 write_output (run *r, couette_status *status)
 {
-  h5out *out = create (r, r->options->output, status);
-  if (!out)
-    return status->code;
+  h5out *out = r->out;
+  r->out = NULL;
   if (write_scene (r, out, status)
       || write_state (r, out, "/state", status)
       || write_results (r, out, status)
@@ -426,7 +461,8 @@ simulate_run (couette_scene *scene, int argc, char **argv,
       rc = status->code;
       goto done;
     }
-  if (options->resume && (rc = load_checkpoint (&r, status)))
+  if ((options->resume && (rc = load_checkpoint (&r, status)))
+      || (rc = open_output (&r, status)))
     goto done;
   ensemble_result ens;
   memset (&ens, 0, sizeof ens);
@@ -462,6 +498,10 @@ simulate_run (couette_scene *scene, int argc, char **argv,
         }
     }
 done:
+  if (r.checkpointed)
+    h5out_keep (r.out);
+  else
+    h5out_abort (r.out);
   ensemble_result_free (r.ensemble);
   observe_free (r.obs);
   engine_free (r.engine);

@@ -157,7 +157,7 @@ START_TEST (parallel_equals_sequential)
     "/profiles/T_rot", "/pressure/tensor", "/pressure/tensor_err",
     "/pressure/tensor_err_tau",
     "/walls/collisions", "/walls/sequences", "/walls/work", "/timeseries/t",
-    "/timeseries/power_in", "/timeseries/asymmetry", "/snapshots/000002/vx",
+    "/timeseries/power_in", "/timeseries/asymmetry", "/snapshots/vx",
     "/ensemble/T", "/state/vx" };
   for (int p = 0; p < 2; p++)
     {

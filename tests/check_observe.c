@@ -781,11 +781,15 @@ START_TEST (observers_write_what_they_measured)
   for (size_t k = 0; k < n; k++)
     ck_assert_msg (fabs (col[k]) < 5.0 / sqrt (40.0), "mean_vx[%zu] = %g", k, col[k]);
   free (col);
-  ck_assert (h5_has (f, "/snapshots/000003/x"));
-  ck_assert (!h5_has (f, "/snapshots/000004"));
-  double snap_t;
-  ck_assert_int_eq (h5_read_attr_double (f, "/snapshots/000002", "t", &snap_t, &st), 0);
-  ck_assert_double_eq_tol (snap_t, 110.0, 1e-12);
+  /* 4 snapshots of 40 disks, at 100, 105, 110, 115 */
+  ck_assert_int_eq (h5_read_dataset (f, "/snapshots/x", &col, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 4);
+  ck_assert_uint_eq (c, 40);
+  free (col);
+  ck_assert_int_eq (h5_read_dataset (f, "/snapshots/t", &col, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 4);
+  ck_assert_double_eq_tol (col[2], 110.0, 1e-12);
+  free (col);
   ck_assert_int_eq (h5_read_dataset (f, "/walls/sequences", &col, &n, &c, &st), 0);
   ck_assert_double_eq (col[0], 0.0);
   ck_assert_double_eq (col[1], 40.0);   /* 2 per unit time over 20 */
@@ -820,7 +824,7 @@ START_TEST (observers_resume_exactly)
                          "/pressure/tensor_err_tau",
                          "/walls/collisions", "/transport/msd_x",
                          "/transport/vacf_x", "/transport/vacf_y_stripe",
-                         "/snapshots/000003/vx" };
+                         "/snapshots/vx" };
   for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
     {
       double *da, *db;
@@ -890,10 +894,12 @@ START_TEST (observers_run_an_ensemble)
   ck_assert (h5_has (f, "/transport/msd_x_err"));
   ck_assert_double_eq (result (f, "samples"), 2 * 21);   /* 0 .. 10 every 0.5 */
   ck_assert_double_eq_tol (result (f, "power_in"), 3.0, 1e-12);
-  ck_assert (h5_has (f, "/snapshots/000003"));
-  ck_assert (!h5_has (f, "/snapshots/000004"));
   double *ts;
   size_t n, c;
+  /* snapshots of the first member only: 4 */
+  ck_assert_int_eq (h5_read_dataset (f, "/snapshots/t", &ts, &n, &c, &st), 0);
+  ck_assert_uint_eq (n, 4);
+  free (ts);
   ck_assert_int_eq (h5_read_dataset (f, "/timeseries/t", &ts, &n, &c, &st), 0);
   ck_assert_uint_eq (n, 22);
   ck_assert_double_eq (ts[11], 500.0);

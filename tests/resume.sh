@@ -30,6 +30,7 @@ rebase_every = 7
 [observe]
 timeseries = 1
 pressure = yes
+snapshots = 12
 INI
 # soft spheres cost more per time unit: a shorter run, checkpoints more often
 sed -e 's/^time = 3000/time = 40/' -e 's/^checkpoint_every = 50/checkpoint_every = 0.5/' \
@@ -65,6 +66,21 @@ resume_case () {
     { "$COUETTE" export $f.h5 $datasets && "$COUETTE" export $f.h5 $profiles &&
       "$COUETTE" export $f.h5 $series; } > $f.txt || fail "$scene: export of $f.h5"
   done
+  "$COUETTE" ls A.h5 | awk '$2 ~ /^\[/ { print $1 }' > A.sets
+  "$COUETTE" ls B.h5 | awk '$2 ~ /^\[/ { print $1 }' > B.sets
+  if [ "$(grep -c . A.sets)" -gt 40 ] && cmp -s A.sets B.sets; then
+    same=0
+    while read -r set; do
+      "$COUETTE" export A.h5 "$set" > A.set && "$COUETTE" export B.h5 "$set" > B.set &&
+        cmp -s A.set B.set && same=$((same + 1)) || fail "$scene: $set differs"
+    done < A.sets
+    pass "$scene: all $same datasets of the resumed file equal the uninterrupted one's"
+  else
+    fail "$scene: the files hold other datasets: $(diff A.sets B.sets | head -n 4)"
+  fi
+  ls B.h5.tmp.* >/dev/null 2>&1 && fail "$scene: the resumed run left its partial output"
+  grep -q '^/snapshots/x$' A.sets && grep -q '^/timeseries/t$' A.sets ||
+    fail "$scene: no streamed snapshots or time series to compare"
   if [ -s A.txt ] && cmp -s A.txt B.txt; then
     pass "$scene: final state and profiles identical bit for bit ($(wc -l < A.txt) rows)"
   else

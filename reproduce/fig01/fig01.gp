@@ -3,7 +3,7 @@
 # along its velocity; top row at t = t1 (the paper's run length), bottom
 # row at t = t2 (late: the asymmetry of e_n = 0.8 and 0.9 has decayed).
 # Given by reproduce/fig01/run: outbase, outdir, couette, f070, f080,
-# f090 (run files), snap1, snap2 (snapshot groups), t1, t2, spacing.
+# f090 (run files), snap1, snap2 (snapshot numbers), t1, t2, spacing.
 lx = 40.0; ly = 40.0; vscale = 0.25
 here = ARG0[1:strstrt(ARG0, "fig01.gp") - 1]
 do for [term = 1:2] {

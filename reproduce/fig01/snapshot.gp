@@ -1,9 +1,9 @@
 # Shared by fig01.gp and fig02.gp (loaded, not run): draw one snapshot.
-# In: couette (the program), file (a run file), snap (its snapshot group,
-# e.g. /snapshots/000003), lx, ly, spacing (wall-disk spacing), vscale
+# In: couette (the program), file (a run file), snap (the number of a
+# snapshot, from 0: a row of /snapshots/x ...), lx, ly, spacing (wall-disk spacing), vscale
 # (length of a velocity line per unit speed), title_text.
 # Data only through `couette export`.
-cmd = sprintf("< %s export %s %s/x %s/y %s/vx %s/vy", couette, file, snap, snap, snap, snap)
+cmd = sprintf("< %s export --row=%d %s /snapshots/x /snapshots/y /snapshots/vx /snapshots/vy", couette, snap, file)
 set title title_text
 set size ratio -1
 set xrange [-1:lx + 1]

@@ -21,10 +21,13 @@ export_usage (FILE *out)
            "have the same number of rows.\n"
            "\n"
            "  -H, --header  start with a `# name ...` line naming the columns\n"
+           "  -r, --row=K   of each (matrix) DATASET only row K, as a column: one\n"
+           "                snapshot of /snapshots/x, say (K from 0)\n"
            "  -h, --help    display this help and exit\n"
            "\n"
            "Example: couette export run.h5 /profiles/y /profiles/T_x "
            "/profiles/T_x_err\n"
+           "         couette export --row=3 run.h5 /snapshots/x /snapshots/y\n"
            "\n"
            "Exit status: 0 on success, 2 if FILE is not a couette file or a\n"
            "DATASET is missing or of another length.\n");
@@ -35,21 +38,26 @@ cmd_export (int argc, char **argv)
 {
   static const struct option longopts[] = {
     { "header", no_argument, NULL, 'H' },
+    { "row", required_argument, NULL, 'r' },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 }
   };
   couette_status status;
-  int header = 0, c, n, i, rc = 0;
+  int header = 0, c, n, i, rc = 0, row = -1;
   double **data;
   size_t *rows, *cols, r, k;
   h5file *file;
 
   optind = 1;
-  while ((c = getopt_long (argc, argv, "Hh", longopts, NULL)) != -1)
+  while ((c = getopt_long (argc, argv, "Hhr:", longopts, NULL)) != -1)
     switch (c)
       {
       case 'H':
         header = 1;
+        break;
+      case 'r':
+        if (!cli_parse_int ("export", "row", optarg, 0, 2147483647L, &row))
+          return 2;
         break;
       case 'h':
         export_usage (stdout);
@@ -82,7 +90,9 @@ cmd_export (int argc, char **argv)
   for (i = 0; i < n; i++)
     {
       const char *name = argv[optind + 1 + i];
-      if (h5file_read (file, name, &data[i], &rows[i], &cols[i], &status))
+      cols[i] = 1;
+      if (row >= 0 ? h5file_read_row (file, name, (size_t) row, &data[i], &rows[i], &status)
+          : h5file_read (file, name, &data[i], &rows[i], &cols[i], &status))
         {
           cli_error ("export", "%s: %s", argv[optind], status.msg);
           rc = couette_exit_code (status.code);

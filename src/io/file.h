@@ -6,8 +6,11 @@
  * interrupted command leaves either the old file or a complete new one.
  * Every file carries provenance attributes on its root group: package
  * version, command line, creation time, seed and the scene text.  Its
- * groups are written through stores (io/state.h); io/h5.h has the
- * lower-level writers on HDF5 ids.  */
+ * groups are written through stores (io/state.h) and streams that grow
+ * as a run goes (io/stream.h); io/h5.h has the lower-level writers on
+ * HDF5 ids.  A run's output stays open under its temporary name for the
+ * whole run; its checkpoints name that file (h5out_partial) so that a
+ * resumed run goes on writing it (h5out_resume).  */
 #ifndef COUETTE_IO_FILE_H
 #define COUETTE_IO_FILE_H
 
@@ -39,6 +42,19 @@ h5out *h5out_create (const char *target, const h5_provenance *prov,
 /* The existing couette file TARGET, to add groups to: a copy beside it
  * (with its mode) that h5out_commit renames over it. */
 h5out *h5out_amend (const char *target, couette_status *status);
+/* The partial file PARTIAL (h5out_partial of an interrupted run, which a
+ * checkpoint names) opened again, to go on writing it and commit it over
+ * TARGET. */
+h5out *h5out_resume (const char *target, const char *partial,
+                     couette_status *status);
+/* The temporary file's name. */
+const char *h5out_partial (const h5out *out);
+/* Everything written so far onto the disk (before a checkpoint that counts
+ * it). */
+int h5out_flush (h5out *out, couette_status *status);
+/* Close, leaving the temporary file for a --resume (a checkpoint names
+ * it).  Accepts NULL. */
+void h5out_keep (h5out *out);
 /* Remove group or dataset PATH if it is there (to write it anew). */
 int h5out_remove (h5out *out, const char *path, couette_status *status);
 /* Close the file and rename it over the target. */

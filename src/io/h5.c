@@ -141,7 +141,12 @@ h5out_create (const char *target, const h5_provenance *prov,
   if (!out)
     return NULL;
   close (fd);
-  out->file = H5Fcreate (out->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  /* Freed file space is never reused: a stream's chunks that a checkpoint
+   * counted stay where the last flush left them (h5out_flush). */
+  hid_t fcpl = H5Pcreate (H5P_FILE_CREATE);
+  H5Pset_file_space_strategy (fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 0);
+  out->file = H5Fcreate (out->tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  H5Pclose (fcpl);
   if (out->file < 0)
     {
       couette_fail (status, COUETTE_EIO, "%s: cannot create HDF5 file", out->tmp);
@@ -209,6 +214,54 @@ h5out_amend (const char *target, couette_status *status)
 fail:
   h5out_abort (out);
   return NULL;
+}
+
+h5out *
+h5out_resume (const char *target, const char *partial, couette_status *status)
+{
+  h5out *out = calloc (1, sizeof *out);
+  if (!out || !(out->target = strdup (target)) || !(out->tmp = strdup (partial)))
+    {
+      couette_fail (status, COUETTE_ENOMEM, "out of memory");
+      h5out_abort (out);
+      return NULL;
+    }
+  out->file = H5Fopen (partial, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (out->file < 0)
+    {
+      couette_fail (status, COUETTE_EIO, "%s: cannot open the partial output "
+                    "of the interrupted run", partial);
+      free (out->tmp);
+      out->tmp = NULL;  /* not ours to delete */
+      h5out_abort (out);
+      return NULL;
+    }
+  return out;
+}
+
+const char *
+h5out_partial (const h5out *out)
+{
+  return out->tmp;
+}
+
+int
+h5out_flush (h5out *out, couette_status *status)
+{
+  if (H5Fflush (out->file, H5F_SCOPE_GLOBAL) < 0)
+    return couette_fail (status, COUETTE_EIO, "%s: cannot flush", out->tmp);
+  return 0;
+}
+
+void
+h5out_keep (h5out *out)
+{
+  if (!out)
+    return;
+  H5Fclose (out->file);
+  free (out->tmp);
+  free (out->target);
+  free (out);
 }
 
 int

@@ -32,11 +32,13 @@ static const h5_layout_row timeseries[] = {
 };
 
 static const h5_layout_row snapshots[] = {
-  { "x", "L", "x of each disk, in [0, Lx)", { NULL, NULL } },
-  { "y", "L", "y of each disk", { NULL, NULL } },
-  { "vx", "L T^-1", "v_x of each disk", { NULL, NULL } },
-  { "vy", "L T^-1", "v_y of each disk", { NULL, NULL } },
-  { "omega", "T^-1", "spin of each disk, counter-clockwise positive", { NULL, NULL } },
+  { "t", "T", "time of each snapshot", { NULL, NULL } },
+  { "x", "L", "x of each disk, in [0, Lx); a row per snapshot", { "t", NULL } },
+  { "y", "L", "y of each disk", { "t", NULL } },
+  { "vx", "L T^-1", "v_x of each disk", { "t", NULL } },
+  { "vy", "L T^-1", "v_y of each disk", { "t", NULL } },
+  { "omega", "T^-1", "spin of each disk, counter-clockwise positive (rough disks)",
+    { "t", NULL } },
 };
 
 static const h5_layout_row pressure[] = {
@@ -174,7 +176,7 @@ static const h5_layout_row continuation[] = {
 static const h5_layout_group groups[] = {
   { "/profiles", "simulate, observe.profiles", ROWS (profiles), 1 },
   { "/timeseries", "simulate, observe.timeseries", ROWS (timeseries), 0 },
-  { "/snapshots/*", "simulate, observe.snapshots", ROWS (snapshots), 0 },
+  { "/snapshots", "simulate, observe.snapshots", ROWS (snapshots), 0 },
   { "/pressure", "simulate, observe.pressure", ROWS (pressure), 1 },
   { "/walls", "simulate, observe.wall_sequences", ROWS (walls), 0 },
   { "/transport", "simulate, observe.msd and vacf", ROWS (transport), 1 },

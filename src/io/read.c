@@ -55,6 +55,48 @@ h5file_read (h5file *f, const char *path, double **data, size_t *rows,
   return h5_read_dataset (f->id, path, data, rows, cols, status);
 }
 
+int
+h5file_read_row (h5file *f, const char *path, size_t row, double **data, size_t *n,
+                 couette_status *status)
+{
+  *data = NULL;
+  if (!h5_has (f->id, path))
+    return couette_fail (status, COUETTE_EINVAL, "no dataset %s", path);
+  hid_t set = H5Dopen2 (f->id, path, H5P_DEFAULT);
+  hid_t space = set < 0 ? -1 : H5Dget_space (set);
+  hsize_t dims[2];
+  int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims (space);
+  int rc = 0;
+  if (rank != 2)
+    rc = couette_fail (status, COUETTE_EINVAL, "%s is not a matrix: no rows to pick", path);
+  else if (H5Sget_simple_extent_dims (space, dims, NULL), row >= dims[0])
+    rc = couette_fail (status, COUETTE_EINVAL, "%s: row %zu: allowed 0..%llu", path, row,
+                       (unsigned long long) dims[0] - 1);
+  else if (!(*data = malloc ((dims[1] ? dims[1] : 1) * sizeof **data)))
+    rc = couette_fail (status, COUETTE_ENOMEM, "out of memory");
+  else
+    {
+      hsize_t start[2] = { row, 0 }, count[2] = { 1, dims[1] };
+      hid_t mem = H5Screate_simple (1, count + 1, NULL);
+      if (H5Sselect_hyperslab (space, H5S_SELECT_SET, start, NULL, count, NULL) < 0
+          || (dims[1] && H5Dread (set, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, *data) < 0))
+        rc = couette_fail (status, COUETTE_EFORMAT, "%s: row %zu cannot be read as numbers",
+                           path, row);
+      H5Sclose (mem);
+      *n = dims[1];
+    }
+  if (rc)
+    {
+      free (*data);
+      *data = NULL;
+    }
+  if (space >= 0)
+    H5Sclose (space);
+  if (set >= 0)
+    H5Dclose (set);
+  return rc;
+}
+
 typedef struct
 {
   int strings;

@@ -20,6 +20,11 @@ int h5file_has (h5file *file, const char *path);
 int h5file_read (h5file *file, const char *path, double **data, size_t *rows,
                  size_t *cols, couette_status *status);
 
+/* Row ROW of a 2-D double dataset (a snapshot of /snapshots/x, say),
+ * read alone: *DATA malloc'd, *N values. */
+int h5file_read_row (h5file *file, const char *path, size_t row, double **data,
+                     size_t *n, couette_status *status);
+
 /* Each scalar attribute of each group, groups and names in name order:
  * VISIT (CTX, GROUP, NAME, TEXT), GROUP "/" or "/a/b", numbers as text
  * (%lld for integers, %.17g for doubles); STRINGS = 1: the string

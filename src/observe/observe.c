@@ -173,6 +173,16 @@ observe_merge (couette_observers *dst, couette_observers *src,
 }
 
 int
+observe_stream (couette_observers *obs, h5out *out, couette_status *status)
+{
+  int rc = 0;
+  for (size_t k = 0; k < N_TYPES && !rc; k++)
+    if (obs->part[k] && types[k]->stream)
+      rc = types[k]->stream (obs->part[k], out, status);
+  return rc;
+}
+
+int
 observe_write (couette_observers *obs, h5out *out, couette_status *status)
 {
   int rc = 0;

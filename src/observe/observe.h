@@ -59,6 +59,11 @@ int observe_first_member (couette_observers *obs, size_t first,
                           couette_status *status);
 int observe_merge (couette_observers *dst, couette_observers *src,
                    couette_status *status);
+/* From now on snapshots and time series are appended to OUT as they are
+ * taken, not held in memory (call after observe_load when resuming: what
+ * OUT holds beyond the checkpoint is dropped); observe_write completes
+ * them. */
+int observe_stream (couette_observers *obs, h5out *out, couette_status *status);
 /* Write every group that was asked for (/profiles, /timeseries,
  * /snapshots, /pressure, /walls, /transport) and the run's scalar results
  * (on /results as attributes) into OUT. */

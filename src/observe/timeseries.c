@@ -9,6 +9,7 @@
 #include <string.h>
 #include "observe/blocks.h"
 #include "observe/checkpoint.h"
+#include "io/stream.h"
 
 enum { C_T, C_MEAN_Y, C_ASYM, C_DN, C_ETRANS, C_EROT, C_PIN, C_PDISS,
        C_MEAN_VX, C_N };
@@ -16,15 +17,28 @@ static const char *const column_names[C_N] =
   { "t", "mean_y", "asymmetry", "dn", "e_trans", "e_rot", "power_in",
     "power_dissipated", "mean_vx" };
 
+/* Rows per chunk of the streamed datasets: 8 KiB each. */
+enum { CHUNK_ROWS = 1024 };
+
 /* The tally values a power is a difference of. */
 enum { P_HAVE, P_T, P_WORK, P_DISS, P_N };
+
+enum { N_WANTED = 4 };
+typedef struct
+{
+  double mean;
+  observe_error err;
+} summary;
 
 struct observe_timeseries
 {
   double ly;
-  size_t rows, capacity;
-  double *data;          /* [row][C_N] */
+  size_t rows, capacity, expected;
+  double *data;          /* [row][C_N], while not streamed; made when needed */
+  h5stream *stream;      /* the rows in the output (observe_timeseries_stream) */
   double prev[P_N];      /* the previous row's time and tally */
+  summary summary[N_WANTED];  /* the results, once the rows are written */
+  int summarized;
 };
 
 observe_timeseries *
@@ -37,23 +51,16 @@ observe_timeseries_alloc (double ly, size_t expected_rows, couette_status *statu
       return NULL;
     }
   ts->ly = ly;
-  ts->capacity = expected_rows > 0 ? expected_rows : 1;
-  ts->data = malloc (ts->capacity * C_N * sizeof *ts->data);
-  if (!ts->data)
-    {
-      observe_timeseries_free (ts);
-      couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
-      return NULL;
-    }
+  ts->expected = expected_rows > 0 ? expected_rows : 1;
   return ts;
 }
 
 static int
 grow (observe_timeseries *ts, size_t rows, couette_status *status)
 {
-  if (rows <= ts->capacity)
+  if (rows <= ts->capacity && ts->data)
     return 0;
-  size_t cap = ts->capacity;
+  size_t cap = ts->capacity ? ts->capacity : ts->expected;
   while (cap < rows)
     cap *= 2;
   double *d = realloc (ts->data, cap * C_N * sizeof *d);
@@ -68,10 +75,11 @@ int
 observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
                    const couette_tally *tally, couette_status *status)
 {
-  int rc = grow (ts, ts->rows + 1, status);
+  double streamed[C_N];
+  int rc = ts->stream ? 0 : grow (ts, ts->rows + 1, status);
   if (rc)
     return rc;
-  double *row = ts->data + ts->rows * C_N;
+  double *row = ts->stream ? streamed : ts->data + ts->rows * C_N;
   double sum_y = 0.0, sum_vx = 0.0, e_trans = 0.0, e_rot = 0.0;
   long dn = 0;
   for (size_t i = 0; i < f->n; i++)
@@ -103,8 +111,40 @@ observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
   ts->prev[P_T] = f->t;
   ts->prev[P_WORK] = work;
   ts->prev[P_DISS] = tally->dissipated;
+  if (ts->stream)
+    {
+      const double *columns[C_N];
+      for (int c = 0; c < C_N; c++)
+        columns[c] = row + c;
+      if ((rc = h5stream_append (ts->stream, columns, 1, status)))
+        return rc;
+    }
   ts->rows++;
   return 0;
+}
+
+int
+observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *status)
+{
+  static const size_t widths[C_N];
+  /* rows a checkpoint held in memory go into a new stream first */
+  size_t held = ts->data ? ts->rows : 0;
+  ts->stream = h5stream_open (out, "/timeseries", column_names, widths, C_N,
+                              ts->rows - held, CHUNK_ROWS, status);
+  if (!ts->stream)
+    return couette_context (status, "timeseries: ");
+  int rc = 0;
+  for (size_t r = 0; r < held && !rc; r++)
+    {
+      const double *columns[C_N];
+      for (int c = 0; c < C_N; c++)
+        columns[c] = ts->data + r * C_N + c;
+      rc = h5stream_append (ts->stream, columns, 1, status);
+    }
+  free (ts->data);
+  ts->data = NULL;
+  ts->capacity = 0;
+  return rc;
 }
 
 void
@@ -119,66 +159,80 @@ observe_timeseries_rows (const observe_timeseries *ts)
   return ts->rows;
 }
 
-int
-observe_timeseries_write (const observe_timeseries *ts, const couette_store *store, couette_status *status)
-{
-  double *column = malloc ((ts->rows ? ts->rows : 1) * sizeof *column);
-  int rc = 0;
-  if (!column)
-    return couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
-  for (int c = 0; c < C_N && !rc; c++)
-    {
-      for (size_t r = 0; r < ts->rows; r++)
-        column[r] = ts->data[r * C_N + c];
-      rc = store_vector (store, column_names[c], column, ts->rows, status);
-    }
-  free (column);
-  return rc;
-}
-
 /* Mean of column C over the rows where it is finite, and its error by the
  * blocking analysis of those rows (each row its own block: the series is
  * kept whole anyway). */
 static int
-column_mean (const observe_timeseries *ts, int c, double *mean, observe_error *err,
-             couette_status *status)
+column_mean (const double *column, size_t rows, size_t stride, double *mean,
+             observe_error *err, couette_status *status)
 {
   double total = 0.0, n = 0.0;
-  for (size_t r = 0; r < ts->rows; r++)
+  for (size_t r = 0; r < rows; r++)
     {
-      double v = ts->data[r * C_N + c];
+      double v = column[r * stride];
       if (!isfinite (v))
         continue;
       total += v;
       n += 1.0;
     }
   *mean = n > 0 ? total / n : NAN;
-  return observe_blocks_error (ts->data + c, ts->rows, C_N, 1, err, status);
+  return observe_blocks_error (column, rows, stride, 1, err, status);
+}
+
+/* The columns with results, and each one's mean and error. */
+static const int wanted[N_WANTED] = { C_ASYM, C_PIN, C_PDISS, C_ETRANS };
+
+static int
+summarize (const observe_timeseries *ts, summary out[N_WANTED], couette_status *status)
+{
+  /* streamed rows are read back one column at a time */
+  double *back = ts->stream ? malloc ((ts->rows ? ts->rows : 1) * sizeof *back) : NULL;
+  int rc = ts->stream && !back
+           ? couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory") : 0;
+  for (size_t k = 0; k < N_WANTED && !rc; k++)
+    if (back)
+      rc = h5stream_read (ts->stream, (size_t) wanted[k], back, status)
+           || column_mean (back, ts->rows, 1, &out[k].mean, &out[k].err, status);
+    else
+      rc = column_mean (ts->data + wanted[k], ts->rows, C_N, &out[k].mean, &out[k].err,
+                        status);
+  free (back);
+  return rc ? status->code : 0;
 }
 
 int
-observe_timeseries_results (const observe_timeseries *ts, const couette_store *results, couette_status *status)
+observe_timeseries_write (observe_timeseries *ts, h5out *out, couette_status *status)
 {
-  static const int wanted[] = { C_ASYM, C_PIN, C_PDISS, C_ETRANS };
-  int rc = 0;
-  for (size_t k = 0; k < sizeof wanted / sizeof *wanted && !rc; k++)
+  int rc = ts->stream ? 0 : observe_timeseries_stream (ts, out, status);
+  if (!rc && !(rc = summarize (ts, ts->summary, status)))
+    ts->summarized = 1;
+  /* the output is closed after this: no dataset may stay open */
+  h5stream_close (ts->stream);
+  ts->stream = NULL;
+  return rc;
+}
+
+int
+observe_timeseries_results (const observe_timeseries *ts, const couette_store *results,
+                            couette_status *status)
+{
+  summary computed[N_WANTED];
+  const summary *sum = ts->summarized ? ts->summary : computed;
+  int rc = ts->summarized ? 0 : summarize (ts, computed, status);
+  for (size_t k = 0; k < N_WANTED && !rc; k++)
     {
-      double mean;
-      observe_error err;
       char name[48];
       const char *column = column_names[wanted[k]];
-      rc = column_mean (ts, wanted[k], &mean, &err, status);
-      if (!rc)
-        rc = store_scalar (results, column, mean, status);
+      rc = store_scalar (results, column, sum[k].mean, status);
       snprintf (name, sizeof name, "%s_err", column);
       if (!rc)
-        rc = store_scalar (results, name, err.err, status);
+        rc = store_scalar (results, name, sum[k].err.err, status);
       snprintf (name, sizeof name, "%s_err_tau", column);
       if (!rc)
-        rc = store_scalar (results, name, err.tau, status);
+        rc = store_scalar (results, name, sum[k].err.tau, status);
       snprintf (name, sizeof name, "%s_err_converged", column);
       if (!rc)
-        rc = store_int (results, name, err.converged, status);
+        rc = store_int (results, name, sum[k].err.converged, status);
     }
   return rc;
 }
@@ -187,7 +241,11 @@ static int
 row_save (const void *o, const couette_store *store, couette_status *status)
 {
   const observe_timeseries *ts = o;
-  int rc = observe_checkpoint_put (store, "timeseries_rows", ts->data, ts->rows * C_N, status);
+  double streamed = ts->stream ? (double) ts->rows : 0.0;
+  int rc = observe_checkpoint_put (store, "timeseries_rows", ts->data,
+                                   ts->stream ? 0 : ts->rows * C_N, status);
+  if (!rc)
+    rc = observe_checkpoint_put (store, "timeseries_streamed", &streamed, 1, status);
   if (!rc)
     rc = observe_checkpoint_put (store, "timeseries_prev", ts->prev, P_N, status);
   return rc;
@@ -197,20 +255,22 @@ static int
 row_load (void *o, const couette_store *store, couette_status *status)
 {
   observe_timeseries *ts = o;
-  double *data;
+  double *data, streamed;
   size_t n;
-  int rc = observe_checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status);
-  if (rc)
+  int rc = observe_checkpoint_get (store, "timeseries_streamed", &streamed, 1, status);
+  if (rc || (rc = observe_checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status)))
     return rc;
-  if (n % C_N || (rc = grow (ts, n / C_N, status)))
+  if (n % C_N || (n && streamed > 0) || (n && (rc = grow (ts, n / C_N, status))))
     {
       free (data);
       return rc ? rc : couette_fail (status, COUETTE_EFORMAT,
                                      "checkpoint: timeseries_rows has %zu values, "
-                                     "not a multiple of %d", n, C_N);
+                                     "not a multiple of %d, or beside %g streamed rows",
+                                     n, C_N, streamed);
     }
-  memcpy (ts->data, data, n * sizeof *data);
-  ts->rows = n / C_N;
+  if (n)
+    memcpy (ts->data, data, n * sizeof *data);
+  ts->rows = n ? n / C_N : (size_t) streamed;
   free (data);
   return observe_checkpoint_get (store, "timeseries_prev", ts->prev, P_N, status);
 }
@@ -220,6 +280,7 @@ observe_timeseries_free (observe_timeseries *ts)
 {
   if (!ts)
     return;
+  h5stream_close (ts->stream);
   free (ts->data);
   free (ts);
 }
@@ -231,6 +292,9 @@ row_merge (void *to, const void *from, couette_status *status)
 {
   observe_timeseries *dst = to;
   const observe_timeseries *src = from;
+  if (dst->stream || src->stream)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "timeseries: merging needs both in memory");
   int rc = grow (dst, dst->rows + src->rows, status);
   if (rc)
     return rc;
@@ -270,7 +334,13 @@ row_restart (void *o, couette_status *status)
 static int
 row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
 {
-  return observe_timeseries_write (o, group, status);
+  return observe_timeseries_write (o, out, status);
+}
+
+static int
+row_stream (void *o, h5out *out, couette_status *status)
+{
+  return observe_timeseries_stream (o, out, status);
 }
 
 static int
@@ -287,5 +357,5 @@ row_free (void *o)
 
 const observe_type observe_timeseries_type = {
   "timeseries", OBSERVE_SERIES, row_alloc, row_sample, row_restart, row_write,
-  row_results, row_save, row_load, row_merge, row_free
+  row_results, row_save, row_load, row_merge, row_free, row_stream
 };

@@ -25,6 +25,7 @@
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
+#include "io/file.h"
 
 typedef struct observe_timeseries observe_timeseries;
 
@@ -36,9 +37,14 @@ int observe_timeseries_sample (observe_timeseries *ts, const couette_frame *fram
  * is computed across the gap. */
 void observe_timeseries_restart (observe_timeseries *ts);
 size_t observe_timeseries_rows (const observe_timeseries *ts);
+/* From now on append each row to /timeseries of OUT (rows held in memory
+ * first); datasets there already (a resumed run's partial output) are cut
+ * to the rows counted. */
+int observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *status);
 /* Datasets t, mean_y, asymmetry, dn, e_trans, e_rot, power_in,
- * power_dissipated, mean_vx into GROUP. */
-int observe_timeseries_write (const observe_timeseries *ts, const couette_store *store, couette_status *status);
+ * power_dissipated, mean_vx of /timeseries in OUT complete (written now
+ * if held in memory) and closed; the results computed from them. */
+int observe_timeseries_write (observe_timeseries *ts, h5out *out, couette_status *status);
 /* Scalar results as attributes of RESULTS. */
 int observe_timeseries_results (const observe_timeseries *ts, const couette_store *results, couette_status *status);
 void observe_timeseries_free (observe_timeseries *ts);

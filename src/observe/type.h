@@ -63,6 +63,9 @@ typedef struct
   int (*load) (void *o, const couette_store *store, couette_status *status);
   int (*merge) (void *dst, const void *src, couette_status *status);
   void (*free) (void *o);
+  /* Append to OUT as the run goes instead of holding in memory (a run,
+   * not an ensemble's worker); NULL: written at the end only */
+  int (*stream) (void *o, h5out *out, couette_status *status);
 } observe_type;
 
 extern const observe_type observe_profiles_type, observe_timeseries_type,
