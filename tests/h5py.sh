@@ -1,8 +1,9 @@
 #!/bin/sh
 # A run file read as a colleague reads it, with h5py and no manual: every
 # dataset says its units and what it is, profiles are plotted against y,
-# time series against t and correlations against the lag through HDF5
-# dimension scales, strings come back as str, the pressure tensor is 2 x 2,
+# time series and snapshots against t and correlations against the lag
+# through HDF5 dimension scales, snapshots are compressed [S, N] datasets
+# that can grow, strings come back as str, the pressure tensor is 2 x 2,
 # and the root carries format_version.  Skipped (77) without python3-h5py.
 . "$srcdir/tests/testlib.sh"
 # the Debian package python3-h5py serves the system's python3, which
@@ -12,33 +13,9 @@ for p in python3 /usr/bin/python3; do
   "$p" -c 'import h5py' 2>/dev/null && { python=$p; break; }
 done
 [ -n "$python" ] || { echo "SKIP: python3-h5py not installed"; exit 77; }
+top=$(cd "$top_srcdir" && pwd)
 cd "$work" || exit 1
-cat > cell.ini <<'INI'
-[box]
-Lx = 20
-Ly = 20
-[particles]
-N = 40
-[collisions]
-e_n = 0.9
-e_t = -0.3
-mu = 0.2
-[walls]
-U = 1
-[run]
-relax = 0
-time = 5
-[observe]
-profiles = yes
-timeseries = 1
-pressure = yes
-msd = yes
-vacf = yes
-sample_every = 0.5
-corr_time = 2
-transport_stripe = 5
-INI
-expect_status 0 "$COUETTE" simulate cell.ini -o run.h5 -q || done_testing
+expect_status 0 "$COUETTE" simulate "$top/tests/scenes/observed.ini" -o run.h5 -q || done_testing
 "$python" - run.h5 > check.txt 2>&1 <<'PY'
 import sys, h5py
 f = h5py.File(sys.argv[1], "r")
@@ -58,6 +35,12 @@ check(scale("/timeseries/mean_y", 0) == "/timeseries/t", "/timeseries/mean_y aga
 check(scale("/transport/vacf_x", 0) == "/transport/t", "/transport/vacf_x against the lag")
 check(scale("/transport/vacf_x_stripe", 0) == "/transport/stripe_y"
       and scale("/transport/vacf_x_stripe", 1) == "/transport/t", "per-stripe VACF: stripe by lag")
+x = f["/snapshots/x"]
+check(x.shape == (3, 40) and scale("/snapshots/x", 0) == "/snapshots/t",
+      "/snapshots/x: %s, against %s" % (x.shape, scale("/snapshots/x", 0)))
+check(x.compression == "gzip" and x.shuffle and x.maxshape[0] is None,
+      "snapshots chunked, shuffled, deflated, extendible: %s %s %s" % (x.compression, x.shuffle, x.maxshape))
+check(f["/timeseries/t"].maxshape == (None,), "time series extendible")
 check(f["/pressure/tensor"].shape == (2, 2), "/pressure/tensor shape %s" % (f["/pressure/tensor"].shape,))
 check(f.attrs.get("format_version") == 2, "format_version %r" % f.attrs.get("format_version"))
 cl = f.attrs.get("command_line")

@@ -4,6 +4,7 @@
 # mode the umask gives any new file (0666 & ~umask), so colleagues can
 # read it; `couette diffusion` rewriting a file keeps its mode.
 . "$srcdir/tests/testlib.sh"
+top=$(cd "$top_srcdir" && pwd)
 cd "$work" || exit 1
 mode () { stat -c %a "$1"; }
 for mask in 022 027 077; do
@@ -13,26 +14,7 @@ for mask in 022 027 077; do
   [ "$got" = "$want" ] && pass "jr -o under umask $mask: mode $got" \
     || fail "jr -o under umask $mask: mode '$got', expected $want ($(cat err))"
 done
-cat > cell.ini <<'INI'
-[box]
-Lx = 20
-Ly = 20
-[particles]
-N = 40
-[collisions]
-e_n = 0.9
-[walls]
-U = 1
-[run]
-relax = 0
-time = 5
-[observe]
-msd = yes
-vacf = yes
-sample_every = 0.5
-corr_time = 2
-INI
-(umask 022 && "$COUETTE" simulate cell.ini -o run.h5 -q 2>err)
+(umask 022 && "$COUETTE" simulate "$top/tests/scenes/observed.ini" -o run.h5 -q 2>err)
 [ "$(mode run.h5 2>/dev/null)" = 644 ] && pass "simulate -o under umask 022: 644" \
   || fail "simulate -o under umask 022: mode '$(mode run.h5 2>/dev/null)' ($(cat err))"
 chmod 640 run.h5

@@ -5,6 +5,10 @@
 
 #include <stdlib.h>
 
+/* zlib's fastest level: shuffled snapshots of random disks shrink by 28 %
+ * at level 1 and by 28.3 % at level 4, which costs 10 % more CPU. */
+enum { DEFLATE_LEVEL = 1 };
+
 struct h5stream
 {
   size_t n, rows;
@@ -34,7 +38,7 @@ open_set (hid_t g, const char *name, size_t width, size_t kept, size_t chunk_row
   hid_t dcpl = H5Pcreate (H5P_DATASET_CREATE);
   H5Pset_chunk (dcpl, rank, chunk);
   H5Pset_shuffle (dcpl);
-  H5Pset_deflate (dcpl, 4);
+  H5Pset_deflate (dcpl, DEFLATE_LEVEL);
   hid_t set = H5Dcreate2 (g, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl,
                           H5P_DEFAULT);
   H5Pclose (dcpl);

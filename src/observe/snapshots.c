@@ -11,8 +11,9 @@
 
 enum { F_T, F_X, F_Y, F_VX, F_VY, F_OMEGA, F_N };
 static const char *const field_names[F_N] = { "t", "x", "y", "vx", "vy", "omega" };
-/* A snapshot of N disks per chunk: one chunk per snapshot and field. */
-enum { CHUNK_SNAPSHOTS = 1 };
+/* Chunks of about 64 KiB: one snapshot of 8192 disks or more, several of
+ * fewer. */
+enum { CHUNK_VALUES = 8192 };
 
 struct observe_snapshots
 {
@@ -79,7 +80,8 @@ observe_snapshots_stream (observe_snapshots *s, h5out *out, couette_status *stat
   /* snapshots a checkpoint held in memory go into a new stream first */
   size_t held = s->data ? s->taken : 0;
   s->stream = h5stream_open (out, "/snapshots", field_names, widths, fields,
-                             s->taken - held, CHUNK_SNAPSHOTS, status);
+                             s->taken - held,
+                             s->n < CHUNK_VALUES ? CHUNK_VALUES / s->n : 1, status);
   if (!s->stream)
     return couette_context (status, "snapshots: ");
   int rc = 0;
