@@ -41,25 +41,31 @@ profiles="/profiles/area_fraction /profiles/T_x /profiles/T_x_err"
 series="/timeseries/t /timeseries/mean_y"
 tallies='^(collisions|events|wall_collisions_lower|dissipated|power_in|asymmetry|asymmetry_err) ='
 
+# interrupt SCENE NAME: run SCENE into NAME.h5 and kill it (SIGKILL) once
+# it has written its checkpoint NAME.ckpt.
+interrupt () {
+  "$COUETTE" simulate $1 -o $2.h5 --checkpoint $2.ckpt -q &
+  pid=$!
+  i=0
+  while [ ! -f $2.ckpt ] && [ $i -lt 600 ] && kill -0 $pid 2>/dev/null; do
+    sleep 0.05; i=$((i + 1))
+  done
+  kill -KILL $pid 2>/dev/null
+  wait $pid 2>/dev/null
+  if [ -f $2.h5 ] || [ ! -f $2.ckpt ]; then
+    fail "$1: run $2 was not interrupted after a checkpoint (too fast?)"
+    return 1
+  fi
+  pass "$1: run $2 killed after a checkpoint"
+}
+
 # resume_case SCENE: A uninterrupted; B killed after its first checkpoint,
 # then resumed; compare.
 resume_case () {
   scene=$1
   rm -f A.* B.*
   expect_status 0 "$COUETTE" simulate $scene -o A.h5 -q && pass "$scene: run A to the end"
-  "$COUETTE" simulate $scene -o B.h5 --checkpoint B.ckpt -q &
-  pid=$!
-  i=0
-  while [ ! -f B.ckpt ] && [ $i -lt 600 ] && kill -0 $pid 2>/dev/null; do
-    sleep 0.05; i=$((i + 1))
-  done
-  kill -KILL $pid 2>/dev/null
-  wait $pid 2>/dev/null
-  if [ -f B.h5 ] || [ ! -f B.ckpt ]; then
-    fail "$scene: run B was not interrupted after a checkpoint (too fast?)"
-    return
-  fi
-  pass "$scene: run B killed after a checkpoint"
+  interrupt $scene B || return
   expect_status 0 "$COUETTE" simulate --resume B.ckpt -o B.h5 -q &&
     pass "$scene: run B resumed from its checkpoint"
   for f in A B; do
@@ -97,6 +103,20 @@ resume_case () {
 
 resume_case cell.ini
 resume_case soft.ini
+
+# A checkpoint whose partial output is gone or damaged is refused,
+# naming that file, and leaves no output.
+interrupt cell.ini D
+partial=$(ls D.h5.tmp.* 2>/dev/null | head -n 1)
+if [ -n "$partial" ]; then
+  : > "$partial"
+  expect_status 2 "$COUETTE" simulate --resume D.ckpt -o D.h5 -q &&
+    grep -q "$partial: the partial output .* damaged" "$work/err" &&
+    pass "a damaged partial output: exit 2 naming it" || fail "damaged partial: $(cat "$work/err")"
+  [ ! -f D.h5 ] || fail "a refused resume wrote D.h5"
+else
+  fail "no partial output left beside B.h5 to damage"
+fi
 
 # A resumed run keeps its run.time: the observers' blocks depend on it.
 expect_status 2 "$COUETTE" simulate --resume B.ckpt --time 80 -o C.h5 -q &&

@@ -216,6 +216,8 @@ fail:
   return NULL;
 }
 
+static int is_hdf5 (const char *path);
+
 h5out *
 h5out_resume (const char *target, const char *partial, couette_status *status)
 {
@@ -226,11 +228,12 @@ h5out_resume (const char *target, const char *partial, couette_status *status)
       h5out_abort (out);
       return NULL;
     }
-  out->file = H5Fopen (partial, H5F_ACC_RDWR, H5P_DEFAULT);
+  out->file = is_hdf5 (partial) ? H5Fopen (partial, H5F_ACC_RDWR, H5P_DEFAULT)
+                                : H5I_INVALID_HID;
   if (out->file < 0)
     {
-      couette_fail (status, COUETTE_EIO, "%s: cannot open the partial output "
-                    "of the interrupted run", partial);
+      couette_fail (status, COUETTE_EFORMAT, "%s: the partial output of the "
+                    "interrupted run is missing or damaged", partial);
       free (out->tmp);
       out->tmp = NULL;  /* not ours to delete */
       h5out_abort (out);
