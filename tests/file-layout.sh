@@ -13,4 +13,34 @@ if [ -s "$work/tables.txt" ] && diff -u "$work/manual.txt" "$work/tables.txt" > 
 else
   fail "doc/layout.texi differs from the layout tables: $(head -40 "$work/diff")"
 fi
+
+# Every dataset that the commands write is in a table: a writer that adds
+# a dataset without a row (no units in `couette ls`) fails here.
+top=$(cd "$top_srcdir" && pwd)
+cd "$work" || exit 1
+sed -e 's/^\[run\]/[run]\nengine = dem/' -e 's/^time = 5/time = 0.5/' \
+  "$top/tests/scenes/observed.ini" > soft.ini
+for run in "simulate $top/tests/scenes/observed.ini -q -o edmd.h5" \
+           "simulate soft.ini -q -o dem.h5" \
+           "jr --e-n 0.9 --area-fraction 0.4 -o jr.h5" \
+           "jr --steady --e-n 0.99 --points 33 -o steady.h5" \
+           "jr --continue --no-spectrum --en-min 0.95 --en-max 0.99 -o continue.h5" \
+           "stability --e-n 0.9 --area-fraction 0.4 -o point.h5" \
+           "stability --scan=edge --e-n 0.9 --area-fraction 0.4 -o edge.h5" \
+           "stability --global --e-n 0.9 --points 33 --modes 3 -o global.h5"; do
+  file=${run##* }
+  # shellcheck disable=SC2086
+  if "$COUETTE" $run > /dev/null 2> err; then
+    # diffusion adds its /fits to the run file
+    [ "$file" = edmd.h5 ] && { "$COUETTE" diffusion edmd.h5 > /dev/null 2>&1 ||
+      fail "diffusion edmd.h5"; }
+    "$COUETTE" ls "$file" | grep '\]$' > bare
+    [ -s bare ] && fail "$file: datasets without units: $(tr '\n' ' ' < bare)" \
+      || pass "$file: every dataset has units"
+  else
+    fail "couette $run: $(cat err)"
+  fi
+done
+"$COUETTE" ls edmd.h5 | grep -q '^/fits/msd_model .*L^2$' && pass "diffusion's /fits has units" \
+  || fail "no /fits/msd_model with units in edmd.h5"
 done_testing

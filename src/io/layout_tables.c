@@ -1,6 +1,6 @@
 /* couette io: the layout tables, one per writer (see layout.h).  Units:
  * L length, M mass, T time (the scene's units); temperatures are
- * energies. */
+ * energies; "mixed" for the engines' packed bookkeeping. */
 #include <config.h>
 #include "io/layout.h"
 
@@ -88,8 +88,28 @@ static const h5_layout_row state[] = {
   { "short_intervals", "1", "collisions in a row closer than collapse_dt (edmd)",
     { NULL, NULL } },
   { "wall_phase", "L", "x offset of each wall's disks", { NULL, NULL } },
-  { "tally", "1", "the engine's collision totals, packed as src/tally.h lays them out",
+  { "tally", "mixed", "the engine's collision totals (counts, energies, impulses), "
+    "packed as src/tally.h lays them out",
     { NULL, NULL } },
+  { "list_x", "L", "x at the step (dem; x is the folded copy)", { NULL, NULL } },
+  { "list_y", "L", "y at the step (dem)", { NULL, NULL } },
+  { "list_image_x", "1", "periodic images crossed in x at the step (dem)", { NULL, NULL } },
+  { "list_image_y", "1", "periodic images crossed in y at the step (dem)", { NULL, NULL } },
+  { "ax", "L T^-2", "acceleration in x (dem)", { NULL, NULL } },
+  { "ay", "L T^-2", "acceleration in y (dem)", { NULL, NULL } },
+  { "alpha", "T^-2", "angular acceleration (dem, rough disks)", { NULL, NULL } },
+  { "x_ref", "L", "x at the last neighbour-list build (dem)", { NULL, NULL } },
+  { "y_ref", "L", "y at the last neighbour-list build (dem)", { NULL, NULL } },
+  { "slot_disk", "1", "wall disk in each contact slot of each disk, or none (dem)",
+    { NULL, NULL } },
+  { "slot_xi", "L", "tangential spring of each wall contact (dem)", { NULL, NULL } },
+  { "back_touch", "1", "backstop contact of each disk (dem)", { NULL, NULL } },
+  { "back_xi", "L", "tangential spring of each backstop contact (dem)", { NULL, NULL } },
+  { "last_wall", "1", "wall disk of each disk's last collision, or none (dem)",
+    { NULL, NULL } },
+  { "pairs", "mixed", "contacts, a row each: the two disks and the contact's "
+    "spring state, as src/dem/engine.c saves them (dem)", { NULL, NULL } },
+  { "near_wall", "1", "disks within reach of a wall line (dem)", { NULL, NULL } },
 };
 
 static const h5_layout_row ensemble[] = {
