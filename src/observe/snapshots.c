@@ -19,10 +19,12 @@ struct observe_snapshots
 {
   size_t count, n, taken;
   int rough;        /* the scene's disks have spins: omega is written */
-  /* Held in memory (an ensemble's worker, which hands them on) until
-   * observe_snapshots_stream, or streamed into the output as taken.
-   * data: [snapshot][field][disk], F_X .. F_OMEGA. */
-  double *t, *data;
+  /* Snapshots FIRST .. TAKEN-1 held in memory, field by field
+   * (data[field][snapshot - first][disk], room for CAPACITY): an
+   * ensemble's worker holds all to hand them on, a resumed run those its
+   * checkpoint kept.  A run streams the rest into its output. */
+  size_t first, capacity;
+  double *data[F_N];
   h5stream *stream;
 };
 
@@ -41,35 +43,37 @@ observe_snapshots_alloc (size_t count, size_t n, int rough, couette_status *stat
   return s;
 }
 
-/* Room in memory for every snapshot, made when the first one is kept. */
-static int
-hold (observe_snapshots *s, couette_status *status)
+static size_t
+width (const observe_snapshots *s, int field)
 {
-  if (s->data)
+  return field == F_T ? 1 : s->n;
+}
+
+/* Room in memory for ROWS snapshots from the first held one on. */
+static int
+hold (observe_snapshots *s, size_t rows, couette_status *status)
+{
+  if (s->data[F_T])
     return 0;
-  size_t len = s->count * (F_N - 1) * s->n;
-  s->t = malloc ((s->count ? s->count : 1) * sizeof *s->t);
-  s->data = malloc ((len ? len : 1) * sizeof *s->data);
-  if (!s->t || !s->data)
-    {
-      free (s->t);
-      free (s->data);
-      s->t = s->data = NULL;
-      return couette_fail (status, COUETTE_ENOMEM,
-                           "snapshots: no memory for %zu snapshots of %zu disks",
-                           s->count, s->n);
-    }
+  for (int f = 0; f < F_N; f++)
+    if (!(s->data[f] = malloc ((rows ? rows : 1) * width (s, f) * sizeof **s->data)))
+      {
+        for (int g = 0; g <= f; g++)
+          free (s->data[g]), s->data[g] = NULL;
+        return couette_fail (status, COUETTE_ENOMEM,
+                             "snapshots: no memory for %zu snapshots of %zu disks",
+                             rows, s->n);
+      }
+  s->capacity = rows;
   return 0;
 }
 
-/* Snapshot K of memory as the rows of the stream's datasets. */
 static void
-held_row (const observe_snapshots *s, size_t k, const double *row[F_N])
+unhold (observe_snapshots *s)
 {
-  const double *d = s->data + k * (F_N - 1) * s->n;
-  row[F_T] = s->t + k;
-  for (int f = F_X; f < F_N; f++)
-    row[f] = d + (f - F_X) * s->n;
+  for (int f = 0; f < F_N; f++)
+    free (s->data[f]), s->data[f] = NULL;
+  s->capacity = 0;
 }
 
 int
@@ -77,23 +81,22 @@ observe_snapshots_stream (observe_snapshots *s, h5out *out, couette_status *stat
 {
   size_t widths[F_N] = { 0, s->n, s->n, s->n, s->n, s->n };
   int fields = s->rough ? F_N : F_OMEGA;
-  /* snapshots a checkpoint held in memory go into a new stream first */
-  size_t held = s->data ? s->taken : 0;
+  size_t chunk = s->n < CHUNK_VALUES ? CHUNK_VALUES / s->n : 1;
+  size_t held = s->data[F_T] ? s->taken - s->first : 0;
   s->stream = h5stream_open (out, "/snapshots", field_names, widths, fields,
-                             s->taken - held,
-                             s->n < CHUNK_VALUES ? CHUNK_VALUES / s->n : 1, status);
+                             s->taken - held, chunk, status);
   if (!s->stream)
     return couette_context (status, "snapshots: ");
+  /* the held snapshots follow those in the file */
   int rc = 0;
   for (size_t k = 0; k < held && !rc; k++)
     {
       const double *row[F_N];
-      held_row (s, k, row);
-      rc = h5stream_append (s->stream, row, 1, status);
+      for (int f = 0; f < F_N; f++)
+        row[f] = s->data[f] + k * width (s, f);
+      rc = h5stream_append (s->stream, row, status);
     }
-  free (s->t);
-  free (s->data);
-  s->t = s->data = NULL;
+  unhold (s);
   return rc;
 }
 
@@ -106,25 +109,22 @@ observe_snapshots_take (observe_snapshots *s, const couette_frame *f, couette_st
   if (f->n != s->n)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "snapshots: frame of %zu disks, expected %zu", f->n, s->n);
-  if (s->stream)
+  const double *row[F_N] = { &f->t, f->x, f->y, f->vx, f->vy, f->omega };
+  int rc = s->stream ? h5stream_append (s->stream, row, status)
+                     : hold (s, s->count, status);
+  if (!rc && !s->stream)
     {
-      const double *row[F_N] = { &f->t, f->x, f->y, f->vx, f->vy, f->omega };
-      int rc = h5stream_append (s->stream, row, 1, status);
-      s->taken += !rc;
-      return rc;
+      size_t k = s->taken - s->first;
+      for (int field = 0; field < F_N; field++)
+        if (row[field])
+          memcpy (s->data[field] + k * width (s, field), row[field],
+                  width (s, field) * sizeof **s->data);
+        else
+          memset (s->data[field] + k * width (s, field), 0,
+                  width (s, field) * sizeof **s->data);
     }
-  int rc = hold (s, status);
-  if (rc)
-    return rc;
-  double *d = s->data + s->taken * (F_N - 1) * s->n;
-  const double *from[F_N] = { NULL, f->x, f->y, f->vx, f->vy, f->omega };
-  for (int k = F_X; k < F_N; k++)
-    if (from[k])
-      memcpy (d + (k - F_X) * s->n, from[k], s->n * sizeof *d);
-    else
-      memset (d + (k - F_X) * s->n, 0, s->n * sizeof *d);
-  s->t[s->taken++] = f->t;
-  return 0;
+  s->taken += !rc;
+  return rc;
 }
 
 size_t
@@ -137,25 +137,34 @@ int
 observe_snapshots_write (observe_snapshots *s, h5out *out, couette_status *status)
 {
   int rc = s->stream ? 0 : observe_snapshots_stream (s, out, status);
+  if (!rc)
+    rc = h5stream_finish (s->stream, status);
   /* the output is closed after this: no dataset may stay open */
   h5stream_close (s->stream);
   s->stream = NULL;
   return rc;
 }
 
-/* meta: snapshots taken, 1 if they are in the output's stream */
+/* Snapshots taken, how many of them are in the output's file and whether
+ * they are streamed; the others (held, or pending in the stream: fewer
+ * than a chunk) are saved, field by field. */
 static int
 row_save (const void *o, const couette_store *store, couette_status *status)
 {
   const observe_snapshots *s = o;
-  size_t held = s->stream ? 0 : s->taken;
-  double meta[2] = { (double) s->taken, s->stream != NULL };
-  int rc = observe_checkpoint_put (store, "snapshots_taken", meta, 2, status);
-  if (!rc)
-    rc = observe_checkpoint_put (store, "snapshots_t", s->t, held, status);
-  if (!rc)
-    rc = observe_checkpoint_put (store, "snapshots_data", s->data,
-                                 held * (F_N - 1) * s->n, status);
+  size_t first = s->stream ? h5stream_written (s->stream) : s->first;
+  double meta[3] = { (double) s->taken, (double) first, s->stream != NULL };
+  int rc = observe_checkpoint_put (store, "snapshots_taken", meta, 3, status);
+  for (int f = 0; f < F_N && !rc; f++)
+    {
+      char name[32];
+      snprintf (name, sizeof name, "snapshots_%s", field_names[f]);
+      const double *rows = !s->stream ? s->data[f]
+                           : f < (s->rough ? F_N : F_OMEGA) ? h5stream_pending (s->stream, f)
+                           : NULL;
+      rc = observe_checkpoint_put (store, name, rows,
+                                   rows ? (s->taken - first) * width (s, f) : 0, status);
+    }
   return rc;
 }
 
@@ -163,22 +172,31 @@ static int
 row_load (void *o, const couette_store *store, couette_status *status)
 {
   observe_snapshots *s = o;
-  double meta[2];
-  int rc = observe_checkpoint_get (store, "snapshots_taken", meta, 2, status);
+  double meta[3];
+  int rc = observe_checkpoint_get (store, "snapshots_taken", meta, 3, status);
   if (rc)
     return rc;
-  if (meta[0] > (double) s->count)
+  if (meta[0] > (double) s->count || meta[1] > meta[0])
     return couette_fail (status, COUETTE_EFORMAT,
-                         "checkpoint: %g snapshots, this scene allows %zu",
-                         meta[0], s->count);
+                         "checkpoint: %g snapshots (%g in the output), this scene "
+                         "allows %zu", meta[0], meta[1], s->count);
+  unhold (s);
   s->taken = (size_t) meta[0];
-  size_t held = meta[1] ? 0 : s->taken;
-  if (held && (rc = hold (s, status)))
+  s->first = (size_t) meta[1];
+  size_t held = s->taken - s->first;
+  /* room for every snapshot while none is streamed (an ensemble's worker) */
+  if ((rc = hold (s, meta[2] ? held : s->count, status)))
     return rc;
-  rc = observe_checkpoint_get (store, "snapshots_t", s->t, held, status);
-  if (!rc)
-    rc = observe_checkpoint_get (store, "snapshots_data", s->data,
-                                 held * (F_N - 1) * s->n, status);
+  for (int f = 0; f < F_N && !rc; f++)
+    {
+      char name[32];
+      snprintf (name, sizeof name, "snapshots_%s", field_names[f]);
+      long have = store->count (store->ctx, name, status);
+      if (have == 0 && f == F_OMEGA)
+        memset (s->data[f], 0, held * width (s, f) * sizeof **s->data);
+      else
+        rc = observe_checkpoint_get (store, name, s->data[f], held * width (s, f), status);
+    }
   return rc;
 }
 
@@ -188,8 +206,7 @@ observe_snapshots_free (observe_snapshots *s)
   if (!s)
     return;
   h5stream_close (s->stream);
-  free (s->t);
-  free (s->data);
+  unhold (s);
   free (s);
 }
 
@@ -206,16 +223,15 @@ row_merge (void *to, const void *from, couette_status *status)
                          src->count, src->n, dst->count, dst->n);
   if (dst->taken > 0 || src->taken == 0)
     return 0;
-  if (dst->stream || !src->data)
+  if (dst->stream || src->stream || src->first)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "snapshots: merging needs both in memory");
-  int rc = hold (dst, status);
-  if (rc)
-    return rc;
-  memcpy (dst->t, src->t, src->taken * sizeof *src->t);
-  memcpy (dst->data, src->data, src->taken * (F_N - 1) * src->n * sizeof *src->data);
-  dst->taken = src->taken;
-  return 0;
+  int rc = hold (dst, dst->count, status);
+  for (int f = 0; f < F_N && !rc; f++)
+    memcpy (dst->data[f], src->data[f], src->taken * width (src, f) * sizeof **src->data);
+  if (!rc)
+    dst->taken = src->taken;
+  return rc;
 }
 
 /* ---- the row (observe/type.h) ---- */

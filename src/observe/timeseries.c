@@ -34,7 +34,11 @@ struct observe_timeseries
 {
   double ly;
   size_t rows, capacity, expected;
-  double *data;          /* [row][C_N], while not streamed; made when needed */
+  /* rows FIRST .. ROWS-1 held in memory, [row][C_N] (made when needed):
+   * all of them in an ensemble's worker, those a checkpoint kept in a
+   * resumed run until it streams them */
+  size_t first;
+  double *data;
   h5stream *stream;      /* the rows in the output (observe_timeseries_stream) */
   double prev[P_N];      /* the previous row's time and tally */
   summary summary[N_WANTED];  /* the results, once the rows are written */
@@ -76,10 +80,10 @@ observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
                    const couette_tally *tally, couette_status *status)
 {
   double streamed[C_N];
-  int rc = ts->stream ? 0 : grow (ts, ts->rows + 1, status);
+  int rc = ts->stream ? 0 : grow (ts, ts->rows - ts->first + 1, status);
   if (rc)
     return rc;
-  double *row = ts->stream ? streamed : ts->data + ts->rows * C_N;
+  double *row = ts->stream ? streamed : ts->data + (ts->rows - ts->first) * C_N;
   double sum_y = 0.0, sum_vx = 0.0, e_trans = 0.0, e_rot = 0.0;
   long dn = 0;
   for (size_t i = 0; i < f->n; i++)
@@ -116,7 +120,7 @@ observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
       const double *columns[C_N];
       for (int c = 0; c < C_N; c++)
         columns[c] = row + c;
-      if ((rc = h5stream_append (ts->stream, columns, 1, status)))
+      if ((rc = h5stream_append (ts->stream, columns, status)))
         return rc;
     }
   ts->rows++;
@@ -127,10 +131,10 @@ int
 observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *status)
 {
   static const size_t widths[C_N];
-  /* rows a checkpoint held in memory go into a new stream first */
-  size_t held = ts->data ? ts->rows : 0;
+  /* the rows held in memory follow those in the file */
+  size_t held = ts->rows - ts->first;
   ts->stream = h5stream_open (out, "/timeseries", column_names, widths, C_N,
-                              ts->rows - held, CHUNK_ROWS, status);
+                              ts->first, CHUNK_ROWS, status);
   if (!ts->stream)
     return couette_context (status, "timeseries: ");
   int rc = 0;
@@ -139,7 +143,7 @@ observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *s
       const double *columns[C_N];
       for (int c = 0; c < C_N; c++)
         columns[c] = ts->data + r * C_N + c;
-      rc = h5stream_append (ts->stream, columns, 1, status);
+      rc = h5stream_append (ts->stream, columns, status);
     }
   free (ts->data);
   ts->data = NULL;
@@ -204,6 +208,8 @@ int
 observe_timeseries_write (observe_timeseries *ts, h5out *out, couette_status *status)
 {
   int rc = ts->stream ? 0 : observe_timeseries_stream (ts, out, status);
+  if (!rc)
+    rc = h5stream_finish (ts->stream, status);
   if (!rc && !(rc = summarize (ts, ts->summary, status)))
     ts->summarized = 1;
   /* the output is closed after this: no dataset may stay open */
@@ -237,17 +243,28 @@ observe_timeseries_results (const observe_timeseries *ts, const couette_store *r
   return rc;
 }
 
+/* The rows in the output's file (timeseries_streamed) and the others,
+ * held or pending in the stream (fewer than a chunk). */
 static int
 row_save (const void *o, const couette_store *store, couette_status *status)
 {
   const observe_timeseries *ts = o;
-  double streamed = ts->stream ? (double) ts->rows : 0.0;
-  int rc = observe_checkpoint_put (store, "timeseries_rows", ts->data,
-                                   ts->stream ? 0 : ts->rows * C_N, status);
+  size_t first = ts->stream ? h5stream_written (ts->stream) : ts->first;
+  size_t held = ts->rows - first;
+  double *rows = ts->stream ? malloc ((held ? held : 1) * C_N * sizeof *rows) : ts->data;
+  if (!rows)
+    return couette_fail (status, COUETTE_ENOMEM, "timeseries: out of memory");
+  for (size_t r = 0; ts->stream && r < held; r++)
+    for (int c = 0; c < C_N; c++)
+      rows[r * C_N + c] = h5stream_pending (ts->stream, (size_t) c)[r];
+  double streamed = (double) first;
+  int rc = observe_checkpoint_put (store, "timeseries_rows", rows, held * C_N, status);
   if (!rc)
     rc = observe_checkpoint_put (store, "timeseries_streamed", &streamed, 1, status);
   if (!rc)
     rc = observe_checkpoint_put (store, "timeseries_prev", ts->prev, P_N, status);
+  if (ts->stream)
+    free (rows);
   return rc;
 }
 
@@ -260,17 +277,18 @@ row_load (void *o, const couette_store *store, couette_status *status)
   int rc = observe_checkpoint_get (store, "timeseries_streamed", &streamed, 1, status);
   if (rc || (rc = observe_checkpoint_get_alloc (store, "timeseries_rows", &data, &n, status)))
     return rc;
-  if (n % C_N || (n && streamed > 0) || (n && (rc = grow (ts, n / C_N, status))))
+  ts->first = (size_t) streamed;
+  ts->rows = ts->first;
+  if (n % C_N || (n && (rc = grow (ts, n / C_N, status))))
     {
       free (data);
       return rc ? rc : couette_fail (status, COUETTE_EFORMAT,
                                      "checkpoint: timeseries_rows has %zu values, "
-                                     "not a multiple of %d, or beside %g streamed rows",
-                                     n, C_N, streamed);
+                                     "not a multiple of %d", n, C_N);
     }
   if (n)
     memcpy (ts->data, data, n * sizeof *data);
-  ts->rows = n ? n / C_N : (size_t) streamed;
+  ts->rows += n / C_N;
   free (data);
   return observe_checkpoint_get (store, "timeseries_prev", ts->prev, P_N, status);
 }
