@@ -65,3 +65,11 @@ tests_check_lattice_CFLAGS = $(TESTS_CFLAGS)
 # The tarball's completeness check (reproduce/dist-files.sh) detects.
 TESTS += tests/dist-files.sh
 EXTRA_DIST += tests/dist-files.sh
+
+# Files as a colleague meets them: their mode, their listing, their units
+# and scales through h5py, and the manual's file layout against the
+# tables the files are written from.
+check_PROGRAMS += tests/print_layout
+tests_print_layout_LDADD = src/libcouette.a $(COUETTE_LIBS)
+TESTS += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
+EXTRA_DIST += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh

@@ -17,12 +17,10 @@ sed -n '/^@c tutorial-commands$/,/^@end example$/{/^@/d;p;}' "$top/doc/tutorial.
 [ "$(wc -l < "$work/commands")" -ge 10 ] && pass "the tutorial has its commands" \
   || fail "tutorial commands: $(cat "$work/commands")"
 
-has_ls=yes; "$COUETTE" ls --help > /dev/null 2>&1 || has_ls=
 has_gnuplot=yes; command -v gnuplot > /dev/null 2>&1 || has_gnuplot=
 
 while IFS= read -r cmd; do
   case $cmd in
-    "couette ls "*) [ -n "$has_ls" ] || { echo "skipped (no couette ls yet): $cmd"; continue; } ;;
     gnuplot*) [ -n "$has_gnuplot" ] || { echo "skipped (no gnuplot): $cmd"; continue; } ;;
   esac
   echo "\$ $cmd"

@@ -60,6 +60,8 @@ write_provenance (hid_t root, const h5_provenance *prov,
   gmtime_r (&now, &tm);
   strftime (when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
   if ((rc = h5_write_attr_string (root, H5_MARK, PACKAGE_VERSION, status))
+      || (rc = h5_write_attr_int (root, "format_version", COUETTE_FORMAT_VERSION,
+                                  status))
       || (rc = h5_write_attr_string (root, "created", when, status)))
     return rc;
   if (!prov)
@@ -122,6 +124,11 @@ begin (const char *target, int *fd, couette_status *status)
       h5out_abort (out);
       return NULL;
     }
+  /* mkstemp makes the file private (0600); a result is a file like any
+   * other, readable as the umask allows */
+  mode_t mask = umask (0);
+  umask (mask);
+  fchmod (*fd, 0666 & ~mask);
   return out;
 }
 
@@ -134,7 +141,12 @@ h5out_create (const char *target, const h5_provenance *prov,
   if (!out)
     return NULL;
   close (fd);
-  out->file = H5Fcreate (out->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  /* Freed file space is never reused: a stream's chunks that a checkpoint
+   * counted stay where the last flush left them (h5out_flush). */
+  hid_t fcpl = H5Pcreate (H5P_FILE_CREATE);
+  H5Pset_file_space_strategy (fcpl, H5F_FSPACE_STRATEGY_NONE, 0, 0);
+  out->file = H5Fcreate (out->tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  H5Pclose (fcpl);
   if (out->file < 0)
     {
       couette_fail (status, COUETTE_EIO, "%s: cannot create HDF5 file", out->tmp);
@@ -204,6 +216,57 @@ fail:
   return NULL;
 }
 
+static int is_hdf5 (const char *path);
+
+h5out *
+h5out_resume (const char *target, const char *partial, couette_status *status)
+{
+  h5out *out = calloc (1, sizeof *out);
+  if (!out || !(out->target = strdup (target)) || !(out->tmp = strdup (partial)))
+    {
+      couette_fail (status, COUETTE_ENOMEM, "out of memory");
+      h5out_abort (out);
+      return NULL;
+    }
+  out->file = is_hdf5 (partial) ? H5Fopen (partial, H5F_ACC_RDWR, H5P_DEFAULT)
+                                : H5I_INVALID_HID;
+  if (out->file < 0)
+    {
+      couette_fail (status, COUETTE_EFORMAT, "%s: the partial output of the "
+                    "interrupted run is missing or damaged", partial);
+      free (out->tmp);
+      out->tmp = NULL;  /* not ours to delete */
+      h5out_abort (out);
+      return NULL;
+    }
+  return out;
+}
+
+const char *
+h5out_partial (const h5out *out)
+{
+  return out->tmp;
+}
+
+int
+h5out_flush (h5out *out, couette_status *status)
+{
+  if (H5Fflush (out->file, H5F_SCOPE_GLOBAL) < 0)
+    return couette_fail (status, COUETTE_EIO, "%s: cannot flush", out->tmp);
+  return 0;
+}
+
+void
+h5out_keep (h5out *out)
+{
+  if (!out)
+    return;
+  H5Fclose (out->file);
+  free (out->tmp);
+  free (out->target);
+  free (out);
+}
+
 int
 h5out_remove (h5out *out, const char *path, couette_status *status)
 {
@@ -242,9 +305,9 @@ h5out_group (h5out *out, const char *path, couette_status *status)
 int
 h5out_commit (h5out *out, couette_status *status)
 {
-  int rc = 0;
+  int rc = h5_layout_apply (out->file, status);
 
-  if (H5Fclose (out->file) < 0)
+  if (H5Fclose (out->file) < 0 && !rc)
     rc = couette_fail (status, COUETTE_EIO, "%s: closing the file failed",
                        out->tmp);
   out->file = H5I_INVALID_HID;
@@ -311,16 +374,22 @@ h5_write_attr_int (hid_t loc, const char *name, long long value,
   return write_attr (loc, name, H5T_NATIVE_LLONG, &value, status);
 }
 
+/* Variable-length UTF-8: what h5py and netCDF read as str. */
+static hid_t
+text_type (void)
+{
+  hid_t type = H5Tcopy (H5T_C_S1);
+  H5Tset_size (type, H5T_VARIABLE);
+  H5Tset_cset (type, H5T_CSET_UTF8);
+  return type;
+}
+
 int
 h5_write_attr_string (hid_t loc, const char *name, const char *value,
                       couette_status *status)
 {
-  hid_t type = H5Tcopy (H5T_C_S1);
-  int rc;
-
-  H5Tset_size (type, strlen (value) + 1);
-  H5Tset_strpad (type, H5T_STR_NULLTERM);
-  rc = write_attr (loc, name, type, value, status);
+  hid_t type = text_type ();
+  int rc = write_attr (loc, name, type, &value, status);
   H5Tclose (type);
   return rc;
 }
@@ -557,46 +626,52 @@ h5_read_attr_double (hid_t loc, const char *obj, const char *name,
   return 0;
 }
 
+char *
+h5_attr_text (hid_t attr)
+{
+  hid_t type = H5Aget_type (attr);
+  int is_string = H5Tget_class (type) == H5T_STRING;
+  char *s = NULL;
+  if (is_string && H5Tis_variable_str (type) > 0)
+    {
+      char *v = NULL;
+      hid_t mem = text_type ();
+      if (H5Aread (attr, mem, &v) >= 0 && v)
+        s = strdup (v);
+      H5free_memory (v);
+      H5Tclose (mem);
+    }
+  else if (is_string)
+    {
+      /* fixed-length: files of earlier versions */
+      size_t size = H5Tget_size (type);
+      hid_t mem = H5Tcopy (H5T_C_S1);
+      H5Tset_size (mem, size);
+      s = calloc (size + 1, 1);
+      if (s && H5Aread (attr, mem, s) < 0)
+        {
+          free (s);
+          s = NULL;
+        }
+      H5Tclose (mem);
+    }
+  H5Tclose (type);
+  return s;
+}
+
 int
 h5_read_attr_string (hid_t loc, const char *obj, const char *name,
                      char **value, couette_status *status)
 {
   hid_t attr = open_attr (loc, obj, name, status);
-  hid_t type, mem;
-  size_t size;
-  herr_t err;
 
   *value = NULL;
   if (attr < 0)
     return status ? status->code : COUETTE_EINVAL;
-  type = H5Aget_type (attr);
-  if (H5Tget_class (type) != H5T_STRING || H5Tis_variable_str (type) > 0)
-    {
-      H5Tclose (type);
-      H5Aclose (attr);
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "attribute %s on %s is not a fixed-length string",
-                           name, obj);
-    }
-  size = H5Tget_size (type);
-  H5Tclose (type);
-  *value = calloc (size + 1, 1);
-  if (!*value)
-    {
-      H5Aclose (attr);
-      return couette_fail (status, COUETTE_ENOMEM, "out of memory");
-    }
-  mem = H5Tcopy (H5T_C_S1);
-  H5Tset_size (mem, size);
-  err = H5Aread (attr, mem, *value);
-  H5Tclose (mem);
+  *value = h5_attr_text (attr);
   H5Aclose (attr);
-  if (err < 0)
-    {
-      free (*value);
-      *value = NULL;
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "attribute %s on %s cannot be read", name, obj);
-    }
+  if (!*value)
+    return couette_fail (status, COUETTE_EFORMAT,
+                         "attribute %s on %s is not a string", name, obj);
   return 0;
 }

@@ -7,38 +7,97 @@
 #include <stdlib.h>
 #include <string.h>
 #include "observe/checkpoint.h"
+#include "io/stream.h"
 
-enum { F_X, F_Y, F_VX, F_VY, F_OMEGA, F_N };
-static const char *const field_names[F_N] = { "x", "y", "vx", "vy", "omega" };
+enum { F_T, F_X, F_Y, F_VX, F_VY, F_OMEGA, F_N };
+static const char *const field_names[F_N] = { "t", "x", "y", "vx", "vy", "omega" };
+/* Chunks of about 64 KiB: one snapshot of 8192 disks or more, several of
+ * fewer. */
+enum { CHUNK_VALUES = 8192 };
 
 struct observe_snapshots
 {
   size_t count, n, taken;
-  double spins;     /* 1 when the frames carry spins */
-  double *t;        /* [count] */
-  double *data;     /* [snapshot][field][disk] */
+  int rough;        /* the scene's disks have spins: omega is written */
+  /* Snapshots FIRST .. TAKEN-1 held in memory, field by field
+   * (data[field][snapshot - first][disk], room for CAPACITY): an
+   * ensemble's worker holds all to hand them on, a resumed run those its
+   * checkpoint kept.  A run streams the rest into its output. */
+  size_t first, capacity;
+  double *data[F_N];
+  h5stream *stream;
 };
 
 observe_snapshots *
-observe_snapshots_alloc (size_t count, size_t n, couette_status *status)
+observe_snapshots_alloc (size_t count, size_t n, int rough, couette_status *status)
 {
   observe_snapshots *s = calloc (1, sizeof *s);
-  if (s)
+  if (!s)
+    couette_fail (status, COUETTE_ENOMEM, "snapshots: out of memory");
+  else
     {
       s->count = count;
       s->n = n;
-      s->t = malloc ((count ? count : 1) * sizeof *s->t);
-      size_t len = count * F_N * n;
-      s->data = malloc ((len ? len : 1) * sizeof *s->data);
-    }
-  if (!s || !s->t || !s->data)
-    {
-      observe_snapshots_free (s);
-      couette_fail (status, COUETTE_ENOMEM,
-                    "snapshots: no memory for %zu snapshots of %zu disks", count, n);
-      return NULL;
+      s->rough = rough;
     }
   return s;
+}
+
+static size_t
+width (const observe_snapshots *s, int field)
+{
+  return field == F_T ? 1 : s->n;
+}
+
+/* Room in memory for ROWS snapshots from the first held one on. */
+static int
+hold (observe_snapshots *s, size_t rows, couette_status *status)
+{
+  if (s->data[F_T])
+    return 0;
+  for (int f = 0; f < F_N; f++)
+    if (!(s->data[f] = malloc ((rows ? rows : 1) * width (s, f) * sizeof **s->data)))
+      {
+        for (int g = 0; g <= f; g++)
+          free (s->data[g]), s->data[g] = NULL;
+        return couette_fail (status, COUETTE_ENOMEM,
+                             "snapshots: no memory for %zu snapshots of %zu disks",
+                             rows, s->n);
+      }
+  s->capacity = rows;
+  return 0;
+}
+
+static void
+unhold (observe_snapshots *s)
+{
+  for (int f = 0; f < F_N; f++)
+    free (s->data[f]), s->data[f] = NULL;
+  s->capacity = 0;
+}
+
+int
+observe_snapshots_stream (observe_snapshots *s, h5out *out, couette_status *status)
+{
+  size_t widths[F_N] = { 0, s->n, s->n, s->n, s->n, s->n };
+  int fields = s->rough ? F_N : F_OMEGA;
+  size_t chunk = s->n < CHUNK_VALUES ? CHUNK_VALUES / s->n : 1;
+  size_t held = s->data[F_T] ? s->taken - s->first : 0;
+  s->stream = h5stream_open (out, "/snapshots", field_names, widths, fields,
+                             s->taken - held, chunk, status);
+  if (!s->stream)
+    return couette_context (status, "snapshots: ");
+  /* the held snapshots follow those in the file */
+  int rc = 0;
+  for (size_t k = 0; k < held && !rc; k++)
+    {
+      const double *row[F_N];
+      for (int f = 0; f < F_N; f++)
+        row[f] = s->data[f] + k * width (s, f);
+      rc = h5stream_append (s->stream, row, status);
+    }
+  unhold (s);
+  return rc;
 }
 
 int
@@ -50,18 +109,22 @@ observe_snapshots_take (observe_snapshots *s, const couette_frame *f, couette_st
   if (f->n != s->n)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "snapshots: frame of %zu disks, expected %zu", f->n, s->n);
-  double *d = s->data + s->taken * F_N * s->n;
-  memcpy (d + F_X * s->n, f->x, s->n * sizeof *d);
-  memcpy (d + F_Y * s->n, f->y, s->n * sizeof *d);
-  memcpy (d + F_VX * s->n, f->vx, s->n * sizeof *d);
-  memcpy (d + F_VY * s->n, f->vy, s->n * sizeof *d);
-  if (f->omega)
-    memcpy (d + F_OMEGA * s->n, f->omega, s->n * sizeof *d);
-  else
-    memset (d + F_OMEGA * s->n, 0, s->n * sizeof *d);
-  s->spins = f->omega != NULL;
-  s->t[s->taken++] = f->t;
-  return 0;
+  const double *row[F_N] = { &f->t, f->x, f->y, f->vx, f->vy, f->omega };
+  int rc = s->stream ? h5stream_append (s->stream, row, status)
+                     : hold (s, s->count, status);
+  if (!rc && !s->stream)
+    {
+      size_t k = s->taken - s->first;
+      for (int field = 0; field < F_N; field++)
+        if (row[field])
+          memcpy (s->data[field] + k * width (s, field), row[field],
+                  width (s, field) * sizeof **s->data);
+        else
+          memset (s->data[field] + k * width (s, field), 0,
+                  width (s, field) * sizeof **s->data);
+    }
+  s->taken += !rc;
+  return rc;
 }
 
 size_t
@@ -71,36 +134,37 @@ observe_snapshots_taken (const observe_snapshots *s)
 }
 
 int
-observe_snapshots_write (const observe_snapshots *s, h5out *out, couette_status *status)
+observe_snapshots_write (observe_snapshots *s, h5out *out, couette_status *status)
 {
-  int rc = 0;
-  int fields = s->spins ? F_N : F_OMEGA;
-  for (size_t k = 0; k < s->taken && !rc; k++)
-    {
-      char path[32];
-      snprintf (path, sizeof path, "/snapshots/%06zu", k);
-      couette_store *g = h5_store_create (out, path, status);
-      if (!g)
-        return status ? status->code : COUETTE_EIO;
-      const double *d = s->data + k * F_N * s->n;
-      rc = store_scalar (g, "t", s->t[k], status);
-      for (int f = 0; f < fields && !rc; f++)
-        rc = store_vector (g, field_names[f], d + f * s->n, s->n, status);
-      h5_store_close (g);
-    }
+  int rc = s->stream ? 0 : observe_snapshots_stream (s, out, status);
+  if (!rc)
+    rc = h5stream_finish (s->stream, status);
+  /* the output is closed after this: no dataset may stay open */
+  h5stream_close (s->stream);
+  s->stream = NULL;
   return rc;
 }
 
+/* Snapshots taken, how many of them are in the output's file and whether
+ * they are streamed; the others (held, or pending in the stream: fewer
+ * than a chunk) are saved, field by field. */
 static int
 row_save (const void *o, const couette_store *store, couette_status *status)
 {
   const observe_snapshots *s = o;
-  double meta[2] = { (double) s->taken, s->spins };
-  int rc = observe_checkpoint_put (store, "snapshots_meta", meta, 2, status);
-  if (!rc)
-    rc = observe_checkpoint_put (store, "snapshots_t", s->t, s->taken, status);
-  if (!rc)
-    rc = observe_checkpoint_put (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+  size_t first = s->stream ? h5stream_written (s->stream) : s->first;
+  double meta[3] = { (double) s->taken, (double) first, s->stream != NULL };
+  int rc = observe_checkpoint_put (store, "snapshots_taken", meta, 3, status);
+  for (int f = 0; f < F_N && !rc; f++)
+    {
+      char name[32];
+      snprintf (name, sizeof name, "snapshots_%s", field_names[f]);
+      const double *rows = !s->stream ? s->data[f]
+                           : f < (s->rough ? F_N : F_OMEGA) ? h5stream_pending (s->stream, f)
+                           : NULL;
+      rc = observe_checkpoint_put (store, name, rows,
+                                   rows ? (s->taken - first) * width (s, f) : 0, status);
+    }
   return rc;
 }
 
@@ -108,19 +172,31 @@ static int
 row_load (void *o, const couette_store *store, couette_status *status)
 {
   observe_snapshots *s = o;
-  double meta[2];
-  int rc = observe_checkpoint_get (store, "snapshots_meta", meta, 2, status);
+  double meta[3];
+  int rc = observe_checkpoint_get (store, "snapshots_taken", meta, 3, status);
   if (rc)
     return rc;
-  if (meta[0] > (double) s->count)
+  if (meta[0] > (double) s->count || meta[1] > meta[0])
     return couette_fail (status, COUETTE_EFORMAT,
-                         "checkpoint: %g snapshots, this scene allows %zu",
-                         meta[0], s->count);
+                         "checkpoint: %g snapshots (%g in the output), this scene "
+                         "allows %zu", meta[0], meta[1], s->count);
+  unhold (s);
   s->taken = (size_t) meta[0];
-  s->spins = meta[1];
-  rc = observe_checkpoint_get (store, "snapshots_t", s->t, s->taken, status);
-  if (!rc)
-    rc = observe_checkpoint_get (store, "snapshots_data", s->data, s->taken * F_N * s->n, status);
+  s->first = (size_t) meta[1];
+  size_t held = s->taken - s->first;
+  /* room for every snapshot while none is streamed (an ensemble's worker) */
+  if ((rc = hold (s, meta[2] ? held : s->count, status)))
+    return rc;
+  for (int f = 0; f < F_N && !rc; f++)
+    {
+      char name[32];
+      snprintf (name, sizeof name, "snapshots_%s", field_names[f]);
+      long have = store->count (store->ctx, name, status);
+      if (have == 0 && f == F_OMEGA)
+        memset (s->data[f], 0, held * width (s, f) * sizeof **s->data);
+      else
+        rc = observe_checkpoint_get (store, name, s->data[f], held * width (s, f), status);
+    }
   return rc;
 }
 
@@ -129,8 +205,8 @@ observe_snapshots_free (observe_snapshots *s)
 {
   if (!s)
     return;
-  free (s->t);
-  free (s->data);
+  h5stream_close (s->stream);
+  unhold (s);
   free (s);
 }
 
@@ -147,11 +223,15 @@ row_merge (void *to, const void *from, couette_status *status)
                          src->count, src->n, dst->count, dst->n);
   if (dst->taken > 0 || src->taken == 0)
     return 0;
-  memcpy (dst->t, src->t, src->taken * sizeof *src->t);
-  memcpy (dst->data, src->data, src->taken * F_N * src->n * sizeof *src->data);
-  dst->taken = src->taken;
-  dst->spins = src->spins;
-  return 0;
+  if (dst->stream || src->stream || src->first)
+    return couette_fail (status, COUETTE_EINTERNAL,
+                         "snapshots: merging needs both in memory");
+  int rc = hold (dst, dst->count, status);
+  for (int f = 0; f < F_N && !rc; f++)
+    memcpy (dst->data[f], src->data[f], src->taken * width (src, f) * sizeof **src->data);
+  if (!rc)
+    dst->taken = src->taken;
+  return rc;
 }
 
 /* ---- the row (observe/type.h) ---- */
@@ -161,7 +241,9 @@ row_alloc (const observe_setup *setup, void **o, couette_status *status)
 {
   const couette_scene *s = setup->scene;
   *o = NULL;
-  if (s->snapshots && !(*o = observe_snapshots_alloc (s->snapshots, s->n, status)))
+  if (s->snapshots
+      && !(*o = observe_snapshots_alloc (s->snapshots, s->n,
+                                         s->model != SCENE_MODEL_SMOOTH, status)))
     return status ? status->code : COUETTE_ENOMEM;
   return 0;
 }
@@ -179,6 +261,12 @@ row_write (void *o, h5out *out, const couette_store *group, couette_status *stat
   return observe_snapshots_write (o, out, status);
 }
 
+static int
+row_stream (void *o, h5out *out, couette_status *status)
+{
+  return observe_snapshots_stream (o, out, status);
+}
+
 static void
 row_free (void *o)
 {
@@ -187,5 +275,5 @@ row_free (void *o)
 
 const observe_type observe_snapshots_type = {
   "snapshots", OBSERVE_SNAPSHOT, row_alloc, row_sample, NULL, row_write,
-  NULL, row_save, row_load, row_merge, row_free
+  NULL, row_save, row_load, row_merge, row_free, row_stream
 };
