@@ -5,12 +5,31 @@
 #include <math.h>
 #include <stdlib.h>
 
-/* The band the rows fill: a disk centre at least one diameter from the
- * wall-disk centres (y = +-Ly/2), or the whole height when periodic. */
+/* The distance between rows.  In a fully periodic box the rows tile Ly;
+ * between walls they reach from wall to wall, the outer rows a diameter
+ * (and 1 % of a radius, so that no disk starts in contact) from the
+ * wall-disk centres at y = +-Ly/2. */
 static double
-band_height (const couette_scene *s)
+wall_band (const couette_scene *s)
 {
-  return s->periodic == SCENE_PERIODIC_XY ? s->ly : s->ly - 4 * s->radius;
+  return s->ly - 4.02 * s->radius;
+}
+
+static double
+row_spacing (const couette_scene *s, size_t rows)
+{
+  if (s->periodic == SCENE_PERIODIC_XY)
+    return s->ly / (double) rows;
+  return rows > 1 ? wall_band (s) / (double) (rows - 1) : INFINITY;
+}
+
+static double
+row_y (const couette_scene *s, size_t row, size_t rows)
+{
+  double ay = row_spacing (s, rows);
+  if (s->periodic == SCENE_PERIODIC_XY)
+    return -0.5 * s->ly + ((double) row + 0.5) * ay;
+  return rows > 1 ? -0.5 * wall_band (s) + (double) row * ay : 0.0;
 }
 
 /* Nearest distance in a lattice of COLS columns and ROWS rows: along a
@@ -20,7 +39,7 @@ static double
 nearest (const couette_scene *s, size_t cols, size_t rows)
 {
   const int wraps = s->periodic == SCENE_PERIODIC_XY;
-  double ax = s->lx / (double) cols, ay = band_height (s) / (double) rows;
+  double ax = s->lx / (double) cols, ay = row_spacing (s, rows);
   double d = ax;
   if (wraps || rows >= 2)
     d = fmin (d, hypot (0.5 * ax, ay));
@@ -90,12 +109,12 @@ init_lattice_place (const couette_scene *s, gsl_rng *rng, double *x,
       site[i] = site[j];
       site[j] = t;
     }
-  const double ax = s->lx / (double) cols, ay = band_height (s) / (double) rows;
+  const double ax = s->lx / (double) cols;
   for (size_t i = 0; i < n; i++)
     {
       size_t col = site[i] % cols, row = site[i] / cols;
       x[i] = ((double) col + (row % 2 ? 0.75 : 0.25)) * ax;
-      y[i] = -0.5 * band_height (s) + ((double) row + 0.5) * ay;
+      y[i] = row_y (s, row, rows);
     }
   free (site);
   return 0;
