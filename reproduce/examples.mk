@@ -2,7 +2,7 @@
 # "Tutorial" says where), one folder per figure as under reproduce/.
 examplesdir = $(docdir)/examples
 examples_scenesdir = $(examplesdir)/scenes
-examples_scenes_DATA = reproduce/scenes/paper-cell.ini reproduce/scenes/tutorial.ini
+dist_examples_scenes_DATA = reproduce/scenes/paper-cell.ini reproduce/scenes/tutorial.ini
 examples_asymmetrydir = $(examplesdir)/asymmetry
 examples_asymmetry_DATA = reproduce/asymmetry/base.ini \
   reproduce/asymmetry/elastic-walls.ini reproduce/asymmetry/smooth.ini \
@@ -32,4 +32,3 @@ examples_fig10dir = $(examplesdir)/fig10
 examples_fig10_DATA = reproduce/fig10/cell.ini reproduce/fig10/long.ini
 examples_fig11dir = $(examplesdir)/fig11
 examples_fig11_DATA = reproduce/fig11/cell.ini
-EXTRA_DIST += reproduce/scenes/tutorial.ini

@@ -17,6 +17,12 @@ sed -n '/^@c tutorial-commands$/,/^@end example$/{/^@/d;p;}' "$top/doc/tutorial.
 [ "$(wc -l < "$work/commands")" -ge 10 ] && pass "the tutorial has its commands" \
   || fail "tutorial commands: $(cat "$work/commands")"
 
+# every example the tutorial names is one that is installed
+for f in $(sed -n 's|.*/usr/share/doc/couette/examples/\([^ ]*\).*|\1|p' "$top/doc/tutorial.texi"); do
+  grep -q "reproduce/$f\b" "$top/reproduce/examples.mk" && pass "example $f is installed" \
+    || fail "the tutorial names example $f, which reproduce/examples.mk does not install"
+done
+
 has_ls=yes; "$COUETTE" ls --help > /dev/null 2>&1 || has_ls=
 has_gnuplot=yes; command -v gnuplot > /dev/null 2>&1 || has_gnuplot=
 
