@@ -86,6 +86,12 @@ engine_tally_reset (couette_engine *engine)
   tally_reset (engine_tally (engine));
 }
 
+void
+engine_set_transfer (couette_engine *engine, couette_transfer_hook hook)
+{
+  *engine->type->transfer (engine->state) = hook;
+}
+
 double
 engine_time (const couette_engine *engine)
 {

@@ -14,6 +14,7 @@
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
+#include "transfer.h"
 #include "init.h"
 #include "field.h"
 
@@ -37,6 +38,8 @@ typedef struct
   int (*save) (void *state, const couette_store *store, couette_status *status);
   int (*load) (void *state, const couette_store *store, couette_status *status);
   void (*free) (void *state);
+  /* The engine's hook for the momentum its collisions move (transfer.h) */
+  couette_transfer_hook *(*transfer) (void *state);
 } couette_engine_type;
 
 extern const couette_engine_type couette_engine_edmd, couette_engine_dem;
@@ -65,6 +68,8 @@ couette_tally *engine_tally (couette_engine *engine);
 /* The totals count from now on (the end of a relaxation). */
 void engine_tally_reset (couette_engine *engine);
 double engine_time (const couette_engine *engine);
+/* From now on every collision calls HOOK (transfer.h). */
+void engine_set_transfer (couette_engine *engine, couette_transfer_hook hook);
 int engine_save (couette_engine *engine, const couette_store *store,
                  couette_status *status);
 int engine_load (couette_engine *engine, const couette_store *store,

@@ -2,7 +2,7 @@
 # src_libcouette_a_SOURCES from its own fragment.
 noinst_LIBRARIES += src/libcouette.a
 src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h src/field.c src/field.h \
-  src/frame.h src/tally.c src/tally.h
+  src/frame.h src/tally.c src/tally.h src/transfer.h
 
 include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h \

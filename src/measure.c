@@ -3,10 +3,10 @@
 #include <math.h>
 #include "measure.h"
 
-int
-measure_until (const couette_scene *scene, couette_engine *engine,
-               couette_observers *obs, double stop, double end,
-               couette_status *status)
+static int
+advance_sampling (const couette_scene *scene, couette_engine *engine,
+                  couette_observers *obs, double stop, double end,
+                  couette_status *status)
 {
   const double tol = 1e-9 * scene->sample_every, last = end + tol;
   /* past STOP only for a sample due by the end */
@@ -27,4 +27,17 @@ measure_until (const couette_scene *scene, couette_engine *engine,
       if ((rc = engine_step (engine, t < stop ? fmin (stop, next) : next, status)))
         return rc;
     }
+}
+
+/* The engine shows its collisions to the observers only while they
+ * measure, and never to observers that may be gone. */
+int
+measure_until (const couette_scene *scene, couette_engine *engine,
+               couette_observers *obs, double stop, double end,
+               couette_status *status)
+{
+  engine_set_transfer (engine, observe_transfer (obs));
+  int rc = advance_sampling (scene, engine, obs, stop, end, status);
+  engine_set_transfer (engine, (couette_transfer_hook) { NULL, NULL });
+  return rc;
 }

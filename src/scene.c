@@ -102,6 +102,7 @@ static const scene_key scene_keys[] = {
   { "observe", "snapshots", KEY_SIZE, OFF (snapshots), 0, 1e6, 0, 0, NULL },
   { "observe", "timeseries", KEY_DOUBLE, OFF (timeseries), 0, INF, 0, 1, NULL },
   { "observe", "pressure", KEY_BOOL, OFF (pressure), 0, 0, 0, 0, NULL },
+  { "observe", "stress", KEY_BOOL, OFF (stress), 0, 0, 0, 0, NULL },
   { "observe", "wall_sequences", KEY_BOOL, OFF (wall_sequences), 0, 0, 0, 0,
     NULL },
   { "observe", "msd", KEY_BOOL, OFF (msd), 0, 0, 0, 0, NULL },

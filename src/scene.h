@@ -91,6 +91,7 @@ typedef struct
   size_t snapshots;       /* number of snapshots written, 0 = none */
   double timeseries;      /* interval of the time series, 0 = none */
   int pressure;           /* pressure tensor and collision rate */
+  int stress;             /* local stress per stripe (observe/stress.c) */
   int wall_sequences;     /* counts of wall-disk collision sequences */
   int msd, vacf;          /* transport observables */
   double corr_time;       /* longest lag of MSD and VACF */

@@ -640,6 +640,7 @@ test_scene (void)
   s->snapshots = 4;
   s->timeseries = 1.0;
   s->pressure = 1;
+  s->stress = 1;
   s->wall_sequences = 1;
   s->msd = 1;
   s->vacf = 1;
@@ -818,7 +819,8 @@ START_TEST (observers_resume_exactly)
                          "/timeseries/power_in", "/timeseries/asymmetry",
                          "/pressure/tensor", "/pressure/tensor_err",
                          "/pressure/tensor_err_tau",
-                         "/walls/collisions", "/transport/msd_x",
+                         "/walls/collisions", "/stress/P_yy", "/stress/P_xy_err",
+                         "/stress/wall_P_xy", "/transport/msd_x",
                          "/transport/vacf_x", "/transport/vacf_y_stripe",
                          "/snapshots/000003/vx" };
   for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
@@ -990,6 +992,135 @@ START_TEST (elastic_hard_disks)
 }
 END_TEST
 
+
+/* A run of SCENE_TEXT by its engine, measured into a file at PATH. */
+static couette_scene *
+simulate_into (const char *scene_text, char *path)
+{
+  couette_status st;
+  couette_scene *s = scene_parse (scene_text, "stress.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  gsl_rng *r = seeded (s->seed);
+  couette_engine *e = engine_alloc (s, r, &st);
+  ck_assert_msg (e != NULL, "%s", st.msg);
+  ck_assert_int_eq (engine_step (e, engine_time (e) + s->relax, &st), 0);
+  couette_observers *obs = observe_alloc (s, s->time, &st);
+  ck_assert_msg (obs != NULL, "%s", st.msg);
+  double end = engine_time (e) + s->time;
+  ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
+  close (mkstemp (path));
+  write_observers (obs, path);
+  observe_free (obs);
+  engine_free (e);
+  gsl_rng_free (r);
+  return s;
+}
+
+static double *
+dataset (hid_t file, const char *name, size_t want)
+{
+  couette_status st;
+  double *v;
+  size_t n, c;
+  ck_assert_msg (h5_read_dataset (file, name, &v, &n, &c, &st) == 0, "%s", st.msg);
+  ck_assert_uint_eq (n * c, want);
+  return v;
+}
+
+/* In a periodic box the collisional stress of the stripes, averaged over
+ * the box, is the pair virial of the pressure module: the same
+ * collisions, each spread over the stripes its centre line crosses
+ * (including across the periodic boundary), so equal to round-off (1e-10
+ * relative) with either engine.  A lost wrap, a wrong sign or a missing
+ * 1/width fails it by a part in ten or more. */
+START_TEST (stress_of_a_periodic_gas_is_its_virial)
+{
+  static const char *const engines[] = { "edmd", "dem" };
+  for (int k = 0; k < 2; k++)
+    {
+      char ini[1024], path[] = "/tmp/check_observe_stress.XXXXXX";
+      snprintf (ini, sizeof ini,
+                "[box]\nLx = 20\nLy = 20\nperiodic = xy\n"
+                "[particles]\narea_fraction = 0.4\n"
+                "[collisions]\nmodel = smooth\ne_n = 1\n"
+                "[init]\ntemperature = 1\nseed = 5\n"
+                "[run]\nengine = %s\ntime = %s\nrelax = 1\n"
+                "[observe]\nprofiles = no\nsample_every = 0.5\npressure = yes\n"
+                "stress = yes\nstripe_width = 2.5\n",
+                engines[k], k ? "3" : "40");
+      couette_scene *s = simulate_into (ini, path);
+      couette_status st;
+      hid_t f = h5in_open (path, &st);
+      double *coll = dataset (f, "/pressure/collisional", 4);
+      double *xy = dataset (f, "/stress/P_xy_coll", 8), *yy = dataset (f, "/stress/P_yy_coll", 8);
+      double mean_xy = 0, mean_yy = 0;
+      for (int i = 0; i < 8; i++)
+        {
+          mean_xy += xy[i] / 8;
+          mean_yy += yy[i] / 8;
+        }
+      ck_assert_msg (coll[3] > 0.1, "%s: collisional P_yy %g", engines[k], coll[3]);
+      ck_assert_msg (fabs (mean_yy - coll[3]) < 1e-10 * coll[3], "%s: P_yy %.15g vs %.15g",
+                     engines[k], mean_yy, coll[3]);
+      ck_assert_msg (fabs (mean_xy - coll[2]) < 1e-10 * coll[3], "%s: P_xy %.15g vs %.15g",
+                     engines[k], mean_xy, coll[2]);
+      free (coll);
+      free (xy);
+      free (yy);
+      h5in_close (f);
+      unlink (path);
+      scene_free (s);
+    }
+}
+END_TEST
+
+/* A sheared channel in a steady state carries the same momentum flux
+ * through every plane: P_xy and P_yy of every stripe (kinetic plus
+ * collisional, wall contacts counted from the wall line) equal those the
+ * walls exert, and the two walls' equal each other.  Each within 5 of the
+ * difference's block errors (40 comparisons: a 5-sigma bound fails by
+ * chance with odds below 1e-4).  Leaving out the wall contacts drops the
+ * two outer stripes' P_yy by a third, the kinetic part alone is 25 % of
+ * P_yy in the bulk: either fails. */
+START_TEST (stress_of_a_sheared_channel_is_flat)
+{
+  static const char ini[] =
+    "[box]\nLx = 40\nLy = 40\nperiodic = x\n"
+    "[particles]\nN = 240\n"
+    "[collisions]\nmodel = smooth\ne_n = 0.99\n"
+    "[walls]\nU = 5\n"
+    "[init]\nv_d = 0\nseed = 2\n"
+    "[run]\ntime = 300\nrelax = 100\n"
+    "[observe]\nprofiles = no\nsample_every = 1\nstress = yes\nstripe_width = 4\n";
+  char path[] = "/tmp/check_observe_flat.XXXXXX";
+  couette_scene *s = simulate_into (ini, path);
+  couette_status st;
+  hid_t f = h5in_open (path, &st);
+  const char *names[2][4] = { { "/stress/P_xy", "/stress/P_xy_err", "/stress/wall_P_xy",
+                                "/stress/wall_P_xy_err" },
+                              { "/stress/P_yy", "/stress/P_yy_err", "/stress/wall_P_yy",
+                                "/stress/wall_P_yy_err" } };
+  for (int q = 0; q < 2; q++)
+    {
+      double *v = dataset (f, names[q][0], 10), *e = dataset (f, names[q][1], 10);
+      double *w = dataset (f, names[q][2], 2), *we = dataset (f, names[q][3], 2);
+      ck_assert_msg (fabs (w[0] - w[1]) < 5 * hypot (we[0], we[1]),
+                     "%s: walls %g +- %g, %g +- %g", names[q][2], w[0], we[0], w[1], we[1]);
+      for (int i = 0; i < 10; i++)
+        ck_assert_msg (fabs (v[i] - w[0]) < 5 * hypot (e[i], we[0]),
+                       "%s[%d] = %g +- %g, wall %g +- %g", names[q][0], i, v[i], e[i],
+                       w[0], we[0]);
+      free (v);
+      free (e);
+      free (w);
+      free (we);
+    }
+  h5in_close (f);
+  unlink (path);
+  scene_free (s);
+}
+END_TEST
+
 int
 main (void)
 {
@@ -1011,6 +1142,8 @@ main (void)
   tcase_add_test (tc, observers_resume_exactly);
   tcase_add_test (tc, observers_run_an_ensemble);
   tcase_add_test (tc, elastic_hard_disks);
+  tcase_add_test (tc, stress_of_a_periodic_gas_is_its_virial);
+  tcase_add_test (tc, stress_of_a_sheared_channel_is_flat);
   suite_add_tcase (s, tc);
   return check_run (s);
 }

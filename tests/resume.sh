@@ -30,13 +30,14 @@ rebase_every = 7
 [observe]
 timeseries = 1
 pressure = yes
+stress = yes
 INI
 # soft spheres cost more per time unit: a shorter run, checkpoints more often
 sed -e 's/^time = 3000/time = 40/' -e 's/^checkpoint_every = 50/checkpoint_every = 0.5/' \
     -e 's/^\[run\]/[run]\nengine = dem/' cell.ini > soft.ini
 
 datasets="/state/x /state/y /state/vx /state/vy /state/omega /state/image_x /state/image_y"
-profiles="/profiles/area_fraction /profiles/T_x /profiles/T_x_err"
+profiles="/profiles/area_fraction /profiles/T_x /profiles/T_x_err /stress/P_xy /stress/P_yy_err"
 series="/timeseries/t /timeseries/mean_y"
 tallies='^(collisions|events|wall_collisions_lower|dissipated|power_in|asymmetry|asymmetry_err) ='
 
@@ -63,6 +64,7 @@ resume_case () {
     pass "$scene: run B resumed from its checkpoint"
   for f in A B; do
     { "$COUETTE" export $f.h5 $datasets && "$COUETTE" export $f.h5 $profiles &&
+      "$COUETTE" export $f.h5 /stress/wall_P_xy &&
       "$COUETTE" export $f.h5 $series; } > $f.txt || fail "$scene: export of $f.h5"
   done
   if [ -s A.txt ] && cmp -s A.txt B.txt; then

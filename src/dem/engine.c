@@ -57,6 +57,12 @@ engine_tally_state (void *state)
   return dem_tally (state);
 }
 
+static couette_transfer_hook *
+engine_transfer_state (void *state)
+{
+  return &((dem_engine *) state)->transfer;
+}
+
 static double
 engine_time_state (const void *state)
 {
@@ -250,5 +256,5 @@ engine_free_state (void *state)
 const couette_engine_type couette_engine_dem = {
   "dem", engine_alloc_state, engine_step_state, engine_frame_state,
   engine_tally_state, engine_time_state, engine_save_state, engine_load_state,
-  engine_free_state
+  engine_free_state, engine_transfer_state
 };

@@ -135,6 +135,8 @@ pair_forces (dem_engine *restrict sim, const int rough)
           sim->tally.virial[2] += dy * f_x * dt;
           sim->tally.virial[3] += dy * f_y * dt;
         }
+      if (sim->transfer.transfer)
+        sim->transfer.transfer (sim->transfer.ctx, y[i] - dy, y[i], f_x * dt, f_y * dt);
     }
   sim->tally.collisions += new_contacts;
   sim->tally.dissipated += diss_dashpot * dt + diss;
@@ -173,6 +175,9 @@ wall_contact (dem_engine *restrict sim, const int rough, int32_t i, int w,
   sim->tally.wall_work[w] += f_x * u * dt;
   sim->tally.wall_impulse[w][0] += f_x * dt;
   sim->tally.wall_impulse[w][1] += f_y * dt;
+  if (sim->transfer.transfer)
+    sim->transfer.transfer (sim->transfer.ctx, w ? 0.5 * sim->ly : -0.5 * sim->ly,
+                            sim->y[i], f_x * dt, f_y * dt);
 }
 
 static inline __attribute__ ((always_inline)) void

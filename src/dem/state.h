@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "dem/dem.h"
+#include "transfer.h"
 
 /* A pair within the list range and its contact history.  SX, SY are the
  * periodic image shifts added to x_i - x_j; they stay fixed between list
@@ -30,6 +31,7 @@ struct dem_engine
   int backstop;
   int want_virial;
   int want_sequences;     /* count wall-disk sequences (observe.wall_sequences) */
+  couette_transfer_hook transfer;   /* set by the measuring loop */
   dem_law pp, pw;         /* disk-disk, disk-wall (wall disks and backstop) */
   dem_params params;
   double dt;

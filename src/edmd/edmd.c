@@ -347,6 +347,10 @@ collide_pair (edmd_engine *sim, size_t i, size_t j, couette_status *status)
       ty->virial[2] += -dy * jx;
       ty->virial[3] += -dy * jy;
     }
+  if (sim->transfer.transfer)
+    sim->transfer.transfer (sim->transfer.ctx, s->m[i].y + dy, s->m[i].y,
+                            sim->mass * (s->m[i].vx - vxi),
+                            sim->mass * (s->m[i].vy - vyi));
   s->m[i].stamp++;
   s->m[j].stamp++;
   predict (sim, i);
@@ -401,6 +405,8 @@ collide_obstacle (edmd_engine *sim, size_t i, int w, double nx, double ny,
   ty->wall_work[w] += jx * u;
   ty->wall_impulse[w][0] += jx;
   ty->wall_impulse[w][1] += jy;
+  if (sim->transfer.transfer)
+    sim->transfer.transfer (sim->transfer.ctx, sim->walls.y[w], s->m[i].y, jx, jy);
   s->m[i].stamp++;
   predict (sim, i);
   if (!sim->history)

@@ -26,6 +26,7 @@
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
+#include "transfer.h"
 #include "edmd/state.h"
 #include "edmd/cells.h"
 #include "edmd/queue.h"
@@ -70,6 +71,7 @@ typedef struct
                              needs, the TC model and the sequence counts;
                              an elastic fluid needs none of it */
   couette_tally tally;
+  couette_transfer_hook transfer;   /* set by the measuring loop */
   /* frame buffers, in the scene's numbering */
   double *fx, *fy, *fvx, *fvy, *fw;
   int32_t *fix, *fiy;

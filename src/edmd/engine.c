@@ -41,6 +41,12 @@ engine_tally_state (void *state)
   return &((edmd_engine *) state)->tally;
 }
 
+static couette_transfer_hook *
+engine_transfer_state (void *state)
+{
+  return &((edmd_engine *) state)->transfer;
+}
+
 static double
 engine_time_state (const void *state)
 {
@@ -180,5 +186,5 @@ engine_free_state (void *state)
 const couette_engine_type couette_engine_edmd = {
   "edmd", engine_alloc_state, engine_step_state, engine_frame_state,
   engine_tally_state, engine_time_state, engine_save_state, engine_load_state,
-  engine_free_state
+  engine_free_state, engine_transfer_state
 };

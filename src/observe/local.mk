@@ -9,4 +9,5 @@ src_libcouette_a_SOURCES += \
   src/observe/snapshots.c src/observe/snapshots.h \
   src/observe/pressure.c src/observe/pressure.h \
   src/observe/walls.c src/observe/walls.h \
-  src/observe/transport.c src/observe/transport.h
+  src/observe/transport.c src/observe/transport.h \
+  src/observe/stress.c

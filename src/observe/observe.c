@@ -16,6 +16,7 @@
 static const observe_type *const types[] = {
   &observe_profiles_type, &observe_timeseries_type, &observe_snapshots_type,
   &observe_pressure_type, &observe_walls_type, &observe_transport_type,
+  &observe_stress_type,
 };
 #define N_TYPES (sizeof types / sizeof types[0])
 
@@ -33,7 +34,7 @@ observe_alloc (const couette_scene *scene, double t_measure, couette_status *sta
   couette_observers *obs = couette_calloc (1, sizeof *obs, "observe", status);
   if (!obs)
     return NULL;
-  int sampled = scene->profiles || scene->pressure || scene->wall_sequences
+  int sampled = scene->profiles || scene->pressure || scene->stress || scene->wall_sequences
                 || scene->msd || scene->vacf;
   if (sampled && !(scene->sample_every > 0.0))
     {
@@ -102,6 +103,16 @@ observe_sample (couette_observers *obs, const couette_frame *f,
       observe_schedule_take (&obs->clock[c], f->t);
     }
   return 0;
+}
+
+couette_transfer_hook
+observe_transfer (couette_observers *obs)
+{
+  couette_transfer_hook hook = { NULL, NULL };
+  for (size_t k = 0; k < N_TYPES && !hook.transfer; k++)
+    if (obs->part[k] && types[k]->transfer)
+      types[k]->transfer (obs->part[k], &hook);
+  return hook;
 }
 
 double

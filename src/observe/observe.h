@@ -15,6 +15,7 @@
 #include "field.h"
 #include "frame.h"
 #include "tally.h"
+#include "transfer.h"
 
 typedef struct couette_observers couette_observers;
 
@@ -37,6 +38,9 @@ int observe_sample (couette_observers *obs, const couette_frame *frame,
  * snapshots at t0 + k T_MEASURE / snapshots).  Before that first sample
  * this returns -infinity: "sample now, at the start of measurement". */
 double observe_next_time (const couette_observers *obs);
+/* The hook an engine calls with its collisions' momentum transfers for the
+ * observer that needs them (observe.stress); transfer NULL: none does. */
+couette_transfer_hook observe_transfer (couette_observers *obs);
 /* End one member of a transport ensemble
  * (observe.ensemble > 1) before the next member's measurement: its
  * trajectories are folded into the MSD/VACF averages (no time origin

@@ -377,5 +377,5 @@ row_free (void *o)
 
 const observe_type observe_profiles_type = {
   "profiles", OBSERVE_SAMPLE, row_alloc, row_sample, NULL, row_write,
-  row_results, row_save, row_load, row_merge, row_free
+  row_results, row_save, row_load, row_merge, row_free, NULL
 };

@@ -187,5 +187,5 @@ row_free (void *o)
 
 const observe_type observe_snapshots_type = {
   "snapshots", OBSERVE_SNAPSHOT, row_alloc, row_sample, NULL, row_write,
-  NULL, row_save, row_load, row_merge, row_free
+  NULL, row_save, row_load, row_merge, row_free, NULL
 };

@@ -287,5 +287,5 @@ row_free (void *o)
 
 const observe_type observe_timeseries_type = {
   "timeseries", OBSERVE_SERIES, row_alloc, row_sample, row_restart, row_write,
-  row_results, row_save, row_load, row_merge, row_free
+  row_results, row_save, row_load, row_merge, row_free, NULL
 };

@@ -580,5 +580,5 @@ row_free (void *o)
 
 const observe_type observe_transport_type = {
   "transport", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
-  NULL, row_save, row_load, row_merge, row_free
+  NULL, row_save, row_load, row_merge, row_free, NULL
 };

@@ -25,6 +25,7 @@
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
+#include "transfer.h"
 #include "field.h"
 #include "io/state.h"
 #include "observe/blocks.h"
@@ -63,10 +64,13 @@ typedef struct
   int (*load) (void *o, const couette_store *store, couette_status *status);
   int (*merge) (void *dst, const void *src, couette_status *status);
   void (*free) (void *o);
+  /* Fill HOOK to see every collision's momentum transfer (transfer.h);
+   * NULL: the row does not need them */
+  void (*transfer) (void *o, couette_transfer_hook *hook);
 } observe_type;
 
 extern const observe_type observe_profiles_type, observe_timeseries_type,
   observe_snapshots_type, observe_pressure_type, observe_walls_type,
-  observe_transport_type;
+  observe_transport_type, observe_stress_type;
 
 #endif

@@ -174,5 +174,5 @@ row_free (void *o)
 
 const observe_type observe_walls_type = {
   "walls", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
-  NULL, row_save, row_load, row_merge, row_free
+  NULL, row_save, row_load, row_merge, row_free, NULL
 };
