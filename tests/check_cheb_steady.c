@@ -390,8 +390,9 @@ START_TEST (steady_symmetry_and_conservation)
       mean += g->weights[j] * r.s->nu[j];
       for (k = 0; k < n; k++)
         du += g->d1[j * n + k] * r.s->u[k];
-      law->coeffs (p.model.sigma, p.model.mass, p.model.e_n, r.s->nu[j],
-                   r.s->T[j], &c);
+      law->coeffs (&(constitutive_gas) { p.model.sigma, p.model.mass, p.model.e_n,
+                                         &p.model.rough },
+                   r.s->nu[j], r.s->T[j], &c);
       smin = fmin (smin, creal (c.shear_viscosity.v) * du);
       smax = fmax (smax, creal (c.shear_viscosity.v) * du);
       /* p(nu, T) = P_yy at every point */

@@ -52,7 +52,7 @@ START_TEST (enskog_elastic_is_gass)
              rho = nu / vartheta, g = g0 (nu),
              eta0 = MASS / (2 * SIGMA) * sqrt (T / M_PI);
       constitutive_coeffs c;
-      constitutive_enskog.coeffs (SIGMA, MASS, 1.0, nu, T, &c);
+      constitutive_enskog.coeffs (&(constitutive_gas) { SIGMA, MASS, 1.0, NULL }, nu, T, &c);
       ck_assert_double_le (rel (c.pressure.v, rho * T * (1 + 2 * nu * g)),
                            1e-14);
       ck_assert_double_le (rel (c.shear_viscosity.v,
@@ -94,8 +94,8 @@ START_TEST (dense_is_collisional_part)
              rho = nu / vartheta, g = g0 (nu),
              eta0 = MASS / (2 * SIGMA) * sqrt (T / M_PI), e = 0.9;
       constitutive_coeffs d, k;
-      constitutive_dense.coeffs (SIGMA, MASS, 1.0, nu, T, &d);
-      constitutive_enskog.coeffs (SIGMA, MASS, 1.0, nu, T, &k);
+      constitutive_dense.coeffs (&(constitutive_gas) { SIGMA, MASS, 1.0, NULL }, nu, T, &d);
+      constitutive_enskog.coeffs (&(constitutive_gas) { SIGMA, MASS, 1.0, NULL }, nu, T, &k);
       ck_assert_double_le (rel (d.pressure.v, 2 * rho * nu * g * T), 1e-14);
       ck_assert_double_le (rel (d.pressure.v + rho * T, k.pressure.v),
                            1e-14);
@@ -106,8 +106,8 @@ START_TEST (dense_is_collisional_part)
       ck_assert_double_le (rel (d.bulk_viscosity.v, k.bulk_viscosity.v),
                            1e-14);
       ck_assert (d.dissipation.v == 0);
-      constitutive_dense.coeffs (SIGMA, MASS, e, nu, T, &d);
-      constitutive_enskog.coeffs (SIGMA, MASS, e, nu, T, &k);
+      constitutive_dense.coeffs (&(constitutive_gas) { SIGMA, MASS, e, NULL }, nu, T, &d);
+      constitutive_enskog.coeffs (&(constitutive_gas) { SIGMA, MASS, e, NULL }, nu, T, &k);
       ck_assert_double_le (rel (k.dissipation.v,
                                 d.dissipation.v * (1 + e) / 2), 1e-14);
     }
@@ -155,9 +155,13 @@ START_TEST (partials_complex_step)
           double nu = nu_list[in], T = T_list[it], hn = 1e-30 * nu,
                  ht = 1e-30 * T;
           constitutive_coeffs a, pn, pt;
-          law->coeffs (SIGMA, MASS, en[ie], nu, T, &a);
-          law->coeffs (SIGMA, MASS, en[ie], nu + I * hn, T, &pn);
-          law->coeffs (SIGMA, MASS, en[ie], nu, T + I * ht, &pt);
+          /* the paper's rough disks, for the rows that read them */
+          rough_averages r;
+          ck_assert_int_eq (rough_average (en[ie], -0.3, 0.2, 0.4, &r), 0);
+          constitutive_gas gas = { SIGMA, MASS, en[ie], &r };
+          law->coeffs (&gas, nu, T, &a);
+          law->coeffs (&gas, nu + I * hn, T, &pn);
+          law->coeffs (&gas, nu, T + I * ht, &pt);
           check_partials (&a.pressure, &pn.pressure, &pt.pressure, nu, T,
                           hn, ht, "pressure", &worst);
           check_partials (&a.shear_viscosity, &pn.shear_viscosity,
@@ -171,6 +175,40 @@ START_TEST (partials_complex_step)
         }
   if (getenv ("COUETTE_TEST_VERBOSE"))
     printf ("%s: worst partial %.3g\n", law->name, worst);
+}
+END_TEST
+
+/* The rough row is the enskog row where the tangential impulse is zero
+ * (e_t = 1, or mu = 0; the same bits), and for the paper's rough disks
+ * differs from it only where it says: the same pressure, conductivity
+ * and bulk viscosity; the dissipation in the ratio of the energy losses
+ * loss / (1 - e_n^2); the shear viscosity by the tangential
+ * transfer's (4 / pi) eta_t nu G eta0 sqrt T.  Round-off: 1e-13. */
+START_TEST (rough_row_against_enskog)
+{
+  double nu = nu_list[_i], T = 2.5, e = 0.95, eta0 = MASS / (2 * SIGMA * sqrt (M_PI));
+  constitutive_coeffs k, r;
+  rough_averages none, paper;
+  ck_assert_int_eq (rough_average (e, 1.0, 0.2, 0.4, &none), 0);
+  ck_assert_int_eq (rough_average (e, -0.3, 0.2, 0.4, &paper), 0);
+  constitutive_enskog.coeffs (&(constitutive_gas) { SIGMA, MASS, e, NULL }, nu, T, &k);
+  constitutive_rough.coeffs (&(constitutive_gas) { SIGMA, MASS, e, &none }, nu, T, &r);
+  ck_assert (memcmp (&k, &r, sizeof k) == 0);
+  constitutive_rough.coeffs (&(constitutive_gas) { SIGMA, MASS, e, &paper }, nu, T, &r);
+  ck_assert_double_le (rel (r.pressure.v, k.pressure.v), 1e-13);
+  ck_assert_double_le (rel (r.conductivity.v, k.conductivity.v), 1e-13);
+  ck_assert_double_le (rel (r.bulk_viscosity.v, k.bulk_viscosity.v), 1e-13);
+  double loss = paper.loss / (1 - e * e);
+  ck_assert (loss > 2);         /* the tangential impulses' share is large */
+  ck_assert_double_le (rel (r.dissipation.v, loss * k.dissipation.v), 1e-13);
+  double added = eta0 * 4 / M_PI * paper.eta_t * nu * nu * g0 (nu) * sqrt (T);
+  ck_assert_double_le (rel (r.shear_viscosity.v, k.shear_viscosity.v + added), 1e-13);
+  /* averages at another e_n are recomputed, not used stale */
+  constitutive_coeffs again;
+  rough_averages at;
+  ck_assert_int_eq (rough_average (0.7, -0.3, 0.2, 0.4, &at), 0);
+  constitutive_rough.coeffs (&(constitutive_gas) { SIGMA, MASS, e, &at }, nu, T, &again);
+  ck_assert (memcmp (&r, &again, sizeof r) == 0);
 }
 END_TEST
 
@@ -192,10 +230,11 @@ START_TEST (find_and_names)
         strcat (expect, ", ");
       strcat (expect, constitutive_types[i]->name);
     }
-  ck_assert_uint_eq (i, 2);
+  ck_assert_uint_eq (i, 3);
   ck_assert_ptr_eq (constitutive_types[0], &constitutive_dense);
   ck_assert_ptr_eq (constitutive_find ("dense", &st), &constitutive_dense);
   ck_assert_ptr_eq (constitutive_find ("enskog", &st), &constitutive_enskog);
+  ck_assert_ptr_eq (constitutive_find ("rough", &st), &constitutive_rough);
   /* every row, in table order */
   ck_assert_str_eq (names, expect);
   couette_status_clear (&st);
@@ -215,7 +254,8 @@ main (void)
   TCase *tc = tcase_create ("constitutive");
   tcase_add_loop_test (tc, enskog_elastic_is_gass, 0, N_NU);
   tcase_add_loop_test (tc, dense_is_collisional_part, 0, N_NU);
-  tcase_add_loop_test (tc, partials_complex_step, 0, 2);
+  tcase_add_loop_test (tc, partials_complex_step, 0, 3);
+  tcase_add_loop_test (tc, rough_row_against_enskog, 0, N_NU);
   tcase_add_test (tc, find_and_names);
   suite_add_tcase (su, tc);
   return check_run (su);

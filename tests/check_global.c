@@ -239,13 +239,13 @@ START_TEST (elastic_shear_modes)
   double complex *ev = malloc (4 * n * sizeof *ev);
   constitutive_coeffs cc;
   double nu = 0.3, T = 1, rho, eta, chi, c, br, h, worst = 0;
-  jr_params par = { 2.0, 1.0, PAPER_WIDTH, M_PI / 6, 0.9, nu, 0.0, 0 };
+  jr_params par = { 2.0, 1.0, PAPER_WIDTH, M_PI / 6, 0.9, nu, 0.0, 0, 1.0, 0.0, 0.4 };
   ck_assert (s && gw && g && ev);
   steady_problem_from_jr (&par, law, &p);
   p.model.e_n = 1.0;          /* steady_problem_check rejects it: by hand */
   p.wall_u = 0;
   rho = nu / hydro_nu_per_rho (&p.model);
-  law->coeffs (p.model.sigma, p.model.mass, 1.0, nu, T, &cc);
+  law->coeffs (&(constitutive_gas) { p.model.sigma, p.model.mass, 1.0, NULL }, nu, T, &cc);
   eta = creal (cc.shear_viscosity.v);
   for (j = 0; j < n; j++)
     {

@@ -2,10 +2,10 @@
 # quick checks of the paper's Figs 4-9.
 check_PROGRAMS += tests/check_jr tests/check_stability \
   tests/check_constitutive tests/check_cheb_steady tests/check_global \
-  tests/check_branch
+  tests/check_branch tests/check_rough
 TESTS += tests/check_jr tests/check_stability tests/check_constitutive \
   tests/check_cheb_steady tests/check_global tests/check_branch \
-  tests/reproduce-kinetic.sh \
+  tests/check_rough tests/reproduce-kinetic.sh \
   tests/reproduce-global.sh tests/kinetic-cli.sh
 tests_check_jr_SOURCES = tests/check_jr.c
 tests_check_jr_LDADD = $(TESTS_LDADD)
@@ -25,5 +25,8 @@ tests_check_global_CFLAGS = $(TESTS_CFLAGS)
 tests_check_branch_SOURCES = tests/check_branch.c
 tests_check_branch_LDADD = $(TESTS_LDADD)
 tests_check_branch_CFLAGS = $(TESTS_CFLAGS)
+tests_check_rough_SOURCES = tests/check_rough.c
+tests_check_rough_LDADD = $(TESTS_LDADD)
+tests_check_rough_CFLAGS = $(TESTS_CFLAGS)
 EXTRA_DIST += tests/reproduce-kinetic.sh tests/reproduce-global.sh \
   tests/kinetic-cli.sh

@@ -23,6 +23,8 @@ jr_input_scalars (const jr_params *par, h5_scalar *out)
   out[n++] = h5_number ("e_n", par->e_n);
   out[n++] = h5_number ("area_fraction", par->area_fraction);
   out[n++] = h5_number ("U", par->wall_u);
+  out[n++] = h5_number ("e_t", par->e_t);
+  out[n++] = h5_number ("mu", par->mu);
   return n;
 }
 

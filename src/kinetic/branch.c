@@ -75,7 +75,7 @@ set_mu (cont *c, double mu)
   switch (c->o.parameter)
     {
     case BRANCH_EN:
-      c->p.model.e_n = -expm1 (-mu);
+      hydro_model_set_e_n (&c->p.model, -expm1 (-mu));
       break;
     case BRANCH_AREA:
       c->p.area_fraction = mu;

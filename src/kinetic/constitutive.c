@@ -71,9 +71,10 @@ power_law (dual h, double complex T, double a)
 }
 
 static void
-dense_coeffs (double sigma, double mass, double e_n, double complex nu,
-              double complex T, constitutive_coeffs *c)
+dense_coeffs (const constitutive_gas *gas, double complex nu, double complex T,
+              constitutive_coeffs *c)
 {
+  double sigma = gas->sigma, mass = gas->mass, e_n = gas->e_n;
   double vartheta = M_PI * sigma * sigma / (4.0 * mass);
   dual n = { nu, 1 }, G = dmul (n, g0_of (nu)),
        rhoG = dscale (1.0 / vartheta, dmul (n, G)),
@@ -86,9 +87,11 @@ dense_coeffs (double sigma, double mass, double e_n, double complex nu,
                                       kappa), T, 1.5);
 }
 
+/* The Enskog coefficients with EPS_COLL for the 1 + e_n of the Maxwellian
+ * collisional viscosity and LOSS for the 1 - e_n^2 of the dissipation. */
 static void
-enskog_coeffs (double sigma, double mass, double e_n, double complex nu,
-               double complex T, constitutive_coeffs *c)
+enskog_with (double sigma, double mass, double e_n, double eps_coll, double loss,
+             double complex nu, double complex T, constitutive_coeffs *c)
 {
   double vartheta = M_PI * sigma * sigma / (4.0 * mass),
          eps = 1.0 + e_n,
@@ -101,7 +104,7 @@ enskog_coeffs (double sigma, double mass, double e_n, double complex nu,
   eta = dadd (ddiv (dmul (dadd (one, dscale (-0.25 * eps * (1 - 3 * e_n), G)),
                           dadd (one, dscale (0.5 * eps, G))),
                     nu_eta),
-              dscale (4.0 / M_PI * eps, nuG));
+              dscale (4.0 / M_PI * eps_coll, nuG));
   zeta = dscale (8.0 / M_PI * eps, nuG);
   nu_lambda = dscale (0.5 * eps * (0.5 + 1.875 * (1.0 - e_n)), g0);
   lambda = dadd (ddiv (dmul (dadd (one, dscale (0.375 * eps * eps
@@ -116,29 +119,93 @@ enskog_coeffs (double sigma, double mass, double e_n, double complex nu,
   c->shear_viscosity = power_law (dscale (eta0, eta), T, 0.5);
   c->bulk_viscosity = power_law (dscale (eta0, zeta), T, 0.5);
   c->conductivity = power_law (dscale (4.0 * eta0, lambda), T, 0.5);
-  c->dissipation = power_law (dscale (4.0 * (1.0 - e_n * e_n)
-                                      / (vartheta * sigma * sqrt (M_PI)),
+  c->dissipation = power_law (dscale (4.0 * loss / (vartheta * sigma * sqrt (M_PI)),
                                       nuG), T, 1.5);
+}
+
+static void
+enskog_coeffs (const constitutive_gas *gas, double complex nu, double complex T,
+               constitutive_coeffs *c)
+{
+  double e_n = gas->e_n;
+  enskog_with (gas->sigma, gas->mass, e_n, 1.0 + e_n, 1.0 - e_n * e_n, nu, T, c);
+}
+
+static double
+smooth_wall_loss (const constitutive_gas *gas)
+{
+  return 1.0 - gas->e_n;
+}
+
+/* GAS's averages, recomputed into FRESH where they are of another e_n;
+ * NULL for smooth disks. */
+static const rough_averages *
+averages_of (const constitutive_gas *gas, rough_averages *fresh)
+{
+  const rough_averages *r = gas->rough;
+  if (r && r->e_n != gas->e_n)
+    r = rough_average (gas->e_n, r->e_t, r->mu, r->q, fresh) ? NULL : fresh;
+  return r;
+}
+
+static double
+smooth_wall_grip (const constitutive_gas *gas)
+{
+  return 0.0;
+}
+
+static double
+rough_wall_grip (const constitutive_gas *gas)
+{
+  rough_averages fresh;
+  const rough_averages *r = averages_of (gas, &fresh);
+  return r ? r->eta_t : 0.0;
+}
+
+static double
+rough_wall_loss (const constitutive_gas *gas)
+{
+  rough_averages fresh;
+  const rough_averages *r = averages_of (gas, &fresh);
+  double e_n = gas->e_n, smooth = 1.0 - e_n * e_n, loss = r ? r->loss : smooth;
+  return 1.0 - e_n + 0.5 * (loss - smooth);
+}
+
+static void
+rough_coeffs (const constitutive_gas *gas, double complex nu, double complex T,
+              constitutive_coeffs *c)
+{
+  double e_n = gas->e_n;
+  rough_averages fresh;
+  const rough_averages *r = averages_of (gas, &fresh);
+  double loss = r ? r->loss : 1.0 - e_n * e_n, eta_t = r ? r->eta_t : 0.0;
+  enskog_with (gas->sigma, gas->mass, e_n, 1.0 + e_n + eta_t, loss, nu, T, c);
 }
 
 const constitutive_type constitutive_dense = {
   "dense", "the paper's dense-limit relations (collisional parts only)",
-  dense_coeffs
+  dense_coeffs, smooth_wall_loss, smooth_wall_grip
 };
 
 const constitutive_type constitutive_enskog = {
   "enskog", "Enskog, kinetic and collisional parts (Garzo-Dufty, d = 2)",
-  enskog_coeffs
+  enskog_coeffs, smooth_wall_loss, smooth_wall_grip
+};
+
+const constitutive_type constitutive_rough = {
+  "rough", "enskog for rough disks: spins in balance, tangential impulses' "
+  "loss and momentum (--e-t, --mu)", rough_coeffs, rough_wall_loss,
+  rough_wall_grip
 };
 
 const constitutive_type *const constitutive_types[] = {
-  &constitutive_dense, &constitutive_enskog, NULL
+  &constitutive_dense, &constitutive_enskog, &constitutive_rough, NULL
 };
 
 const char *
 constitutive_names (void)
 {
-  return "dense, enskog";
+  return "dense, enskog, rough";
 }
 
 const constitutive_type *

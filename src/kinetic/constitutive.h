@@ -40,12 +40,24 @@
  *             gamma  = 4 (1 - e_n^2) rho G T^1.5 / (sigma sqrt pi).
  *           At e_n = 1 these are Gass's (J. Chem. Phys. 54, 1898 (1971))
  *           Enskog coefficients of hard disks, and their collisional parts
- *           are the dense row's. */
+ *           are the dense row's.
+ *   rough   the enskog row for rough disks whose spins follow the local
+ *           balance of rotational energy (rough.h, doc/kinetic.texi):
+ *           gamma with the loss for 1 - e_n^2 (the energy the
+ *           tangential impulses take as well), and the Maxwellian
+ *           collisional viscosity (4 / pi) eps nu G with eps + eta_t
+ *           (the tangential impulses' momentum transfer).  p is the
+ *           enskog row's (tangential impulses are normal to the line of
+ *           centres and carry no pressure); the kinetic parts of eta and
+ *           lambda and the collisional part of lambda stay those of
+ *           smooth disks with e_n, and the rotational energy is not
+ *           transported.  With e_t = 1 or mu = 0 it is the enskog row. */
 #ifndef COUETTE_KINETIC_CONSTITUTIVE_H
 #define COUETTE_KINETIC_CONSTITUTIVE_H
 
 #include <complex.h>
 #include "status.h"
+#include "kinetic/rough.h"
 
 /* A coefficient and its partial derivatives in nu and T. */
 typedef struct
@@ -59,16 +71,34 @@ typedef struct
                      conductivity, dissipation;
 } constitutive_coeffs;
 
+/* The gas the coefficients are of: disk diameter, mass, e_n, and for
+ * rough disks the averages of their collision rule (NULL: smooth; a row
+ * that needs them recomputes them where their e_n is not E_N). */
+typedef struct
+{
+  double sigma, mass, e_n;
+  const rough_averages *rough;
+} constitutive_gas;
+
 typedef struct
 {
   const char *name;
   const char *summary;   /* one line for --help */
-  void (*coeffs) (double sigma, double mass, double e_n, double complex nu,
+  void (*coeffs) (const constitutive_gas *gas, double complex nu,
                   double complex T, constitutive_coeffs *c);
+  /* The factor of the energy a bumpy wall takes from the gas, the 1 - e_n
+   * of wall.h for smooth disks; for rough ones 1 - e_n plus the
+   * tangential impulses' share, (loss - 1 + e_n^2) / 2 (rough.h: a
+   * disk against a wall disk loses energy as a pair does) */
+  double (*wall_loss) (const constitutive_gas *gas);
+  /* The tangential impulses' grip on a bumpy wall (wall.h): 0 for smooth
+   * disks, eta_t for rough ones */
+  double (*wall_grip) (const constitutive_gas *gas);
 } constitutive_type;
 
 extern const constitutive_type constitutive_dense;
 extern const constitutive_type constitutive_enskog;
+extern const constitutive_type constitutive_rough;
 
 /* Every row, NULL-terminated; the first is the default. */
 extern const constitutive_type *const constitutive_types[];
@@ -77,7 +107,7 @@ extern const constitutive_type *const constitutive_types[];
 const constitutive_type *constitutive_find (const char *name,
                                             couette_status *status);
 
-/* The names of every row, comma separated ("dense, enskog"). */
+/* The names of every row, comma separated ("dense, enskog, rough"). */
 const char *constitutive_names (void);
 
 #endif

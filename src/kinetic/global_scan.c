@@ -44,7 +44,7 @@ re_at (const steady_problem *p0, size_t points, double kx, double q,
 {
   steady_problem p = *p0;
   int rc;
-  p.model.e_n = -expm1 (q);
+  hydro_model_set_e_n (&p.model, -expm1 (q));
   if ((rc = global_least_stable (&p, points, kx, mode, status)))
     return rc;
   *re = creal (mode->eigenvalue);

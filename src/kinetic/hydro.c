@@ -31,11 +31,26 @@ hydro_d2G (double complex nu)
 }
 
 void
+hydro_model_roughness (hydro_model *m, double e_t, double mu, double q)
+{
+  if (rough_average (m->e_n, e_t, mu, q, &m->rough))
+    m->rough = (rough_averages) { m->e_n, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0 - m->e_n * m->e_n,
+                                  0.0 };
+}
+
+void
+hydro_model_set_e_n (hydro_model *m, double e_n)
+{
+  m->e_n = e_n;
+  hydro_model_roughness (m, m->rough.e_t, m->rough.mu, m->rough.q);
+}
+
+void
 hydro_coeffs (const hydro_model *m, double complex rho, double complex T,
               constitutive_coeffs *c)
 {
-  m->law->coeffs (m->sigma, m->mass, m->e_n, hydro_nu_per_rho (m) * rho, T,
-                  c);
+  constitutive_gas gas = { m->sigma, m->mass, m->e_n, &m->rough };
+  m->law->coeffs (&gas, hydro_nu_per_rho (m) * rho, T, c);
 }
 
 /* The gradient of a coefficient from those of rho and T */

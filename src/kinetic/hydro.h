@@ -30,7 +30,17 @@ typedef struct
   double mass;    /* disk mass */
   double e_n;     /* normal restitution */
   const constitutive_type *law;   /* the constitutive relations */
+  /* e_t, mu, q of rough disks and their rule's averages at e_n
+   * (hydro_model_roughness) */
+  rough_averages rough;
 } hydro_model;
+
+/* M's rough-disk averages for its e_n and the rule E_T, MU, Q; smooth
+ * disks (no tangential impulse) where these are not a rough rule. */
+void hydro_model_roughness (hydro_model *m, double e_t, double mu, double q);
+/* A new e_n, with the averages for it (a row recomputes stale ones at
+ * every call, slowly). */
+void hydro_model_set_e_n (hydro_model *m, double e_n);
 
 /* The fields and their derivatives at one point, indexed by HYDRO_*. */
 typedef struct

@@ -15,6 +15,7 @@ jr_input_init (jr_input *in)
   in->constitutive = NULL;
   in->e_n = in->area_fraction = in->ly = in->radius = in->mass = NAN;
   in->spacing = in->wall_u = in->width = in->theta = NAN;
+  in->e_t = in->mu = NAN;
 }
 
 int
@@ -42,6 +43,8 @@ jr_input_set (jr_input *in, const char *name, const char *text, int *known,
     size_t offset;
   } keys[] = {
     { "e-n", offsetof (jr_input, e_n) },
+    { "e-t", offsetof (jr_input, e_t) },
+    { "mu", offsetof (jr_input, mu) },
     { "area-fraction", offsetof (jr_input, area_fraction) },
     { "ly", offsetof (jr_input, ly) },
     { "radius", offsetof (jr_input, radius) },
@@ -125,6 +128,18 @@ jr_input_params (const jr_input *in, jr_params *par, couette_scene **scene,
     }
   if (!isnan (in->theta))
     par->theta = in->theta;
+  if (!isnan (in->e_t))
+    par->e_t = in->e_t;
+  if (!isnan (in->mu))
+    par->mu = in->mu;
+  if (!(par->e_t >= -1 && par->e_t <= 1) || !(par->mu >= 0))
+    {
+      rc = couette_fail (status, COUETTE_EINVAL,
+                         "jr: e_t = %g, mu = %g: allowed -1 <= e_t <= 1 and mu >= 0 "
+                         "(--e-t, --mu or the scene's collisions)", par->e_t, par->mu);
+      scene_free (sc);
+      return rc;
+    }
   if (!isnan (in->width))
     par->width = in->width;
   par->law = in->constitutive ? constitutive_find (in->constitutive, status)

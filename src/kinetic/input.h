@@ -14,6 +14,7 @@ typedef struct
   const char *scene_path;   /* NULL: the default scene */
   const char *constitutive; /* a row of constitutive.h; NULL: the first */
   double e_n, area_fraction, ly, radius, mass, spacing, wall_u;
+  double e_t, mu;           /* the rough-disk rule (constitutive rough) */
   double width;             /* L; default Ly - 1.5 r */
   double theta;             /* radians; default asin(spacing / (2 sigma)) */
 } jr_input;
@@ -25,6 +26,8 @@ void jr_input_init (jr_input *in);
 #define JR_INPUT_OPTIONS(code) \
   { "scene", required_argument, NULL, (code) }, \
   { "e-n", required_argument, NULL, (code) }, \
+  { "e-t", required_argument, NULL, (code) }, \
+  { "mu", required_argument, NULL, (code) }, \
   { "area-fraction", required_argument, NULL, (code) }, \
   { "ly", required_argument, NULL, (code) }, \
   { "radius", required_argument, NULL, (code) }, \
@@ -36,7 +39,7 @@ void jr_input_init (jr_input *in);
   { "constitutive", required_argument, NULL, (code) }
 
 /* Set the input named NAME (an option name without "--": scene, e-n,
- * area-fraction, ly, radius, mass, spacing, wall-speed, width, theta,
+ * e-t, mu, area-fraction, ly, radius, mass, spacing, wall-speed, width, theta,
  * constitutive) from
  * TEXT.  Returns 1 (not 0) in *KNOWN when NAME is one of these. */
 int jr_input_set (jr_input *in, const char *name, const char *text,

@@ -174,6 +174,9 @@ jr_params_from_scene (const couette_scene *sc, jr_params *p,
   p->area_fraction = sc->area_fraction;
   p->wall_u = sc->wall_u;
   p->law = NULL;
+  p->e_t = sc->model == SCENE_MODEL_WALTON ? sc->gas.e_t : 1.0;
+  p->mu = sc->model == SCENE_MODEL_WALTON ? sc->gas.mu : 0.0;
+  p->q = sc->inertia_q;
   return 0;
 }
 

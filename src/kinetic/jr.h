@@ -48,6 +48,9 @@ typedef struct
      NULL stands for the paper's, constitutive_dense, the only ones for
      which jr_solve's analytic state exists */
   const constitutive_type *law;
+  /* the rough-disk rule (rough.h) for the rows that read it: the scene's,
+     or smooth (e_t = 1, mu = 0) for a smooth scene */
+  double e_t, mu, q;
 } jr_params;
 
 typedef struct

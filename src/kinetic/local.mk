@@ -3,6 +3,7 @@
 src_libcouette_a_SOURCES += src/kinetic/jr.c src/kinetic/jr.h \
   src/kinetic/hydro.c src/kinetic/hydro.h \
   src/kinetic/constitutive.c src/kinetic/constitutive.h \
+  src/kinetic/rough.c src/kinetic/rough.h \
   src/kinetic/cheb.c src/kinetic/cheb.h \
   src/kinetic/wall.c src/kinetic/wall.h \
   src/kinetic/steady.c src/kinetic/steady.h \

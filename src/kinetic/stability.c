@@ -16,6 +16,7 @@ stability_model (const jr_params *par, hydro_model *m)
   m->mass = par->mass;
   m->e_n = par->e_n;
   m->law = par->law ? par->law : &constitutive_dense;
+  hydro_model_roughness (m, par->e_t, par->mu, par->q);
 }
 
 void

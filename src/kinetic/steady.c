@@ -150,6 +150,7 @@ steady_problem_from_jr (const jr_params *par, const constitutive_type *law,
   p->model.mass = par->mass;
   p->model.e_n = par->e_n;
   p->model.law = law;
+  hydro_model_roughness (&p->model, par->e_t, par->mu, par->q);
   p->width = par->width;
   p->theta = par->theta;
   p->wall_u = par->wall_u;
@@ -160,7 +161,8 @@ int
 steady_problem_check (const steady_problem *p, couette_status *status)
 {
   jr_params par = { p->model.sigma, p->model.mass, p->width, p->theta,
-                    p->model.e_n, p->area_fraction, p->wall_u, NULL };
+                    p->model.e_n, p->area_fraction, p->wall_u, NULL,
+                    p->model.rough.e_t, p->model.rough.mu, p->model.rough.q };
   if (!p->model.law)
     return couette_fail (status, COUETTE_EINVAL,
                          "steady: no constitutive relations: allowed %s",
@@ -629,7 +631,8 @@ steady_guess_jr (steady_workspace *w, const steady_problem *p,
                  steady_state *s, couette_status *status)
 {
   jr_params par = { p->model.sigma, p->model.mass, p->width, p->theta,
-                    p->model.e_n, p->area_fraction, p->wall_u, NULL };
+                    p->model.e_n, p->area_fraction, p->wall_u, NULL,
+                    p->model.rough.e_t, p->model.rough.mu, p->model.rough.q };
   jr_workspace *jw;
   jr_solution sol;
   size_t j;
@@ -733,7 +736,7 @@ steady_find (steady_workspace *w, const steady_problem *p, steady_state *s,
     return 0;
   if (!(last = steady_state_alloc (s->n, status)))
     return status->code;
-  q.model.e_n = STEADY_E_START;
+  hydro_model_set_e_n (&q.model, STEADY_E_START);
   if ((rc = steady_guess_jr (w, &q, last, status))
       || (rc = steady_solve (w, &q, last, status)))
     {
@@ -749,7 +752,7 @@ steady_find (steady_workspace *w, const steady_problem *p, steady_state *s,
     {
       double next = fabs (target - at) <= fabs (step) ? target : at + step;
       steady_state_copy (s, last);
-      q.model.e_n = -expm1 (next);
+      hydro_model_set_e_n (&q.model, -expm1 (next));
       if (steady_solve (w, &q, s, status) == 0)
         {
           steady_state_copy (last, s);
