@@ -15,7 +15,7 @@
 
 enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD, OPT_STEADY, OPT_CONTINUE,
        OPT_EN_MIN, OPT_EN_MAX, OPT_CONTINUE_IN, OPT_FROM, OPT_TO,
-       OPT_NO_SPECTRUM };
+       OPT_NO_SPECTRUM, OPT_LOCAL };
 
 static void
 jr_usage (FILE *out)
@@ -40,9 +40,17 @@ jr_usage (FILE *out)
     "                            refers to)\n"
     "      --theta=RAD           bumpiness angle (overrides --spacing)\n"
     "      --constitutive=NAME   constitutive relations: dense (the paper's,\n"
-    "                            default) or enskog (kinetic and collisional\n"
-    "                            parts); the analytic state needs dense\n"
+    "                            default), enskog (kinetic and collisional\n"
+    "                            parts) or rough (enskog for rough disks);\n"
+    "                            the analytic state needs dense\n"
+    "      --e-t=E --mu=M        the rough disks' tangential restitution and\n"
+    "                            friction (default: the scene's; smooth\n"
+    "                            scenes e_t = 1, mu = 0)\n"
     "Mode:\n"
+    "      --local=NU,T,SHEAR    the relations alone in a uniform shear flow:\n"
+    "                            pressure, shear_viscosity, shear_stress,\n"
+    "                            S_over_N, dissipation,\n"
+    "                            heating_over_dissipation, printed\n"
     "      --steady              the exact steady state of the discretised\n"
     "                            equations (Chebyshev collocation, Newton from\n"
     "                            the analytic state), written to /steady\n"
@@ -184,6 +192,7 @@ cmd_jr (int argc, char **argv)
     { "from", required_argument, NULL, OPT_FROM },
     { "to", required_argument, NULL, OPT_TO },
     { "no-spectrum", no_argument, NULL, OPT_NO_SPECTRUM },
+    { "local", required_argument, NULL, OPT_LOCAL },
     { "table", no_argument, NULL, 't' },
     { "output", required_argument, NULL, 'o' },
     { "print", no_argument, NULL, 'p' },
@@ -204,6 +213,8 @@ cmd_jr (int argc, char **argv)
   int c, idx, known, print = 0, steady = 0, cont = 0, table = 0, rc;
   branch_options bo;
   double en_min = 0.5, en_max = 0.9999, from = NAN, to = NAN;
+  double local[3] = { NAN, NAN, NAN };
+  int have_local = 0;
 
   couette_gsl_quiet ();
   couette_status_clear (&status);
@@ -236,6 +247,17 @@ cmd_jr (int argc, char **argv)
         break;
       case OPT_STEADY:
         steady = 1;
+        break;
+      case OPT_LOCAL:
+        {
+          char tail;
+          if (sscanf (optarg, "%lf,%lf,%lf%c", &local[0], &local[1], &local[2], &tail) != 3)
+            {
+              cli_error ("jr", "--local = '%s': allowed NU,T,SHEAR (three numbers)", optarg);
+              return cli_usage_error ("jr");
+            }
+          have_local = 1;
+        }
         break;
       case OPT_CONTINUE:
         cont = 1;
@@ -289,7 +311,12 @@ cmd_jr (int argc, char **argv)
       }
   if (cli_no_operands ("jr", optind, argc, argv))
     return 2;
-  if (!output && !print && !(cont && table))
+  if (have_local && (steady || cont || output))
+    {
+      cli_error ("jr", "--local prints alone: without --steady, --continue, --output");
+      return cli_usage_error ("jr");
+    }
+  if (!output && !print && !(cont && table) && !have_local)
     {
       cli_error ("jr", "nothing to do: give --output=FILE or --print%s",
                  cont ? " or --table" : "");
@@ -345,6 +372,11 @@ cmd_jr (int argc, char **argv)
       return cli_usage_error ("jr");
     }
   rc = jr_input_params (&in, &par, &scene, &status);
+  if (!rc && have_local)
+    {
+      rc = jr_local (&par, local[0], local[1], local[2], &status);
+      goto done;
+    }
   if (!rc && steady)
     {
       h5_provenance prov = { argc, argv, 0, scene->text, scene->path };

@@ -28,4 +28,11 @@ int jr_continue (const jr_params *par, const branch_options *o,
                  size_t points, int print, int table, const char *output,
                  const h5_provenance *prov, couette_status *status);
 
+/* The row's pressure, shear viscosity and stress, stress ratio,
+ * dissipation and viscous heating over dissipation in a uniform shear
+ * flow at area fraction NU, temperature T and shear rate SHEAR, printed
+ * as `name = value` lines with the inputs. */
+int jr_local (const jr_params *par, double nu, double T, double shear,
+              couette_status *status);
+
 #endif

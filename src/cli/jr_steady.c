@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "io/h5group.h"
+#include "kinetic/rough.h"
 #include "kinetic/steady.h"
 
 #define STEADY_SCALARS 32
@@ -25,6 +26,10 @@ jr_input_scalars (const jr_params *par, h5_scalar *out)
   out[n++] = h5_number ("U", par->wall_u);
   out[n++] = h5_number ("e_t", par->e_t);
   out[n++] = h5_number ("mu", par->mu);
+  /* what the rough row assumes of the spins: T_rot / T of the rule */
+  rough_averages r;
+  out[n++] = h5_number ("T_rot_over_T", rough_average (par->e_n, par->e_t, par->mu,
+                                                       par->q, &r) ? NAN : r.ratio);
   return n;
 }
 

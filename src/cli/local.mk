@@ -3,7 +3,7 @@ src_couette_SOURCES += src/cli/couette.c src/cli/commands.h src/cli/cli.c \
   src/cli/cmd_info.c src/cli/cmd_export.c src/cli/cmd_bench.c \
   src/cli/cmd_simulate.c src/cli/bench_edmd.c src/cli/bench_memory.c \
   src/cli/cmd_jr.c src/cli/jr_modes.h src/cli/jr_steady.c \
-  src/cli/jr_continue.c \
+  src/cli/jr_continue.c src/cli/jr_local.c \
   src/cli/cmd_stability.c src/cli/stability_modes.h \
   src/cli/stability_global.c src/cli/bench_kinetic.c \
   src/cli/cmd_diffusion.c src/cli/bench.h src/cli/bench_cell.c \
