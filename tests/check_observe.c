@@ -911,6 +911,30 @@ END_TEST
 
 /* --- with a real engine ------------------------------------------------ */
 
+/* A run of SCENE_TEXT by its engine, measured into a file at PATH. */
+static couette_scene *
+simulate_into (const char *scene_text, char *path)
+{
+  couette_status st;
+  couette_scene *s = scene_parse (scene_text, "test.ini", &st);
+  ck_assert_msg (s != NULL, "%s", st.msg);
+  gsl_rng *r = seeded (s->seed);
+  couette_engine *e = engine_alloc (s, r, &st);
+  ck_assert_msg (e != NULL, "%s", st.msg);
+  ck_assert_int_eq (engine_step (e, engine_time (e) + s->relax, &st), 0);
+  couette_observers *obs = observe_alloc (s, s->time, &st);
+  ck_assert_msg (obs != NULL, "%s", st.msg);
+  double end = engine_time (e) + s->time;
+  ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
+  close (mkstemp (path));
+  write_observers (obs, path);
+  observe_free (obs);
+  engine_free (e);
+  gsl_rng_free (r);
+  return s;
+}
+
+
 /* Elastic smooth disks in a periodic box, simulated by the event-driven
  * engine and measured by the observers.  Checks of the pressure module
  * against hard-disk physics:
@@ -933,18 +957,8 @@ START_TEST (elastic_hard_disks)
     "[observe]\nprofiles = no\nsample_every = 0.5\npressure = yes\n"
     "msd = yes\nvacf = yes\ncorr_time = 10\n";
   couette_status st;
-  couette_scene *s = scene_parse (ini, "elastic.ini", &st);
-  ck_assert_msg (s != NULL, "%s", st.msg);
-  gsl_rng *r = seeded (s->seed);
-  couette_engine *e = engine_alloc (s, r, &st);
-  ck_assert_msg (e != NULL, "%s", st.msg);
-  ck_assert_int_eq (engine_step (e, engine_time (e) + s->relax, &st), 0);
-  couette_observers *obs = observe_alloc (s, s->time, &st);
-  double end = engine_time (e) + s->time;
-  ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
   char path[] = "/tmp/check_observe_gas.XXXXXX";
-  close (mkstemp (path));
-  write_observers (obs, path);
+  couette_scene *s = simulate_into (ini, path);
   hid_t file = h5in_open (path, &st);
   double nu = s->area_fraction, sigma = scene_sigma (s);
   double Z = result (file, "Z"), Z_err = result (file, "Z_err");
@@ -985,36 +999,10 @@ START_TEST (elastic_hard_disks)
     }
   h5in_close (file);
   unlink (path);
-  observe_free (obs);
-  engine_free (e);
-  gsl_rng_free (r);
   scene_free (s);
 }
 END_TEST
 
-
-/* A run of SCENE_TEXT by its engine, measured into a file at PATH. */
-static couette_scene *
-simulate_into (const char *scene_text, char *path)
-{
-  couette_status st;
-  couette_scene *s = scene_parse (scene_text, "stress.ini", &st);
-  ck_assert_msg (s != NULL, "%s", st.msg);
-  gsl_rng *r = seeded (s->seed);
-  couette_engine *e = engine_alloc (s, r, &st);
-  ck_assert_msg (e != NULL, "%s", st.msg);
-  ck_assert_int_eq (engine_step (e, engine_time (e) + s->relax, &st), 0);
-  couette_observers *obs = observe_alloc (s, s->time, &st);
-  ck_assert_msg (obs != NULL, "%s", st.msg);
-  double end = engine_time (e) + s->time;
-  ck_assert_msg (measure_until (s, e, obs, end, end, &st) == 0, "%s", st.msg);
-  close (mkstemp (path));
-  write_observers (obs, path);
-  observe_free (obs);
-  engine_free (e);
-  gsl_rng_free (r);
-  return s;
-}
 
 static double *
 dataset (hid_t file, const char *name, size_t want)

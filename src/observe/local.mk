@@ -10,4 +10,4 @@ src_libcouette_a_SOURCES += \
   src/observe/pressure.c src/observe/pressure.h \
   src/observe/walls.c src/observe/walls.h \
   src/observe/transport.c src/observe/transport.h \
-  src/observe/stress.c
+  src/observe/stress.c src/observe/stripes.h

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "observe/checkpoint.h"
+#include "observe/stripes.h"
 
 /* The sums kept per block and stripe. */
 enum { S_COUNT, S_VX, S_VX2, S_VY, S_VY2, S_W, S_W2, S_N };
@@ -55,9 +56,9 @@ observe_profiles_alloc (double lx, double ly, double width, observe_block_layout
     }
   p->lx = lx;
   p->ly = ly;
-  long n = lround (ly / width);
-  p->n_stripes = n < 1 ? 1 : (size_t) n;
-  p->width = ly / (double) p->n_stripes;
+  observe_stripes st = observe_stripes_of (ly, width);
+  p->n_stripes = st.n;
+  p->width = st.width;
   p->layout = layout;
   p->meta = calloc (meta_len (p), sizeof *p->meta);
   p->sums = calloc (sums_len (p), sizeof *p->sums);
@@ -79,12 +80,8 @@ observe_profiles_stripes (const observe_profiles *p)
 static size_t
 stripe_of (const observe_profiles *p, double y)
 {
-  double s = floor ((y + p->ly / 2.0) / p->width);
-  if (s < 0.0)
-    return 0;
-  if (s >= (double) p->n_stripes)
-    return p->n_stripes - 1;
-  return (size_t) s;
+  observe_stripes st = { p->ly, p->width, p->n_stripes };
+  return observe_stripe_at (&st, y);
 }
 
 void

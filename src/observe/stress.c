@@ -29,6 +29,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "observe/checkpoint.h"
+#include "observe/stripes.h"
 
 /* Sums per block and stripe. */
 enum { S_COUNT, S_VX, S_VY, S_VXVY, S_VY2, S_CXY, S_CYY, S_N };
@@ -48,9 +49,9 @@ static const char *const wall_names[W_N] = { "wall_P_xy", "wall_P_yy" };
 
 typedef struct
 {
-  double lx, ly, width, mass;
+  double lx, ly, mass;
   int periodic_y;
-  size_t n_stripes;
+  observe_stripes grid;
   observe_block_layout layout;
   double *stripes;    /* [block][stripe][S_N] */
   double *blocks;     /* [block][B_N] */
@@ -60,7 +61,7 @@ typedef struct
 static size_t
 stripes_len (const observe_stress *p)
 {
-  return p->layout.n_blocks * p->n_stripes * S_N;
+  return p->layout.n_blocks * p->grid.n * S_N;
 }
 
 static size_t
@@ -72,7 +73,7 @@ blocks_len (const observe_stress *p)
 static size_t
 pending_len (const observe_stress *p)
 {
-  return P_STRIPES + 2 * p->n_stripes;
+  return P_STRIPES + 2 * p->grid.n;
 }
 
 static void
@@ -101,9 +102,7 @@ stress_alloc (const couette_scene *s, observe_block_layout layout, couette_statu
     return NULL;
   p->lx = s->lx;
   p->ly = s->ly;
-  long n = lround (s->ly / s->stripe_width_obs);
-  p->n_stripes = n < 1 ? 1 : (size_t) n;
-  p->width = s->ly / (double) p->n_stripes;
+  p->grid = observe_stripes_of (s->ly, s->stripe_width_obs);
   p->periodic_y = s->periodic == SCENE_PERIODIC_XY;
   p->layout = layout;
   p->stripes = calloc (stripes_len (p), sizeof *p->stripes);
@@ -118,17 +117,6 @@ stress_alloc (const couette_scene *s, observe_block_layout layout, couette_statu
   return p;
 }
 
-static size_t
-stripe_of (const observe_stress *p, double y)
-{
-  double s = floor ((y + p->ly / 2.0) / p->width);
-  if (s < 0.0)
-    return 0;
-  if (s >= (double) p->n_stripes)
-    return p->n_stripes - 1;
-  return (size_t) s;
-}
-
 /* Segment A < B (channel coordinates from the lower wall, 0 .. Ly) with
  * weights WX, WY per unit length, onto the stripes it overlaps. */
 static void
@@ -138,10 +126,10 @@ spread (observe_stress *p, double a, double b, double wx, double wy)
   double lo = fmax (a, 0.0), hi = fmin (b, p->ly);
   if (!(hi > lo))
     return;
-  size_t k = (size_t) fmin (floor (lo / p->width), (double) (p->n_stripes - 1));
-  for (; k < p->n_stripes; k++)
+  size_t k = (size_t) fmin (floor (lo / p->grid.width), (double) (p->grid.n - 1));
+  for (; k < p->grid.n; k++)
     {
-      double s0 = (double) k * p->width, s1 = s0 + p->width;
+      double s0 = (double) k * p->grid.width, s1 = s0 + p->grid.width;
       if (s0 >= hi)
         break;
       double len = fmin (hi, s1) - fmax (lo, s0);
@@ -187,14 +175,14 @@ row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t 
 {
   observe_stress *p = o;
   size_t b = observe_blocks_of (&p->layout, sample);
-  double *block = p->blocks + b * B_N, *stripes = p->stripes + b * p->n_stripes * S_N;
+  double *block = p->blocks + b * B_N, *stripes = p->stripes + b * p->grid.n * S_N;
   double imp[4];
   read_impulse (tally, imp);
   p->mass = f->mass;
   block[B_SAMPLES] += 1.0;
   for (size_t i = 0; i < f->n; i++)
     {
-      double *s = stripes + stripe_of (p, f->y[i]) * S_N;
+      double *s = stripes + observe_stripe_at (&p->grid, f->y[i]) * S_N;
       s[S_COUNT] += 1.0;
       s[S_VX] += f->vx[i];
       s[S_VY] += f->vy[i];
@@ -207,13 +195,13 @@ row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t 
       block[B_DT] += f->t - p->pending[P_T];
       for (int k = 0; k < 4; k++)
         block[B_IMP + k] += imp[k] - p->pending[P_IMP + k];
-      for (size_t k = 0; k < p->n_stripes; k++)
+      for (size_t k = 0; k < p->grid.n; k++)
         {
           stripes[k * S_N + S_CXY] += c[2 * k];
           stripes[k * S_N + S_CYY] += c[2 * k + 1];
         }
     }
-  for (size_t k = 0; k < 2 * p->n_stripes; k++)
+  for (size_t k = 0; k < 2 * p->grid.n; k++)
     c[k] = 0.0;
   p->pending[P_HAVE] = 1.0;
   p->pending[P_T] = f->t;
@@ -233,7 +221,7 @@ row_restart (void *o, couette_status *status)
 static void
 stripe_estimates (const observe_stress *p, const double *s, double n, double dt, double *e)
 {
-  double count = s[S_COUNT], per_area = p->lx * p->width;
+  double count = s[S_COUNT], per_area = p->lx * p->grid.width;
   double kxy = NAN, kyy = NAN;
   if (count > 0 && n > 0)
     {
@@ -285,7 +273,7 @@ static int
 row_write (void *o, h5out *out, const couette_store *store, couette_status *status)
 {
   const observe_stress *p = o;
-  size_t ns = p->n_stripes, nb = p->layout.n_blocks;
+  size_t ns = p->grid.n, nb = p->layout.n_blocks;
   size_t n_est = ns * E_N + 2 * W_N;
   double *value = malloc (n_est * sizeof *value);
   double *per_block = malloc (nb * n_est * sizeof *per_block);
@@ -322,7 +310,7 @@ row_write (void *o, h5out *out, const couette_store *store, couette_status *stat
     rc = observe_blocks_error (per_block + k, nb, n_est, p->layout.block_len, err + k,
                                status);
   for (size_t i = 0; i < ns; i++)
-    tmp[i] = -p->ly / 2.0 + ((double) i + 0.5) * p->width;
+    tmp[i] = -p->ly / 2.0 + ((double) i + 0.5) * p->grid.width;
   if (!rc)
     rc = store_vector (store, "y", tmp, ns, status);
   observe_error *e_col = malloc (ns * sizeof *e_col);
@@ -342,7 +330,7 @@ row_write (void *o, h5out *out, const couette_store *store, couette_status *stat
     rc = store_with_errors (store, wall_names[q], value + ns * E_N + 2 * q,
                             err + ns * E_N + 2 * q, 2, column, status);
   if (!rc)
-    rc = store_scalar (store, "stripe_width", p->width, status);
+    rc = store_scalar (store, "stripe_width", p->grid.width, status);
 done:
   free (value);
   free (per_block);
@@ -386,11 +374,11 @@ row_merge (void *to, const void *from, couette_status *status)
 {
   observe_stress *dst = to;
   const observe_stress *src = from;
-  if (dst->n_stripes != src->n_stripes || dst->layout.n_blocks != src->layout.n_blocks
+  if (dst->grid.n != src->grid.n || dst->layout.n_blocks != src->layout.n_blocks
       || dst->layout.block_len != src->layout.block_len)
     return couette_fail (status, COUETTE_EINVAL,
                          "stress: merging %zu stripes x %zu blocks into %zu x %zu",
-                         src->n_stripes, src->layout.n_blocks, dst->n_stripes,
+                         src->grid.n, src->layout.n_blocks, dst->grid.n,
                          dst->layout.n_blocks);
   if (src->mass > 0)
     dst->mass = src->mass;
