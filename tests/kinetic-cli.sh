@@ -87,4 +87,23 @@ expect_status 2 "$COUETTE" jr --print --constitutive enskog \
   && grep -q 'use the steady state' "$work/err" && pass "analytic JR needs dense" || fail "enskog analytic: $(cat "$work/err")"
 expect_status 2 "$COUETTE" stability --global --points 5 --print \
   && grep -q 'allowed 9..683' "$work/err" && pass "stability --global bad points" || fail "global points: $(cat "$work/err")"
+# the rough row and the relations alone: --local prints the row's numbers
+# at one state; the rough row is the enskog row without tangential
+# impulses (e_t = 1) and another one with them
+for et in 1 -0.3; do
+  expect_status 0 "$COUETTE" jr --local=0.5,2,0.2 --constitutive=rough --e-t=$et --mu=0.2 \
+    && grep '^S_over_N = ' "$work/out" > "$work/rough$et" || fail "jr --local rough e_t = $et: $(cat "$work/err")"
+done
+expect_status 0 "$COUETTE" jr --local=0.5,2,0.2 --constitutive=enskog \
+  && grep '^S_over_N = ' "$work/out" > "$work/enskog-local" || fail "jr --local enskog: $(cat "$work/err")"
+cmp -s "$work/rough1" "$work/enskog-local" && ! cmp -s "$work/rough-0.3" "$work/enskog-local" \
+  && pass "rough row: enskog at e_t = 1, another at e_t = -0.3" || fail "rough row against enskog"
+expect_status 2 "$COUETTE" jr --local=0.5,2 \
+  && grep -q 'NU,T,SHEAR' "$work/err" && pass "jr --local needs three numbers" || fail "--local 2 numbers"
+expect_status 2 "$COUETTE" jr --local=0.5,2,0.2 --steady \
+  && grep -q 'prints alone' "$work/err" && pass "jr --local alone" || fail "--local with --steady"
+expect_status 2 "$COUETTE" jr --local=0.5,2,0.2 --e-t=1.5 \
+  && grep -q 'e_t = 1.5' "$work/err" && pass "jr --e-t out of range" || fail "--e-t 1.5: $(cat "$work/err")"
+expect_status 2 "$COUETTE" jr --local=0.5,2,0.2 --mu=-1 \
+  && grep -q 'mu = -1' "$work/err" && pass "jr --mu negative" || fail "--mu -1: $(cat "$work/err")"
 done_testing
