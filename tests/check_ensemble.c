@@ -44,7 +44,7 @@ static const char cell_ini[] =
   "[observe]\nsample_every = 0.5\nstripe_width = 4\nmsd = yes\nvacf = yes\n"
   "corr_time = 5\ntransport_stripe = 4\nensemble = 6\nensemble_relax = 5\n"
   "ensemble_profile_time = 10\npressure = yes\ntimeseries = 1\nsnapshots = 3\n"
-  "wall_sequences = yes\n";
+  "wall_sequences = yes\nstress = yes\n";
 
 typedef struct
 {
@@ -155,7 +155,8 @@ START_TEST (parallel_equals_sequential)
     "/transport/mean_dx", "/profiles/density", "/profiles/u_x", "/profiles/T_x",
     "/profiles/T_x_err", "/profiles/T_x_err_tau", "/profiles/T_x_err_converged",
     "/profiles/T_rot", "/pressure/tensor", "/pressure/tensor_err",
-    "/pressure/tensor_err_tau",
+    "/pressure/tensor_err_tau", "/stress/P_xy", "/stress/P_yy_coll", "/stress/P_xy_err",
+    "/stress/wall_P_yy",
     "/walls/collisions", "/walls/sequences", "/walls/work", "/timeseries/t",
     "/timeseries/power_in", "/timeseries/asymmetry", "/snapshots/000002/vx",
     "/ensemble/T", "/state/vx" };

@@ -7,8 +7,8 @@
  * Merging (ensemble members run in other processes): each row's merge
  * adds SRC's accumulated sums to DST's, both between members and built
  * from the same scene.  Per observable:
- *   profiles, pressure   fine-block sums added (the samples of member m
- *                        carry the same sample numbers, hence blocks, in
+ *   profiles, pressure,  fine-block sums added (the samples of member m
+ *   stress               carry the same sample numbers, hence blocks, in
  *                        any worker: observe_first_member), so the merged
  *                        errors are those of one process's run
  *   walls                finished-measurement totals added
