@@ -17,10 +17,7 @@ ls_usage (FILE *out)
            "a group as `PATH/`, a dataset as `PATH  [ROWS x COLS]  UNITS`\n"
            "(units in the scene's units: L length, M mass, T time).\n"
            "\n"
-           "  -h, --help     display this help and exit\n"
-           "  -V, --version  output version information and exit\n"
-           "\n"
-           "Exit status: 0 on success, 2 if FILE is missing or not a couette file.\n");
+           "  -h, --help     display this help and exit\n");
 }
 
 static void
@@ -42,21 +39,17 @@ cmd_ls (int argc, char **argv)
 {
   static const struct option longopts[] = {
     { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   couette_status status;
   int c;
 
   optind = 1;
-  while ((c = getopt_long (argc, argv, "hV", longopts, NULL)) != -1)
+  while ((c = getopt_long (argc, argv, "h", longopts, NULL)) != -1)
     switch (c)
       {
       case 'h':
         ls_usage (stdout);
-        return 0;
-      case 'V':
-        cli_version ();
         return 0;
       default:
         return cli_usage_error ("ls");

@@ -47,6 +47,24 @@ static const h5_layout_row pressure[] = {
   { "collisional", "M T^-2", "collisional (virial) part of P_ab", { NULL, NULL } },
 };
 
+static const h5_layout_row stress[] = {
+  { "y", "L", "stripe centre (stripe 0 at the lower wall)", { NULL, NULL } },
+  { "P_xy", "M T^-2", "shear stress across the stripe: kinetic plus collisional",
+    { "y", NULL } },
+  { "P_yy", "M T^-2", "normal stress across the stripe: kinetic plus collisional",
+    { "y", NULL } },
+  { "P_xy_kin", "M T^-2", "kinetic part of P_xy (about the stripe's mean velocity)",
+    { "y", NULL } },
+  { "P_yy_kin", "M T^-2", "kinetic part of P_yy", { "y", NULL } },
+  { "P_xy_coll", "M T^-2",
+    "collisional part of P_xy: impulses across the stripe (method of planes)",
+    { "y", NULL } },
+  { "P_yy_coll", "M T^-2", "collisional part of P_yy", { "y", NULL } },
+  { "wall_P_xy", "M T^-2", "shear stress of each wall on the gas (0 lower, 1 upper)",
+    { NULL, NULL } },
+  { "wall_P_yy", "M T^-2", "normal stress of each wall on the gas", { NULL, NULL } },
+};
+
 static const h5_layout_row walls[] = {
   { "collisions", "1", "disk-wall-disk collisions, per wall (0 lower, 1 upper)",
     { NULL, NULL } },
@@ -198,6 +216,7 @@ static const h5_layout_group groups[] = {
   { "/timeseries", "simulate, observe.timeseries", ROWS (timeseries), 0 },
   { "/snapshots", "simulate, observe.snapshots", ROWS (snapshots), 0 },
   { "/pressure", "simulate, observe.pressure", ROWS (pressure), 1 },
+  { "/stress", "simulate, observe.stress", ROWS (stress), 1 },
   { "/walls", "simulate, observe.wall_sequences", ROWS (walls), 0 },
   { "/transport", "simulate, observe.msd and vacf", ROWS (transport), 1 },
   { "/state", "simulate", ROWS (state), 0 },

@@ -7,8 +7,8 @@
  * Merging (ensemble members run in other processes): each row's merge
  * adds SRC's accumulated sums to DST's, both between members and built
  * from the same scene.  Per observable:
- *   profiles, pressure   fine-block sums added (the samples of member m
- *                        carry the same sample numbers, hence blocks, in
+ *   profiles, pressure,  fine-block sums added (the samples of member m
+ *   stress               carry the same sample numbers, hence blocks, in
  *                        any worker: observe_first_member), so the merged
  *                        errors are those of one process's run
  *   walls                finished-measurement totals added
@@ -25,6 +25,7 @@
 #include "status.h"
 #include "frame.h"
 #include "tally.h"
+#include "transfer.h"
 #include "field.h"
 #include "io/state.h"
 #include "observe/blocks.h"
@@ -66,10 +67,13 @@ typedef struct
   /* Append to OUT as the run goes instead of holding in memory (a run,
    * not an ensemble's worker); NULL: written at the end only */
   int (*stream) (void *o, h5out *out, couette_status *status);
+  /* Fill HOOK to see every collision's momentum transfer (transfer.h);
+   * NULL: the row does not need them */
+  void (*transfer) (void *o, couette_transfer_hook *hook);
 } observe_type;
 
 extern const observe_type observe_profiles_type, observe_timeseries_type,
   observe_snapshots_type, observe_pressure_type, observe_walls_type,
-  observe_transport_type;
+  observe_transport_type, observe_stress_type;
 
 #endif
