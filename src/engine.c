@@ -92,6 +92,12 @@ engine_time (const couette_engine *engine)
   return engine->type->time (engine->state);
 }
 
+double
+engine_safe_time (const couette_engine *engine)
+{
+  return engine->type->safe (engine->state);
+}
+
 int
 engine_save (couette_engine *engine, const couette_store *store,
              couette_status *status)

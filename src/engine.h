@@ -36,6 +36,10 @@ typedef struct
    * final /state group); load continues from it bit for bit. */
   int (*save) (void *state, const couette_store *store, couette_status *status);
   int (*load) (void *state, const couette_store *store, couette_status *status);
+  /* The first instant at or after the engine's time at which save and
+   * load change nothing: a run saved there and resumed goes on exactly as
+   * one that was never saved (a checkpoint on a signal waits for it). */
+  double (*safe) (const void *state);
   void (*free) (void *state);
 } couette_engine_type;
 
@@ -65,6 +69,7 @@ couette_tally *engine_tally (couette_engine *engine);
 /* The totals count from now on (the end of a relaxation). */
 void engine_tally_reset (couette_engine *engine);
 double engine_time (const couette_engine *engine);
+double engine_safe_time (const couette_engine *engine);
 int engine_save (couette_engine *engine, const couette_store *store,
                  couette_status *status);
 int engine_load (couette_engine *engine, const couette_store *store,

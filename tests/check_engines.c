@@ -277,6 +277,54 @@ check_resume (couette_engine *e, const couette_scene *s)
   memstore_free (m);
 }
 
+/* The cell with rebase instants every 0.5 (edmd), so that one falls in
+ * the stretch checked below. */
+static const char rebasing_cell_ini[] =
+  "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
+  "[collisions]\ne_n = 0.8\ne_t = -0.3\nmu = 0.2\n"
+  "[walls]\nU = 5\n[init]\nseed = 1\n[run]\ntime = 1\nrebase_every = 0.5\n";
+
+/* Saved and loaded at its safe instant, an engine goes on exactly as a
+ * copy that was never saved. */
+static void
+check_safe (couette_engine *e, const couette_scene *s)
+{
+  couette_status st;
+  couette_status_clear (&st);
+  gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (rng, s->seed);
+  couette_engine *never = engine_alloc (s, rng, &st);
+  gsl_rng_free (rng);
+  ck_assert_msg (never != NULL, "%s: %s", e->type->name, st.msg);
+  step (never, 4.1);
+  size_t n1, n2;
+  double *first = snapshot (never, &n1);
+  step (e, 2.3);
+  double safe = engine_safe_time (e);
+  ck_assert_msg (safe >= engine_time (e) && safe < 4.1, "%s: safe instant %.17g at t = %.17g",
+                 e->type->name, safe, engine_time (e));
+  step (e, safe);
+  memstore *m = memstore_alloc (&st);
+  couette_store store = memstore_store (m);
+  ck_assert_msg (engine_save (e, &store, &st) == 0, "%s: %s", e->type->name, st.msg);
+  ck_assert_msg (engine_load (e, &store, &st) == 0, "%s: %s", e->type->name, st.msg);
+  step (e, 4.1);
+  double *again = snapshot (e, &n2);
+  ck_assert_uint_eq (n1, n2);
+  ck_assert_msg (memcmp (first, again, n1 * sizeof *first) == 0,
+                 "%s: saved at its safe instant %.17g, the run differs", e->type->name, safe);
+  free (first);
+  free (again);
+  memstore_free (m);
+  engine_free (never);
+}
+
+START_TEST (safe_instant)
+{
+  ck_assert_int_eq (for_each_engine (rebasing_cell_ini, check_safe), ENGINES);
+}
+END_TEST
+
 START_TEST (exact_resume)
 {
   ck_assert_int_eq (for_each_engine (cell_ini, check_resume), ENGINES);
@@ -293,6 +341,7 @@ engines_suite (void)
   tcase_add_test (tc, elastic_gas_conserves);
   tcase_add_test (tc, sheared_cell_power_balance);
   tcase_add_test (tc, exact_resume);
+  tcase_add_test (tc, safe_instant);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -241,6 +241,13 @@ engine_load_state (void *state, const couette_store *store, couette_status *stat
   return 0;
 }
 
+/* Saving reads the state and changes nothing: every step is safe. */
+static double
+engine_safe_state (const void *state)
+{
+  return engine_time_state (state);
+}
+
 static void
 engine_free_state (void *state)
 {
@@ -250,5 +257,5 @@ engine_free_state (void *state)
 const couette_engine_type couette_engine_dem = {
   "dem", engine_alloc_state, engine_step_state, engine_frame_state,
   engine_tally_state, engine_time_state, engine_save_state, engine_load_state,
-  engine_free_state
+  engine_safe_state, engine_free_state
 };

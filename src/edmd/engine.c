@@ -9,6 +9,7 @@
  * engine (edmd_rebuild), and loading rebuilds it from the saved numbers,
  * so the saving run and the resumed one go on with identical arithmetic. */
 #include <config.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "engine.h"
@@ -171,6 +172,17 @@ engine_load_state (void *state, const couette_store *store, couette_status *stat
   return 0;
 }
 
+/* Saving rebuilds the engine, as it rebuilds itself at each rebase
+ * instant: there the two coincide.  Without rebasing no instant is safe
+ * and the present one is the best there is. */
+static double
+engine_safe_state (const void *state)
+{
+  const edmd_engine *sim = state;
+  double t = edmd_time (sim);
+  return isfinite (sim->next_rebase) && sim->next_rebase >= t ? sim->next_rebase : t;
+}
+
 static void
 engine_free_state (void *state)
 {
@@ -180,5 +192,5 @@ engine_free_state (void *state)
 const couette_engine_type couette_engine_edmd = {
   "edmd", engine_alloc_state, engine_step_state, engine_frame_state,
   engine_tally_state, engine_time_state, engine_save_state, engine_load_state,
-  engine_free_state
+  engine_safe_state, engine_free_state
 };
