@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <gsl/gsl_rng.h>
 #include "clock.h"
+#include "cpus.h"
 #include "measure.h"
 #include "memstore.h"
 #include "pool.h"
@@ -236,11 +237,18 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
   const couette_scene *s = e->scene;
   double cpu0 = clock_cpu_seconds ();
   int rc = 0;
+  /* the first worker speaks for all */
+  progress p;
+  progress_start (&p, first == 0 ? e->options->progress : PROGRESS_NONE,
+                  e->options->progress_every, stderr, "couette simulate (ensemble)", 0);
   for (size_t m = first; m < end && !rc; m++)
     {
-      if (e->options->progress && first == 0)
-        fprintf (stderr, "\rcouette simulate: ensemble member %zu of %zu (this worker)   ",
-                 m + 1, end);
+      if (e->options->stop && *e->options->stop)
+        {
+          rc = couette_fail (status, COUETTE_EINTERRUPTED, "stopped before member %zu: "
+                             "an ensemble run writes no checkpoint", m);
+          break;
+        }
       if ((rc = load_member (e, m, status)))
         break;
       couette_tally *tally = engine_tally (e->engine);
@@ -265,9 +273,10 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
           if (!rc)
             sh->members++;
         }
+      progress_update (&p, (double) (m + 1 - first) / (double) (end - first),
+                       (double) tally->collisions);
     }
-  if (e->options->progress && first == 0)
-    fputc ('\n', stderr);
+  progress_end (&p);
   sh->cpu_s += clock_cpu_seconds () - cpu0;
   return rc;
 }
@@ -485,7 +494,7 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   int rc;
 
   size_t M = (size_t) (scene->ensemble > 1 ? scene->ensemble : 1);
-  int jobs = options->jobs > 0 ? options->jobs : (int) sysconf (_SC_NPROCESSORS_ONLN);
+  int jobs = options->jobs > 0 ? options->jobs : cpus_available ();
   if (jobs < 1)
     jobs = 1;
   if ((size_t) jobs > M)

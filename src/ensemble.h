@@ -38,8 +38,10 @@
 #ifndef COUETTE_ENSEMBLE_H
 #define COUETTE_ENSEMBLE_H
 
+#include <signal.h>
 #include <stddef.h>
 #include "engine.h"
+#include "progress.h"
 #include "scene.h"
 #include "status.h"
 #include "io/file.h"
@@ -47,9 +49,14 @@
 
 typedef struct
 {
-  int jobs;               /* worker processes; <= 0: the online CPUs */
+  int jobs;               /* worker processes; <= 0: the CPUs this process
+                             may use (cpus.h) */
   const char *scratch;    /* prefix of the workers' temporary files */
-  int progress;           /* member progress on stderr */
+  progress_mode progress; /* member progress on stderr (progress.h) */
+  double progress_every;  /* seconds between PROGRESS_LINES reports */
+  /* set to ask the run to stop: each worker stops after its member and
+   * the run returns COUETTE_EINTERRUPTED (no checkpoint); NULL: never */
+  volatile sig_atomic_t *stop;
 } ensemble_options;
 
 typedef struct

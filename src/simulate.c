@@ -313,28 +313,53 @@ done:
 
 /* ---- the run ------------------------------------------------------- */
 
-static void
-progress (const run *r, double *last_wall)
+/* The loop comes back often, so that a stop asked for and the progress
+ * reports are seen soon, yet never where that would change the
+ * arithmetic.  While measuring it comes back at each sample instant,
+ * where the engine stops anyway (a stop just short of one would take the
+ * sample early: measure.h's tolerance).  While relaxing, with no samples,
+ * the stretch is cut into spans of about a tenth of a second: the engines
+ * move no disk when they stop, and step on their own grid. */
+typedef struct
 {
-  double w = clock_wall_seconds ();
-  if (!r->options->progress || w - *last_wall < 0.5)
-    return;
-  *last_wall = w;
-  const couette_tally *t = engine_tally (r->engine);
-  fprintf (stderr, "\rcouette simulate: %s t = %.6g of %.6g, %llu collisions   ",
-           r->measuring ? "measuring" : "relaxing", now (r),
-           r->scene->relax + r->scene->time, (unsigned long long) t->collisions);
+  double span;             /* simulated time of the next cut */
+  double wall;             /* wall clock at its start */
+} cutter;
+
+static double
+cut (cutter *c, double t, double stop)
+{
+  c->wall = clock_wall_seconds ();
+  return fmin (stop, t + c->span);
+}
+
+static void
+cut_adapt (cutter *c)
+{
+  double w = clock_wall_seconds () - c->wall;
+  if (w < 0.05)
+    c->span *= 2;
+  else if (w > 0.2)
+    c->span /= 2;
 }
 
 /* Advance through relaxation and measurement, sampling, checkpointing.
  * At each instant the order is fixed -- start of measurement, sample,
- * checkpoint -- so a resumed run finds everything of that instant done. */
+ * checkpoint -- so a resumed run finds everything of that instant done.
+ * Asked to stop, the run goes on to the engine's next safe instant and
+ * checkpoints there (a checkpoint elsewhere would change the arithmetic
+ * of the rest of the run). */
 static int
 loop (run *r, couette_status *status)
 {
   const couette_scene *s = r->scene;
   const double end = s->relax + s->time, every = s->checkpoint_every;
-  double last_wall = clock_wall_seconds ();
+  volatile sig_atomic_t *asked = r->options->stop;
+  double stop_at = INFINITY;   /* the safe instant, once asked to stop */
+  cutter c = { end / 1000, 0 };
+  progress p;
+  progress_start (&p, r->options->progress, r->options->progress_every, stderr,
+                  "couette simulate", end > 0 ? now (r) / end : 1);
   int checkpoint_due = 0, rc;
   for (;;)
     {
@@ -348,17 +373,27 @@ loop (run *r, couette_status *status)
         }
       if (r->measuring && (rc = measure_until (s, r->engine, r->obs, t, end, status)))
         return rc;
-      if (checkpoint_due && t < end && (rc = write_checkpoint (r, status)))
+      if ((checkpoint_due || t >= stop_at) && t < end
+          && (rc = write_checkpoint (r, status)))
         return rc;
       checkpoint_due = 0;
+      if (t >= stop_at && t < end)
+        {
+          progress_end (&p);
+          return couette_fail (status, COUETTE_EINTERRUPTED,
+                               "stopped at t = %.17g: checkpoint %s written; continue "
+                               "with --resume=%s", t, r->checkpoint_path,
+                               r->checkpoint_path);
+        }
       if (r->measuring && t >= end)
         break;
+      if (asked && *asked && stop_at == INFINITY)
+        stop_at = engine_safe_time (r->engine);
       double next_ck = every > 0 ? every * (floor (t / every) + 1) : INFINITY;
-      double stop = fmin (r->measuring ? end : s->relax, next_ck);
-      /* progress reports cut the stretch further; that changes no
-       * arithmetic (the engine moves no disk when it stops) */
-      if (r->options->progress && stop - t > end / 200)
-        stop = t + end / 200;
+      double stop = fmin (fmin (r->measuring ? end : s->relax, next_ck), stop_at);
+      stop = r->measuring ? fmin (stop, observe_next_time (r->obs)) : cut (&c, t, stop);
+      const couette_tally *tally = engine_tally (r->engine);
+      double collisions0 = (double) tally->collisions;
       double cpu_mark = clock_cpu_seconds ();
       if (r->measuring)
         {
@@ -366,7 +401,10 @@ loop (run *r, couette_status *status)
           r->cpu_measure += clock_cpu_seconds () - cpu_mark;
         }
       else
-        rc = engine_step (r->engine, stop, status);
+        {
+          rc = engine_step (r->engine, stop, status);
+          cut_adapt (&c);
+        }
       if (rc == COUETTE_ECOLLAPSE)
         {
           r->collapsed = 1;
@@ -380,10 +418,9 @@ loop (run *r, couette_status *status)
       /* the event-driven engine stops exactly at next_ck, the soft-sphere
        * engine at the first step at or past it */
       checkpoint_due = now (r) >= next_ck;
-      progress (r, &last_wall);
+      progress_update (&p, now (r) / end, (double) tally->collisions - collisions0);
     }
-  if (r->options->progress)
-    fputc ('\n', stderr);
+  progress_end (&p);
   return r->collapsed ? COUETTE_ECOLLAPSE : 0;
 }
 
@@ -433,7 +470,8 @@ simulate_run (couette_scene *scene, int argc, char **argv,
   if (ensemble_wanted (scene))
     {
       /* the paper's ensemble of perturbed members (ensemble.h) */
-      ensemble_options eo = { options->jobs, options->output, options->progress };
+      ensemble_options eo = { options->jobs, options->output, options->progress,
+                              options->progress_every, options->stop };
       if (options->resume)
         {
           rc = couette_fail (status, COUETTE_EINVAL, "--resume: an ensemble run "

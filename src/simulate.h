@@ -18,10 +18,14 @@
  *
  * A checkpoint (OUTPUT.ckpt unless named) holds the scene text, /state,
  * the RNG state, the observers' sums and the phase; simulate_run with
- * options->resume continues from it bit for bit.  */
+ * options->resume continues from it bit for bit.  A run asked to stop
+ * (options->stop) writes the checkpoint at the engine's next safe instant
+ * and no output; resumed, it ends exactly as a run never stopped.  */
 #ifndef COUETTE_SIMULATE_H
 #define COUETTE_SIMULATE_H
 
+#include <signal.h>
+#include "progress.h"
 #include "scene.h"
 #include "status.h"
 
@@ -30,14 +34,21 @@ typedef struct
   const char *output;      /* output file (required) */
   const char *checkpoint;  /* checkpoint file; NULL: OUTPUT.ckpt */
   const char *resume;      /* continue from this checkpoint; NULL: start */
-  int progress;            /* print progress on stderr */
+  progress_mode progress;  /* progress reports on stderr */
+  double progress_every;   /* seconds between PROGRESS_LINES reports */
   int jobs;                /* worker processes of a transport ensemble
-                              (ensemble.h); <= 0: the online CPUs */
+                              (ensemble.h); <= 0: the CPUs this process
+                              may use (cpus.h) */
+  /* Set (by a signal handler) to ask the run to stop: it goes on to the
+   * engine's next safe instant (engine_safe_time), writes its checkpoint
+   * there and returns COUETTE_EINTERRUPTED.  NULL: never asked. */
+  volatile sig_atomic_t *stop;
 } simulate_options;
 
 /* Run SCENE (which simulate_run may adjust from a checkpoint when resuming).
  * ARGC, ARGV: the command line, for the provenance.  Returns 0,
- * COUETTE_ECOLLAPSE (output written) or another code (no output). */
+ * COUETTE_ECOLLAPSE (output written), COUETTE_EINTERRUPTED (asked to
+ * stop: checkpoint written, no output) or another code (no output). */
 int simulate_run (couette_scene *scene, int argc, char **argv,
                   const simulate_options *options, couette_status *status);
 

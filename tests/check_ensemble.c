@@ -68,7 +68,7 @@ run_ensemble (const char *ini, int jobs, run_out *o)
   ck_assert_msg (obs != NULL, "%s", st.msg);
   strcpy (o->path, "/tmp/check_ensemble.XXXXXX");
   close (mkstemp (o->path));
-  ensemble_options opt = { jobs, o->path, 0 };
+  ensemble_options opt = { jobs, o->path, PROGRESS_NONE, 0, NULL };
   o->rc = ensemble_run (s, e, obs, &opt, &o->res, &st);
   ck_assert_msg (o->rc == 0, "jobs %d: %s", jobs, st.msg);
   char *argv[] = { "check_ensemble", NULL };

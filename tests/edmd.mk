@@ -25,3 +25,6 @@ tests_check_edmd_init_CFLAGS = $(TESTS_CFLAGS)
 # `couette simulate`: the command line, collapse, and bit-for-bit resume.
 TESTS += tests/simulate.sh tests/resume.sh
 EXTRA_DIST += tests/simulate.sh tests/resume.sh reproduce/scenes/paper-cell.ini
+# SIGTERM and SIGINT checkpoint at a safe instant; the resumed run is exact.
+TESTS += tests/signals.sh
+EXTRA_DIST += tests/signals.sh

@@ -4,9 +4,9 @@
 # (SIGKILL) once it has written a checkpoint, and a new process resumes it
 # from that checkpoint.  The final states (positions, velocities, spins,
 # image counts), the tallies and the observables of A and B must be
-# identical to the last bit (`couette export` prints %.17g, which
-# round-trips doubles exactly).  Checked for both engines: the soft-sphere
-# engine's steps stop at or just past a checkpoint instant.
+# identical to the last bit (testlib.sh's same_run).  Checked for both
+# engines: the soft-sphere engine's steps stop at or just past a
+# checkpoint instant.
 . "$srcdir/tests/testlib.sh"
 cd "$work" || exit 1
 cat > cell.ini <<'INI'
@@ -35,11 +35,6 @@ INI
 sed -e 's/^time = 3000/time = 40/' -e 's/^checkpoint_every = 50/checkpoint_every = 0.5/' \
     -e 's/^\[run\]/[run]\nengine = dem/' cell.ini > soft.ini
 
-datasets="/state/x /state/y /state/vx /state/vy /state/omega /state/image_x /state/image_y"
-profiles="/profiles/area_fraction /profiles/T_x /profiles/T_x_err"
-series="/timeseries/t /timeseries/mean_y"
-tallies='^(collisions|events|wall_collisions_lower|dissipated|power_in|asymmetry|asymmetry_err) ='
-
 # resume_case SCENE: A uninterrupted; B killed after its first checkpoint,
 # then resumed; compare.
 resume_case () {
@@ -61,22 +56,7 @@ resume_case () {
   pass "$scene: run B killed after a checkpoint"
   expect_status 0 "$COUETTE" simulate --resume B.ckpt -o B.h5 -q &&
     pass "$scene: run B resumed from its checkpoint"
-  for f in A B; do
-    { "$COUETTE" export $f.h5 $datasets && "$COUETTE" export $f.h5 $profiles &&
-      "$COUETTE" export $f.h5 $series; } > $f.txt || fail "$scene: export of $f.h5"
-  done
-  if [ -s A.txt ] && cmp -s A.txt B.txt; then
-    pass "$scene: final state and profiles identical bit for bit ($(wc -l < A.txt) rows)"
-  else
-    fail "$scene: final state or profiles differ: $(diff A.txt B.txt | head -n 4)"
-  fi
-  "$COUETTE" info A.h5 | grep -E "$tallies" > A.info
-  "$COUETTE" info B.h5 | grep -E "$tallies" > B.info
-  if [ -s A.info ] && cmp -s A.info B.info; then
-    pass "$scene: tallies and results identical: $(tr '\n' ' ' < A.info)"
-  else
-    fail "$scene: tallies differ: $(paste A.info B.info | head -n 4)"
-  fi
+  same_run A B "$scene"
 }
 
 resume_case cell.ini

@@ -29,3 +29,28 @@ expect_status () {
   fail "$* exited $got, expected $want; stderr: $(head -c 400 "$work/err")"
   return 1
 }
+# same_run A B WHAT: the runs in A.h5 and B.h5 are identical to the last
+# bit -- final state, profiles, time series (`couette export` prints
+# %.17g, which round-trips doubles) and the tallies and results.
+same_run () {
+  _sr_data="/state/x /state/y /state/vx /state/vy /state/omega /state/image_x /state/image_y"
+  _sr_prof="/profiles/area_fraction /profiles/T_x /profiles/T_x_err"
+  _sr_tally='^(collisions|events|wall_collisions_lower|dissipated|power_in|asymmetry|asymmetry_err) ='
+  for _sr_f in "$1" "$2"; do
+    # shellcheck disable=SC2086
+    { "$COUETTE" export "$_sr_f.h5" $_sr_data && "$COUETTE" export "$_sr_f.h5" $_sr_prof &&
+      "$COUETTE" export "$_sr_f.h5" /timeseries/t /timeseries/mean_y; } > "$_sr_f.txt" ||
+      fail "$3: export of $_sr_f.h5"
+    "$COUETTE" info "$_sr_f.h5" | grep -E "$_sr_tally" > "$_sr_f.info"
+  done
+  if [ -s "$1.txt" ] && cmp -s "$1.txt" "$2.txt"; then
+    pass "$3: final state and profiles identical bit for bit ($(wc -l < "$1.txt") rows)"
+  else
+    fail "$3: final state or profiles differ: $(diff "$1.txt" "$2.txt" | head -n 4)"
+  fi
+  if [ -s "$1.info" ] && cmp -s "$1.info" "$2.info"; then
+    pass "$3: tallies and results identical: $(tr '\n' ' ' < "$1.info")"
+  else
+    fail "$3: tallies differ: $(paste "$1.info" "$2.info" | head -n 4)"
+  fi
+}

@@ -2,6 +2,7 @@
  * engine and write the observables (see src/simulate.h). */
 #include <config.h>
 #include "cli/commands.h"
+#include "cli/run_control.h"
 #include "scene.h"
 #include "engine.h"
 #include "simulate.h"
@@ -16,7 +17,8 @@
 #include <string.h>
 #include <unistd.h>
 
-enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED };
+enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED, OPT_PROGRESS,
+       OPT_PROGRESS_EVERY };
 
 static void
 simulate_usage (FILE *out)
@@ -41,9 +43,16 @@ simulate_usage (FILE *out)
     "                          overrides init.seed\n"
     "  -j, --jobs=N            worker processes for the members of a transport\n"
     "                          ensemble (observe.ensemble > 1; default: the\n"
-    "                          online CPUs); the result does not depend on N\n"
-    "  -q, --quiet             no progress report (progress is printed on\n"
-    "                          stderr only when stderr is a terminal)\n"
+    "                          CPUs this process may use, as nproc counts\n"
+    "                          them); the result does not depend on N\n"
+    "      --progress=WHEN     progress on stderr: auto (default: a line kept\n"
+    "                          up to date when stderr is a terminal, else\n"
+    "                          none), terminal, lines (a plain line every\n"
+    "                          --progress-every seconds, for batch logs) or\n"
+    "                          none; each says the percent done, collisions\n"
+    "                          per second and the time left\n"
+    "      --progress-every=S  seconds between progress lines (default 60)\n"
+    "  -q, --quiet             --progress=none\n"
     "  -h, --help              display this help and exit\n"
     "  -V, --version           output version information and exit\n"
     "\n"
@@ -52,10 +61,17 @@ simulate_usage (FILE *out)
     "cpu_s, collisions_per_s, power_in, power_dissipated, ...): see\n"
     "`couette info FILE`.\n"
     "\n"
+    "SIGTERM or SIGINT (a batch system's end of a job, Ctrl-C) stops the run\n"
+    "at the engine's next safe instant with a checkpoint (--checkpoint), from\n"
+    "which --resume goes on exactly as a run never stopped; no FILE is\n"
+    "written.  A second signal ends the process at once.\n"
+    "\n"
     "Exit status: 0 on success, 2 on bad input (options, an unreadable scene\n"
     "or checkpoint), 3 when inelastic collapse\n"
     "stopped the run (the file is written, with the collapse recorded in its\n"
-    "attributes collapsed, collapse_time and collapse_message), 1 otherwise.\n");
+    "attributes collapsed, collapse_time and collapse_message), 143 (SIGTERM)\n"
+    "or 130 (SIGINT) when a signal stopped it (checkpoint written), 1\n"
+    "otherwise.\n");
 }
 
 static int
@@ -78,12 +94,15 @@ cmd_simulate (int argc, char **argv)
     { "time", required_argument, NULL, OPT_TIME },
     { "seed", required_argument, NULL, OPT_SEED },
     { "jobs", required_argument, NULL, 'j' },
+    { "progress", required_argument, NULL, OPT_PROGRESS },
+    { "progress-every", required_argument, NULL, OPT_PROGRESS_EVERY },
     { "quiet", no_argument, NULL, 'q' },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
-  simulate_options opt = { NULL, NULL, NULL, 0, 0 };
+  simulate_options opt = { NULL, NULL, NULL, PROGRESS_NONE, 60, 0, NULL };
+  const char *progress_when = "auto";
   const char *engine = NULL;
   scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
@@ -136,6 +155,19 @@ cmd_simulate (int argc, char **argv)
       case 'j':
         if (!cli_parse_int ("simulate", "jobs", optarg, 1, 4096, &opt.jobs))
           return cli_usage_error ("simulate");
+        break;
+      case OPT_PROGRESS:
+        if (!run_control_progress ("simulate", optarg, &opt.progress))
+          return cli_usage_error ("simulate");
+        progress_when = optarg;
+        break;
+      case OPT_PROGRESS_EVERY:
+        if (parse_double (optarg, &opt.progress_every) || opt.progress_every <= 0)
+          {
+            cli_error ("simulate", "--progress-every=%s: allowed a number of seconds > 0",
+                       optarg);
+            return cli_usage_error ("simulate");
+          }
         break;
       case 'q':
         quiet = 1;
@@ -205,11 +237,17 @@ cmd_simulate (int argc, char **argv)
     scene->time = time;
   if (have_seed)
     scene->seed = seed;
-  opt.progress = !quiet && isatty (STDERR_FILENO);
+  if (quiet)
+    opt.progress = PROGRESS_NONE;
+  else if (!strcmp (progress_when, "auto"))
+    run_control_progress ("simulate", "auto", &opt.progress);
+  opt.stop = run_control_catch ();
 
   int rc = simulate_run (scene, argc, argv, &opt, &status);
   if (rc)
     cli_error ("simulate", "%s", status.msg);
   scene_free (scene);
+  if (rc == COUETTE_EINTERRUPTED)
+    return 128 + run_control_signal ();
   return rc ? couette_exit_code (rc) : 0;
 }
