@@ -52,6 +52,7 @@ typedef struct
   size_t n;
   double *y, *vx, *vy;      /* the base state (scene numbering) */
   double width;             /* of the T(y) stripes */
+  size_t first;             /* the first member of the run (its progress) */
 } ens;
 
 static double
@@ -229,9 +230,17 @@ load_member (ens *e, size_t m, couette_status *status)
   return 0;
 }
 
-/* Step 3b: members FIRST .. END-1 into OBS. */
+/* What becomes of a member's observers once it is measured: merged into
+ * the run's (in member order), or kept in a part file. */
+typedef int (*member_sink) (void *ctx, size_t m, couette_observers *member,
+                            const couette_tally *tally, couette_status *status);
+
+/* Step 3b: members FIRST .. END-1, each measured by fresh observers and
+ * handed to SINK.  Every way of running the members adds each member's
+ * sums to the total one member at a time in member order, so the result
+ * has the same bits however the members were spread. */
 static int
-run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh,
+run_members (ens *e, size_t first, size_t end, share *sh, member_sink sink, void *ctx,
              couette_status *status)
 {
   const couette_scene *s = e->scene;
@@ -239,7 +248,7 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
   int rc = 0;
   /* the first worker speaks for all */
   progress p;
-  progress_start (&p, first == 0 ? e->options->progress : PROGRESS_NONE,
+  progress_start (&p, first == e->first ? e->options->progress : PROGRESS_NONE,
                   e->options->progress_every, stderr, "couette simulate (ensemble)", 0);
   for (size_t m = first; m < end && !rc; m++)
     {
@@ -249,12 +258,19 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
                              "an ensemble run writes no checkpoint", m);
           break;
         }
-      if ((rc = load_member (e, m, status)))
-        break;
+      couette_observers *obs = observe_alloc (s, s->time, status);
+      if (!obs || (rc = observe_first_member (obs, m, status))
+          || (rc = load_member (e, m, status)))
+        {
+          rc = obs ? rc : status->code;
+          observe_free (obs);
+          break;
+        }
       couette_tally *tally = engine_tally (e->engine);
       if ((rc = advance (e, now (e) + s->ensemble_relax, sh, status)))
         {
           sh->collisions_all += (double) tally->collisions;
+          observe_free (obs);
           break;
         }
       sh->collisions_all += (double) tally->collisions;
@@ -266,19 +282,213 @@ run_members (ens *e, couette_observers *obs, size_t first, size_t end, share *sh
       sh->cpu_measure += clock_cpu_seconds () - c0;
       sh->collisions_all += (double) tally->collisions;
       tally_add (&sh->measure, tally);
+      /* a collapsed member's samples are kept, as the members' before it */
       int rc2 = observe_next_member (obs, status);
-      if (!rc)
-        {
-          rc = rc2;
-          if (!rc)
-            sh->members++;
-        }
+      if (!rc2)
+        rc2 = sink (ctx, m, obs, tally, status);
+      observe_free (obs);
+      if (rc2)
+        rc = rc2;
+      else if (!rc)
+        sh->members++;
       progress_update (&p, (double) (m + 1 - first) / (double) (end - first),
                        (double) tally->collisions);
     }
   progress_end (&p);
   sh->cpu_s += clock_cpu_seconds () - cpu0;
   return rc;
+}
+
+static int
+merge_member (void *ctx, size_t m, couette_observers *member, const couette_tally *tally,
+              couette_status *status)
+{
+  (void) m, (void) tally;
+  return observe_merge (ctx, member, status);
+}
+
+/* ---- parts: the members of a range, in a file ------------------------ */
+
+/* A part's bookkeeping as fields of its /part group: what its process did
+ * (a share), its range of members, the ensemble's size and the cost of
+ * the relaxation and T(y) pass before the members (0 in a worker's part:
+ * its parent had it); MESSAGE and COLLAPSE_MESSAGE are text buffers. */
+typedef struct
+{
+  double rc, members, cpu_s, cpu_measure, collisions_all, collapsed, collapse_time;
+  double first, end, ensemble, kept, base_cpu_s, base_collisions;
+  double tally[TALLY_PACKED];
+  char message[COUETTE_STATUS_MSG_MAX], collapse_message[COUETTE_STATUS_MSG_MAX];
+  couette_field f[16];
+} part_fields;
+
+enum { PART_FIELDS = 16 };
+
+static void
+part_fields_of (part_fields *w)
+{
+  const couette_field f[PART_FIELDS] = {
+    { "rc", FIELD_SCALAR, &w->rc, 1, 0 },
+    { "members", FIELD_SCALAR, &w->members, 1, 0 },
+    { "cpu_s", FIELD_SCALAR, &w->cpu_s, 1, 0 },
+    { "cpu_measure", FIELD_SCALAR, &w->cpu_measure, 1, 0 },
+    { "collisions_all", FIELD_SCALAR, &w->collisions_all, 1, 0 },
+    { "collapsed", FIELD_SCALAR, &w->collapsed, 1, 0 },
+    { "collapse_time", FIELD_SCALAR, &w->collapse_time, 1, 0 },
+    { "first", FIELD_SCALAR, &w->first, 1, 0 },
+    { "end", FIELD_SCALAR, &w->end, 1, 0 },
+    { "ensemble", FIELD_SCALAR, &w->ensemble, 1, 0 },
+    { "kept", FIELD_SCALAR, &w->kept, 1, 0 },
+    { "base_cpu_s", FIELD_SCALAR, &w->base_cpu_s, 1, 0 },
+    { "base_collisions", FIELD_SCALAR, &w->base_collisions, 1, 0 },
+    { "tally", FIELD_DOUBLE, w->tally, TALLY_PACKED, 0 },
+    { "message", FIELD_TEXT, w->message, sizeof w->message, 0 },
+    { "collapse_message", FIELD_TEXT, w->collapse_message, sizeof w->collapse_message, 0 },
+  };
+  memcpy (w->f, f, sizeof f);
+}
+
+/* A part being written: the file and how many members it keeps. */
+typedef struct
+{
+  h5out *out;
+  size_t kept;
+} part_writer;
+
+/* A member's observers and tallies, as group /members/M. */
+static int
+keep_member (void *ctx, size_t m, couette_observers *member, const couette_tally *tally,
+             couette_status *status)
+{
+  part_writer *pw = ctx;
+  char path[48];
+  snprintf (path, sizeof path, "/members/%zu", m);
+  double packed[TALLY_PACKED];
+  tally_pack (tally, packed);
+  couette_store *g = h5_store_create (pw->out, path, status);
+  int rc = g ? observe_save (member, g, status)
+               || store_vector (g, "tally", packed, TALLY_PACKED, status) : status->code;
+  h5_store_close (g);
+  if (!rc)
+    pw->kept++;
+  return rc;
+}
+
+/* The members FIRST .. END-1 into the part file OUT, after the base
+ * phase BASE (NULL: run by another process). */
+static int
+part_write (ens *e, h5out *out, size_t first, size_t end, const share *base,
+            couette_status *status)
+{
+  share sh;
+  memset (&sh, 0, sizeof sh);
+  part_writer pw = { out, 0 };
+  couette_status run_status;
+  couette_status_clear (&run_status);
+  int rc = run_members (e, first, end, &sh, keep_member, &pw, &run_status);
+  part_fields w;
+  part_fields_of (&w);
+  w.rc = rc;
+  w.members = (double) sh.members;
+  w.cpu_s = sh.cpu_s;
+  w.cpu_measure = sh.cpu_measure;
+  w.collisions_all = sh.collisions_all;
+  w.collapsed = sh.collapsed;
+  w.collapse_time = sh.collapse_time;
+  w.first = (double) first;
+  w.end = (double) end;
+  w.ensemble = e->scene->ensemble;
+  w.kept = (double) pw.kept;
+  w.base_cpu_s = base ? base->cpu_s : 0;
+  w.base_collisions = base ? base->collisions_all : 0;
+  tally_pack (&sh.measure, w.tally);
+  snprintf (w.message, sizeof w.message, "%s", rc ? run_status.msg : "");
+  snprintf (w.collapse_message, sizeof w.collapse_message, "%s", sh.collapse_message);
+  couette_store *g = h5_store_create (out, "/part", status);
+  int bad = !g || g->put (g->ctx, w.f, PART_FIELDS, status);
+  h5_store_close (g);
+  if (bad)
+    return status->code;
+  if (rc && rc != COUETTE_ECOLLAPSE)
+    {
+      *status = run_status;
+      return rc;
+    }
+  return 0;
+}
+
+/* The base state and T(y) into the part OUT, for couette merge. */
+static int
+part_write_base (ens *e, h5out *out, couette_status *status)
+{
+  couette_store *st = h5_store_create (out, "/state", status);
+  couette_store *g = st ? h5_store_create (out, "/ensemble", status) : NULL;
+  int rc = !g || load_member (e, SIZE_MAX, status) || engine_save (e->engine, st, status)
+           || store_vector (g, "y", e->res->y, e->res->stripes, status)
+           || store_vector (g, "T", e->res->T, e->res->stripes, status);
+  h5_store_close (g);
+  h5_store_close (st);
+  return rc ? status->code : 0;
+}
+
+/* A part's /part fields; 0 or a failure naming PATH. */
+static int
+part_read (const char *path, part_fields *w, couette_status *status)
+{
+  part_fields_of (w);
+  couette_store *g = h5_store_open (path, "/part", status);
+  int rc = !g || g->get (g->ctx, w->f, PART_FIELDS, status);
+  h5_store_close (g);
+  if (rc)
+    return couette_context (status, "%s is not a part of an ensemble run: ", path);
+  return 0;
+}
+
+/* The part PATH (its fields W) merged into OBS and SH, member by member:
+ * observers and tallies. */
+static int
+part_merge (const couette_scene *scene, const char *path, const part_fields *w,
+            couette_observers *obs, share *sh, couette_status *status)
+{
+  double packed[TALLY_PACKED];
+  couette_field f = { "tally", FIELD_DOUBLE, packed, TALLY_PACKED, 0 };
+  if (w->rc != 0 && w->rc != COUETTE_ECOLLAPSE)
+    return couette_fail (status, (int) w->rc, "%s: %s", path, w->message);
+  int rc = 0;
+  size_t first = (size_t) w->first;
+  for (size_t m = first; m < first + (size_t) w->kept && !rc; m++)
+    {
+      char group[48];
+      snprintf (group, sizeof group, "/members/%zu", m);
+      couette_store *g = h5_store_open (path, group, status);
+      couette_observers *tmp = g ? observe_alloc (scene, scene->time, status) : NULL;
+      rc = !tmp || observe_load (tmp, g, status) || observe_merge (obs, tmp, status)
+           || g->get (g->ctx, &f, 1, status);
+      if (!rc)
+        {
+          couette_tally t;
+          tally_unpack (&t, packed);
+          tally_add (&sh->measure, &t);
+        }
+      else
+        couette_context (status, "%s: member %zu: ", path, m);
+      observe_free (tmp);
+      h5_store_close (g);
+    }
+  if (rc)
+    return status->code ? status->code : COUETTE_EFORMAT;
+  sh->members += (size_t) w->members;
+  sh->cpu_s += w->cpu_s;
+  sh->cpu_measure += w->cpu_measure;
+  sh->collisions_all += w->collisions_all;
+  if (w->collapsed && !sh->collapsed)
+    {
+      sh->collapsed = 1;
+      sh->collapse_time = w->collapse_time;
+      snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s",
+                w->collapse_message);
+    }
+  return 0;
 }
 
 /* ---- workers -------------------------------------------------------- */
@@ -294,144 +504,44 @@ worker_path (const ens *e, int k)
   return p;
 }
 
-/* A share as fields; MESSAGE and COLLAPSE_MESSAGE are text buffers. */
-typedef struct
-{
-  double rc, members, cpu_s, cpu_measure, collisions_all, collapsed, collapse_time;
-  double tally[TALLY_PACKED];
-  char message[COUETTE_STATUS_MSG_MAX], collapse_message[COUETTE_STATUS_MSG_MAX];
-  couette_field f[10];
-} share_fields;
-
-static void
-share_fields_of (share_fields *w)
-{
-  const couette_field f[] = {
-    { "rc", FIELD_SCALAR, &w->rc, 1, 0 },
-    { "members", FIELD_SCALAR, &w->members, 1, 0 },
-    { "cpu_s", FIELD_SCALAR, &w->cpu_s, 1, 0 },
-    { "cpu_measure", FIELD_SCALAR, &w->cpu_measure, 1, 0 },
-    { "collisions_all", FIELD_SCALAR, &w->collisions_all, 1, 0 },
-    { "collapsed", FIELD_SCALAR, &w->collapsed, 1, 0 },
-    { "collapse_time", FIELD_SCALAR, &w->collapse_time, 1, 0 },
-    { "tally", FIELD_DOUBLE, w->tally, TALLY_PACKED, 0 },
-    { "message", FIELD_TEXT, w->message, sizeof w->message, 0 },
-    { "collapse_message", FIELD_TEXT, w->collapse_message, sizeof w->collapse_message, 0 },
-  };
-  memcpy (w->f, f, sizeof f);
-}
-
-/* In the worker: its share and observers into its file. */
-static int
-worker_write (const ens *e, const char *path, couette_observers *obs,
-              const share *sh, int rc, const couette_status *run_status)
-{
-  couette_status st;
-  couette_status_clear (&st);
-  char *argv[] = { "couette-ensemble-worker", NULL };
-  h5_provenance prov = { 1, argv, e->scene->seed, NULL, NULL };
-  h5out *out = h5out_create (path, &prov, &st);
-  if (!out)
-    return 1;
-  share_fields w;
-  share_fields_of (&w);
-  w.rc = rc;
-  w.members = (double) sh->members;
-  w.cpu_s = sh->cpu_s;
-  w.cpu_measure = sh->cpu_measure;
-  w.collisions_all = sh->collisions_all;
-  w.collapsed = sh->collapsed;
-  w.collapse_time = sh->collapse_time;
-  tally_pack (&sh->measure, w.tally);
-  snprintf (w.message, sizeof w.message, "%s", rc ? run_status->msg : "");
-  snprintf (w.collapse_message, sizeof w.collapse_message, "%s", sh->collapse_message);
-  couette_store *root = h5_store_create (out, "/", &st);
-  couette_store *g = root ? h5_store_create (out, "/observe", &st) : NULL;
-  int bad = !g || root->put (root->ctx, w.f, 10, &st) || observe_save (obs, g, &st);
-  h5_store_close (g);
-  h5_store_close (root);
-  if (bad || h5out_commit (out, &st))
-    {
-      if (bad)
-        h5out_abort (out);
-      return 1;
-    }
-  return 0;
-}
-
-/* In the parent: a worker's file merged into OBS and SH. */
-static int
-worker_merge (const ens *e, const char *path, couette_observers *obs, share *sh,
-              couette_status *status)
-{
-  couette_store *root = h5_store_open (path, "/", status);
-  couette_store *g = root ? h5_store_open (path, "/observe", status) : NULL;
-  couette_observers *tmp = NULL;
-  share_fields w;
-  share_fields_of (&w);
-  int err = !g || root->get (root->ctx, w.f, 10, status);
-  if (!err && w.rc != 0 && w.rc != COUETTE_ECOLLAPSE)
-    err = couette_fail (status, (int) w.rc, "%s", w.message);
-  if (!err)
-    {
-      tmp = observe_alloc (e->scene, e->scene->time, status);
-      err = !tmp || observe_load (tmp, g, status) || observe_merge (obs, tmp, status);
-      if (err && !status->code)
-        couette_fail (status, COUETTE_EFORMAT, "%s: no observers", path);
-    }
-  if (!err)
-    {
-      couette_tally t;
-      tally_unpack (&t, w.tally);
-      tally_add (&sh->measure, &t);
-      sh->members += (size_t) w.members;
-      sh->cpu_s += w.cpu_s;
-      sh->cpu_measure += w.cpu_measure;
-      sh->collisions_all += w.collisions_all;
-      if (w.collapsed && !sh->collapsed)
-        {
-          sh->collapsed = 1;
-          sh->collapse_time = w.collapse_time;
-          snprintf (sh->collapse_message, sizeof sh->collapse_message, "%s",
-                    w.collapse_message);
-        }
-    }
-  observe_free (tmp);
-  h5_store_close (g);
-  h5_store_close (root);
-  if (err)
-    return couette_context (status, "ensemble worker: ");
-  return 0;
-}
-
-/* The workers of run_parallel: worker K runs its range of members. */
+/* The workers of run_parallel: worker K runs its range of members into
+ * its part file. */
 typedef struct
 {
   ens *e;
+  size_t first, end;
   int jobs;
   char **path;
   couette_observers *obs;
   share *sh;
 } workers;
 
+static size_t
+range_start (size_t first, size_t end, size_t k, size_t parts)
+{
+  return first + (end - first) * k / parts;
+}
+
 static int
 worker_task (void *ctx, size_t k, int fd)
 {
   const workers *w = ctx;
-  size_t M = (size_t) w->e->scene->ensemble;
-  size_t first = M * k / (size_t) w->jobs, end = M * (k + 1) / (size_t) w->jobs;
-  /* its own copy of the engine, fresh observers */
+  size_t jobs = (size_t) w->jobs;
   couette_status st;
   couette_status_clear (&st);
-  share mine;
-  memset (&mine, 0, sizeof mine);
-  couette_observers *wobs = observe_alloc (w->e->scene, w->e->scene->time, &st);
-  int rc = wobs ? observe_first_member (wobs, first, &st) : st.code;
-  if (!rc)
-    rc = run_members (w->e, wobs, first, end, &mine, &st);
-  int bad = wobs ? worker_write (w->e, w->path[k], wobs, &mine, rc, &st) : 1;
+  char *argv[] = { "couette-ensemble-worker", NULL };
+  h5_provenance prov = { 1, argv, w->e->scene->seed, NULL, NULL };
+  h5out *out = h5out_create (w->path[k], &prov, &st);
+  if (!out)
+    return 1;
+  /* a failed run is reported through the part; only a part not written
+   * fails the worker */
+  part_write (w->e, out, range_start (w->first, w->end, k, jobs),
+              range_start (w->first, w->end, k + 1, jobs), NULL, &st);
+  if (h5out_commit (out, &st))
+    return 1;
   char done = 1;
-  return bad || pool_write (fd, &done, 1);
+  return pool_write (fd, &done, 1);
 }
 
 static int
@@ -439,14 +549,17 @@ worker_collect (void *ctx, size_t k, int fd, couette_status *status)
 {
   const workers *w = ctx;
   char done;
+  part_fields pf;
   if (pool_read (fd, &done, 1))
     return couette_fail (status, COUETTE_EINTERNAL, "ensemble: worker %zu wrote no result", k);
-  return worker_merge (w->e, w->path[k], w->obs, w->sh, status);
+  if (part_read (w->path[k], &pf, status))
+    return status->code;
+  return part_merge (w->e->scene, w->path[k], &pf, w->obs, w->sh, status);
 }
 
 static int
-run_parallel (ens *e, couette_observers *obs, int jobs, share *sh,
-              couette_status *status)
+run_parallel (ens *e, couette_observers *obs, size_t first, size_t end, int jobs,
+              share *sh, couette_status *status)
 {
   char **path = calloc ((size_t) jobs, sizeof *path);
   int rc = 0;
@@ -457,7 +570,7 @@ run_parallel (ens *e, couette_observers *obs, int jobs, share *sh,
       rc = couette_fail (status, COUETTE_ENOMEM, "ensemble: out of memory");
     else
       unlink (path[k]);
-  workers w = { e, jobs, path, obs, sh };
+  workers w = { e, first, end, jobs, path, obs, sh };
   /* all at once; merged in member order */
   if (!rc)
     rc = pool_run ((size_t) jobs, jobs, worker_task, worker_collect, &w, status);
@@ -474,6 +587,42 @@ run_parallel (ens *e, couette_observers *obs, int jobs, share *sh,
 }
 
 /* ---- the protocol ---------------------------------------------------- */
+
+static void
+result_of (ensemble_result *res, const share *sh, const couette_scene *scene)
+{
+  res->members = sh->members;
+  res->cpu_s = sh->cpu_s;
+  res->cpu_measure = sh->cpu_measure;
+  res->collisions_all = sh->collisions_all;
+  res->measure = sh->measure;
+  res->measured_time = (double) sh->members * scene->time;
+  res->collapsed = sh->collapsed;
+  res->collapse_time = sh->collapse_time;
+  memcpy (res->collapse_message, sh->collapse_message, sizeof res->collapse_message);
+}
+
+/* The members were measured (RC): the collapse, if any, into STATUS, and
+ * the engine back in the base state with their tallies. */
+static int
+members_done (ens *e, const share *sh, int rc, couette_status *status)
+{
+  if (rc && rc != COUETTE_ECOLLAPSE)
+    return rc;
+  if (sh->collapsed && !rc)
+    rc = COUETTE_ECOLLAPSE;
+  if (rc == COUETTE_ECOLLAPSE)
+    snprintf (status->msg, sizeof status->msg, "%s", sh->collapse_message);
+  couette_status st;
+  couette_status_clear (&st);
+  if (load_member (e, SIZE_MAX, &st))
+    {
+      *status = st;
+      return st.code;
+    }
+  *engine_tally (e->engine) = sh->measure;
+  return rc;
+}
 
 int
 ensemble_run (const couette_scene *scene, couette_engine *engine,
@@ -494,11 +643,17 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   int rc;
 
   size_t M = (size_t) (scene->ensemble > 1 ? scene->ensemble : 1);
+  size_t first = options->end ? options->first : 0, end = options->end ? options->end : M;
+  if (first >= end || end > M)
+    return couette_fail (status, COUETTE_EINVAL, "ensemble: members %zu..%zu: allowed "
+                         "a range within 0..%zu (observe.ensemble = %zu)", first,
+                         end - 1, M - 1, M);
+  e.first = first;
   int jobs = options->jobs > 0 ? options->jobs : cpus_available ();
-  if (jobs < 1)
+  if (options->part || jobs < 1)
     jobs = 1;
-  if ((size_t) jobs > M)
-    jobs = (int) M;
+  if ((size_t) jobs > end - first)
+    jobs = (int) (end - first);
   res->jobs = jobs;
 
   /* 1. relaxation, 2. T(y) */
@@ -512,27 +667,15 @@ ensemble_run (const couette_scene *scene, couette_engine *engine,
   sh.cpu_s += clock_cpu_seconds () - cpu0;
 
   /* 3. the members */
-  if (jobs == 1)
-    rc = run_members (&e, obs, 0, M, &sh, status);
+  if (options->part)
+    rc = part_write (&e, options->part, first, end, &sh, status)
+         || part_write_base (&e, options->part, status) ? status->code : 0;
+  else if (jobs == 1)
+    rc = members_done (&e, &sh, run_members (&e, first, end, &sh, merge_member, obs,
+                                             status), status);
   else
-    rc = run_parallel (&e, obs, jobs, &sh, status);
-  if (rc && rc != COUETTE_ECOLLAPSE)
-    goto done;
-  if (sh.collapsed && !rc)
-    rc = COUETTE_ECOLLAPSE;
-  if (rc == COUETTE_ECOLLAPSE)
-    snprintf (status->msg, sizeof status->msg, "%s", sh.collapse_message);
-
-  /* the engine back in the base state, with the members' tallies */
-  couette_status st;
-  couette_status_clear (&st);
-  if (load_member (&e, SIZE_MAX, &st))
-    {
-      *status = st;
-      rc = st.code;
-      goto done;
-    }
-  *engine_tally (engine) = sh.measure;
+    rc = members_done (&e, &sh, run_parallel (&e, obs, first, end, jobs, &sh, status),
+                       status);
   goto done;
 
 collapsed_early:
@@ -541,19 +684,132 @@ collapsed_early:
 done:
   if (rc && rc != COUETTE_ECOLLAPSE && status && status->code == 0)
     status->code = rc;
-  res->members = sh.members;
-  res->cpu_s = sh.cpu_s;
-  res->cpu_measure = sh.cpu_measure;
-  res->collisions_all = sh.collisions_all;
-  res->measure = sh.measure;
-  res->measured_time = (double) sh.members * scene->time;
-  res->collapsed = sh.collapsed;
-  res->collapse_time = sh.collapse_time;
-  memcpy (res->collapse_message, sh.collapse_message, sizeof res->collapse_message);
+  result_of (res, &sh, scene);
   memstore_free (e.base);
   free (e.y);
   free (e.vx);
   free (e.vy);
+  return rc;
+}
+
+/* The parts PATH[0..N-1] in member order into ORDER; 0, or a failure
+ * when they are not one ensemble's members, each once. */
+static int
+parts_order (const couette_scene *scene, const char *const *path, size_t n,
+             part_fields *w, size_t *order, couette_status *status)
+{
+  for (size_t k = 0; k < n; k++)
+    {
+      if (part_read (path[k], &w[k], status))
+        return status->code;
+      if (w[k].ensemble != scene->ensemble)
+        return couette_fail (status, COUETTE_EINVAL, "%s: a part of an ensemble of %g "
+                             "members, %s of %d", path[k], w[k].ensemble, path[0],
+                             scene->ensemble);
+      order[k] = k;
+    }
+  for (size_t i = 1; i < n; i++)   /* insertion sort by first member */
+    for (size_t j = i; j > 0 && w[order[j]].first < w[order[j - 1]].first; j--)
+      {
+        size_t t = order[j];
+        order[j] = order[j - 1];
+        order[j - 1] = t;
+      }
+  double next = 0;
+  for (size_t i = 0; i < n; i++)
+    {
+      const part_fields *p = &w[order[i]];
+      if (p->first != next)
+        return couette_fail (status, COUETTE_EINVAL, "%s: members %g..%g, expected the "
+                             "part that starts at member %g (each member once)",
+                             path[order[i]], p->first, p->end - 1, next);
+      next = p->end;
+    }
+  if (next != scene->ensemble)
+    return couette_fail (status, COUETTE_EINVAL, "the parts hold members 0..%g of "
+                         "observe.ensemble = %d: members %g..%d missing", next - 1,
+                         scene->ensemble, next, scene->ensemble - 1);
+  return 0;
+}
+
+/* Vector NAME of group GROUP of PATH, malloc'd, its length in *N. */
+static double *
+read_vector (const char *path, const char *group, const char *name, size_t *n,
+             couette_status *status)
+{
+  couette_store *g = h5_store_open (path, group, status);
+  long len = g ? g->count (g->ctx, name, status) : -1;
+  double *v = len > 0 ? malloc ((size_t) len * sizeof *v) : NULL;
+  couette_field f = { name, FIELD_DOUBLE, v, (size_t) (len > 0 ? len : 0), 0 };
+  if (!v || g->get (g->ctx, &f, 1, status))
+    {
+      if (!status->code)
+        couette_fail (status, COUETTE_EFORMAT, "%s: no %s/%s", path, group, name);
+      free (v);
+      v = NULL;
+    }
+  h5_store_close (g);
+  *n = v ? (size_t) len : 0;
+  return v;
+}
+
+int
+ensemble_merge (const couette_scene *scene, couette_engine *engine,
+                couette_observers *obs, const char *const *path, size_t n,
+                ensemble_result *res, couette_status *status)
+{
+  memset (res, 0, sizeof *res);
+  part_fields *w = calloc (n ? n : 1, sizeof *w);
+  size_t *order = calloc (n ? n : 1, sizeof *order);
+  share sh;
+  memset (&sh, 0, sizeof sh);
+  int rc = !w || !order ? couette_fail (status, COUETTE_ENOMEM, "merge: out of memory")
+                        : parts_order (scene, path, n, w, order, status);
+  /* the base state and T(y): every part's the same, bit for bit */
+  for (size_t k = 0; k < n && !rc; k++)
+    {
+      size_t ny, nT;
+      double *y = read_vector (path[k], "/ensemble", "y", &ny, status);
+      double *T = y ? read_vector (path[k], "/ensemble", "T", &nT, status) : NULL;
+      if (!T)
+        rc = status->code;
+      else if (k == 0)
+        {
+          res->y = y, res->T = T, res->stripes = ny;
+          continue;
+        }
+      else if (ny != res->stripes || nT != ny
+               || memcmp (y, res->y, ny * sizeof *y) || memcmp (T, res->T, ny * sizeof *T))
+        rc = couette_fail (status, COUETTE_EINVAL, "%s: another base state than %s's "
+                           "(T(y) differs): not parts of one run", path[k], path[0]);
+      free (y);
+      free (T);
+    }
+  couette_store *base = rc ? NULL : h5_store_open (path[0], "/state", status);
+  if (!rc && (!base || engine_load (engine, base, status)))
+    rc = couette_context (status, "%s: the base state: ", path[0]);
+  h5_store_close (base);
+  /* the base phase: counted once, run by every part */
+  if (!rc)
+    sh.collisions_all = w[order[0]].base_collisions;
+  for (size_t i = 0; i < n && !rc; i++)
+    {
+      sh.cpu_s += w[order[i]].base_cpu_s;
+      rc = part_merge (scene, path[order[i]], &w[order[i]], obs, &sh, status);
+    }
+  if (!rc)
+    {
+      *engine_tally (engine) = sh.measure;
+      if (sh.collapsed)
+        {
+          rc = COUETTE_ECOLLAPSE;
+          snprintf (status->msg, sizeof status->msg, "%s", sh.collapse_message);
+        }
+    }
+  res->jobs = (int) n;
+  result_of (res, &sh, scene);
+  free (w);
+  free (order);
   return rc;
 }
 

@@ -22,14 +22,21 @@
  *      (gsl_rng_mt19937) seeded with a hash of (init.seed, m), so the
  *      result does not depend on how members are spread over processes.
  *
- * Members run in JOBS worker processes (fork), each with a contiguous
- * range of members, its own copy of the engine and fresh observers
- * (observe_first_member); each worker leaves its observers' sums and its
- * tallies in a temporary HDF5 file SCRATCH.ensemble.K, and the parent
- * merges them in member order (observe_merge) and deletes the files.
- * With JOBS = 1 the members run in turn in this process.  Either way the
- * merged observers equal the sequential ones to round-off
- * (tests/check_ensemble.c).
+ * Each member is measured by fresh observers (observe_first_member), and
+ * the members' sums are added to the run's one member at a time, in
+ * member order (observe_merge), wherever they were measured: so the
+ * result has the same bits however the members were spread -- over JOBS
+ * worker processes (fork), MPI ranks, or the parts of a job array
+ * (tests/check_ensemble.c, tests/members.sh).
+ *
+ * A part holds the members FIRST .. END-1: each member's observers
+ * (/members/M), the base state (/state), T(y) (/ensemble/y, T) and what
+ * its process did (/part: the range, costs, tallies, collapse, and the
+ * failure if any).  The JOBS worker processes each write one to a
+ * temporary file SCRATCH.ensemble.K, which the parent merges and deletes;
+ * `couette simulate --members` writes one as its output and `couette
+ * merge` (ensemble_merge) combines them.  With JOBS = 1 the members run
+ * in turn in this process.
  *
  * Inelastic collapse in a member stops that worker; the members measured
  * before it are kept, the run reports the collapse (COUETTE_ECOLLAPSE) and
@@ -57,6 +64,9 @@ typedef struct
   /* set to ask the run to stop: each worker stops after its member and
    * the run returns COUETTE_EINTERRUPTED (no checkpoint); NULL: never */
   volatile sig_atomic_t *stop;
+  size_t first, end;      /* members FIRST .. END-1 only; END = 0: all */
+  h5out *part;            /* non-NULL: the members (in this process) into
+                             this part instead of OBS */
 } ensemble_options;
 
 typedef struct
@@ -89,6 +99,15 @@ int ensemble_wanted (const couette_scene *scene);
 int ensemble_run (const couette_scene *scene, couette_engine *engine,
                   couette_observers *obs, const ensemble_options *options,
                   ensemble_result *result, couette_status *status);
+
+/* The parts PATH[0 .. N-1] (in any order; together every member once)
+ * into ENGINE (fresh from engine_alloc: left in the base state, with the
+ * members' tallies) and OBS (fresh), as ensemble_run would have made
+ * them.  Fills RESULT.  Returns 0, COUETTE_ECOLLAPSE or another code
+ * (naming the part). */
+int ensemble_merge (const couette_scene *scene, couette_engine *engine,
+                    couette_observers *obs, const char *const *path, size_t n,
+                    ensemble_result *result, couette_status *status);
 
 /* RESULT's scalars as root attributes of OUT (ensemble_members,
  * ensemble_jobs, ensemble_cpu_s, ensemble_collisions,

@@ -101,6 +101,9 @@ typedef struct
   couette_field f[9];
 } checkpoint_fields;
 
+/* the fields, and where the run's own begin */
+enum { CHECKPOINT_FIELDS = 9, CHECKPOINT_RUN = 4 };
+
 static void
 checkpoint_fields_of (run *r, checkpoint_fields *c)
 {
@@ -162,7 +165,23 @@ write_checkpoint_group (run *r, h5out *out, couette_status *status)
   checkpoint_fields c;
   checkpoint_fields_of (r, &c);
   couette_store *store = h5_store_create (out, "/checkpoint", status);
-  int rc = store ? store->put (store->ctx, c.f, 9, status) : status->code;
+  int rc = store ? store->put (store->ctx, c.f, CHECKPOINT_FIELDS, status) : status->code;
+  h5_store_close (store);
+  return rc;
+}
+
+/* The run lengths, seed and engine (the checkpoint's fields from time
+ * on), as group PATH of OUT: what stored_scene reads with the scene text. */
+
+static int
+write_run_group (run *r, h5out *out, const char *path, couette_status *status)
+{
+  checkpoint_fields c;
+  checkpoint_fields_of (r, &c);
+  couette_store *store = h5_store_create (out, path, status);
+  int rc = store ? store->put (store->ctx, c.f + CHECKPOINT_RUN,
+                               CHECKPOINT_FIELDS - CHECKPOINT_RUN, status)
+                 : status->code;
   h5_store_close (store);
   return rc;
 }
@@ -228,11 +247,14 @@ read_text (const couette_store *store, const char *name, couette_status *status)
   return text;
 }
 
-couette_scene *
-simulate_checkpoint_scene (const char *path, couette_status *status)
+/* The scene of the checkpoint or part PATH: its text with the run
+ * lengths, seed and engine of group GROUP (checkpoint_fields). */
+static couette_scene *
+stored_scene (const char *path, const char *group, const char *what,
+              couette_status *status)
 {
   couette_store *root = h5_store_open (path, "/", status);
-  couette_store *ck = root ? h5_store_open (path, "/checkpoint", status) : NULL;
+  couette_store *ck = root ? h5_store_open (path, group, status) : NULL;
   char *text = NULL, *scene_path = NULL, engine[16];
   couette_scene *scene = NULL;
   double time, relax, every;
@@ -247,7 +269,7 @@ simulate_checkpoint_scene (const char *path, couette_status *status)
   if (!ck || !(text = read_text (root, "scene_text", status))
       || ck->get (ck->ctx, f, sizeof f / sizeof *f, status))
     {
-      couette_context (status, "%s is not a couette checkpoint: ", path);
+      couette_context (status, "%s is not a couette %s: ", path, what);
       goto done;
     }
   scene_path = read_text (root, "scene_path", NULL);
@@ -273,6 +295,12 @@ done:
   h5_store_close (ck);
   h5_store_close (root);
   return scene;
+}
+
+couette_scene *
+simulate_checkpoint_scene (const char *path, couette_status *status)
+{
+  return stored_scene (path, "/checkpoint", "checkpoint", status);
 }
 
 static int
@@ -424,86 +452,169 @@ loop (run *r, couette_status *status)
   return r->collapsed ? COUETTE_ECOLLAPSE : 0;
 }
 
+/* The output of a run that ended with RC; RC, or the writing's failure. */
+static int
+output (run *r, int rc, couette_status *status)
+{
+  if (rc != 0 && rc != COUETTE_ECOLLAPSE)
+    return rc;
+  couette_status write_status;
+  couette_status_clear (&write_status);
+  if (write_output (r, &write_status))
+    {
+      *status = write_status;
+      return write_status.code;
+    }
+  return rc;
+}
+
+/* The output of an ensemble run (or merge) ENS that ended with RC. */
+static int
+ensemble_output (run *r, ensemble_result *ens, int rc, couette_status *status)
+{
+  r->ensemble = ens;
+  r->measuring = 1;
+  r->cpu_measure = ens->cpu_measure;
+  r->collapsed = ens->collapsed;
+  r->collapse_time = ens->collapse_time;
+  snprintf (r->collapse_message, sizeof r->collapse_message, "%s", ens->collapse_message);
+  return output (r, rc, status);
+}
+
+/* R set up to run SCENE: its checkpoint path, RNG, engine (at the initial
+ * condition) and observers; 0 or a failure (release with run_close). */
+static int
+run_open (run *r, couette_scene *scene, int argc, char **argv,
+          const simulate_options *options, couette_status *status)
+{
+  memset (r, 0, sizeof *r);
+  r->scene = scene;
+  r->options = options;
+  r->argc = argc;
+  r->argv = argv;
+  if (options->checkpoint)
+    r->checkpoint_path = strdup (options->checkpoint);
+  else
+    {
+      size_t len = strlen (options->output) + 8;
+      r->checkpoint_path = malloc (len);
+      if (r->checkpoint_path)
+        snprintf (r->checkpoint_path, len, "%s.ckpt", options->output);
+    }
+  r->rng = gsl_rng_alloc (gsl_rng_mt19937);
+  if (!r->rng || !r->checkpoint_path)
+    return couette_fail (status, COUETTE_ENOMEM, "out of memory");
+  gsl_rng_set (r->rng, (unsigned long) scene->seed);
+  if (!(r->engine = engine_alloc (scene, r->rng, status))
+      || !(r->obs = observe_alloc (scene, scene->time, status)))
+    return status->code;
+  return 0;
+}
+
+static void
+run_close (run *r)
+{
+  ensemble_result_free (r->ensemble);
+  observe_free (r->obs);
+  engine_free (r->engine);
+  gsl_rng_free (r->rng);
+  free (r->checkpoint_path);
+}
+
 int
 simulate_run (couette_scene *scene, int argc, char **argv,
               const simulate_options *options, couette_status *status)
 {
   run r;
-  memset (&r, 0, sizeof r);
-  r.scene = scene;
-  r.options = options;
-  r.argc = argc;
-  r.argv = argv;
-  int rc = 0;
-  if (options->checkpoint)
-    r.checkpoint_path = strdup (options->checkpoint);
-  else
-    {
-      size_t len = strlen (options->output) + 8;
-      r.checkpoint_path = malloc (len);
-      if (r.checkpoint_path)
-        snprintf (r.checkpoint_path, len, "%s.ckpt", options->output);
-    }
-  r.rng = gsl_rng_alloc (gsl_rng_mt19937);
-  if (!r.rng || !r.checkpoint_path)
-    {
-      rc = couette_fail (status, COUETTE_ENOMEM, "out of memory");
-      goto done;
-    }
-  gsl_rng_set (r.rng, (unsigned long) scene->seed);
-  r.engine = engine_alloc (scene, r.rng, status);
-  if (!r.engine)
-    {
-      rc = status->code;
-      goto done;
-    }
-  r.obs = observe_alloc (scene, scene->time, status);
-  if (!r.obs)
-    {
-      rc = status->code;
-      goto done;
-    }
+  int rc = run_open (&r, scene, argc, argv, options, status);
+  if (rc)
+    goto done;
   if (options->resume && (rc = load_checkpoint (&r, status)))
     goto done;
   ensemble_result ens;
   memset (&ens, 0, sizeof ens);
+  h5out *part = NULL;
+  if (options->members_end && !ensemble_wanted (scene))
+    {
+      rc = couette_fail (status, COUETTE_EINVAL, "--members: %s runs no ensemble "
+                         "(observe.ensemble > 1 with msd or vacf)", scene->path);
+      goto done;
+    }
   if (ensemble_wanted (scene))
     {
-      /* the paper's ensemble of perturbed members (ensemble.h) */
-      ensemble_options eo = { options->jobs, options->output, options->progress,
-                              options->progress_every, options->stop };
       if (options->resume)
         {
           rc = couette_fail (status, COUETTE_EINVAL, "--resume: an ensemble run "
                              "(observe.ensemble > 1) writes no checkpoints");
           goto done;
         }
+      /* the members of a range: a part for couette merge (ensemble.h) */
+      if (options->members_end
+          && (!(part = create (&r, options->output, status))
+              || write_run_group (&r, part, "/run", status)))
+        {
+          h5out_abort (part);
+          rc = couette_context (status, "%s: ", options->output);
+          goto done;
+        }
+      /* the paper's ensemble of perturbed members (ensemble.h) */
+      ensemble_options eo = { options->jobs, options->output, options->progress,
+                              options->progress_every, options->stop,
+                              options->members_first, options->members_end, part };
       rc = ensemble_run (scene, r.engine, r.obs, &eo, &ens, status);
       r.ensemble = &ens;
-      r.measuring = 1;
-      r.cpu_measure = ens.cpu_measure;
-      r.collapsed = ens.collapsed;
-      r.collapse_time = ens.collapse_time;
-      snprintf (r.collapse_message, sizeof r.collapse_message, "%s",
-                ens.collapse_message);
+      if (part)
+        {
+          if (rc && rc != COUETTE_ECOLLAPSE)
+            h5out_abort (part);
+          else if (h5out_commit (part, status))
+            rc = status->code;
+          goto done;
+        }
+      rc = ensemble_output (&r, &ens, rc, status);
     }
   else
-    rc = loop (&r, status);
-  if (rc == 0 || rc == COUETTE_ECOLLAPSE)
-    {
-      couette_status write_status;
-      couette_status_clear (&write_status);
-      if (write_output (&r, &write_status))
-        {
-          *status = write_status;
-          rc = write_status.code;
-        }
-    }
+    rc = output (&r, loop (&r, status), status);
 done:
-  ensemble_result_free (r.ensemble);
-  observe_free (r.obs);
-  engine_free (r.engine);
-  gsl_rng_free (r.rng);
-  free (r.checkpoint_path);
+  run_close (&r);
+  return rc;
+}
+
+int
+simulate_merge (const char *const *part, size_t n, int argc, char **argv,
+                const char *output, couette_status *status)
+{
+  couette_scene *scene = stored_scene (part[0], "/run", "part of an ensemble run", status);
+  if (!scene)
+    return status->code;
+  int rc = 0;
+  for (size_t k = 1; k < n && !rc; k++)
+    {
+      couette_scene *other = stored_scene (part[k], "/run", "part of an ensemble run",
+                                           status);
+      if (!other)
+        rc = status->code;
+      else if (strcmp (other->text, scene->text) || other->time != scene->time
+               || other->relax != scene->relax || other->seed != scene->seed
+               || other->engine != scene->engine)
+        rc = couette_fail (status, COUETTE_EINVAL, "%s: another scene, run length, "
+                           "seed or engine than %s: not parts of one run", part[k],
+                           part[0]);
+      scene_free (other);
+    }
+  simulate_options options = { .output = output };
+  run r;
+  memset (&r, 0, sizeof r);
+  ensemble_result ens;
+  memset (&ens, 0, sizeof ens);
+  if (!rc && !(rc = run_open (&r, scene, argc, argv, &options, status)))
+    {
+      rc = ensemble_merge (scene, r.engine, r.obs, part, n, &ens, status);
+      r.ensemble = &ens;
+      rc = ensemble_output (&r, &ens, rc, status);
+    }
+  r.ensemble = &ens;
+  run_close (&r);
+  scene_free (scene);
   return rc;
 }

@@ -43,6 +43,9 @@ typedef struct
    * engine's next safe instant (engine_safe_time), writes its checkpoint
    * there and returns COUETTE_EINTERRUPTED.  NULL: never asked. */
   volatile sig_atomic_t *stop;
+  /* An ensemble scene's members FIRST .. END-1 only, into a part as the
+   * output (ensemble.h) for simulate_merge; END = 0: the whole run. */
+  size_t members_first, members_end;
 } simulate_options;
 
 /* Run SCENE (which simulate_run may adjust from a checkpoint when resuming).
@@ -51,6 +54,12 @@ typedef struct
  * stop: checkpoint written, no output) or another code (no output). */
 int simulate_run (couette_scene *scene, int argc, char **argv,
                   const simulate_options *options, couette_status *status);
+
+/* The output of an ensemble run from its parts PART[0 .. N-1] (written by
+ * simulate_run with members_end), equal to the whole run's to the last bit
+ * but for the CPU times.  Returns as simulate_run. */
+int simulate_merge (const char *const *part, size_t n, int argc, char **argv,
+                    const char *output, couette_status *status);
 
 /* The scene stored in a checkpoint (or any couette file), with the run
  * lengths and seed the checkpointed run used.  NULL on failure. */

@@ -1,9 +1,9 @@
 /* couette: the ensemble protocol (src/ensemble.h) and observe_merge.
  *
  *  - the same ensemble run in one process and in 2 or 3 worker processes
- *    gives the same observables to round-off (the members' trajectories
- *    are the same bits; only the order of the merged sums differs), and
- *    the same costs (collisions exactly);
+ *    gives the same observables to the last bit (the members' trajectories
+ *    are the same bits, and every way adds each member's sums to the total
+ *    in member order), and the same costs (collisions exactly);
  *  - the T(y) profile it perturbs with is the temperature of the base
  *    state, and the members differ from one another (the perturbation
  *    took effect);
@@ -68,7 +68,7 @@ run_ensemble (const char *ini, int jobs, run_out *o)
   ck_assert_msg (obs != NULL, "%s", st.msg);
   strcpy (o->path, "/tmp/check_ensemble.XXXXXX");
   close (mkstemp (o->path));
-  ensemble_options opt = { jobs, o->path, PROGRESS_NONE, 0, NULL };
+  ensemble_options opt = { jobs, o->path, PROGRESS_NONE, 0, NULL, 0, 0, NULL };
   o->rc = ensemble_run (s, e, obs, &opt, &o->res, &st);
   ck_assert_msg (o->rc == 0, "jobs %d: %s", jobs, st.msg);
   char *argv[] = { "check_ensemble", NULL };
@@ -122,7 +122,8 @@ attr (hid_t f, const char *obj, const char *name)
   return v;
 }
 
-/* Sums of the same terms added in another order differ by a few ulps of
+/* (The synthetic test below adds samples one by one and, merged, by
+ * halves.)  Sums of the same terms added in another order differ by a few ulps of
  * the largest partial sum (seen: 2e-16 for the means): bound 1e-12.  The
  * member errors (*_err) are square roots of <f^2> - <f>^2, which
  * cancels: their round-off is amplified by <f>^2 / (2 var f), up to ~1e5
@@ -166,8 +167,7 @@ START_TEST (parallel_equals_sequential)
       for (size_t k = 0; k < sizeof sets / sizeof *sets; k++)
         {
           double d = dataset_diff (fs, fp, sets[k]);
-          ck_assert_msg (d <= tolerance_of (sets[k]), "jobs %d: %s differs by %g (relative)",
-                         p + 2, sets[k], d);
+          ck_assert_msg (d == 0, "jobs %d: %s differs by %g (relative)", p + 2, sets[k], d);
         }
       static const char *const results[] = { "pressure", "temperature_err",
                                               "temperature_err_tau",
@@ -177,7 +177,7 @@ START_TEST (parallel_equals_sequential)
       for (size_t k = 0; k < sizeof results / sizeof *results; k++)
         {
           double a = attr (fs, "/results", results[k]), b = attr (fp, "/results", results[k]);
-          ck_assert_msg (fabs (a - b) <= ROUNDOFF * fabs (a), "jobs %d: %s %.17g vs %.17g",
+          ck_assert_msg (a == b || (isnan (a) && isnan (b)), "jobs %d: %s %.17g vs %.17g",
                          p + 2, results[k], a, b);
         }
       ck_assert_double_eq (attr (fp, "/transport", "members"), 6.0);

@@ -10,3 +10,7 @@ tests_check_ensemble_CFLAGS = $(TESTS_CFLAGS)
 # through couette simulate (ensemble, workers) and couette diffusion.
 TESTS += tests/elastic-vacf.sh
 EXTRA_DIST += tests/elastic-vacf.sh
+
+# Job arrays: parts of an ensemble (--members) merged equal the whole run.
+TESTS += tests/members.sh
+EXTRA_DIST += tests/members.sh

@@ -18,7 +18,7 @@
 #include <unistd.h>
 
 enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED, OPT_PROGRESS,
-       OPT_PROGRESS_EVERY };
+       OPT_PROGRESS_EVERY, OPT_MEMBERS };
 
 static void
 simulate_usage (FILE *out)
@@ -45,6 +45,9 @@ simulate_usage (FILE *out)
     "                          ensemble (observe.ensemble > 1; default: the\n"
     "                          CPUs this process may use, as nproc counts\n"
     "                          them); the result does not depend on N\n"
+    "      --members=A:B       of an ensemble scene, members A to B only (from 0,\n"
+    "                          both included), run in this process: FILE is a\n"
+    "                          part for `couette merge` (a job array's task)\n"
     "      --progress=WHEN     progress on stderr: auto (default: a line kept\n"
     "                          up to date when stderr is a terminal, else\n"
     "                          none), terminal, lines (a plain line every\n"
@@ -94,6 +97,7 @@ cmd_simulate (int argc, char **argv)
     { "time", required_argument, NULL, OPT_TIME },
     { "seed", required_argument, NULL, OPT_SEED },
     { "jobs", required_argument, NULL, 'j' },
+    { "members", required_argument, NULL, OPT_MEMBERS },
     { "progress", required_argument, NULL, OPT_PROGRESS },
     { "progress-every", required_argument, NULL, OPT_PROGRESS_EVERY },
     { "quiet", no_argument, NULL, 'q' },
@@ -101,7 +105,7 @@ cmd_simulate (int argc, char **argv)
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
-  simulate_options opt = { NULL, NULL, NULL, PROGRESS_NONE, 60, 0, NULL };
+  simulate_options opt = { NULL, NULL, NULL, PROGRESS_NONE, 60, 0, NULL, 0, 0 };
   const char *progress_when = "auto";
   const char *engine = NULL;
   scene_engine engine_kind = SCENE_ENGINE_EDMD;
@@ -156,6 +160,21 @@ cmd_simulate (int argc, char **argv)
         if (!cli_parse_int ("simulate", "jobs", optarg, 1, 4096, &opt.jobs))
           return cli_usage_error ("simulate");
         break;
+      case OPT_MEMBERS:
+        {
+          unsigned long a, b;
+          int used = 0;
+          if (strchr (optarg, '-') || sscanf (optarg, "%lu:%lu%n", &a, &b, &used) != 2
+              || optarg[used] || a > b)
+            {
+              cli_error ("simulate", "--members=%s: allowed A:B, whole numbers "
+                         "0 <= A <= B (members A to B, from 0)", optarg);
+              return cli_usage_error ("simulate");
+            }
+          opt.members_first = a;
+          opt.members_end = b + 1;
+        }
+        break;
       case OPT_PROGRESS:
         if (!run_control_progress ("simulate", optarg, &opt.progress))
           return cli_usage_error ("simulate");
@@ -192,6 +211,11 @@ cmd_simulate (int argc, char **argv)
       cli_error ("simulate", opt.resume
                  ? "--resume takes the scene from the checkpoint: give no SCENE"
                  : positional ? "one SCENE file only" : "no SCENE file given");
+      return cli_usage_error ("simulate");
+    }
+  if (opt.resume && opt.members_end)
+    {
+      cli_error ("simulate", "--members: an ensemble run writes no checkpoints to resume");
       return cli_usage_error ("simulate");
     }
   if (opt.resume && have_seed)

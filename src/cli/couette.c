@@ -26,6 +26,7 @@ static const subcommand subcommands[] = {
   { "info", cmd_info, "print a file's scalar results" },
   { "stats", cmd_stats, "statistics of runs: errors, correlation times, fits" },
   { "bench", cmd_bench, "benchmarks: speed against error" },
+  { "merge", cmd_merge, "combine the parts of an ensemble run (job arrays)" },
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])
 
