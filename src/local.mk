@@ -6,6 +6,7 @@ src_libcouette_a_SOURCES = src/status.c src/status.h src/clock.h src/field.c src
 
 include src/io/local.mk
 src_libcouette_a_SOURCES += src/scene.c src/scene.h \
+  src/scene_override.c src/scene_override.h \
   src/init.c src/init.h src/engine.c src/engine.h \
   src/measure.c src/measure.h src/memstore.c src/memstore.h \
   src/pool.c src/pool.h src/seeds.c src/seeds.h \

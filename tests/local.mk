@@ -54,3 +54,10 @@ TESTS += tests/check_seeds
 tests_check_seeds_SOURCES = tests/check_seeds.c
 tests_check_seeds_CFLAGS = $(TESTS_CFLAGS)
 tests_check_seeds_LDADD = $(TESTS_LDADD)
+
+# One key of a scene set from outside its file (src/scene_override.h).
+check_PROGRAMS += tests/check_scene_override
+TESTS += tests/check_scene_override
+tests_check_scene_override_SOURCES = tests/check_scene_override.c
+tests_check_scene_override_CFLAGS = $(TESTS_CFLAGS)
+tests_check_scene_override_LDADD = $(TESTS_LDADD)

@@ -1,0 +1,161 @@
+/* couette: setting one key of a scene from outside its file (see
+ * scene_override.h). */
+#include <config.h>
+#include "scene_override.h"
+
+#include <ctype.h>
+#include <ini.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PART_MAX 64
+
+/* inih reads the text line by line through this, so that the handler
+ * knows the line of each key. */
+typedef struct
+{
+  const char *rest;
+  int line;
+  const char *section, *name;  /* the key looked for */
+  int found;                   /* its line, 0 = not in the text */
+} key_search;
+
+static char *
+read_line (char *buf, int size, void *stream)
+{
+  key_search *k = stream;
+  int n = 0;
+
+  if (*k->rest == '\0')
+    return NULL;
+  while (n < size - 1 && k->rest[n] != '\0' && k->rest[n] != '\n')
+    n++;
+  if (k->rest[n] == '\n' && n < size - 1)
+    n++;
+  memcpy (buf, k->rest, (size_t) n);
+  buf[n] = '\0';
+  k->rest += n;
+  k->line++;
+  return buf;
+}
+
+static int
+note_key (void *user, const char *section, const char *name,
+          const char *value)
+{
+  key_search *k = user;
+  (void) value;
+  if (name && !k->found && !strcmp (section, k->section)
+      && !strcmp (name, k->name))
+    k->found = k->line;
+  return 1;
+}
+
+/* The line of SECTION.NAME in TEXT, 0 if the text does not give it. */
+static int
+key_line (const char *text, const char *section, const char *name)
+{
+  key_search k = { text, 0, section, name, 0 };
+  ini_parse_stream (read_line, &k, note_key, &k);
+  return k.found;
+}
+
+/* TEXT[0..LEN) without surrounding blanks into OUT (PART_MAX bytes);
+ * 0 if empty or too long. */
+static int
+trimmed (const char *text, size_t len, char *out)
+{
+  while (len && isspace ((unsigned char) *text))
+    text++, len--;
+  while (len && isspace ((unsigned char) text[len - 1]))
+    len--;
+  if (!len || len >= PART_MAX)
+    return 0;
+  memcpy (out, text, len);
+  out[len] = '\0';
+  return 1;
+}
+
+/* TEXT with line LINE (1-based) replaced by REPLACEMENT, or with
+ * REPLACEMENT appended on a line of its own when LINE is 0. */
+static char *
+text_with (const char *text, int line, const char *replacement)
+{
+  const char *start = text, *end;
+  size_t head, tail_len, len = strlen (text);
+  char *out;
+  int i;
+
+  if (line == 0)
+    {
+      int newline = len && text[len - 1] != '\n';
+      out = malloc (len + newline + strlen (replacement) + 1);
+      if (out)
+        sprintf (out, "%s%s%s", text, newline ? "\n" : "", replacement);
+      return out;
+    }
+  for (i = 1; i < line; i++)
+    start = strchr (start, '\n') + 1;
+  end = strchr (start, '\n');
+  end = end ? end + 1 : text + len;
+  head = (size_t) (start - text);
+  tail_len = len - (size_t) (end - text);
+  out = malloc (head + strlen (replacement) + tail_len + 1);
+  if (out)
+    {
+      memcpy (out, text, head);
+      strcpy (out + head, replacement);
+      strcat (out + head, end);
+    }
+  return out;
+}
+
+int
+scene_override_apply (couette_scene *scene, const char *assignment,
+                      couette_status *status)
+{
+  const char *eq = strchr (assignment, '='), *dot;
+  char section[PART_MAX], name[PART_MAX], value[PART_MAX * 4];
+  char *line, *text;
+  couette_scene *fresh;
+  int at;
+
+  dot = eq ? memchr (assignment, '.', (size_t) (eq - assignment)) : NULL;
+  if (!dot || !trimmed (assignment, (size_t) (dot - assignment), section)
+      || !trimmed (dot + 1, (size_t) (eq - dot - 1), name))
+    return couette_fail (status, COUETTE_EINVAL,
+                         "%s: not an assignment; allowed: section.key=value "
+                         "(e.g. collisions.e_n=0.9)", assignment);
+  if (!trimmed (eq + 1, strlen (eq + 1), value) || strpbrk (value, "\r\n"))
+    return couette_fail (status, COUETTE_EINVAL,
+                         "%s: the value is empty, too long or spans lines; "
+                         "allowed: one value of up to %d characters",
+                         assignment, PART_MAX - 1);
+
+  at = key_line (scene->text, section, name);
+  line = malloc (2 * PART_MAX + strlen (value) + 16);
+  if (!line)
+    return couette_fail (status, COUETTE_ENOMEM, "%s: out of memory",
+                         assignment);
+  if (at)
+    sprintf (line, "%s = %s\n", name, value);
+  else
+    sprintf (line, "[%s]\n%s = %s\n", section, name, value);
+  text = text_with (scene->text, at, line);
+  free (line);
+  if (!text)
+    return couette_fail (status, COUETTE_ENOMEM, "%s: out of memory",
+                         assignment);
+  fresh = scene_parse (text, scene->path, status);
+  free (text);
+  if (!fresh)
+    return couette_context (status, "%s: ", assignment);
+  {
+    couette_scene old = *scene;
+    *scene = *fresh;
+    *fresh = old;
+  }
+  scene_free (fresh);
+  return 0;
+}

@@ -1,0 +1,158 @@
+/* One key of a scene set from outside its file (src/scene_override.h):
+ * replaced in place, added in its section, validated like the file, and
+ * a failed assignment leaves the scene as it was. */
+#include <config.h>
+#include <check.h>
+#include "check_main.h"
+#include <string.h>
+#include "scene.h"
+#include "scene_override.h"
+#include "scene_testlib.h"
+
+static const char cell[] =
+  "[box]\nLx = 40\nLy = 40\n"
+  "[particles]\nN = 240\n"
+  "[collisions]\ne_n = 0.8 ; inline comment\ne_t = -0.3\nmu = 0.2\n"
+  "[walls]\nU = 5\n"
+  "[run]\ntime = 10";   /* no final newline: an added key starts a line */
+
+/* Apply ASSIGNMENT expecting failure; return the message, and check that
+ * the scene kept its text. */
+static const char *
+override_error (couette_scene *s, const char *assignment)
+{
+  static couette_status st;
+  char *before = strdup (s->text);
+  couette_status_clear (&st);
+  ck_assert_int_eq (scene_override_apply (s, assignment, &st), COUETTE_EINVAL);
+  ck_assert_str_eq (s->text, before);
+  free (before);
+  return st.msg;
+}
+
+static void
+override_ok (couette_scene *s, const char *assignment)
+{
+  couette_status st;
+  couette_status_clear (&st);
+  ck_assert_msg (scene_override_apply (s, assignment, &st) == 0, "%s: %s",
+                 assignment, st.msg);
+}
+
+START_TEST (test_replace_in_place)
+{
+  couette_scene *s = test_scene (cell);
+  override_ok (s, "collisions.e_n=0.9");
+  ck_assert_double_eq (s->gas.e_n, 0.9);
+  /* walls.e_n defaults to the gas value, so it follows the new one */
+  ck_assert_double_eq (s->wall.e_n, 0.9);
+  /* the key's own line, so the other lines keep their numbers */
+  ck_assert_ptr_nonnull (strstr (s->text, "[collisions]\ne_n = 0.9\ne_t"));
+  ck_assert_ptr_null (strstr (s->text, "0.8"));
+  override_ok (s, " particles . N = 100 ");
+  ck_assert_uint_eq (s->n, 100);
+  scene_free (s);
+}
+END_TEST
+
+START_TEST (test_add_missing_key)
+{
+  couette_scene *s = test_scene (cell);
+  override_ok (s, "init.seed=7");
+  override_ok (s, "walls.e_n=0.5");
+  ck_assert_uint_eq (s->seed, 7);
+  ck_assert_double_eq (s->wall.e_n, 0.5);
+  ck_assert_double_eq (s->gas.e_n, 0.8);
+  ck_assert_ptr_nonnull (strstr (s->text, "time = 10\n[init]\nseed = 7\n"
+                                          "[walls]\ne_n = 0.5\n"));
+  /* a key given once by the file and once by an assignment is one key */
+  override_ok (s, "init.seed=8");
+  ck_assert_uint_eq (s->seed, 8);
+  ck_assert_ptr_null (strstr (s->text, "seed = 7"));
+  scene_free (s);
+}
+END_TEST
+
+START_TEST (test_errors_name_the_assignment)
+{
+  couette_scene *s = test_scene (cell);
+  const char *m;
+  m = override_error (s, "collisions.e_n=2");
+  ck_assert_ptr_nonnull (strstr (m, "collisions.e_n=2: (test scene):7: "
+                                    "collisions.e_n: 2 is out of range; "
+                                    "allowed: a number in [0, 1]"));
+  m = override_error (s, "box.Lx=wide");
+  ck_assert_ptr_nonnull (strstr (m, "box.Lx=wide: "));
+  ck_assert_ptr_nonnull (strstr (m, "'wide' is not a number"));
+  m = override_error (s, "box.depth=3");
+  ck_assert_ptr_nonnull (strstr (m, "box.depth=3: "));
+  ck_assert_ptr_nonnull (strstr (m, "unknown key; [box] allows: Lx, Ly, periodic"));
+  m = override_error (s, "colisions.e_n=0.5");
+  ck_assert_ptr_nonnull (strstr (m, "unknown section [colisions]"));
+  /* cross-key rules too: the file gives N, so not area_fraction */
+  m = override_error (s, "particles.area_fraction=0.3");
+  ck_assert_ptr_nonnull (strstr (m, "given together with particles.area_fraction"));
+  m = override_error (s, "e_n=0.5");
+  ck_assert_ptr_nonnull (strstr (m, "e_n=0.5: not an assignment; allowed: "
+                                    "section.key=value"));
+  m = override_error (s, "collisions.e_n");
+  ck_assert_ptr_nonnull (strstr (m, "not an assignment"));
+  m = override_error (s, ".e_n=1");
+  ck_assert_ptr_nonnull (strstr (m, "not an assignment"));
+  m = override_error (s, "collisions.e_n=");
+  ck_assert_ptr_nonnull (strstr (m, "the value is empty"));
+  m = override_error (s, "collisions.e_n=0.5\n[box]");
+  ck_assert_ptr_nonnull (strstr (m, "spans lines"));
+  /* the failures left the scene whole */
+  ck_assert_double_eq (s->gas.e_n, 0.8);
+  ck_assert_uint_eq (s->n, 240);
+  scene_free (s);
+}
+END_TEST
+
+START_TEST (test_same_as_written_file)
+{
+  /* an assignment gives the scene the file with that value would give */
+  couette_scene *s = test_scene (cell);
+  couette_scene *f = test_scene ("[box]\nLx = 40\nLy = 40\nperiodic = x\n"
+                                 "[particles]\nN = 240\n"
+                                 "[collisions]\ne_n = 0.8\ne_t = -0.3\n"
+                                 "mu = 0.4\n[walls]\nU = 5\n"
+                                 "[run]\ntime = 10\n");
+  scene_field_table a, b;
+  override_ok (s, "collisions.mu=0.4");
+  override_ok (s, "box.periodic=x");
+  scene_fields (s, &a);
+  scene_fields (f, &b);
+  ck_assert_uint_eq (a.n, b.n);
+  for (size_t i = 0; i < a.n; i++)
+    {
+      ck_assert_str_eq (a.name[i], b.name[i]);
+      if (a.f[i].type == FIELD_SCALAR)
+        ck_assert_msg (a.value[i] == b.value[i], "%s: %g != %g", a.name[i],
+                       a.value[i], b.value[i]);
+    }
+  ck_assert_double_eq (s->wall.mu, 0.4);
+  scene_free (s);
+  scene_free (f);
+}
+END_TEST
+
+static Suite *
+scene_override_suite (void)
+{
+  Suite *s = suite_create ("scene_override");
+  TCase *tc = tcase_create ("core");
+  tcase_add_test (tc, test_replace_in_place);
+  tcase_add_test (tc, test_add_missing_key);
+  tcase_add_test (tc, test_errors_name_the_assignment);
+  tcase_add_test (tc, test_same_as_written_file);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+int
+main (void)
+{
+  return check_run (scene_override_suite ());
+}
