@@ -11,7 +11,8 @@ src_libcouette_a_SOURCES += src/scene.c src/scene.h \
   src/measure.c src/measure.h src/memstore.c src/memstore.h \
   src/pool.c src/pool.h src/seeds.c src/seeds.h \
   src/ensemble.c src/ensemble.h src/simulate.c src/simulate.h
-src_libcouette_a_SOURCES += src/cpus.c src/cpus.h src/progress.c src/progress.h
+src_libcouette_a_SOURCES += src/cpus.c src/cpus.h src/progress.c src/progress.h \
+  src/sweep.c src/sweep.h
 include src/edmd/local.mk
 include src/dem/local.mk
 include src/observe/local.mk

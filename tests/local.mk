@@ -61,3 +61,10 @@ TESTS += tests/check_scene_override
 tests_check_scene_override_SOURCES = tests/check_scene_override.c
 tests_check_scene_override_CFLAGS = $(TESTS_CFLAGS)
 tests_check_scene_override_LDADD = $(TESTS_LDADD)
+
+# Sweeps over scene keys (src/sweep.h).
+check_PROGRAMS += tests/check_sweep
+TESTS += tests/check_sweep
+tests_check_sweep_SOURCES = tests/check_sweep.c
+tests_check_sweep_CFLAGS = $(TESTS_CFLAGS)
+tests_check_sweep_LDADD = $(TESTS_LDADD)
