@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -112,5 +113,73 @@ pool_run (size_t n, int jobs, pool_task task, pool_collect collect, void *ctx,
     }
   free (pid);
   free (fd);
+  return rc;
+}
+
+int
+pool_run_each (size_t n, int jobs, int (*wanted) (void *ctx, size_t k), pool_job job,
+               pool_ended ended, void *ctx, volatile sig_atomic_t *stop,
+               couette_status *status)
+{
+  size_t slots = jobs > 0 ? (size_t) jobs : 1, running = 0, next = 0;
+  pid_t *pid = calloc (slots, sizeof *pid);
+  size_t *task = calloc (slots, sizeof *task);
+  int rc = 0;
+  if (!pid || !task)
+    {
+      free (pid);
+      free (task);
+      return couette_fail (status, COUETTE_ENOMEM, "pool: out of memory");
+    }
+  fflush (NULL);
+  for (;;)
+    {
+      while (!rc && running < slots && next < n && !(stop && *stop))
+        {
+          size_t k = next++;
+          if (!wanted (ctx, k))
+            continue;
+          size_t j = 0;
+          while (pid[j])
+            j++;
+          pid_t p = fork ();
+          if (p == 0)
+            _exit (job (ctx, k));
+          if (p < 0)
+            {
+              rc = couette_fail (status, COUETTE_EIO, "pool: fork: %s", strerror (errno));
+              break;
+            }
+          pid[j] = p;
+          task[j] = k;
+          running++;
+        }
+      if (!running)
+        break;
+      int ws;
+      struct rusage ru;
+      pid_t p = wait4 (-1, &ws, 0, &ru);
+      if (p < 0 && errno == EINTR)
+        continue;
+      if (p < 0)
+        {
+          rc = rc ? rc : couette_fail (status, COUETTE_EINTERNAL, "pool: wait: %s",
+                                       strerror (errno));
+          break;
+        }
+      for (size_t j = 0; j < slots; j++)
+        if (pid[j] == p)
+          {
+            pid[j] = 0;
+            running--;
+            double cpu = (double) ru.ru_utime.tv_sec + 1e-6 * (double) ru.ru_utime.tv_usec
+                         + (double) ru.ru_stime.tv_sec + 1e-6 * (double) ru.ru_stime.tv_usec;
+            int erc = ended (ctx, task[j], ws, cpu, status);
+            if (!rc)
+              rc = erc;
+          }
+    }
+  free (pid);
+  free (task);
   return rc;
 }

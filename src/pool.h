@@ -9,6 +9,7 @@
 #ifndef COUETTE_POOL_H
 #define COUETTE_POOL_H
 
+#include <signal.h>
 #include <stddef.h>
 #include "status.h"
 
@@ -23,6 +24,23 @@ typedef int (*pool_collect) (void *ctx, size_t k, int fd, couette_status *status
  * signal named). */
 int pool_run (size_t n, int jobs, pool_task task, pool_collect collect, void *ctx,
               couette_status *status);
+
+/* In the child: do task K; its return value is the child's exit status. */
+typedef int (*pool_job) (void *ctx, size_t k);
+/* In the parent: task K's child ended with wait status WS after CPU_S
+ * seconds of CPU time (its own and its children's). */
+typedef int (*pool_ended) (void *ctx, size_t k, int ws, double cpu_s,
+                           couette_status *status);
+
+/* Tasks K = 0 .. N-1 for which WANTED (CTX, K) is true, in children, at
+ * most JOBS at a time, the next started as soon as one ends (runs of
+ * unequal lengths keep every worker busy); ENDED is called as each ends,
+ * in the order they end.  Once *STOP is set (STOP may be NULL) no more
+ * are started and the running ones are waited for.  0, or the first
+ * failure of ENDED or of starting a child. */
+int pool_run_each (size_t n, int jobs, int (*wanted) (void *ctx, size_t k), pool_job job,
+                   pool_ended ended, void *ctx, volatile sig_atomic_t *stop,
+                   couette_status *status);
 
 /* All LEN bytes to or from FD; 0, or -1 when the other end is gone. */
 int pool_write (int fd, const void *buf, size_t len);

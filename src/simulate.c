@@ -297,6 +297,19 @@ done:
   return scene;
 }
 
+int
+simulate_holds (const char *path, const char *scene_text, couette_status *status)
+{
+  couette_store *root = h5_store_open (path, "/", status);
+  char *text = root ? read_text (root, "scene_text", status) : NULL;
+  int same = text && !strcmp (text, scene_text);
+  free (text);
+  h5_store_close (root);
+  if (!root || !text)
+    return -1;
+  return same;
+}
+
 couette_scene *
 simulate_checkpoint_scene (const char *path, couette_status *status)
 {

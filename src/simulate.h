@@ -61,6 +61,11 @@ int simulate_run (couette_scene *scene, int argc, char **argv,
 int simulate_merge (const char *const *part, size_t n, int argc, char **argv,
                     const char *output, couette_status *status);
 
+/* Whether the couette file PATH (an output or checkpoint) was made from
+ * the scene SCENE_TEXT: 1 yes, 0 another scene, -1 not a couette file
+ * (STATUS says why). */
+int simulate_holds (const char *path, const char *scene_text, couette_status *status);
+
 /* The scene stored in a checkpoint (or any couette file), with the run
  * lengths and seed the checkpointed run used.  NULL on failure. */
 couette_scene *simulate_checkpoint_scene (const char *path, couette_status *status);

@@ -12,6 +12,7 @@ int cmd_info (int argc, char **argv);
 int cmd_stats (int argc, char **argv);
 int cmd_bench (int argc, char **argv);
 int cmd_merge (int argc, char **argv);
+int cmd_sweep (int argc, char **argv);
 
 /* Benchmarks, each printing `bench CASE key=value ...` lines. */
 int bench_edmd (int argc, char **argv);

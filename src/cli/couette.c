@@ -27,6 +27,7 @@ static const subcommand subcommands[] = {
   { "stats", cmd_stats, "statistics of runs: errors, correlation times, fits" },
   { "bench", cmd_bench, "benchmarks: speed against error" },
   { "merge", cmd_merge, "combine the parts of an ensemble run (job arrays)" },
+  { "sweep", cmd_sweep, "simulate over the product of scene key values" },
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])
 

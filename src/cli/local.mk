@@ -11,3 +11,4 @@ src_couette_SOURCES += src/cli/couette.c src/cli/commands.h src/cli/cli.c \
   src/cli/cmd_stats.c
 src_couette_SOURCES += src/cli/run_control.c src/cli/run_control.h
 src_couette_SOURCES += src/cli/cmd_merge.c
+src_couette_SOURCES += src/cli/cmd_sweep.c

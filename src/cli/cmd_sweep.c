@@ -1,0 +1,354 @@
+/* couette sweep: `couette simulate` over the product of the values of
+ * scene keys (src/sweep.h), one output file each, in worker processes or
+ * the slices of a job array, resuming where a killed sweep stopped. */
+#include <config.h>
+#include "cli/commands.h"
+#include "cli/run_control.h"
+#include "cpus.h"
+#include "pool.h"
+#include "scene.h"
+#include "simulate.h"
+#include "status.h"
+#include "sweep.h"
+#include "io/h5.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+enum { OPT_VARY = 256, OPT_TASK, OPT_TASKS, OPT_PROGRESS, OPT_PROGRESS_EVERY };
+
+static void
+sweep_usage (FILE *out)
+{
+  fprintf (out,
+    "Usage: couette sweep SCENE --vary SECTION.KEY=VALUES... -o DIR [OPTION]...\n"
+    "Run `couette simulate` on SCENE for every combination of the values of\n"
+    "the keys varied (the product; the first --vary varies slowest), one\n"
+    "output file each, DIR/NAME.h5 with NAME made of the values\n"
+    "(e_n=0.7,seed=3.h5).  VALUES: a comma-separated list of values and\n"
+    "integer ranges A..B (init.seed=1..8); every value is checked on the scene\n"
+    "as the scene file's own would be before anything runs.\n"
+    "\n"
+    "A file already in DIR from the same scene and values is complete (files\n"
+    "are renamed into place only when complete) and is skipped, and a run\n"
+    "with a checkpoint DIR/NAME.h5.ckpt continues from it: a killed or\n"
+    "stopped sweep goes on where it ended when run again.  DIR/index.tsv (with\n"
+    "--tasks, DIR/index.I.tsv) gets one line per run: its values, file,\n"
+    "status (done, collapsed, skipped, stopped, failed, not-run) and the CPU\n"
+    "seconds it took here.\n"
+    "\n"
+    "  -o, --output=DIR        directory of the output files (made if need be)\n"
+    "      --vary=SECTION.KEY=VALUES  a key and its values (repeatable)\n"
+    "  -j, --jobs=N            runs at a time, each in its own process (default:\n"
+    "                          the CPUs this process may use); an ensemble\n"
+    "                          scene's members run in turn within each run\n"
+    "      --task=I --tasks=M  only the runs I, I + M, I + 2M, ... (I from 0):\n"
+    "                          task I of a job array of M tasks\n"
+    "      --progress=WHEN     a line per run on stderr as it ends: auto\n"
+    "                          (default: when stderr is a terminal), lines,\n"
+    "                          terminal or none\n"
+    "  -q, --quiet             --progress=none\n"
+    "  -h, --help              display this help and exit\n"
+    "  -V, --version           output version information and exit\n"
+    "\n"
+    "SIGTERM or SIGINT sent to the sweep's process group (as batch systems\n"
+    "and Ctrl-C send them) stops the running runs at a checkpoint and starts\n"
+    "no more; run the same command again to go on.\n"
+    "\n"
+    "Exit status: 0 when every run of the slice is done (or collapsed: exit\n"
+    "3 of simulate, file written), 2 on bad input, 143 (SIGTERM) or 130\n"
+    "(SIGINT) when stopped, 1 when a run failed.\n");
+}
+
+typedef struct
+{
+  const char *dir;
+  sweep *sw;
+  size_t task, tasks;
+  progress_mode progress;
+  volatile sig_atomic_t *stop;
+  char **status;          /* [runs]: each run's word in the index */
+  double *cpu;            /* [runs] */
+  int failed;
+  int argc;
+  char **argv;
+} sweep_run;
+
+static char *
+run_path (const sweep_run *r, size_t i, const char *suffix)
+{
+  size_t len = strlen (r->dir) + strlen (sweep_name (r->sw, i)) + strlen (suffix) + 8;
+  char *p = malloc (len);
+  if (p)
+    snprintf (p, len, "%s/%s.h5%s", r->dir, sweep_name (r->sw, i), suffix);
+  return p;
+}
+
+static void
+set_status (sweep_run *r, size_t i, const char *word)
+{
+  free (r->status[i]);
+  r->status[i] = strdup (word);
+}
+
+/* Run I is to be run here: in the slice, and not complete already (a
+ * complete file of another scene is refused: it is not this sweep's). */
+static int
+wanted (void *ctx, size_t i)
+{
+  sweep_run *r = ctx;
+  if (!sweep_in_slice (i, r->task, r->tasks) || r->failed == 2)
+    return 0;
+  char *out = run_path (r, i, "");
+  couette_status st;
+  couette_status_clear (&st);
+  couette_scene *scene = out ? sweep_scene (r->sw, i, &st) : NULL;
+  /* 1: complete, 0: another scene's, -1: unreadable, 2: not there */
+  int have = !scene ? -1 : access (out, F_OK) ? 2 : simulate_holds (out, scene->text, &st);
+  if (have == 1)
+    set_status (r, i, "skipped");
+  else if (have != 2)
+    {
+      cli_error ("sweep", "%s: %s", out, have < 0 ? st.msg : "made from another scene "
+                 "or values than this sweep's run; remove it or give another -o");
+      r->failed = 2;
+    }
+  scene_free (scene);
+  free (out);
+  return have == 2 && r->failed != 2;
+}
+
+/* In the child: run I, from its checkpoint when it has one of its scene. */
+static int
+job (void *ctx, size_t i)
+{
+  sweep_run *r = ctx;
+  couette_status st;
+  couette_status_clear (&st);
+  char *out = run_path (r, i, ""), *ckpt = run_path (r, i, ".ckpt");
+  couette_scene *scene = out && ckpt ? sweep_scene (r->sw, i, &st) : NULL;
+  if (!scene)
+    {
+      cli_error ("sweep", "%s: %s", sweep_name (r->sw, i), st.msg);
+      return 1;
+    }
+  simulate_options opt = { out, ckpt, NULL, PROGRESS_NONE, 60, 1, r->stop, 0, 0 };
+  if (access (ckpt, F_OK) == 0 && simulate_holds (ckpt, scene->text, &st) == 1)
+    {
+      couette_scene *again = simulate_checkpoint_scene (ckpt, &st);
+      if (again)
+        {
+          scene_free (scene);
+          scene = again;
+          opt.resume = ckpt;
+        }
+    }
+  int rc = simulate_run (scene, r->argc, r->argv, &opt, &st);
+  if (rc)
+    cli_error ("sweep", "%s: %s", sweep_name (r->sw, i), st.msg);
+  scene_free (scene);
+  free (out);
+  free (ckpt);
+  return rc == COUETTE_EINTERRUPTED ? 128 + run_control_signal ()
+                                    : rc ? couette_exit_code (rc) : 0;
+}
+
+static int
+ended (void *ctx, size_t i, int ws, double cpu_s, couette_status *status)
+{
+  (void) status;
+  sweep_run *r = ctx;
+  int code = WIFEXITED (ws) ? WEXITSTATUS (ws) : 128 + WTERMSIG (ws);
+  char word[32];
+  snprintf (word, sizeof word, code == 0 ? "done" : code == 3 ? "collapsed"
+            : code > 128 ? "stopped" : "failed(%d)", code);
+  set_status (r, i, word);
+  r->cpu[i] = cpu_s;
+  if (code != 0 && code != 3 && code <= 128 && !r->failed)
+    r->failed = 1;
+  if (r->progress != PROGRESS_NONE)
+    fprintf (stderr, "couette sweep: %s: %s, %.1f s CPU\n", sweep_name (r->sw, i), word,
+             cpu_s);
+  return 0;
+}
+
+/* DIR/index.tsv (DIR/index.I.tsv for task I), written whole and renamed. */
+static int
+write_index (const sweep_run *r)
+{
+  char path[4096], tmp[4200];
+  if (r->tasks)
+    snprintf (path, sizeof path, "%s/index.%zu.tsv", r->dir, r->task);
+  else
+    snprintf (path, sizeof path, "%s/index.tsv", r->dir);
+  snprintf (tmp, sizeof tmp, "%s.tmp.%ld", path, (long) getpid ());
+  FILE *f = fopen (tmp, "w");
+  if (!f)
+    {
+      cli_error ("sweep", "%s: %s", tmp, strerror (errno));
+      return 1;
+    }
+  fputs ("# ", f);
+  for (size_t k = 0; k < sweep_keys (r->sw); k++)
+    fprintf (f, "%s\t", sweep_key (r->sw, k));
+  fprintf (f, "file\tstatus\tcpu_s\n");
+  for (size_t i = 0; i < sweep_runs (r->sw); i++)
+    {
+      if (!sweep_in_slice (i, r->task, r->tasks))
+        continue;
+      for (size_t k = 0; k < sweep_keys (r->sw); k++)
+        fprintf (f, "%s\t", sweep_value (r->sw, i, k));
+      fprintf (f, "%s.h5\t%s\t%.3f\n", sweep_name (r->sw, i),
+               r->status[i] ? r->status[i] : "not-run", r->cpu[i]);
+    }
+  if (fclose (f) || rename (tmp, path))
+    {
+      cli_error ("sweep", "%s: %s", path, strerror (errno));
+      unlink (tmp);
+      return 1;
+    }
+  return 0;
+}
+
+int
+cmd_sweep (int argc, char **argv)
+{
+  static const struct option longopts[] = {
+    { "output", required_argument, NULL, 'o' },
+    { "vary", required_argument, NULL, OPT_VARY },
+    { "jobs", required_argument, NULL, 'j' },
+    { "task", required_argument, NULL, OPT_TASK },
+    { "tasks", required_argument, NULL, OPT_TASKS },
+    { "progress", required_argument, NULL, OPT_PROGRESS },
+    { "quiet", no_argument, NULL, 'q' },
+    { "help", no_argument, NULL, 'h' },
+    { "version", no_argument, NULL, 'V' },
+    { NULL, 0, NULL, 0 }
+  };
+  sweep_run r;
+  memset (&r, 0, sizeof r);
+  r.argc = argc;
+  r.argv = argv;
+  const char **vary = calloc ((size_t) argc, sizeof *vary);
+  size_t n_vary = 0;
+  int jobs = 0, task = -1, tasks = 0, quiet = 0, c, rc = 1;
+  const char *when = "auto";
+  couette_gsl_quiet ();
+  h5_quiet ();
+  optind = 1;
+  while ((c = getopt_long (argc, argv, "o:j:qhV", longopts, NULL)) != -1)
+    switch (c)
+      {
+      case 'o':
+        r.dir = optarg;
+        break;
+      case OPT_VARY:
+        vary[n_vary++] = optarg;
+        break;
+      case 'j':
+        if (!cli_parse_int ("sweep", "jobs", optarg, 1, 4096, &jobs))
+          goto usage;
+        break;
+      case OPT_TASK:
+        if (!cli_parse_int ("sweep", "task", optarg, 0, 1000000, &task))
+          goto usage;
+        break;
+      case OPT_TASKS:
+        if (!cli_parse_int ("sweep", "tasks", optarg, 1, 1000000, &tasks))
+          goto usage;
+        break;
+      case OPT_PROGRESS:
+        if (!run_control_progress ("sweep", optarg, &r.progress))
+          goto usage;
+        when = optarg;
+        break;
+      case 'q':
+        quiet = 1;
+        break;
+      case 'h':
+        sweep_usage (stdout);
+        free (vary);
+        return 0;
+      case 'V':
+        cli_version ();
+        free (vary);
+        return 0;
+      default:
+        goto usage;
+      }
+  if (!r.dir || argc - optind != 1 || !n_vary || (task >= 0) != (tasks > 0)
+      || task >= tasks)
+    {
+      cli_error ("sweep", !r.dir ? "no output directory: give -o DIR"
+                 : argc - optind != 1 ? "give one SCENE file"
+                 : !n_vary ? "nothing to vary: give --vary SECTION.KEY=VALUES"
+                 : (task >= 0) != (tasks > 0) ? "--task and --tasks go together"
+                 : "--task=I: allowed 0 <= I < --tasks");
+      goto usage;
+    }
+  r.task = task > 0 ? (size_t) task : 0;
+  r.tasks = (size_t) tasks;
+  couette_status st;
+  couette_status_clear (&st);
+  couette_scene *base = scene_load (argv[optind], &st);
+  if (!base || !(r.sw = sweep_alloc (base, &st)))
+    {
+      cli_error ("sweep", "%s", st.msg);
+      scene_free (base);
+      free (vary);
+      return 2;
+    }
+  scene_free (base);
+  for (size_t k = 0; k < n_vary; k++)
+    if (sweep_add (r.sw, vary[k], &st))
+      {
+        cli_error ("sweep", "%s", st.msg);
+        sweep_free (r.sw);
+        free (vary);
+        return 2;
+      }
+  free (vary);
+  vary = NULL;
+  struct stat sb;
+  if (mkdir (r.dir, 0777) && (errno != EEXIST || stat (r.dir, &sb) || !S_ISDIR (sb.st_mode)))
+    {
+      if (errno == EEXIST)
+        errno = ENOTDIR;
+      cli_error ("sweep", "%s: %s", r.dir, strerror (errno));
+      sweep_free (r.sw);
+      return 1;
+    }
+  if (quiet)
+    r.progress = PROGRESS_NONE;
+  else if (!strcmp (when, "auto"))
+    run_control_progress ("sweep", "auto", &r.progress);
+  size_t runs = sweep_runs (r.sw);
+  r.status = calloc (runs, sizeof *r.status);
+  r.cpu = calloc (runs, sizeof *r.cpu);
+  r.stop = run_control_catch ();
+  if (!r.status || !r.cpu)
+    cli_error ("sweep", "out of memory");
+  else if (pool_run_each (runs, jobs > 0 ? jobs : cpus_available (), wanted, job, ended,
+                          &r, r.stop, &st))
+    cli_error ("sweep", "%s", st.msg);
+  else
+    rc = r.failed == 2 ? 2 : write_index (&r) || r.failed ? 1 : 0;
+  if (!rc && run_control_signal ())
+    rc = 128 + run_control_signal ();
+  for (size_t i = 0; r.status && i < runs; i++)
+    free (r.status[i]);
+  free (r.status);
+  free (r.cpu);
+  sweep_free (r.sw);
+  return rc;
+
+usage:
+  free (vary);
+  return cli_usage_error ("sweep");
+}
