@@ -109,6 +109,30 @@ simulate_all () {
   [ "$_sa_bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
 }
 
+# sweep_all DIR SCENE OPTION...: `couette sweep SCENE OPTION... -o DIR`,
+# the product of the values of its --vary options (--set for the keys the
+# same in every run), REPRODUCE_JOBS at a time, each run into
+# DIR/NAME.h5 named from its values (run_name), the sweep's messages in
+# DIR.log.  DIR is emptied first: a reproduction makes every run anew.  A
+# run that ends in inelastic collapse is kept as data, any other failure
+# stops the script.
+sweep_all () {
+  _sw_d=$1; _sw_s=$2; shift 2
+  rm -rf "$_sw_d"
+  if ! "$COUETTE" sweep "$_sw_s" "$@" -o "$_sw_d" -j "$REPRODUCE_JOBS" -q 2> "$_sw_d.log"; then
+    echo "sweep of $_sw_s failed: $(tail -n 3 "$_sw_d.log")"; exit 1
+  fi
+  awk -F'\t' '$(NF - 1) == "collapsed" { print "note: " $(NF - 2) ": inelastic collapse (exit 3)" }' \
+    "$_sw_d/index.tsv"
+}
+
+# run_name KEY=VALUE...: the name couette sweep gives the run of these
+# values (keys without their section, in the order of the --vary options).
+run_name () {
+  _rn=; for _rn_a in "$@"; do _rn="$_rn${_rn:+,}$_rn_a"; done
+  printf '%s\n' "$_rn"
+}
+
 # cost FILE...: total CPU seconds and collisions of the runs (from
 # `couette info`), as "cpu_s=X collisions=Y runs=Z".
 cost () {

@@ -7,6 +7,7 @@
 #include "cpus.h"
 #include "pool.h"
 #include "scene.h"
+#include "scene_override.h"
 #include "simulate.h"
 #include "status.h"
 #include "sweep.h"
@@ -21,7 +22,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-enum { OPT_VARY = 256, OPT_TASK, OPT_TASKS, OPT_PROGRESS, OPT_PROGRESS_EVERY };
+enum { OPT_VARY = 256, OPT_SET, OPT_TASK, OPT_TASKS, OPT_PROGRESS };
 
 static void
 sweep_usage (FILE *out)
@@ -45,6 +46,8 @@ sweep_usage (FILE *out)
     "\n"
     "  -o, --output=DIR        directory of the output files (made if need be)\n"
     "      --vary=SECTION.KEY=VALUES  a key and its values (repeatable)\n"
+    "      --set=SECTION.KEY=VALUE    a key set the same in every run, before\n"
+    "                          the --vary keys (repeatable; not in the names)\n"
     "  -j, --jobs=N            runs at a time, each in its own process (default:\n"
     "                          the CPUs this process may use); an ensemble\n"
     "                          scene's members run in turn within each run\n"
@@ -222,6 +225,7 @@ cmd_sweep (int argc, char **argv)
   static const struct option longopts[] = {
     { "output", required_argument, NULL, 'o' },
     { "vary", required_argument, NULL, OPT_VARY },
+    { "set", required_argument, NULL, OPT_SET },
     { "jobs", required_argument, NULL, 'j' },
     { "task", required_argument, NULL, OPT_TASK },
     { "tasks", required_argument, NULL, OPT_TASKS },
@@ -236,7 +240,8 @@ cmd_sweep (int argc, char **argv)
   r.argc = argc;
   r.argv = argv;
   const char **vary = calloc ((size_t) argc, sizeof *vary);
-  size_t n_vary = 0;
+  const char **set = calloc ((size_t) argc, sizeof *set);
+  size_t n_vary = 0, n_set = 0;
   int jobs = 0, task = -1, tasks = 0, quiet = 0, c, rc = 1;
   const char *when = "auto";
   couette_gsl_quiet ();
@@ -250,6 +255,9 @@ cmd_sweep (int argc, char **argv)
         break;
       case OPT_VARY:
         vary[n_vary++] = optarg;
+        break;
+      case OPT_SET:
+        set[n_set++] = optarg;
         break;
       case 'j':
         if (!cli_parse_int ("sweep", "jobs", optarg, 1, 4096, &jobs))
@@ -274,10 +282,12 @@ cmd_sweep (int argc, char **argv)
       case 'h':
         sweep_usage (stdout);
         free (vary);
+        free (set);
         return 0;
       case 'V':
         cli_version ();
         free (vary);
+        free (set);
         return 0;
       default:
         goto usage;
@@ -297,14 +307,20 @@ cmd_sweep (int argc, char **argv)
   couette_status st;
   couette_status_clear (&st);
   couette_scene *base = scene_load (argv[optind], &st);
-  if (!base || !(r.sw = sweep_alloc (base, &st)))
+  int bad = !base;
+  for (size_t k = 0; k < n_set && !bad; k++)
+    bad = scene_override_apply (base, set[k], &st);
+  if (bad || !(r.sw = sweep_alloc (base, &st)))
     {
       cli_error ("sweep", "%s", st.msg);
       scene_free (base);
       free (vary);
+      free (set);
       return 2;
     }
   scene_free (base);
+  free (set);
+  set = NULL;
   for (size_t k = 0; k < n_vary; k++)
     if (sweep_add (r.sw, vary[k], &st))
       {
@@ -350,5 +366,6 @@ cmd_sweep (int argc, char **argv)
 
 usage:
   free (vary);
+  free (set);
   return cli_usage_error ("sweep");
 }
