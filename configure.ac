@@ -9,7 +9,24 @@ AC_REQUIRE_AUX_FILE([tap-driver.sh])
 AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 AM_SILENT_RULES([yes])
 
+# MPI (optional): ensembles and sweeps over the ranks of `mpirun`.
+# --with-mpi=check (the default) builds with MPI when mpicc is there,
+# --with-mpi insists on it, --without-mpi builds without.
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--with-mpi], [spread ensembles and sweeps over MPI ranks (OpenMPI:
+    apt-get install libopenmpi-dev openmpi-bin; default: when mpicc is found)])],
+  [], [with_mpi=check])
+AX_PROG_CC_MPI_CHOOSE([test "x$with_mpi" != xno])
 AC_PROG_CC
+AX_PROG_CC_MPI_CHECK(
+  [AC_DEFINE([HAVE_MPI], [1], [Define to 1 to run ensembles and sweeps over MPI ranks.])
+   AC_PATH_PROGS([MPIRUN], [mpirun mpiexec])
+   AC_DEFINE_UNQUOTED([MPIRUN_PATH], ["$MPIRUN"], [The launcher `couette bench --ensemble' times ranks with.])],
+  [AS_IF([test "x$with_mpi" = xyes],
+     [AC_MSG_ERROR([--with-mpi given but no working mpicc.  On Debian: apt-get install libopenmpi-dev openmpi-bin])])
+   MPIRUN=])
+AM_CONDITIONAL([HAVE_MPI], [test "x$ax_mpi_found" = xyes])
+AC_SUBST([MPIRUN])
 AM_PROG_AR
 AC_PROG_RANLIB
 AC_PROG_AWK
@@ -74,4 +91,5 @@ AC_MSG_NOTICE([
     gnuplot:    ${GNUPLOT:-no (figures are not drawn)}
     help2man:   ${HELP2MAN:-no (no man page)}
     numdiff:    ${NUMDIFF:-no}
+    MPI:        ${MPIRUN:-no (ensembles and sweeps over forked workers only)}
 ])

@@ -14,3 +14,8 @@ EXTRA_DIST += tests/elastic-vacf.sh
 # Job arrays: parts of an ensemble (--members) merged equal the whole run.
 TESTS += tests/members.sh
 EXTRA_DIST += tests/members.sh
+
+# MPI ranks: ensembles and sweeps under mpirun (skipped without MPI).
+AM_TESTS_ENVIRONMENT += MPIRUN='$(MPIRUN)'; export MPIRUN;
+TESTS += tests/mpi.sh
+EXTRA_DIST += tests/mpi.sh m4/ax_prog_cc_mpi.m4

@@ -11,7 +11,7 @@ static void
 bench_usage (FILE *out)
 {
   fprintf (out,
-           "Usage: couette bench [--kinetic | --dem | --speed-error] [OPTION]...\n"
+           "Usage: couette bench [--kinetic | --dem | --speed-error | --ensemble] [OPTION]...\n"
            "Run the benchmarks and print one line per case:\n"
            "  bench CASE key=value ...\n"
            "\n"
@@ -26,6 +26,8 @@ bench_usage (FILE *out)
            "                 particle-steps per CPU second\n"
            "  --speed-error  soft-sphere engine over stiffness and time step against\n"
            "                 the event-driven reference: cost against profile error\n"
+           "  --ensemble     one ensemble run over 1 and 2 worker processes and MPI\n"
+           "                 ranks: wall and CPU seconds, parallel efficiency\n"
            "  -h, --help     display this help and exit\n"
            "\n"
            "Options after the selector go to that benchmark; see its --help,\n"
@@ -44,6 +46,8 @@ cmd_bench (int argc, char **argv)
     return bench_kinetic (argc - 1, argv + 1);
   if (argc >= 2 && !strcmp (argv[1], "--dem"))
     return bench_dem (argc - 1, argv + 1);
+  if (argc >= 2 && !strcmp (argv[1], "--ensemble"))
+    return bench_ensemble (argc - 1, argv + 1);
   if (argc >= 2 && !strcmp (argv[1], "--speed-error"))
     return bench_speed_error (argc - 1, argv + 1);
   return bench_edmd (argc, argv);

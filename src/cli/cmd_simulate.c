@@ -3,6 +3,8 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "cli/run_control.h"
+#include "cli/ranks.h"
+#include "cli/simulate_ranks.h"
 #include "scene.h"
 #include "engine.h"
 #include "simulate.h"
@@ -267,9 +269,18 @@ cmd_simulate (int argc, char **argv)
     run_control_progress ("simulate", "auto", &opt.progress);
   opt.stop = run_control_catch ();
 
-  int rc = simulate_run (scene, argc, argv, &opt, &status);
-  if (rc)
+  if (ranks_start (&argc, &argv))
+    {
+      cli_error ("simulate", "MPI_Init failed");
+      scene_free (scene);
+      return 1;
+    }
+  int rc;
+  if (ranks_size () > 1)
+    rc = simulate_over_ranks (scene, argc, argv, &opt);
+  else if ((rc = simulate_run (scene, argc, argv, &opt, &status)))
     cli_error ("simulate", "%s", status.msg);
+  ranks_end ();
   scene_free (scene);
   if (rc == COUETTE_EINTERRUPTED)
     return 128 + run_control_signal ();

@@ -4,6 +4,7 @@
 #include <config.h>
 #include "cli/commands.h"
 #include "cli/run_control.h"
+#include "cli/ranks.h"
 #include "cpus.h"
 #include "pool.h"
 #include "scene.h"
@@ -76,7 +77,7 @@ typedef struct
   size_t task, tasks;
   progress_mode progress;
   volatile sig_atomic_t *stop;
-  char **status;          /* [runs]: each run's word in the index */
+  char (*status)[32];     /* [runs]: each run's word in the index */
   double *cpu;            /* [runs] */
   int failed;
   int argc;
@@ -96,17 +97,26 @@ run_path (const sweep_run *r, size_t i, const char *suffix)
 static void
 set_status (sweep_run *r, size_t i, const char *word)
 {
-  free (r->status[i]);
-  r->status[i] = strdup (word);
+  snprintf (r->status[i], sizeof r->status[i], "%s", word);
 }
 
-/* Run I is to be run here: in the slice, and not complete already (a
+/* Run I is this rank's (under mpirun the runs of the slice are dealt out
+ * in turn). */
+static int
+mine (const sweep_run *r, size_t i)
+{
+  size_t j = r->tasks ? i / r->tasks : i;
+  return sweep_in_slice (i, r->task, r->tasks)
+         && j % (size_t) ranks_size () == (size_t) ranks_rank ();
+}
+
+/* Run I is to be run here: this rank's, and not complete already (a
  * complete file of another scene is refused: it is not this sweep's). */
 static int
 wanted (void *ctx, size_t i)
 {
   sweep_run *r = ctx;
-  if (!sweep_in_slice (i, r->task, r->tasks) || r->failed == 2)
+  if (!mine (r, i) || r->failed == 2)
     return 0;
   char *out = run_path (r, i, "");
   couette_status st;
@@ -208,7 +218,7 @@ write_index (const sweep_run *r)
       for (size_t k = 0; k < sweep_keys (r->sw); k++)
         fprintf (f, "%s\t", sweep_value (r->sw, i, k));
       fprintf (f, "%s.h5\t%s\t%.3f\n", sweep_name (r->sw, i),
-               r->status[i] ? r->status[i] : "not-run", r->cpu[i]);
+               r->status[i][0] ? r->status[i] : "not-run", r->cpu[i]);
     }
   if (fclose (f) || rename (tmp, path))
     {
@@ -332,6 +342,12 @@ cmd_sweep (int argc, char **argv)
   free (vary);
   vary = NULL;
   struct stat sb;
+  if (ranks_start (&argc, &argv))
+    {
+      cli_error ("sweep", "MPI_Init failed");
+      sweep_free (r.sw);
+      return 1;
+    }
   if (mkdir (r.dir, 0777) && (errno != EEXIST || stat (r.dir, &sb) || !S_ISDIR (sb.st_mode)))
     {
       if (errno == EEXIST)
@@ -354,11 +370,18 @@ cmd_sweep (int argc, char **argv)
                           &r, r.stop, &st))
     cli_error ("sweep", "%s", st.msg);
   else
-    rc = r.failed == 2 ? 2 : write_index (&r) || r.failed ? 1 : 0;
-  if (!rc && run_control_signal ())
-    rc = 128 + run_control_signal ();
-  for (size_t i = 0; r.status && i < runs; i++)
-    free (r.status[i]);
+    {
+      /* every rank's runs and failures to rank 0, which writes the index */
+      double failed[3] = { r.failed == 1, r.failed == 2, run_control_signal () };
+      ranks_sum (r.cpu, runs);
+      ranks_max_bytes (&r.status[0][0], runs * sizeof *r.status);
+      ranks_sum (failed, 3);
+      rc = failed[1] ? 2 : ranks_rank () || !write_index (&r) ? failed[0] ? 1 : 0 : 1;
+      if (!rc && failed[2])   /* a batch system signals every rank */
+        rc = 128 + (run_control_signal () ? run_control_signal () : SIGTERM);
+    }
+  rc = ranks_share (rc);
+  ranks_end ();
   free (r.status);
   free (r.cpu);
   sweep_free (r.sw);

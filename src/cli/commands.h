@@ -22,6 +22,7 @@ int bench_memory (int quick);
 int bench_kinetic (int argc, char **argv);
 int bench_dem (int argc, char **argv);
 int bench_speed_error (int argc, char **argv);
+int bench_ensemble (int argc, char **argv);
 
 /* Shared by the subcommands: print "couette SUB: message" on stderr. */
 void cli_error (const char *sub, const char *fmt, ...)

@@ -12,3 +12,6 @@ src_couette_SOURCES += src/cli/couette.c src/cli/commands.h src/cli/cli.c \
 src_couette_SOURCES += src/cli/run_control.c src/cli/run_control.h
 src_couette_SOURCES += src/cli/cmd_merge.c
 src_couette_SOURCES += src/cli/cmd_sweep.c
+src_couette_SOURCES += src/cli/ranks.c src/cli/ranks.h
+src_couette_SOURCES += src/cli/simulate_ranks.c src/cli/simulate_ranks.h
+src_couette_SOURCES += src/cli/bench_ensemble.c
