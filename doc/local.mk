@@ -3,6 +3,7 @@ AM_DISTCHECK_DVI_TARGET = html
 info_TEXINFOS = doc/couette.texi
 doc_couette_TEXINFOS = doc/scene.texi doc/simulate.texi doc/kinetic.texi \
   doc/observe.texi doc/dem.texi doc/reproduce.texi doc/stats.texi
+doc_couette_TEXINFOS += doc/cluster.texi
 dist_doc_DATA += doc/errata.md README.md HACKING.md
 
 if HAVE_HELP2MAN
@@ -11,7 +12,7 @@ CLEANFILES += doc/couette.1 doc/subcommands.h2m
 # The man page holds the program's --help and, in a section of its own,
 # every subcommand's --help (roff-escaped: a leading '.' or "'" and
 # backslashes would otherwise be read as requests).
-COUETTE_SUBCOMMANDS = simulate jr stability diffusion info export stats bench
+COUETTE_SUBCOMMANDS = simulate jr stability diffusion info export stats bench sweep merge
 doc/subcommands.h2m: src/couette$(EXEEXT)
 	$(AM_V_GEN)$(MKDIR_P) doc && { \
 	  echo '[SUBCOMMANDS]'; \

@@ -4,7 +4,9 @@
  *   bench ensemble workers=K wall_s=... cpu_s=... efficiency=...
  *   bench ensemble ranks=K wall_s=... cpu_s=... efficiency=...
  * efficiency = wall(1) / (K wall(K)): 1 when K processes finish K times
- * sooner.  Each case runs `couette simulate` on the same scene in a child
+ * sooner; work = cpu(1) / cpu(K): the share of the CPU time that is the
+ * same work (what is done again per process, and the merge, lower it),
+ * which a shared machine's load moves much less than the wall time.  Each case runs `couette simulate` on the same scene in a child
  * process and takes its wall time and the CPU time of it and its
  * children; the members, relaxations and merge are all in it. */
 #include <config.h>
@@ -52,7 +54,7 @@ timed (char **argv, double *wall, double *cpu)
 static int
 scaling (const char *kind, char *self, const char *scene, const char *out)
 {
-  double wall1 = 0;
+  double wall1 = 0, cpu1 = 0;
   for (int k = 1; k <= 2; k++)
     {
       char jobs[16], np[16];
@@ -73,9 +75,9 @@ scaling (const char *kind, char *self, const char *scene, const char *out)
           return 1;
         }
       if (k == 1)
-        wall1 = wall;
-      printf ("bench ensemble %s=%d wall_s=%.3f cpu_s=%.3f efficiency=%.3f\n", kind, k,
-              wall, cpu, wall1 / (k * wall));
+        wall1 = wall, cpu1 = cpu;
+      printf ("bench ensemble %s=%d wall_s=%.3f cpu_s=%.3f efficiency=%.3f work=%.3f\n",
+              kind, k, wall, cpu, wall1 / (k * wall), cpu1 / cpu);
       fflush (stdout);
     }
   return 0;
@@ -84,7 +86,7 @@ scaling (const char *kind, char *self, const char *scene, const char *out)
 int
 bench_ensemble (int argc, char **argv)
 {
-  double time = 2000, members = 8;
+  double time = 20000, members = 8;
   for (int k = 1; k < argc; k++)
     {
       int got = bench_option_value (argc, argv, &k, "--time", &time);
@@ -95,7 +97,7 @@ bench_ensemble (int argc, char **argv)
       if (!got || !(time > 0) || !(members >= 2 && members <= 4096))
         {
           fprintf (stderr, "Usage: couette bench --ensemble [--time T] [--members M]\n"
-                   "  T > 0 (default 2000), M in 2..4096 (default 8)\n");
+                   "  T > 0 (default 20000), M in 2..4096 (default 8)\n");
           return 2;
         }
     }
