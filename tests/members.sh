@@ -6,65 +6,23 @@
 # adds them to the total one at a time in member order, ensemble.h).  All
 # the observers are on (profiles, pressure, walls, time series,
 # snapshots, MSD and VACF); the comparison covers every scalar result
-# but the CPU times and the datasets of each group.  Also: merge refuses
+# but the CPU times and the datasets of each group (testlib.sh's
+# ensemble_results).  Also: merge refuses
 # parts that are not one run's members, each once, naming the file.
 . "$srcdir/tests/testlib.sh"
+scenes=$(cd "$srcdir/tests/scenes" && pwd)
 cd "$work" || exit 1
-cat > ens.ini <<'INI'
-; the paper's small cell (Fig. 10/11), short, all observers
-[box]
-Lx = 20
-Ly = 20
-[particles]
-N = 50
-[collisions]
-e_n = 0.8
-e_t = -0.3
-mu = 0.2
-[walls]
-U = 5
-[init]
-temperature = 10
-seed = 7
-[run]
-time = 10
-relax = 20
-[observe]
-sample_every = 0.5
-stripe_width = 4
-msd = yes
-vacf = yes
-corr_time = 5
-transport_stripe = 4
-ensemble = 6
-ensemble_relax = 5
-ensemble_profile_time = 10
-pressure = yes
-timeseries = 1
-snapshots = 3
-wall_sequences = yes
-INI
-
-# results FILE: everything compared, as text (%.17g round-trips doubles)
-results () {
-  "$COUETTE" info "$1" | grep -vE '^(cpu_s|collisions_per_s|ensemble_cpu_s|ensemble_jobs) ='
-  "$COUETTE" export "$1" /transport/t /transport/msd_x /transport/msd_y /transport/vacf_x \
-    /transport/vacf_y /transport/msd_x_err /transport/vacf_x_err
-  "$COUETTE" export "$1" /state/x /state/y /state/vx /state/vy /state/omega
-  "$COUETTE" export "$1" /profiles/y /profiles/T_x /profiles/T_x_err /profiles/area_fraction
-  "$COUETTE" export "$1" /timeseries/t /timeseries/mean_y /timeseries/asymmetry
-  "$COUETTE" export "$1" /ensemble/y /ensemble/T
-}
+cp "$scenes/ensemble-cell.ini" ens.ini
 
 expect_status 0 "$COUETTE" simulate ens.ini -o S.h5 -j1 -q && pass "the whole run, one process"
 expect_status 0 "$COUETTE" simulate ens.ini -o P.h5 -j3 -q && pass "the whole run, 3 workers"
-for r in 0:1 2:4 5:5; do
+for r in 0:1 2:3 4:4; do
   expect_status 0 "$COUETTE" simulate ens.ini --members $r -o part$r.h5 -q &&
     pass "part $r"
 done
-expect_status 0 "$COUETTE" merge part5:5.h5 part0:1.h5 part2:4.h5 -o M.h5 &&
+expect_status 0 "$COUETTE" merge part4:4.h5 part0:1.h5 part2:3.h5 -o M.h5 &&
   pass "merge of the parts, out of order"
-for f in S P M; do results $f.h5 > $f.txt 2> $f.err || fail "results of $f.h5: $(cat $f.err)"; done
+for f in S P M; do ensemble_results $f.h5 > $f.txt 2> $f.err || fail "results of $f.h5: $(cat $f.err)"; done
 [ "$(wc -l < S.txt)" -gt 100 ] || fail "too little compared: $(wc -l < S.txt) lines"
 cmp -s S.txt P.txt && pass "3 workers = one process, to the last bit ($(wc -l < S.txt) lines)" ||
   fail "3 workers differ: $(diff S.txt P.txt | head -n 4)"
@@ -72,20 +30,20 @@ cmp -s S.txt M.txt && pass "merged parts = one process, to the last bit" ||
   fail "merged parts differ: $(diff S.txt M.txt | head -n 4)"
 
 # refusals: a member missing, a member twice, a foreign file, another seed
-expect_status 2 "$COUETTE" merge part0:1.h5 part5:5.h5 -o X.h5 &&
-  expect_in "$work/err" 'part2:4.h5\|members 2\|expected the part that starts at member 2' \
+expect_status 2 "$COUETTE" merge part0:1.h5 part4:4.h5 -o X.h5 &&
+  expect_in "$work/err" 'expected the part that starts at member 2' \
     "merge: a missing member is refused"
-expect_status 2 "$COUETTE" merge part0:1.h5 part0:1.h5 part2:4.h5 part5:5.h5 -o X.h5 &&
+expect_status 2 "$COUETTE" merge part0:1.h5 part0:1.h5 part2:3.h5 part4:4.h5 -o X.h5 &&
   expect_in "$work/err" 'each member once' "merge: a member twice is refused"
 expect_status 2 "$COUETTE" merge part0:1.h5 S.h5 -o X.h5 &&
   expect_in "$work/err" 'S.h5 is not a couette part' "merge: a foreign file is refused"
-expect_status 0 "$COUETTE" simulate ens.ini --seed 8 --members 2:5 -o other.h5 -q
+expect_status 0 "$COUETTE" simulate ens.ini --seed 8 --members 2:4 -o other.h5 -q
 expect_status 2 "$COUETTE" merge part0:1.h5 other.h5 -o X.h5 &&
   expect_in "$work/err" 'other.h5: another scene, run length, seed' \
     "merge: a part of another run is refused"
 [ ! -f X.h5 ] || fail "a refused merge wrote X.h5"
 expect_status 2 "$COUETTE" simulate ens.ini --members 4:9 -o Y.h5 -q &&
-  expect_in "$work/err" 'allowed a range within 0..5' "--members beyond the ensemble is refused"
+  expect_in "$work/err" 'allowed a range within 0..4' "--members beyond the ensemble is refused"
 expect_status 2 "$COUETTE" simulate ens.ini --members 3 -o Y.h5 -q &&
   expect_in "$work/err" '\-\-members=3: allowed A:B' "--members needs A:B"
 [ ! -f Y.h5 ] || fail "a refused --members wrote Y.h5"

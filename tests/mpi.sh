@@ -11,57 +11,18 @@ if [ -z "${MPIRUN:-}" ]; then
   echo "couette is built without MPI (./configure --with-mpi): skipped"
   exit 77
 fi
+scenes=$(cd "$srcdir/tests/scenes" && pwd)
 cd "$work" || exit 1
 # OpenMPI refuses root unless told, and needs no network for one machine
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl=self,vader OMPI_MCA_plm_rsh_agent=false OMPI_MCA_rmaps_base_oversubscribe=1
 mpirun () { "$MPIRUN" --oversubscribe -np "$@"; }
 
-cat > ens.ini <<'INI'
-; the paper's small cell (Fig. 10/11), short, all observers
-[box]
-Lx = 20
-Ly = 20
-[particles]
-N = 50
-[collisions]
-e_n = 0.8
-e_t = -0.3
-mu = 0.2
-[walls]
-U = 5
-[init]
-temperature = 10
-seed = 7
-[run]
-time = 10
-relax = 20
-[observe]
-sample_every = 0.5
-stripe_width = 4
-msd = yes
-vacf = yes
-corr_time = 5
-transport_stripe = 4
-ensemble = 5
-ensemble_relax = 5
-ensemble_profile_time = 10
-pressure = yes
-timeseries = 1
-wall_sequences = yes
-INI
-results () {
-  "$COUETTE" info "$1" | grep -vE '^(cpu_s|collisions_per_s|ensemble_cpu_s|ensemble_jobs) ='
-  "$COUETTE" export "$1" /transport/t /transport/msd_x /transport/msd_y /transport/vacf_x \
-    /transport/vacf_y /transport/msd_x_err /transport/vacf_x_err
-  "$COUETTE" export "$1" /state/x /state/y /state/vx /state/vy /state/omega
-  "$COUETTE" export "$1" /profiles/y /profiles/T_x /profiles/T_x_err /profiles/area_fraction
-  "$COUETTE" export "$1" /timeseries/t /timeseries/mean_y /timeseries/asymmetry
-}
-expect_status 0 "$COUETTE" simulate ens.ini -o S.h5 -j1 -q && results S.h5 > S.txt
+cp "$scenes/ensemble-cell.ini" ens.ini
+expect_status 0 "$COUETTE" simulate ens.ini -o S.h5 -j1 -q && ensemble_results S.h5 > S.txt
 for k in 1 2 3; do
   if expect_status 0 mpirun $k "$COUETTE" simulate ens.ini -o R$k.h5 -q; then
-    results R$k.h5 > R$k.txt
+    ensemble_results R$k.h5 > R$k.txt
     cmp -s S.txt R$k.txt && pass "mpirun -np $k = --jobs 1, to the last bit ($(wc -l < S.txt) lines)" ||
       fail "mpirun -np $k differs: $(diff S.txt R$k.txt | head -n 4)"
   fi

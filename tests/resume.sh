@@ -9,28 +9,7 @@
 # checkpoint instant.
 . "$srcdir/tests/testlib.sh"
 cd "$work" || exit 1
-cat > cell.ini <<'INI'
-; the paper's cell
-[box]
-Lx = 40
-Ly = 40
-[particles]
-N = 240
-[collisions]
-e_n = 0.8
-e_t = -0.3
-mu = 0.2
-[walls]
-U = 5
-[run]
-relax = 10
-time = 3000
-checkpoint_every = 50
-rebase_every = 7
-[observe]
-timeseries = 1
-pressure = yes
-INI
+cell_scene 3000 | sed 's/^\[run\]/[run]\ncheckpoint_every = 50/' > cell.ini
 # soft spheres cost more per time unit: a shorter run, checkpoints more often
 sed -e 's/^time = 3000/time = 40/' -e 's/^checkpoint_every = 50/checkpoint_every = 0.5/' \
     -e 's/^\[run\]/[run]\nengine = dem/' cell.ini > soft.ini

@@ -7,27 +7,7 @@
 # plain lines with the percent done, collisions per second and time left.
 . "$srcdir/tests/testlib.sh"
 cd "$work" || exit 1
-cat > cell.ini <<'INI'
-; the paper's cell, no run.checkpoint_every
-[box]
-Lx = 40
-Ly = 40
-[particles]
-N = 240
-[collisions]
-e_n = 0.8
-e_t = -0.3
-mu = 0.2
-[walls]
-U = 5
-[run]
-relax = 10
-time = 4000
-rebase_every = 7
-[observe]
-timeseries = 1
-pressure = yes
-INI
+cell_scene 4000 > cell.ini   # no run.checkpoint_every
 sed -e 's/^time = 4000/time = 60/' -e 's/^\[run\]/[run]\nengine = dem/' cell.ini > soft.ini
 
 # signal_case SCENE SIGNAL STATUS: A to the end; B stopped by SIGNAL once

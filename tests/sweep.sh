@@ -8,27 +8,7 @@
 # the scene file's message; a foreign file in the way refused.
 . "$srcdir/tests/testlib.sh"
 cd "$work" || exit 1
-cat > cell.ini <<'INI'
-; the paper's cell, short
-[box]
-Lx = 40
-Ly = 40
-[particles]
-N = 240
-[collisions]
-e_n = 0.8
-e_t = -0.3
-mu = 0.2
-[walls]
-U = 5
-[run]
-relax = 10
-time = 600
-rebase_every = 7
-[observe]
-timeseries = 1
-pressure = yes
-INI
+cell_scene 600 > cell.ini
 vary="--vary collisions.e_n=0.7,0.9 --vary init.seed=1..2"
 names="e_n=0.7,seed=1 e_n=0.7,seed=2 e_n=0.9,seed=1 e_n=0.9,seed=2"
 

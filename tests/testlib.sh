@@ -54,3 +54,24 @@ same_run () {
     fail "$3: tallies differ: $(paste "$1.info" "$2.info" | head -n 4)"
   fi
 }
+
+# ensemble_results FILE: what the ensemble tests compare, as text (%.17g
+# round-trips doubles): every scalar result but the CPU times, and the
+# datasets of each group.
+ensemble_results () {
+  "$COUETTE" info "$1" | grep -vE '^(cpu_s|collisions_per_s|ensemble_cpu_s|ensemble_jobs) ='
+  "$COUETTE" export "$1" /transport/t /transport/msd_x /transport/msd_y /transport/vacf_x \
+    /transport/vacf_y /transport/msd_x_err /transport/vacf_x_err
+  "$COUETTE" export "$1" /state/x /state/y /state/vx /state/vy /state/omega
+  "$COUETTE" export "$1" /profiles/y /profiles/T_x /profiles/T_x_err /profiles/area_fraction
+  "$COUETTE" export "$1" /timeseries/t /timeseries/mean_y /timeseries/asymmetry
+}
+
+# cell_scene TIME: the paper's cell (N = 240, Lx = Ly = 40) measured for
+# TIME after a relaxation of 10, rebasing every 7, with a time series and
+# the pressure.
+cell_scene () {
+  printf '%s\n' "; the paper's cell" '[box]' 'Lx = 40' 'Ly = 40' '[particles]' 'N = 240' \
+    '[collisions]' 'e_n = 0.8' 'e_t = -0.3' 'mu = 0.2' '[walls]' 'U = 5' '[run]' \
+    'relax = 10' "time = $1" 'rebase_every = 7' '[observe]' 'timeseries = 1' 'pressure = yes'
+}
