@@ -108,7 +108,6 @@ cmd_simulate (int argc, char **argv)
     { NULL, 0, NULL, 0 }
   };
   simulate_options opt = { NULL, NULL, NULL, PROGRESS_NONE, 60, 0, NULL, 0, 0 };
-  const char *progress_when = "auto";
   const char *engine = NULL;
   scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
@@ -117,6 +116,7 @@ cmd_simulate (int argc, char **argv)
 
   couette_gsl_quiet ();
   h5_quiet ();
+  run_control_progress ("simulate", "auto", &opt.progress);
   optind = 1;
   while ((c = getopt_long (argc, argv, "o:j:qhV", longopts, NULL)) != -1)
     switch (c)
@@ -180,7 +180,6 @@ cmd_simulate (int argc, char **argv)
       case OPT_PROGRESS:
         if (!run_control_progress ("simulate", optarg, &opt.progress))
           return cli_usage_error ("simulate");
-        progress_when = optarg;
         break;
       case OPT_PROGRESS_EVERY:
         if (parse_double (optarg, &opt.progress_every) || opt.progress_every <= 0)
@@ -265,8 +264,6 @@ cmd_simulate (int argc, char **argv)
     scene->seed = seed;
   if (quiet)
     opt.progress = PROGRESS_NONE;
-  else if (!strcmp (progress_when, "auto"))
-    run_control_progress ("simulate", "auto", &opt.progress);
   opt.stop = run_control_catch ();
 
   if (ranks_start (&argc, &argv))

@@ -253,9 +253,9 @@ cmd_sweep (int argc, char **argv)
   const char **set = calloc ((size_t) argc, sizeof *set);
   size_t n_vary = 0, n_set = 0;
   int jobs = 0, task = -1, tasks = 0, quiet = 0, c, rc = 1;
-  const char *when = "auto";
   couette_gsl_quiet ();
   h5_quiet ();
+  run_control_progress ("sweep", "auto", &r.progress);
   optind = 1;
   while ((c = getopt_long (argc, argv, "o:j:qhV", longopts, NULL)) != -1)
     switch (c)
@@ -284,7 +284,6 @@ cmd_sweep (int argc, char **argv)
       case OPT_PROGRESS:
         if (!run_control_progress ("sweep", optarg, &r.progress))
           goto usage;
-        when = optarg;
         break;
       case 'q':
         quiet = 1;
@@ -358,8 +357,6 @@ cmd_sweep (int argc, char **argv)
     }
   if (quiet)
     r.progress = PROGRESS_NONE;
-  else if (!strcmp (when, "auto"))
-    run_control_progress ("sweep", "auto", &r.progress);
   size_t runs = sweep_runs (r.sw);
   r.status = calloc (runs, sizeof *r.status);
   r.cpu = calloc (runs, sizeof *r.cpu);
