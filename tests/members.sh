@@ -8,7 +8,8 @@
 # snapshots, MSD and VACF); the comparison covers every scalar result
 # but the CPU times and the datasets of each group (testlib.sh's
 # ensemble_results).  Also: merge refuses
-# parts that are not one run's members, each once, naming the file.
+# parts that are not one run's members, each once, naming the file; and
+# --jobs defaults to the CPUs of the affinity mask (taskset).
 . "$srcdir/tests/testlib.sh"
 scenes=$(cd "$srcdir/tests/scenes" && pwd)
 cd "$work" || exit 1
@@ -28,6 +29,16 @@ cmp -s S.txt P.txt && pass "3 workers = one process, to the last bit ($(wc -l < 
   fail "3 workers differ: $(diff S.txt P.txt | head -n 4)"
 cmp -s S.txt M.txt && pass "merged parts = one process, to the last bit" ||
   fail "merged parts differ: $(diff S.txt M.txt | head -n 4)"
+
+# --jobs defaults to the CPUs of the affinity mask, not the online CPUs
+if command -v taskset >/dev/null && [ "$(nproc --all)" -ge 2 ]; then
+  expect_status 0 taskset -c 0 "$COUETTE" simulate ens.ini -o T1.h5 -q
+  expect_status 0 taskset -c 0,1 "$COUETTE" simulate ens.ini -o T2.h5 -q
+  j1=$("$COUETTE" info T1.h5 | sed -n 's/^ensemble_jobs = //p')
+  j2=$("$COUETTE" info T2.h5 | sed -n 's/^ensemble_jobs = //p')
+  [ "$j1" = 1 ] && [ "$j2" = 2 ] && pass "--jobs default: 1 worker on 1 CPU of the mask, 2 on 2" ||
+    fail "--jobs default under taskset: $j1 and $j2 workers, expected 1 and 2"
+fi
 
 # refusals: a member missing, a member twice, a foreign file, another seed
 expect_status 2 "$COUETTE" merge part0:1.h5 part4:4.h5 -o X.h5 &&
