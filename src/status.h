@@ -20,7 +20,7 @@ enum couette_code
   COUETTE_ENUMERIC = 5,  /* a numerical method failed (no root, no convergence) */
   COUETTE_ECOLLAPSE = 6, /* inelastic collapse stopped a simulation */
   COUETTE_EINTERNAL = 7, /* an invariant of the program itself was broken */
-  COUETTE_EINTERRUPTED = 8 /* a run was asked to stop (a signal) and did */
+  COUETTE_EINTERRUPTED = 9 /* a run was asked to stop (a signal) and did */
 };
 
 #define COUETTE_STATUS_MSG_MAX 1024
