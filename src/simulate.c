@@ -103,6 +103,9 @@ typedef struct
   couette_field f[9];
 } checkpoint_fields;
 
+/* the fields, and where the run's own begin */
+enum { CHECKPOINT_FIELDS = 9, CHECKPOINT_RUN = 4 };
+
 static void
 checkpoint_fields_of (run *r, checkpoint_fields *c)
 {
@@ -167,9 +170,25 @@ write_checkpoint_group (run *r, h5out *out, couette_status *status)
   checkpoint_fields_of (r, &c);
   couette_field stream = { "stream", FIELD_TEXT, (void *) h5out_partial (r->out), 0, 0 };
   couette_store *store = h5_store_create (out, "/checkpoint", status);
-  int rc = store ? store->put (store->ctx, c.f, 9, status) : status->code;
+  int rc = store ? store->put (store->ctx, c.f, CHECKPOINT_FIELDS, status) : status->code;
   if (!rc)
     rc = store->put (store->ctx, &stream, 1, status);
+  h5_store_close (store);
+  return rc;
+}
+
+/* The run lengths, seed and engine (the checkpoint's fields from time
+ * on), as group PATH of OUT: what stored_scene reads with the scene text. */
+
+static int
+write_run_group (run *r, h5out *out, const char *path, couette_status *status)
+{
+  checkpoint_fields c;
+  checkpoint_fields_of (r, &c);
+  couette_store *store = h5_store_create (out, path, status);
+  int rc = store ? store->put (store->ctx, c.f + CHECKPOINT_RUN,
+                               CHECKPOINT_FIELDS - CHECKPOINT_RUN, status)
+                 : status->code;
   h5_store_close (store);
   return rc;
 }
@@ -202,37 +221,15 @@ write_checkpoint (run *r, couette_status *status)
   return 0;
 }
 
-static char *read_text (const couette_store *store, const char *name,
-                        couette_status *status);
-
-/* The output, opened before the run: the partial one a resumed run's
- * checkpoint names, or a new one. */
-static int
-open_output (run *r, couette_status *status)
-{
-  char *partial = NULL;
-  if (r->options->resume)
-    {
-      couette_store *ck = h5_store_open (r->options->resume, "/checkpoint", status);
-      partial = ck ? read_text (ck, "stream", status) : NULL;
-      h5_store_close (ck);
-      if (!partial)
-        return couette_context (status, "resuming from %s: ", r->options->resume);
-    }
-  r->out = partial ? h5out_resume (r->options->output, partial, status)
-                   : create (r, r->options->output, status);
-  free (partial);
-  /* an ensemble's members hand their observers on in memory */
-  if (r->out && !ensemble_wanted (r->scene) && observe_stream (r->obs, r->out, status))
-    return couette_context (status, "%s: ", r->options->output);
-  return r->out ? 0 : status->code;
-}
-
+/* The output: the one open since the start (a run's), or a new one (an
+ * ensemble's). */
 static int
 write_output (run *r, couette_status *status)
 {
-  h5out *out = r->out;
+  h5out *out = r->out ? r->out : create (r, r->options->output, status);
   r->out = NULL;
+  if (!out)
+    return status->code;
   if (write_scene (r, out, status)
       || write_state (r, out, "/state", status)
       || write_results (r, out, status)
@@ -263,11 +260,14 @@ read_text (const couette_store *store, const char *name, couette_status *status)
   return text;
 }
 
-couette_scene *
-simulate_checkpoint_scene (const char *path, couette_status *status)
+/* The scene of the checkpoint or part PATH: its text with the run
+ * lengths, seed and engine of group GROUP (checkpoint_fields). */
+static couette_scene *
+stored_scene (const char *path, const char *group, const char *what,
+              couette_status *status)
 {
   couette_store *root = h5_store_open (path, "/", status);
-  couette_store *ck = root ? h5_store_open (path, "/checkpoint", status) : NULL;
+  couette_store *ck = root ? h5_store_open (path, group, status) : NULL;
   char *text = NULL, *scene_path = NULL, engine[16];
   couette_scene *scene = NULL;
   double time, relax, every;
@@ -282,7 +282,7 @@ simulate_checkpoint_scene (const char *path, couette_status *status)
   if (!ck || !(text = read_text (root, "scene_text", status))
       || ck->get (ck->ctx, f, sizeof f / sizeof *f, status))
     {
-      couette_context (status, "%s is not a couette checkpoint: ", path);
+      couette_context (status, "%s is not a couette %s: ", path, what);
       goto done;
     }
   scene_path = read_text (root, "scene_path", NULL);
@@ -308,6 +308,47 @@ done:
   h5_store_close (ck);
   h5_store_close (root);
   return scene;
+}
+
+int
+simulate_holds (const char *path, const char *scene_text, couette_status *status)
+{
+  couette_store *root = h5_store_open (path, "/", status);
+  char *text = root ? read_text (root, "scene_text", status) : NULL;
+  int same = text && !strcmp (text, scene_text);
+  free (text);
+  h5_store_close (root);
+  if (!root || !text)
+    return -1;
+  return same;
+}
+
+couette_scene *
+simulate_checkpoint_scene (const char *path, couette_status *status)
+{
+  return stored_scene (path, "/checkpoint", "checkpoint", status);
+}
+
+/* The output of a run, opened before it: the partial one a resumed run's
+ * checkpoint names, or a new one; its streams start there. */
+static int
+open_output (run *r, couette_status *status)
+{
+  char *partial = NULL;
+  if (r->options->resume)
+    {
+      couette_store *ck = h5_store_open (r->options->resume, "/checkpoint", status);
+      partial = ck ? read_text (ck, "stream", status) : NULL;
+      h5_store_close (ck);
+      if (!partial)
+        return couette_context (status, "resuming from %s: ", r->options->resume);
+    }
+  r->out = partial ? h5out_resume (r->options->output, partial, status)
+                   : create (r, r->options->output, status);
+  free (partial);
+  if (r->out && observe_stream (r->obs, r->out, status))
+    return couette_context (status, "%s: ", r->options->output);
+  return r->out ? 0 : status->code;
 }
 
 static int
@@ -348,28 +389,53 @@ done:
 
 /* ---- the run ------------------------------------------------------- */
 
-static void
-progress (const run *r, double *last_wall)
+/* The loop comes back often, so that a stop asked for and the progress
+ * reports are seen soon, yet never where that would change the
+ * arithmetic.  While measuring it comes back at each sample instant,
+ * where the engine stops anyway (a stop just short of one would take the
+ * sample early: measure.h's tolerance).  While relaxing, with no samples,
+ * the stretch is cut into spans of about a tenth of a second: the engines
+ * move no disk when they stop, and step on their own grid. */
+typedef struct
 {
-  double w = clock_wall_seconds ();
-  if (!r->options->progress || w - *last_wall < 0.5)
-    return;
-  *last_wall = w;
-  const couette_tally *t = engine_tally (r->engine);
-  fprintf (stderr, "\rcouette simulate: %s t = %.6g of %.6g, %llu collisions   ",
-           r->measuring ? "measuring" : "relaxing", now (r),
-           r->scene->relax + r->scene->time, (unsigned long long) t->collisions);
+  double span;             /* simulated time of the next cut */
+  double wall;             /* wall clock at its start */
+} cutter;
+
+static double
+cut (cutter *c, double t, double stop)
+{
+  c->wall = clock_wall_seconds ();
+  return fmin (stop, t + c->span);
+}
+
+static void
+cut_adapt (cutter *c)
+{
+  double w = clock_wall_seconds () - c->wall;
+  if (w < 0.05)
+    c->span *= 2;
+  else if (w > 0.2)
+    c->span /= 2;
 }
 
 /* Advance through relaxation and measurement, sampling, checkpointing.
  * At each instant the order is fixed -- start of measurement, sample,
- * checkpoint -- so a resumed run finds everything of that instant done. */
+ * checkpoint -- so a resumed run finds everything of that instant done.
+ * Asked to stop, the run goes on to the engine's next safe instant and
+ * checkpoints there (a checkpoint elsewhere would change the arithmetic
+ * of the rest of the run). */
 static int
 loop (run *r, couette_status *status)
 {
   const couette_scene *s = r->scene;
   const double end = s->relax + s->time, every = s->checkpoint_every;
-  double last_wall = clock_wall_seconds ();
+  volatile sig_atomic_t *asked = r->options->stop;
+  double stop_at = INFINITY;   /* the safe instant, once asked to stop */
+  cutter c = { end / 1000, 0 };
+  progress p;
+  progress_start (&p, r->options->progress, r->options->progress_every, stderr,
+                  "couette simulate", end > 0 ? now (r) / end : 1);
   int checkpoint_due = 0, rc;
   for (;;)
     {
@@ -383,17 +449,27 @@ loop (run *r, couette_status *status)
         }
       if (r->measuring && (rc = measure_until (s, r->engine, r->obs, t, end, status)))
         return rc;
-      if (checkpoint_due && t < end && (rc = write_checkpoint (r, status)))
+      if ((checkpoint_due || t >= stop_at) && t < end
+          && (rc = write_checkpoint (r, status)))
         return rc;
       checkpoint_due = 0;
+      if (t >= stop_at && t < end)
+        {
+          progress_end (&p);
+          return couette_fail (status, COUETTE_EINTERRUPTED,
+                               "stopped at t = %.17g: checkpoint %s written; continue "
+                               "with --resume=%s", t, r->checkpoint_path,
+                               r->checkpoint_path);
+        }
       if (r->measuring && t >= end)
         break;
+      if (asked && *asked && stop_at == INFINITY)
+        stop_at = engine_safe_time (r->engine);
       double next_ck = every > 0 ? every * (floor (t / every) + 1) : INFINITY;
-      double stop = fmin (r->measuring ? end : s->relax, next_ck);
-      /* progress reports cut the stretch further; that changes no
-       * arithmetic (the engine moves no disk when it stops) */
-      if (r->options->progress && stop - t > end / 200)
-        stop = t + end / 200;
+      double stop = fmin (fmin (r->measuring ? end : s->relax, next_ck), stop_at);
+      stop = r->measuring ? fmin (stop, observe_next_time (r->obs)) : cut (&c, t, stop);
+      const couette_tally *tally = engine_tally (r->engine);
+      double collisions0 = (double) tally->collisions;
       double cpu_mark = clock_cpu_seconds ();
       if (r->measuring)
         {
@@ -401,7 +477,10 @@ loop (run *r, couette_status *status)
           r->cpu_measure += clock_cpu_seconds () - cpu_mark;
         }
       else
-        rc = engine_step (r->engine, stop, status);
+        {
+          rc = engine_step (r->engine, stop, status);
+          cut_adapt (&c);
+        }
       if (rc == COUETTE_ECOLLAPSE)
         {
           r->collapsed = 1;
@@ -415,11 +494,83 @@ loop (run *r, couette_status *status)
       /* the event-driven engine stops exactly at next_ck, the soft-sphere
        * engine at the first step at or past it */
       checkpoint_due = now (r) >= next_ck;
-      progress (r, &last_wall);
+      progress_update (&p, now (r) / end, (double) tally->collisions - collisions0);
     }
-  if (r->options->progress)
-    fputc ('\n', stderr);
+  progress_end (&p);
   return r->collapsed ? COUETTE_ECOLLAPSE : 0;
+}
+
+/* The output of a run that ended with RC; RC, or the writing's failure. */
+static int
+output (run *r, int rc, couette_status *status)
+{
+  if (rc != 0 && rc != COUETTE_ECOLLAPSE)
+    return rc;
+  couette_status write_status;
+  couette_status_clear (&write_status);
+  if (write_output (r, &write_status))
+    {
+      *status = write_status;
+      return write_status.code;
+    }
+  return rc;
+}
+
+/* The output of an ensemble run (or merge) ENS that ended with RC. */
+static int
+ensemble_output (run *r, ensemble_result *ens, int rc, couette_status *status)
+{
+  r->ensemble = ens;
+  r->measuring = 1;
+  r->cpu_measure = ens->cpu_measure;
+  r->collapsed = ens->collapsed;
+  r->collapse_time = ens->collapse_time;
+  snprintf (r->collapse_message, sizeof r->collapse_message, "%s", ens->collapse_message);
+  return output (r, rc, status);
+}
+
+/* R set up to run SCENE: its checkpoint path, RNG, engine (at the initial
+ * condition) and observers; 0 or a failure (release with run_close). */
+static int
+run_open (run *r, couette_scene *scene, int argc, char **argv,
+          const simulate_options *options, couette_status *status)
+{
+  memset (r, 0, sizeof *r);
+  r->scene = scene;
+  r->options = options;
+  r->argc = argc;
+  r->argv = argv;
+  if (options->checkpoint)
+    r->checkpoint_path = strdup (options->checkpoint);
+  else
+    {
+      size_t len = strlen (options->output) + 8;
+      r->checkpoint_path = malloc (len);
+      if (r->checkpoint_path)
+        snprintf (r->checkpoint_path, len, "%s.ckpt", options->output);
+    }
+  r->rng = gsl_rng_alloc (gsl_rng_mt19937);
+  if (!r->rng || !r->checkpoint_path)
+    return couette_fail (status, COUETTE_ENOMEM, "out of memory");
+  gsl_rng_set (r->rng, (unsigned long) scene->seed);
+  if (!(r->engine = engine_alloc (scene, r->rng, status))
+      || !(r->obs = observe_alloc (scene, scene->time, status)))
+    return status->code;
+  return 0;
+}
+
+static void
+run_close (run *r)
+{
+  if (r->checkpointed)
+    h5out_keep (r->out);
+  else
+    h5out_abort (r->out);
+  ensemble_result_free (r->ensemble);
+  observe_free (r->obs);
+  engine_free (r->engine);
+  gsl_rng_free (r->rng);
+  free (r->checkpoint_path);
 }
 
 int
@@ -427,85 +578,95 @@ simulate_run (couette_scene *scene, int argc, char **argv,
               const simulate_options *options, couette_status *status)
 {
   run r;
-  memset (&r, 0, sizeof r);
-  r.scene = scene;
-  r.options = options;
-  r.argc = argc;
-  r.argv = argv;
-  int rc = 0;
-  if (options->checkpoint)
-    r.checkpoint_path = strdup (options->checkpoint);
-  else
-    {
-      size_t len = strlen (options->output) + 8;
-      r.checkpoint_path = malloc (len);
-      if (r.checkpoint_path)
-        snprintf (r.checkpoint_path, len, "%s.ckpt", options->output);
-    }
-  r.rng = gsl_rng_alloc (gsl_rng_mt19937);
-  if (!r.rng || !r.checkpoint_path)
-    {
-      rc = couette_fail (status, COUETTE_ENOMEM, "out of memory");
-      goto done;
-    }
-  gsl_rng_set (r.rng, (unsigned long) scene->seed);
-  r.engine = engine_alloc (scene, r.rng, status);
-  if (!r.engine)
-    {
-      rc = status->code;
-      goto done;
-    }
-  r.obs = observe_alloc (scene, scene->time, status);
-  if (!r.obs)
-    {
-      rc = status->code;
-      goto done;
-    }
-  if ((options->resume && (rc = load_checkpoint (&r, status)))
-      || (rc = open_output (&r, status)))
+  int rc = run_open (&r, scene, argc, argv, options, status);
+  if (rc)
+    goto done;
+  if (options->resume && (rc = load_checkpoint (&r, status)))
     goto done;
   ensemble_result ens;
   memset (&ens, 0, sizeof ens);
+  h5out *part = NULL;
+  if (options->members_end && !ensemble_wanted (scene))
+    {
+      rc = couette_fail (status, COUETTE_EINVAL, "--members: %s runs no ensemble "
+                         "(observe.ensemble > 1 with msd or vacf)", scene->path);
+      goto done;
+    }
   if (ensemble_wanted (scene))
     {
-      /* the paper's ensemble of perturbed members (ensemble.h) */
-      ensemble_options eo = { options->jobs, options->output, options->progress };
       if (options->resume)
         {
           rc = couette_fail (status, COUETTE_EINVAL, "--resume: an ensemble run "
                              "(observe.ensemble > 1) writes no checkpoints");
           goto done;
         }
+      /* the members of a range: a part for couette merge (ensemble.h) */
+      if (options->members_end
+          && (!(part = create (&r, options->output, status))
+              || write_run_group (&r, part, "/run", status)))
+        {
+          h5out_abort (part);
+          rc = couette_context (status, "%s: ", options->output);
+          goto done;
+        }
+      /* the paper's ensemble of perturbed members (ensemble.h) */
+      ensemble_options eo = { options->jobs, options->output, options->progress,
+                              options->progress_every, options->stop,
+                              options->members_first, options->members_end, part };
       rc = ensemble_run (scene, r.engine, r.obs, &eo, &ens, status);
       r.ensemble = &ens;
-      r.measuring = 1;
-      r.cpu_measure = ens.cpu_measure;
-      r.collapsed = ens.collapsed;
-      r.collapse_time = ens.collapse_time;
-      snprintf (r.collapse_message, sizeof r.collapse_message, "%s",
-                ens.collapse_message);
-    }
-  else
-    rc = loop (&r, status);
-  if (rc == 0 || rc == COUETTE_ECOLLAPSE)
-    {
-      couette_status write_status;
-      couette_status_clear (&write_status);
-      if (write_output (&r, &write_status))
+      if (part)
         {
-          *status = write_status;
-          rc = write_status.code;
+          if (rc && rc != COUETTE_ECOLLAPSE)
+            h5out_abort (part);
+          else if (h5out_commit (part, status))
+            rc = status->code;
+          goto done;
         }
+      rc = ensemble_output (&r, &ens, rc, status);
     }
+  else if (!(rc = open_output (&r, status)))
+    rc = output (&r, loop (&r, status), status);
 done:
-  if (r.checkpointed)
-    h5out_keep (r.out);
-  else
-    h5out_abort (r.out);
-  ensemble_result_free (r.ensemble);
-  observe_free (r.obs);
-  engine_free (r.engine);
-  gsl_rng_free (r.rng);
-  free (r.checkpoint_path);
+  run_close (&r);
+  return rc;
+}
+
+int
+simulate_merge (const char *const *part, size_t n, int argc, char **argv,
+                const char *output, couette_status *status)
+{
+  couette_scene *scene = stored_scene (part[0], "/run", "part of an ensemble run", status);
+  if (!scene)
+    return status->code;
+  int rc = 0;
+  for (size_t k = 1; k < n && !rc; k++)
+    {
+      couette_scene *other = stored_scene (part[k], "/run", "part of an ensemble run",
+                                           status);
+      if (!other)
+        rc = status->code;
+      else if (strcmp (other->text, scene->text) || other->time != scene->time
+               || other->relax != scene->relax || other->seed != scene->seed
+               || other->engine != scene->engine)
+        rc = couette_fail (status, COUETTE_EINVAL, "%s: another scene, run length, "
+                           "seed or engine than %s: not parts of one run", part[k],
+                           part[0]);
+      scene_free (other);
+    }
+  simulate_options options = { .output = output };
+  run r;
+  memset (&r, 0, sizeof r);
+  ensemble_result ens;
+  memset (&ens, 0, sizeof ens);
+  if (!rc && !(rc = run_open (&r, scene, argc, argv, &options, status)))
+    {
+      rc = ensemble_merge (scene, r.engine, r.obs, part, n, &ens, status);
+      r.ensemble = &ens;
+      rc = ensemble_output (&r, &ens, rc, status);
+    }
+  r.ensemble = &ens;
+  run_close (&r);
+  scene_free (scene);
   return rc;
 }

@@ -27,6 +27,8 @@ for sub in $subcommands; do
   case $sub in
     bench) continue ;;   # reads no file
     simulate) set -- "$missing.ini" -o "$work/out.h5" ;;
+    sweep) set -- "$missing.ini" --vary init.seed=1..2 -o "$work/sweep" ;;
+    merge) set -- "$missing.h5" -o "$work/merged.h5" ;;
     jr|stability) set -- --scene="$missing.ini" --print ;;
     export) set -- "$missing.h5" /results/t ;;
     *) set -- "$missing.h5" ;;

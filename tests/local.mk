@@ -73,3 +73,8 @@ check_PROGRAMS += tests/print_layout
 tests_print_layout_LDADD = src/libcouette.a $(COUETTE_LIBS)
 TESTS += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
 EXTRA_DIST += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
+
+# Sweeps over scene keys (src/sweep.h).
+check_PROGRAMS += tests/check_sweep
+TESTS += tests/check_sweep
+tests_check_sweep_CFLAGS = $(TESTS_CFLAGS)

@@ -2,6 +2,9 @@
  * engine and write the observables (see src/simulate.h). */
 #include <config.h>
 #include "cli/commands.h"
+#include "cli/run_control.h"
+#include "cli/ranks.h"
+#include "cli/simulate_ranks.h"
 #include "scene.h"
 #include "scene_override.h"
 #include "engine.h"
@@ -17,8 +20,8 @@
 #include <string.h>
 #include <unistd.h>
 
-enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED,
-       OPT_SET, OPT_DRY_RUN };
+enum { OPT_RESUME = 256, OPT_CHECKPOINT, OPT_ENGINE, OPT_TIME, OPT_SEED, OPT_PROGRESS,
+       OPT_PROGRESS_EVERY, OPT_MEMBERS, OPT_SET, OPT_DRY_RUN };
 
 static void
 simulate_usage (FILE *out)
@@ -49,9 +52,19 @@ simulate_usage (FILE *out)
     "                          overrides init.seed\n"
     "  -j, --jobs=N            worker processes for the members of a transport\n"
     "                          ensemble (observe.ensemble > 1; default: the\n"
-    "                          online CPUs); the result does not depend on N\n"
-    "  -q, --quiet             no progress report (progress is printed on\n"
-    "                          stderr only when stderr is a terminal)\n"
+    "                          CPUs this process may use, as nproc counts\n"
+    "                          them); the result does not depend on N\n"
+    "      --members=A:B       of an ensemble scene, members A to B only (from 0,\n"
+    "                          both included), run in this process: FILE is a\n"
+    "                          part for `couette merge` (a job array's task)\n"
+    "      --progress=WHEN     progress on stderr: auto (default: a line kept\n"
+    "                          up to date when stderr is a terminal, else\n"
+    "                          none), terminal, lines (a plain line every\n"
+    "                          --progress-every seconds, for batch logs) or\n"
+    "                          none; each says the percent done, collisions\n"
+    "                          per second and the time left\n"
+    "      --progress-every=S  seconds between progress lines (default 60)\n"
+    "  -q, --quiet             --progress=none\n"
     "  -h, --help              display this help and exit\n"
     "\n"
     "The file holds /scene, /state (final positions, velocities, spins), the\n"
@@ -59,7 +72,12 @@ simulate_usage (FILE *out)
     "cpu_s, collisions_per_s, power_in, power_dissipated, ...): see\n"
     "`couette info FILE`.  When inelastic collapse stops the run (exit\n"
     "status 3), the file is still written, with the collapse recorded in its\n"
-    "attributes collapsed, collapse_time and collapse_message.\n");
+    "attributes collapsed, collapse_time and collapse_message.\n"
+    "\n"
+    "SIGTERM or SIGINT (a batch system's end of a job, Ctrl-C) stops the run\n"
+    "at the engine's next safe instant with a checkpoint (--checkpoint), from\n"
+    "which --resume goes on exactly as a run never stopped; no FILE is\n"
+    "written.  A second signal ends the process at once.\n");
 }
 
 static int
@@ -105,13 +123,16 @@ simulate_main (int argc, char **argv, const char **sets)
     { "time", required_argument, NULL, OPT_TIME },
     { "seed", required_argument, NULL, OPT_SEED },
     { "jobs", required_argument, NULL, 'j' },
+    { "members", required_argument, NULL, OPT_MEMBERS },
+    { "progress", required_argument, NULL, OPT_PROGRESS },
+    { "progress-every", required_argument, NULL, OPT_PROGRESS_EVERY },
     { "quiet", no_argument, NULL, 'q' },
     { "set", required_argument, NULL, OPT_SET },
     { "dry-run", no_argument, NULL, 'n' },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 }
   };
-  simulate_options opt = { NULL, NULL, NULL, 0, 0 };
+  simulate_options opt = { NULL, NULL, NULL, PROGRESS_NONE, 60, 0, NULL, 0, 0 };
   const char *engine = NULL;
   scene_engine engine_kind = SCENE_ENGINE_EDMD;
   double time = NAN;
@@ -121,6 +142,7 @@ simulate_main (int argc, char **argv, const char **sets)
 
   couette_gsl_quiet ();
   h5_quiet ();
+  run_control_progress ("simulate", "auto", &opt.progress);
   optind = 1;
   while ((c = getopt_long (argc, argv, "o:j:qnh", longopts, NULL)) != -1)
     switch (c)
@@ -166,6 +188,33 @@ simulate_main (int argc, char **argv, const char **sets)
         if (!cli_parse_int ("simulate", "jobs", optarg, 1, 4096, &opt.jobs))
           return cli_usage_error ("simulate");
         break;
+      case OPT_MEMBERS:
+        {
+          unsigned long a, b;
+          int used = 0;
+          if (strchr (optarg, '-') || sscanf (optarg, "%lu:%lu%n", &a, &b, &used) != 2
+              || optarg[used] || a > b)
+            {
+              cli_error ("simulate", "--members=%s: allowed A:B, whole numbers "
+                         "0 <= A <= B (members A to B, from 0)", optarg);
+              return cli_usage_error ("simulate");
+            }
+          opt.members_first = a;
+          opt.members_end = b + 1;
+        }
+        break;
+      case OPT_PROGRESS:
+        if (!run_control_progress ("simulate", optarg, &opt.progress))
+          return cli_usage_error ("simulate");
+        break;
+      case OPT_PROGRESS_EVERY:
+        if (parse_double (optarg, &opt.progress_every) || opt.progress_every <= 0)
+          {
+            cli_error ("simulate", "--progress-every=%s: allowed a number of seconds > 0",
+                       optarg);
+            return cli_usage_error ("simulate");
+          }
+        break;
       case 'q':
         quiet = 1;
         break;
@@ -197,6 +246,11 @@ simulate_main (int argc, char **argv, const char **sets)
   if (opt.resume && n_sets)
     {
       cli_error ("simulate", "--set cannot change a resumed run");
+      return cli_usage_error ("simulate");
+    }
+  if (opt.resume && opt.members_end)
+    {
+      cli_error ("simulate", "--members: an ensemble run writes no checkpoints to resume");
       return cli_usage_error ("simulate");
     }
   if (opt.resume && have_seed)
@@ -255,12 +309,25 @@ simulate_main (int argc, char **argv, const char **sets)
       scene_free (scene);
       return 0;
     }
-  opt.progress = !quiet && isatty (STDERR_FILENO);
+  if (quiet)
+    opt.progress = PROGRESS_NONE;
+  opt.stop = run_control_catch ();
 
-  int rc = simulate_run (scene, argc, argv, &opt, &status);
-  if (rc)
+  if (ranks_start (&argc, &argv))
+    {
+      cli_error ("simulate", "MPI_Init failed");
+      scene_free (scene);
+      return 1;
+    }
+  int rc;
+  if (ranks_size () > 1)
+    rc = simulate_over_ranks (scene, argc, argv, &opt);
+  else if ((rc = simulate_run (scene, argc, argv, &opt, &status)))
     cli_error ("simulate", "%s", status.msg);
+  ranks_end ();
   scene_free (scene);
+  if (rc == COUETTE_EINTERRUPTED)
+    return 128 + run_control_signal ();
   return rc ? couette_exit_code (rc) : 0;
 }
 

@@ -13,6 +13,8 @@ int cmd_info (int argc, char **argv);
 int cmd_ls (int argc, char **argv);
 int cmd_stats (int argc, char **argv);
 int cmd_bench (int argc, char **argv);
+int cmd_merge (int argc, char **argv);
+int cmd_sweep (int argc, char **argv);
 
 /* Benchmarks, each printing `bench CASE key=value ...` lines. */
 int bench_edmd (int argc, char **argv);
@@ -22,6 +24,7 @@ int bench_memory (int quick);
 int bench_kinetic (int argc, char **argv);
 int bench_dem (int argc, char **argv);
 int bench_speed_error (int argc, char **argv);
+int bench_ensemble (int argc, char **argv);
 
 /* Shared by the subcommands: print "couette SUB: message" on stderr. */
 void cli_error (const char *sub, const char *fmt, ...)

@@ -27,6 +27,8 @@ static const subcommand subcommands[] = {
   { "ls", cmd_ls, "list a file's groups and datasets with shapes and units" },
   { "stats", cmd_stats, "statistics of runs: errors, correlation times, fits" },
   { "bench", cmd_bench, "benchmarks: speed against error" },
+  { "merge", cmd_merge, "combine the parts of an ensemble run (job arrays)" },
+  { "sweep", cmd_sweep, "simulate over the product of scene key values" },
 };
 #define N_SUBCOMMANDS (sizeof subcommands / sizeof subcommands[0])
 
@@ -42,7 +44,9 @@ static const char common_help[] =
   "  2  bad input: a bad option or argument, a missing or unreadable input\n"
   "     file, a bad scene, a file that is not a couette file or lacks what\n"
   "     the command reads\n"
-  "  3  inelastic collapse stopped a simulation (its file is still written)\n";
+  "  3  inelastic collapse stopped a simulation (its file is still written)\n"
+  "  130, 143  SIGINT or SIGTERM stopped a run at a checkpoint (128 + the\n"
+  "     signal; --resume goes on from it)\n";
 
 typedef enum { ASKS_NOTHING, ASKS_HELP, ASKS_VERSION } common_request;
 
