@@ -53,6 +53,24 @@ START_TEST (elastic_smooth_periodic)
 }
 END_TEST
 
+/* A rebase interval that binary floating point cannot hold exactly: the
+ * instants k 0.7 divided by 0.7 round below k (k = 3, 6, 12, ...), where
+ * the next rebase instant must still lie ahead of the last one (it once
+ * came out equal to it, and the run never got past t = 2.1). */
+START_TEST (rebase_interval_not_exact_in_binary)
+{
+  couette_scene *sc = test_scene ("[box]\nLx = 20\nLy = 20\nperiodic = xy\n"
+                                  "[particles]\nN = 40\nradius = 0.5\n"
+                                  "[collisions]\nmodel = smooth\ne_n = 1\n"
+                                  "[run]\ntime = 1\nrebase_every = 0.7\n");
+  edmd_engine *sim = test_engine (sc, 2);
+  advance_ok (sim, 20.0);
+  ck_assert_double_eq (sim->clock, 20.0);
+  edmd_free (sim);
+  scene_free (sc);
+}
+END_TEST
+
 /* The smallest periodic boxes: 3 cells a side, where a disk and its
  * image can both lie in the cells around another (the engine then
  * predicts afresh after every crossing, cells.narrow), and 5 cells, the
@@ -450,6 +468,7 @@ main (void)
   tcase_set_timeout (tc, 60);
   tcase_add_test (tc, elastic_smooth_periodic);
   tcase_add_test (tc, narrow_periodic_boxes);
+  tcase_add_test (tc, rebase_interval_not_exact_in_binary);
   tcase_add_test (tc, elastic_rough_periodic);
   tcase_add_test (tc, inelastic_energy_bookkeeping);
   tcase_add_test (tc, dense_inelastic_couette);

@@ -651,8 +651,13 @@ edmd_rebuild (edmd_engine *sim)
   for (size_t i = 0; i < s->n; i++)
     sim->q.time[i] = predict_full (sim, i);
   edmd_queue_build (&sim->q);
-  double k = floor (sim->origin / sim->rebase_every);
-  sim->next_rebase = (k + 1) * sim->rebase_every;
+  /* the next multiple of rebase_every after now: k rebase_every / rebase_every
+   * may round below k (3 * 0.7 / 0.7 = 2.9999999999999996), and the next
+   * rebase would then be this one again */
+  double k = floor (sim->origin / sim->rebase_every) + 1;
+  while (k * sim->rebase_every <= sim->origin)
+    k++;
+  sim->next_rebase = k * sim->rebase_every;
   sim->next_sort = sim->events_total + (uint64_t) EDMD_SORT_EVENTS * (s->n + 1);
 }
 
