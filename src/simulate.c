@@ -60,6 +60,7 @@ write_results (const run *r, h5out *out, couette_status *status)
     { "backstop_collisions", (double) (t->backstop_collisions[0]
                                        + t->backstop_collisions[1]) },
     { "overlaps_fixed", (double) t->overlaps_fixed },
+    { "tc_elastic", (double) t->tc_elastic },
     { "cpu_s", r->cpu_measure },
     { "collisions_per_s", r->cpu_measure > 0 ? t->collisions / r->cpu_measure : 0 },
     { "dissipated", t->dissipated },

@@ -6,7 +6,7 @@
  * time, then one output file written atomically:
  *   root attributes: provenance (h5.h) and the run's scalar results --
  *     collisions, events, cpu_s, collisions_per_s, wall and backstop
- *     collisions, overlaps_fixed, dissipated, wall_work, power_in,
+ *     collisions, overlaps_fixed, tc_elastic, dissipated, wall_work, power_in,
  *     power_dissipated (tally totals over the measurement divided by its
  *     length), collapsed (0 or 1), and on collapse collapse_time and
  *     collapse_message;

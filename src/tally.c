@@ -23,6 +23,7 @@ tally_pack (const couette_tally *t, double v[TALLY_PACKED])
   *p++ = t->dissipated;
   for (int k = 0; k < 4; k++)
     *p++ = t->virial[k];
+  *p++ = (double) t->tc_elastic;
 }
 
 void
@@ -44,6 +45,7 @@ tally_unpack (couette_tally *t, const double v[TALLY_PACKED])
   t->dissipated = *p++;
   for (int k = 0; k < 4; k++)
     t->virial[k] = *p++;
+  t->tc_elastic = (uint64_t) *p++;
 }
 
 void

@@ -21,6 +21,9 @@ typedef struct
    * only when the scene asks for wall_sequences. */
   uint64_t wall_sequences[2];
   uint64_t overlaps_fixed;    /* approaching overlapping pairs resolved */
+  /* collisions the TC model made elastic (collisions.tc), disk-disk and
+   * disk-wall together: how much the remedy changed */
+  uint64_t tc_elastic;
   double dissipated;          /* kinetic energy lost in all collisions */
   double wall_work[2];        /* work done by each wall on the gas */
   double wall_impulse[2][2];  /* momentum given by each wall, (x, y) */
@@ -33,8 +36,9 @@ typedef struct
 
 
 /* events, collisions; per wall: collisions, backstop collisions,
- * sequences, work, impulse x, y; overlaps fixed; dissipated; virial[4] */
-#define TALLY_PACKED 20
+ * sequences, work, impulse x, y; overlaps fixed; dissipated; virial[4];
+ * TC-elastic collisions */
+#define TALLY_PACKED 21
 
 void tally_pack (const couette_tally *t, double v[TALLY_PACKED]);
 void tally_unpack (couette_tally *t, const double v[TALLY_PACKED]);

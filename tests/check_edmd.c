@@ -400,14 +400,50 @@ START_TEST (collapse_and_tc)
         {
           ck_assert_msg (rc == 0, "%s", st.msg);
           ck_assert_double_eq (edmd_time (sim), 50);
+          ck_assert_uint_gt (sim->tally.tc_elastic, 0);
         }
       else
         {
+          ck_assert_uint_eq (sim->tally.tc_elastic, 0);
           ck_assert_int_eq (rc, COUETTE_ECOLLAPSE);
           ck_assert (strstr (st.msg, "inelastic collapse at t = ") != NULL);
           ck_assert_double_lt (edmd_time (sim), 50);
         }
       ck_assert_double_lt (edmd_max_overlap (sim, NULL), 1e-9);
+      edmd_free (sim);
+      scene_free (sc);
+    }
+}
+END_TEST
+
+/* The TC rule itself: A hits B at t = 0.5 (inelastic, e_n = 1/2, so B
+ * leaves at 3/4), B hits C a DELAY later.  Within tc of B's collision with
+ * A the second collision is elastic: only the first one's loss (1 - e^2)
+ * g^2 / 4 = 3/16 is dissipated; after tc it loses its own, 3/16 (3/4)^2. */
+START_TEST (tc_rule)
+{
+  const double tc = 0.01, e = 0.5, first = (1 - e * e) / 4;
+  const double second = first * (1 + e) / 2 * (1 + e) / 2;
+  for (int late = 0; late < 2; late++)
+    {
+      char text[512];
+      snprintf (text, sizeof text, collapse_scene, tc);
+      couette_scene *sc = test_scene (text);
+      sc->gas.e_n = e;
+      double delay = late ? 2 * tc : 0.5 * tc;
+      double x[3] = { 10, 12.5, 14.5 + 0.75 * delay }, y[3] = { 0, 0, 0 };
+      double vx[3] = { 1, 0, 0 }, vy[3] = { 0, 0, 0 };
+      couette_status st;
+      couette_status_clear (&st);
+      edmd_engine *sim = edmd_alloc (sc, x, y, vx, vy, NULL, 0, &st);
+      ck_assert_msg (sim != NULL, "%s", st.msg);
+      /* before A, left at 1/4, can reach the slower B again */
+      ck_assert_int_eq (edmd_advance (sim, 0.5 + 1.1 * delay, &st), 0);
+      ck_assert_uint_eq (sim->tally.collisions, 2);
+      ck_assert_uint_eq (sim->tally.tc_elastic, late ? 0 : 1);
+      /* the impulse form of the loss is exact to a few ulps */
+      ck_assert_double_eq_tol (sim->tally.dissipated,
+                               late ? first + second : first, 1e-14);
       edmd_free (sim);
       scene_free (sc);
     }
@@ -459,6 +495,7 @@ main (void)
   tcase_add_test (tc, between_wall_disks);
   tcase_add_test (tc, overlap_resolution);
   tcase_add_test (tc, collapse_and_tc);
+  tcase_add_test (tc, tc_rule);
   tcase_add_test (tc, rebasing_long_run);
   suite_add_tcase (s, tc);
   return check_run (s);

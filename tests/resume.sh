@@ -34,11 +34,14 @@ INI
 # soft spheres cost more per time unit: a shorter run, checkpoints more often
 sed -e 's/^time = 3000/time = 40/' -e 's/^checkpoint_every = 50/checkpoint_every = 0.5/' \
     -e 's/^\[run\]/[run]\nengine = dem/' cell.ini > soft.ini
+# the TC model (collisions.tc) at an e_n where it acts: each disk's time
+# of its last collision decides the next one's rule, and must survive
+sed -e 's/^e_n = 0.8/e_n = 0.6\ntc = 0.005/' cell.ini > tc.ini
 
 datasets="/state/x /state/y /state/vx /state/vy /state/omega /state/image_x /state/image_y"
 profiles="/profiles/area_fraction /profiles/T_x /profiles/T_x_err"
 series="/timeseries/t /timeseries/mean_y"
-tallies='^(collisions|events|wall_collisions_lower|dissipated|power_in|asymmetry|asymmetry_err) ='
+tallies='^(collisions|tc_elastic|events|wall_collisions_lower|dissipated|power_in|asymmetry|asymmetry_err) ='
 
 # resume_case SCENE: A uninterrupted; B killed after its first checkpoint,
 # then resumed; compare.
@@ -81,6 +84,10 @@ resume_case () {
 
 resume_case cell.ini
 resume_case soft.ini
+resume_case tc.ini
+tc_elastic=$("$COUETTE" info A.h5 | sed -n 's/^tc_elastic = //p')
+[ "${tc_elastic:-0}" -gt 0 ] && pass "tc.ini: the TC model acted ($tc_elastic elastic collisions)" ||
+  fail "tc.ini: no collision was made elastic (tc_elastic = $tc_elastic): the case tests nothing"
 
 # A resumed run keeps its run.time: the observers' blocks depend on it.
 expect_status 2 "$COUETTE" simulate --resume B.ckpt --time 80 -o C.h5 -q &&

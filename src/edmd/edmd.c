@@ -327,7 +327,10 @@ collide_pair (edmd_engine *sim, size_t i, size_t j, couette_status *status)
     }
   const edmd_contact *c = &sim->gas;
   if (sim->tc > 0 && (di < sim->tc || dj < sim->tc))
-    c = &sim->gas_elastic;
+    {
+      c = &sim->gas_elastic;
+      sim->tally.tc_elastic++;
+    }
   double vxi = s->m[i].vx, vyi = s->m[i].vy;
   edmd_impulse imp;
   if (sim->rough && c != &sim->gas_elastic)
@@ -373,7 +376,10 @@ collide_obstacle (edmd_engine *sim, size_t i, int w, double nx, double ny,
   double di = sim->history ? since_last (sim, i) : INFINITY;
   const edmd_contact *c = &sim->wall;
   if (sim->tc > 0 && di < sim->tc)
-    c = &sim->wall_elastic;
+    {
+      c = &sim->wall_elastic;
+      sim->tally.tc_elastic++;
+    }
   double u = sim->walls.u[w];
   double vxi = s->m[i].vx, vyi = s->m[i].vy;
   edmd_impulse imp;
