@@ -197,8 +197,12 @@ draw_velocities (const couette_scene *s, gsl_rng *rng, double u_mean,
 
 /* The paper's stripe: a square lattice in |y| < stripe_width / 2 moving
  * with the mean wall speed; the lowest disk is shot at the lower wall and
- * the highest at the upper wall, the two velocities mirror images of each
- * other under the point reflection that swaps the walls. */
+ * the highest at the upper wall.  The start is Galilei-symmetric: the
+ * point reflection (x, y, v) -> (-x, -y, -v), which swaps the walls, maps
+ * it onto itself, so that only rounding can choose a wall.  Site k of
+ * the lattice (row-major) reflects onto site S - 1 - k, so the disks fill
+ * the first and last N/2 sites (and the centre site for odd N), and disk
+ * i reflects onto disk N - 1 - i. */
 static int
 place_stripe (const couette_scene *s, double u_mean, double *x, double *y,
               double *vx, double *vy, couette_status *status)
@@ -225,10 +229,20 @@ place_stripe (const couette_scene *s, double u_mean, double *x, double *y,
                          "%zu x %zu with spacing %g x %g, which must exceed "
                          "the diameter %g and fit between the walls",
                          width, n, cols, rows, ax, ay, sigma);
+  size_t sites = cols * rows;
+  if (n % 2 == 1 && sites % 2 == 0)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "init.stripe_width = %g: %zu disks on a lattice of "
+                         "%zu x %zu sites have no filling symmetric under the "
+                         "point reflection (an odd N needs an odd number of "
+                         "sites); allowed: an even particles.N, or a width "
+                         "with an odd number of rows and columns",
+                         width, n, cols, rows);
   for (size_t i = 0; i < n; i++)
     {
-      x[i] = (i % cols + 0.5) * ax;
-      y[i] = -0.5 * width + (i / cols + 0.5) * ay;
+      size_t k = i < n / 2 ? i : i >= n - n / 2 ? sites - n + i : sites / 2;
+      x[i] = (k % cols + 0.5) * ax;
+      y[i] = -0.5 * width + (k / cols + 0.5) * ay;
       vx[i] = u_mean;
       vy[i] = 0;
     }
@@ -243,7 +257,6 @@ place_stripe (const couette_scene *s, double u_mean, double *x, double *y,
     }
   return 0;
 }
-
 
 static int
 place_restart (const couette_scene *s, double *x, double *y, double *vx,

@@ -128,7 +128,9 @@ END_TEST
 
 /* The paper's stripe: a square lattice in |y| < stripe_width/2 moving
  * with the mean wall speed, the lowest and highest disks shot at the
- * walls with mirror-image velocities; momentum N U_mean exactly. */
+ * walls with mirror-image velocities; momentum N U_mean exactly; and
+ * Galilei-symmetric: disk N-1-i is disk i reflected through the origin
+ * (x modulo Lx), although 240 disks fill only part of the 18 x 14 sites. */
 START_TEST (stripe_placement)
 {
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
@@ -152,6 +154,15 @@ START_TEST (stripe_placement)
   ck_assert_double_eq (d.vy[0], -5);
   ck_assert_double_eq (d.vx[sc->n - 1], 5);
   ck_assert_double_eq (d.vy[sc->n - 1], 5);
+  for (size_t i = 0; i < sc->n; i++)
+    {
+      size_t j = sc->n - 1 - i;
+      /* the lattice sites are computed, not reflected: a few ulps of 40 */
+      ck_assert_double_eq_tol (remainder (d.x[i] + d.x[j], sc->lx), 0, 1e-13);
+      ck_assert_double_eq_tol (d.y[i] + d.y[j], 0, 1e-13);
+      ck_assert_double_eq (d.vx[i], -d.vx[j]);
+      ck_assert_double_eq (d.vy[i], -d.vy[j]);
+    }
   free (d.x);
   scene_free (sc);
 }
