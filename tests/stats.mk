@@ -25,3 +25,10 @@ TESTS += tests/check_reference
 tests_check_reference_SOURCES = tests/check_reference.c tests/edmd_testlib.h
 tests_check_reference_LDADD = $(TESTS_LDADD)
 tests_check_reference_CFLAGS = $(TESTS_CFLAGS)
+
+# The onset of a lasting departure from zero (the time a band forms).
+check_PROGRAMS += tests/check_onset
+TESTS += tests/check_onset
+tests_check_onset_SOURCES = tests/check_onset.c
+tests_check_onset_LDADD = $(TESTS_LDADD)
+tests_check_onset_CFLAGS = $(TESTS_CFLAGS)

@@ -7,7 +7,7 @@
  * (--scalar); numbers from a text file (--mean); the hinge fit of a text
  * table (--hinge); binomial bounds (--binomial); Student's t (--student);
  * Welch's test of two seed means (--welch); the asymmetry over seeds
- * (--seeds). */
+ * (--seeds); the onset of a lasting departure from zero (--onset). */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/h5.h"
@@ -15,6 +15,7 @@
 #include "stats/blocking.h"
 #include "stats/decay.h"
 #include "stats/hinge.h"
+#include "stats/onset.h"
 #include "stats/seeds.h"
 #include "stats/tau.h"
 #include "stats/welch.h"
@@ -30,6 +31,11 @@
 #include <string.h>
 
 static const char *const SUB = "stats";
+
+/* A band has formed when the block means of A stay ONSET_LEVEL block
+ * errors from zero for ONSET_HOLD blocks (correlation times) in a row. */
+enum { ONSET_HOLD = 10 };
+static const double ONSET_LEVEL = 3.0;
 
 static void
 stats_usage (FILE *out)
@@ -63,6 +69,14 @@ stats_usage (FILE *out)
            "                      mean is above 3 errors fitted by ln m = c -\n"
            "                      rate t; rate_err from the jackknife over the\n"
            "                      runs, rate_fit_err from the fit's weights\n"
+           "      --onset=BLOCK   per run, when the (signed) series departs\n"
+           "                      from zero for good: its means over blocks of\n"
+           "                      BLOCK (about a correlation time), the first\n"
+           "                      of %d blocks in a row above %g block errors,\n"
+           "                      all of one sign (onset = its start time, inf\n"
+           "                      when none; side = the sign; sigma = the\n"
+           "                      block error, from differences of consecutive\n"
+           "                      blocks); formed and upper count the runs\n"
            "      --scalar=PATH   the scalar PATH (e.g. /results/asymmetry) of\n"
            "                      each FILE: runs, mean, err (the scatter of the\n"
            "                      runs over sqrt(runs)), sd\n"
@@ -103,12 +117,13 @@ stats_usage (FILE *out)
            "\n"
            "Exit status: 0 on success (an estimate the data cannot give prints\n"
            "as nan, with a `note`), 1 on a run-time failure, 2 on bad options,\n"
-           "a missing or foreign FILE, or a missing DATASET.\n");
+           "a missing or foreign FILE, or a missing DATASET.\n",
+           ONSET_HOLD, ONSET_LEVEL);
 }
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT, MODE_WELCH, MODE_SEEDS }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_ONSET }
 stats_mode;
 
 typedef struct
@@ -121,6 +136,7 @@ typedef struct
   stats_hinge_side side;
   unsigned k, n;
   double welch[6];   /* x, ex, nx, y, ey, ny */
+  double block;      /* --onset's block length */
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -339,6 +355,48 @@ run_series (int nfiles, char **files, const stats_options *o,
   if (!rc && several)
     print_ensemble (means, used, "runs");
   free (means);
+  return rc;
+}
+
+static int
+run_onset (int nfiles, char **files, const stats_options *o,
+           const double *signs)
+{
+  int several = nfiles > 1, formed = 0, upper = 0, rc = 0;
+  for (int k = 0; k < nfiles && !rc; k++)
+    {
+      series s;
+      rc = read_series (files[k], o, signs[k], &s);
+      if (rc)
+        break;
+      double dt = s.n >= 2 ? s.t[1] - s.t[0] : 0;
+      size_t rows = dt > 0 ? (size_t) floor (o->block / dt + 0.5) : 0;
+      couette_status st;
+      stats_onset_result r;
+      couette_status_clear (&st);
+      if (rows < 1 || stats_onset (s.x, s.n, rows, ONSET_HOLD, ONSET_LEVEL,
+                                   &r, &st))
+        {
+          cli_error (SUB, "%s: --onset=%g with rows %g apart: %s", files[k],
+                     o->block, dt, rows < 1 ? "allowed a block of at least "
+                     "one row" : st.msg);
+          rc = rows < 1 || st.code == COUETTE_EINVAL ? 2 : 1;
+        }
+      else
+        {
+          print_run ("onset", k, several, "%.6g",
+                     r.found ? s.t[r.block * rows] : INFINITY);
+          print_run ("side", k, several, "%.0f", r.found ? r.side : 0);
+          print_run ("sigma", k, several, "%.4g", r.sigma);
+          print_run ("blocks", k, several, "%.0f", (double) r.blocks);
+          formed += r.found;
+          upper += r.found && r.side > 0;
+        }
+      free (s.t);
+      free (s.x);
+    }
+  if (!rc)
+    printf ("runs = %d\nformed = %d\nupper = %d\n", nfiles, formed, upper);
   return rc;
 }
 
@@ -842,7 +900,7 @@ parse_welch (const char *text, double *w)
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
   OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
-  OPT_SEEDS };
+  OPT_SEEDS, OPT_ONSET };
 
 int
 cmd_stats (int argc, char **argv)
@@ -854,6 +912,7 @@ cmd_stats (int argc, char **argv)
     { "from", required_argument, NULL, OPT_FROM },
     { "to", required_argument, NULL, OPT_TO },
     { "decay", required_argument, NULL, OPT_DECAY },
+    { "onset", required_argument, NULL, OPT_ONSET },
     { "scalar", required_argument, NULL, OPT_SCALAR },
     { "mean", no_argument, NULL, OPT_MEAN },
     { "seeds", no_argument, NULL, OPT_SEEDS },
@@ -871,7 +930,7 @@ cmd_stats (int argc, char **argv)
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
-                      0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 } };
+                      0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 }, 0.0 };
   int c;
   char slash;
 
@@ -903,6 +962,16 @@ cmd_stats (int argc, char **argv)
         if (!(o.bin > 0.0))
           {
             cli_error (SUB, "--decay=%s: allowed a bin width > 0", optarg);
+            return cli_usage_error (SUB);
+          }
+        break;
+      case OPT_ONSET:
+        o.mode = MODE_ONSET;
+        if (!parse_double ("onset", optarg, &o.block))
+          return cli_usage_error (SUB);
+        if (!(o.block > 0.0))
+          {
+            cli_error (SUB, "--onset=%s: allowed a block length > 0", optarg);
             return cli_usage_error (SUB);
           }
         break;
@@ -1026,6 +1095,8 @@ cmd_stats (int argc, char **argv)
         rc = cli_usage_error (SUB);
       else if (o.mode == MODE_DECAY)
         rc = run_decay (nfiles, files, &o, signs);
+      else if (o.mode == MODE_ONSET)
+        rc = run_onset (nfiles, files, &o, signs);
       else
         rc = run_series (nfiles, files, &o, signs);
       free (signs);

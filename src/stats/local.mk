@@ -8,4 +8,5 @@ src_libcouette_a_SOURCES += \
   src/stats/jackknife.c src/stats/jackknife.h \
   src/stats/decay.c src/stats/decay.h \
   src/stats/welch.c src/stats/welch.h \
-  src/stats/seeds.c src/stats/seeds.h
+  src/stats/seeds.c src/stats/seeds.h \
+  src/stats/onset.c src/stats/onset.h
