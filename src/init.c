@@ -301,7 +301,13 @@ init_place (const couette_scene *scene, gsl_rng *rng, double *x, double *y,
     case SCENE_PLACE_STRIPE:
       return place_stripe (scene, u_mean, x, y, vx, vy, status);
     case SCENE_PLACE_RESTART:
-      return place_restart (scene, x, y, vx, vy, omega, status);
+      if (place_restart (scene, x, y, vx, vy, omega, status))
+        return status->code;
+      /* a uniform shift of v_x by v_d: an antisymmetric perturbation of
+       * a restarted state (reproduce/instability) */
+      for (size_t i = 0; i < scene->n; i++)
+        vx[i] += scene->v_d;
+      return 0;
     default:
       if (place_random (scene, rng, x, y, status))
         return status->code;

@@ -168,7 +168,8 @@ START_TEST (stripe_placement)
 }
 END_TEST
 
-/* Restart: the disks come back from a /state group as written. */
+/* Restart: the disks come back from a /state group as written; with
+ * init.v_d every v_x shifted by it, nothing else changed. */
 START_TEST (restart_placement)
 {
   char path[] = "/tmp/couette-restart-XXXXXX.h5";
@@ -204,7 +205,21 @@ START_TEST (restart_placement)
       ck_assert_double_eq (e.x[i], d.x[i]);
       ck_assert_double_eq (e.vy[i], d.vy[i]);
       ck_assert_double_eq (e.w[i], d.w[i]);
+      ck_assert_double_eq (e.vx[i], d.vx[i]);
     }
+  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
+            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
+            "v_d = 0.25\n[run]\ntime = 1\n", path);
+  couette_scene *shifted = test_scene (text);
+  disks h = place_ok (shifted, 1);
+  for (size_t i = 0; i < sc->n; i++)
+    {
+      ck_assert_double_eq (h.x[i], d.x[i]);
+      ck_assert_double_eq (h.vx[i], d.vx[i] + 0.25);
+      ck_assert_double_eq (h.vy[i], d.vy[i]);
+    }
+  free (h.x);
+  scene_free (shifted);
   /* the wrong number of disks is refused with the counts */
   snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 100\n"
             "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
