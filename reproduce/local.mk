@@ -14,6 +14,7 @@ include reproduce/kinetic.mk
 include reproduce/simulation.mk
 include reproduce/transport.mk
 include reproduce/speed-error/rules.mk
+include reproduce/instability.mk
 # after the simulations: its bifurcation diagram draws their measured |A|
 include reproduce/global.mk
 

@@ -1,0 +1,14 @@
+# reproduce targets of issue 16 (the instability in the simulation), for
+# reproduce/local.mk to include:
+#   reproduce-tc           the TC model against the soft-sphere engine
+#   reproduce-symstart     the paper's symmetric start: when a band forms
+#   reproduce-instability  decay rates of an odd perturbation against theory
+REPRODUCE_FIGS += reproduce-tc reproduce-symstart reproduce-instability
+reproduce-tc: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/tc/run
+reproduce-symstart: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/symstart/run
+reproduce-instability: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/instability/run
+EXTRA_DIST += reproduce/instability.mk reproduce/tc/run reproduce/symstart/run \
+  reproduce/instability/run reproduce/instability/instability.gp
