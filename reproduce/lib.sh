@@ -90,22 +90,26 @@ scene_set () {
 # "SCENE OUT" line of the file LIST, REPRODUCE_JOBS (default 2) at a time.
 # Each run's stderr goes to OUT.log and its exit status to OUT.rc; a run
 # that ends in inelastic collapse (exit 3) is kept as data, any other
-# failure stops the script.
+# failure stops the script.  It prints how many of the runs collapsed
+# (`collapsed=K of N runs`; the goal with the TC model is 0).
 REPRODUCE_JOBS=${REPRODUCE_JOBS:-2}
 simulate_all () {
   # shellcheck disable=SC2016
   xargs -P "$REPRODUCE_JOBS" -L 1 sh -c \
     '"$0" simulate "$1" -o "$2" >"$2.log" 2>&1; echo $? >"$2.rc"' \
     "$COUETTE" < "$1"
-  _sa_bad=0
+  _sa_bad=0; _sa_col=0; _sa_n=0
   while read -r _sa_s _sa_o; do
     _sa_rc=$(cat "$_sa_o.rc" 2>/dev/null || echo 99)
+    _sa_n=$((_sa_n + 1))
     case $_sa_rc in
       0) ;;
-      3) echo "note: $_sa_o: inelastic collapse (exit 3): $(tail -n 1 "$_sa_o.log")" ;;
+      3) echo "note: $_sa_o: inelastic collapse (exit 3): $(tail -n 1 "$_sa_o.log")"
+         _sa_col=$((_sa_col + 1)) ;;
       *) echo "simulate $_sa_s failed (exit $_sa_rc): $(tail -n 3 "$_sa_o.log")"; _sa_bad=1 ;;
     esac
   done < "$1"
+  echo "collapsed=$_sa_col of $_sa_n runs"
   [ "$_sa_bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
 }
 
