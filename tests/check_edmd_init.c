@@ -168,6 +168,17 @@ START_TEST (stripe_placement)
 }
 END_TEST
 
+/* A scene of N disks restarted from PATH, with the [init] lines EXTRA. */
+static couette_scene *
+restart_scene (const char *path, int n, const char *extra)
+{
+  char text[512];
+  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = %d\n"
+            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\n"
+            "restart_file = %s\n%s[run]\ntime = 1\n", n, path, extra);
+  return test_scene (text);
+}
+
 /* Restart: the disks come back from a /state group as written; with
  * init.v_d every v_x shifted by it, nothing else changed. */
 START_TEST (restart_placement)
@@ -194,11 +205,7 @@ START_TEST (restart_placement)
                     | h5_write_vector (g, "omega", d.w, sc->n, &st), 0);
   H5Gclose (g);
   ck_assert_int_eq (h5out_commit (out, &st), 0);
-  char text[512];
-  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
-            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
-            "[run]\ntime = 1\n", path);
-  couette_scene *again = test_scene (text);
+  couette_scene *again = restart_scene (path, 240, "");
   disks e = place_ok (again, 1);
   for (size_t i = 0; i < sc->n; i++)
     {
@@ -207,10 +214,7 @@ START_TEST (restart_placement)
       ck_assert_double_eq (e.w[i], d.w[i]);
       ck_assert_double_eq (e.vx[i], d.vx[i]);
     }
-  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
-            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
-            "v_d = 0.25\n[run]\ntime = 1\n", path);
-  couette_scene *shifted = test_scene (text);
+  couette_scene *shifted = restart_scene (path, 240, "v_d = 0.25\n");
   disks h = place_ok (shifted, 1);
   for (size_t i = 0; i < sc->n; i++)
     {
@@ -221,10 +225,7 @@ START_TEST (restart_placement)
   free (h.x);
   scene_free (shifted);
   /* the wrong number of disks is refused with the counts */
-  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 100\n"
-            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
-            "[run]\ntime = 1\n", path);
-  couette_scene *wrong = test_scene (text);
+  couette_scene *wrong = restart_scene (path, 100, "");
   int rc;
   disks f = place (wrong, 1, &rc, &st);
   ck_assert_int_ne (rc, 0);

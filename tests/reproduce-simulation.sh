@@ -1,14 +1,15 @@
 #!/bin/sh
-# The quick mode of reproduce/fig01 .. fig03: every measurement check of
-# the simulation figures (the paper's claims are printed as `claim` lines
-# with their verdict and never fail the test; see doc/results-symmetry.md).
+# The quick mode of reproduce/fig01 .. fig03, symstart and instability:
+# every measurement check of the simulation figures (the paper's claims
+# are printed as `claim` lines with their verdict and never fail the
+# test; see doc/results-symmetry.md).
 # Figures are not drawn here (gnuplot is not needed for make check).
 . "$srcdir/tests/testlib.sh"
 case $("$COUETTE" simulate --help 2>&1) in
   *"not built"*) echo "couette simulate is not built yet: skipped"; exit 77 ;;
 esac
 top=$(cd "$top_srcdir" && pwd)
-for fig in fig01 fig02 fig03; do
+for fig in fig01 fig02 fig03 symstart instability; do
   if COUETTE="$COUETTE" GNUPLOT= REPRODUCE_MODE=quick REPRODUCE_OUT="$work/out" \
        srcdir="$top" sh "$top/reproduce/$fig/run" > "$work/$fig.log" 2>&1
   then pass "reproduce/$fig (quick)"

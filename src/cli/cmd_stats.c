@@ -155,6 +155,19 @@ parse_double (const char *opt, const char *text, double *out)
   return 1;
 }
 
+/* TEXT as a number > 0 (WHAT names it) into *OUT; else a message. */
+static int
+parse_positive (const char *opt, const char *text, const char *what,
+                double *out)
+{
+  if (!parse_double (opt, text, out))
+    return 0;
+  if (*out > 0.0)
+    return 1;
+  cli_error (SUB, "--%s=%s: allowed %s > 0", opt, text, what);
+  return 0;
+}
+
 /* One run's series over the window, times its sign. */
 typedef struct
 {
@@ -957,23 +970,13 @@ cmd_stats (int argc, char **argv)
         break;
       case OPT_DECAY:
         o.mode = MODE_DECAY;
-        if (!parse_double ("decay", optarg, &o.bin))
+        if (!parse_positive ("decay", optarg, "a bin width", &o.bin))
           return cli_usage_error (SUB);
-        if (!(o.bin > 0.0))
-          {
-            cli_error (SUB, "--decay=%s: allowed a bin width > 0", optarg);
-            return cli_usage_error (SUB);
-          }
         break;
       case OPT_ONSET:
         o.mode = MODE_ONSET;
-        if (!parse_double ("onset", optarg, &o.block))
+        if (!parse_positive ("onset", optarg, "a block length", &o.block))
           return cli_usage_error (SUB);
-        if (!(o.block > 0.0))
-          {
-            cli_error (SUB, "--onset=%s: allowed a block length > 0", optarg);
-            return cli_usage_error (SUB);
-          }
         break;
       case OPT_SCALAR:
         o.mode = MODE_SCALAR;
