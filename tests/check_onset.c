@@ -54,6 +54,8 @@ START_TEST (onset_at_the_step)
       ck_assert_int_eq (stats_onset (x, ROWS, BLOCK, HOLD, 3, &r, NULL), 0);
       ck_assert_int_eq (r.found, 1);
       ck_assert_int_eq (r.side, sign);
+      /* the mean of 10 blocks of 10 rows after the step: 2 +- 0.1; 4 of those */
+      ck_assert_double_eq_tol (r.level, 2.0 * sign, 0.4);
       ck_assert_uint_ge (r.block, STEP_ROW / BLOCK);
       ck_assert_uint_le (r.block, STEP_ROW / BLOCK + 2);
       /* the step enters the difference estimate once: a 1 % larger sigma */

@@ -74,8 +74,9 @@ stats_usage (FILE *out)
            "                      BLOCK (about a correlation time), the first\n"
            "                      of %d blocks in a row above %g block errors,\n"
            "                      all of one sign (onset = its start time, inf\n"
-           "                      when none; side = the sign; sigma = the\n"
-           "                      block error, from differences of consecutive\n"
+           "                      when none; side = the sign; level = the\n"
+           "                      mean of those blocks; sigma = the block\n"
+           "                      error, from differences of consecutive\n"
            "                      blocks); formed and upper count the runs\n"
            "      --scalar=PATH   the scalar PATH (e.g. /results/asymmetry) of\n"
            "                      each FILE: runs, mean, err (the scatter of the\n"
@@ -400,6 +401,7 @@ run_onset (int nfiles, char **files, const stats_options *o,
           print_run ("onset", k, several, "%.6g",
                      r.found ? s.t[r.block * rows] : INFINITY);
           print_run ("side", k, several, "%.0f", r.found ? r.side : 0);
+          print_run ("level", k, several, "%.4g", r.found ? r.level : NAN);
           print_run ("sigma", k, several, "%.4g", r.sigma);
           print_run ("blocks", k, several, "%.0f", (double) r.blocks);
           formed += r.found;

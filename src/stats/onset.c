@@ -55,6 +55,9 @@ stats_onset (const double *x, size_t n, size_t block, size_t hold,
         {
           r->found = 1;
           r->block = j + 1 - hold;
+          r->level = 0;
+          for (size_t k = r->block; k <= j; k++)
+            r->level += m[k] / (double) hold;
         }
     }
   free (m);

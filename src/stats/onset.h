@@ -22,6 +22,7 @@ typedef struct
   int found;        /* 1: a lasting departure was seen */
   size_t block;     /* its first block (valid when found) */
   int side;         /* its sign, +1 or -1 (valid when found) */
+  double level;     /* the mean of its HOLD blocks: the departure's size */
   double sigma;     /* the error of a block mean */
   size_t blocks;    /* the blocks of the series */
 } stats_onset_result;
