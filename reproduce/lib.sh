@@ -113,6 +113,17 @@ simulate_all () {
   [ "$_sa_bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
 }
 
+# simulate_list LIST: simulate_all LIST; with REPRODUCE_RESUME=1 only its
+# runs that have not ended yet (no OUT.rc): a long experiment taken up
+# again where it stopped, or analysed without running anything.
+simulate_list () {
+  if [ -z "${REPRODUCE_RESUME:-}" ]; then simulate_all "$1"; return; fi
+  while read -r _sl_s _sl_o; do
+    [ -f "$_sl_o.rc" ] || echo "$_sl_s $_sl_o"
+  done < "$1" > "$1.todo"
+  [ ! -s "$1.todo" ] || simulate_all "$1.todo"
+}
+
 # cost FILE...: total CPU seconds and collisions of the runs (from
 # `couette info`), as "cpu_s=X collisions=Y runs=Z".
 cost () {
