@@ -11,4 +11,5 @@ reproduce-symstart: all
 reproduce-instability: all
 	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/instability/run
 EXTRA_DIST += reproduce/instability.mk reproduce/tc/run reproduce/symstart/run \
-  reproduce/instability/run reproduce/instability/instability.gp
+  reproduce/instability/run reproduce/instability/instability.gp \
+  doc/results-instability.md
