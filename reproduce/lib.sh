@@ -69,6 +69,18 @@ finish () {
 # ---- helpers for the simulation figures (fig01-03, asymmetry) ----------
 # (their variables carry a _xx_ prefix: sh functions share the caller's)
 
+# scene_set IN OUT SECTION.KEY=VALUE...: the scene IN with the given keys
+# set, validated and resolved by `couette simulate --dry-run --set`
+# (every default written out), as the scene file OUT.
+scene_set () {
+  _ss_in=$1; _ss_out=$2; shift 2
+  _ss_a=
+  for _ss_k in "$@"; do _ss_a="$_ss_a --set $_ss_k"; done
+  # shellcheck disable=SC2086
+  "$COUETTE" simulate "$_ss_in" --dry-run $_ss_a > "$_ss_out.tmp" &&
+    mv "$_ss_out.tmp" "$_ss_out" || { rm -f "$_ss_out.tmp"; echo "scene_set $_ss_in $*: failed"; exit 1; }
+}
+
 # queue_run LIST SCENE OUT SECTION.KEY=VALUE...: add to LIST the run of
 # SCENE into OUT with the given keys set (`couette simulate --set`).
 queue_run () {
@@ -82,7 +94,8 @@ queue_run () {
 # (default 2) at a time.
 # Each run's stderr goes to OUT.log and its exit status to OUT.rc; a run
 # that ends in inelastic collapse (exit 3) is kept as data, any other
-# failure stops the script.
+# failure stops the script.  It prints how many of the runs collapsed
+# (`collapsed=K of N runs`; the goal with the TC model is 0).
 REPRODUCE_JOBS=${REPRODUCE_JOBS:-2}
 simulate_all () {
   # shellcheck disable=SC2016
@@ -90,15 +103,18 @@ simulate_all () {
     '_sa_s=$1 _sa_o=$2; shift 2
      "$0" simulate "$_sa_s" -o "$_sa_o" "$@" >"$_sa_o.log" 2>&1; echo $? >"$_sa_o.rc"' \
     "$COUETTE" < "$1"
-  _sa_bad=0
+  _sa_bad=0; _sa_col=0; _sa_n=0
   while read -r _sa_s _sa_o _sa_set; do
     _sa_rc=$(cat "$_sa_o.rc" 2>/dev/null || echo 99)
+    _sa_n=$((_sa_n + 1))
     case $_sa_rc in
       0) ;;
-      3) echo "note: $_sa_o: inelastic collapse (exit 3): $(tail -n 1 "$_sa_o.log")" ;;
+      3) echo "note: $_sa_o: inelastic collapse (exit 3): $(tail -n 1 "$_sa_o.log")"
+         _sa_col=$((_sa_col + 1)) ;;
       *) echo "simulate $_sa_s failed (exit $_sa_rc): $(tail -n 3 "$_sa_o.log")"; _sa_bad=1 ;;
     esac
   done < "$1"
+  echo "collapsed=$_sa_col of $_sa_n runs"
   [ "$_sa_bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
 }
 
@@ -124,6 +140,17 @@ sweep_all () {
 run_name () {
   _rn=; for _rn_a in "$@"; do _rn="$_rn${_rn:+,}$_rn_a"; done
   printf '%s\n' "$_rn"
+}
+
+# simulate_list LIST: simulate_all LIST; with REPRODUCE_RESUME=1 only its
+# runs that have not ended yet (no OUT.rc): a long experiment taken up
+# again where it stopped, or analysed without running anything.
+simulate_list () {
+  if [ -z "${REPRODUCE_RESUME:-}" ]; then simulate_all "$1"; return; fi
+  while read -r _sl_s _sl_o _sl_set; do
+    [ -f "$_sl_o.rc" ] || echo "$_sl_s $_sl_o $_sl_set"
+  done < "$1" > "$1.todo"
+  [ ! -s "$1.todo" ] || simulate_all "$1.todo"
 }
 
 # cost FILE...: total CPU seconds and collisions of the runs (from

@@ -16,6 +16,7 @@ include reproduce/simulation.mk
 include reproduce/transport.mk
 include reproduce/speed-error/rules.mk
 include reproduce/theory-md.mk
+include reproduce/instability.mk
 # after the simulations: its bifurcation diagram draws their measured |A|
 include reproduce/global.mk
 

@@ -90,14 +90,15 @@ text_with (const char *text, int line, const char *replacement)
   return out;
 }
 
-int
-scene_override_apply (couette_scene *scene, const char *assignment,
-                      couette_status *status)
+/* The text TEXT with ASSIGNMENT made in it, malloc'd into *OUT; 0 or a
+ * failure naming the assignment. */
+static int
+text_assigned (const char *text, const char *assignment, char **out,
+               couette_status *status)
 {
   const char *eq = strchr (assignment, '='), *dot;
   char section[PART_MAX], name[PART_MAX], value[PART_MAX * 4];
-  char *line, *text;
-  couette_scene *fresh;
+  char *line;
   int at;
 
   dot = eq ? memchr (assignment, '.', (size_t) (eq - assignment)) : NULL;
@@ -111,12 +112,11 @@ scene_override_apply (couette_scene *scene, const char *assignment,
                          "%s: the value is empty, too long or spans lines; "
                          "allowed: one value of up to %d characters",
                          assignment, PART_MAX - 1);
-
-  if (!scene->text)
+  if (!text)
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: the scene has no text to set it in (only a "
                          "parsed scene can take an assignment)", assignment);
-  at = key_line (scene->text, section, name);
+  at = key_line (text, section, name);
   line = malloc (2 * PART_MAX + strlen (value) + 16);
   if (!line)
     return couette_fail (status, COUETTE_ENOMEM, "%s: out of memory",
@@ -125,20 +125,47 @@ scene_override_apply (couette_scene *scene, const char *assignment,
     sprintf (line, "%s = %s\n", name, value);
   else
     sprintf (line, "[%s]\n%s = %s\n", section, name, value);
-  text = text_with (scene->text, at, line);
+  *out = text_with (text, at, line);
   free (line);
-  if (!text)
+  if (!*out)
     return couette_fail (status, COUETTE_ENOMEM, "%s: out of memory",
                          assignment);
-  fresh = scene_parse (text, scene->path, status);
+  return 0;
+}
+
+int
+scene_override_apply_all (couette_scene *scene, const char *const *assignments,
+                          size_t n, couette_status *status)
+{
+  char *text = NULL;
+  for (size_t i = 0; i < n; i++)
+    {
+      char *next;
+      if (text_assigned (text ? text : scene->text, assignments[i], &next, status))
+        {
+          free (text);
+          return status->code;
+        }
+      free (text);
+      text = next;
+    }
+  if (!text)
+    return 0;
+  couette_scene *fresh = scene_parse (text, scene->path, status);
   free (text);
   if (!fresh)
-    return couette_context (status, "%s: ", assignment);
-  {
-    couette_scene old = *scene;
-    *scene = *fresh;
-    *fresh = old;
-  }
+    return n == 1 ? couette_context (status, "%s: ", assignments[0])
+                  : couette_context (status, "with the %zu assignments: ", n);
+  couette_scene old = *scene;
+  *scene = *fresh;
+  *fresh = old;
   scene_free (fresh);
   return 0;
+}
+
+int
+scene_override_apply (couette_scene *scene, const char *assignment,
+                      couette_status *status)
+{
+  return scene_override_apply_all (scene, &assignment, 1, status);
 }

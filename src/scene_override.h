@@ -25,5 +25,11 @@
  * allowed: a number in [0, 1]".  */
 int scene_override_apply (couette_scene *scene, const char *assignment,
                           couette_status *status);
+/* The N ASSIGNMENTS made in order in the text, which is parsed once at
+ * the end: keys that are valid only together (placement = restart and its
+ * restart_file) can be set in any order.  On error SCENE is as it was. */
+int scene_override_apply_all (couette_scene *scene,
+                              const char *const *assignments, size_t n,
+                              couette_status *status);
 
 #endif

@@ -128,7 +128,9 @@ END_TEST
 
 /* The paper's stripe: a square lattice in |y| < stripe_width/2 moving
  * with the mean wall speed, the lowest and highest disks shot at the
- * walls with mirror-image velocities; momentum N U_mean exactly. */
+ * walls with mirror-image velocities; momentum N U_mean exactly; and
+ * Galilei-symmetric: disk N-1-i is disk i reflected through the origin
+ * (x modulo Lx), although 240 disks fill only part of the 18 x 14 sites. */
 START_TEST (stripe_placement)
 {
   couette_scene *sc = test_scene ("[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
@@ -152,12 +154,33 @@ START_TEST (stripe_placement)
   ck_assert_double_eq (d.vy[0], -5);
   ck_assert_double_eq (d.vx[sc->n - 1], 5);
   ck_assert_double_eq (d.vy[sc->n - 1], 5);
+  for (size_t i = 0; i < sc->n; i++)
+    {
+      size_t j = sc->n - 1 - i;
+      /* the lattice sites are computed, not reflected: a few ulps of 40 */
+      ck_assert_double_eq_tol (remainder (d.x[i] + d.x[j], sc->lx), 0, 1e-13);
+      ck_assert_double_eq_tol (d.y[i] + d.y[j], 0, 1e-13);
+      ck_assert_double_eq (d.vx[i], -d.vx[j]);
+      ck_assert_double_eq (d.vy[i], -d.vy[j]);
+    }
   free (d.x);
   scene_free (sc);
 }
 END_TEST
 
-/* Restart: the disks come back from a /state group as written. */
+/* A scene of N disks restarted from PATH, with the [init] lines EXTRA. */
+static couette_scene *
+restart_scene (const char *path, int n, const char *extra)
+{
+  char text[512];
+  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = %d\n"
+            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\n"
+            "restart_file = %s\n%s[run]\ntime = 1\n", n, path, extra);
+  return test_scene (text);
+}
+
+/* Restart: the disks come back from a /state group as written; with
+ * init.v_d every v_x shifted by it, nothing else changed. */
 START_TEST (restart_placement)
 {
   char path[] = "/tmp/couette-restart-XXXXXX.h5";
@@ -182,23 +205,27 @@ START_TEST (restart_placement)
                     | h5_write_vector (g, "omega", d.w, sc->n, &st), 0);
   H5Gclose (g);
   ck_assert_int_eq (h5out_commit (out, &st), 0);
-  char text[512];
-  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 240\n"
-            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
-            "[run]\ntime = 1\n", path);
-  couette_scene *again = test_scene (text);
+  couette_scene *again = restart_scene (path, 240, "");
   disks e = place_ok (again, 1);
   for (size_t i = 0; i < sc->n; i++)
     {
       ck_assert_double_eq (e.x[i], d.x[i]);
       ck_assert_double_eq (e.vy[i], d.vy[i]);
       ck_assert_double_eq (e.w[i], d.w[i]);
+      ck_assert_double_eq (e.vx[i], d.vx[i]);
     }
+  couette_scene *shifted = restart_scene (path, 240, "v_d = 0.25\n");
+  disks h = place_ok (shifted, 1);
+  for (size_t i = 0; i < sc->n; i++)
+    {
+      ck_assert_double_eq (h.x[i], d.x[i]);
+      ck_assert_double_eq (h.vx[i], d.vx[i] + 0.25);
+      ck_assert_double_eq (h.vy[i], d.vy[i]);
+    }
+  free (h.x);
+  scene_free (shifted);
   /* the wrong number of disks is refused with the counts */
-  snprintf (text, sizeof text, "[box]\nLx = 40\nLy = 40\n[particles]\nN = 100\n"
-            "[collisions]\ne_n = 0.8\n[walls]\nU = 5\n[init]\nplacement = restart\nrestart_file = %s\n"
-            "[run]\ntime = 1\n", path);
-  couette_scene *wrong = test_scene (text);
+  couette_scene *wrong = restart_scene (path, 100, "");
   int rc;
   disks f = place (wrong, 1, &rc, &st);
   ck_assert_int_ne (rc, 0);

@@ -108,6 +108,39 @@ START_TEST (test_errors_name_the_assignment)
 }
 END_TEST
 
+/* Keys valid only together: placement = restart needs its restart_file,
+ * and a restart_file is refused without it, so neither can come first one
+ * assignment at a time; all at once, in either order, they are one valid
+ * scene, and a failure among them leaves the scene as it was. */
+START_TEST (test_assignments_together)
+{
+  const char *pair[2][2] = {
+    { "init.placement=restart", "init.restart_file=base.h5" },
+    { "init.restart_file=base.h5", "init.placement=restart" },
+  };
+  for (int k = 0; k < 2; k++)
+    {
+      couette_scene *s = test_scene (cell);
+      couette_status st;
+      couette_status_clear (&st);
+      ck_assert_int_eq (scene_override_apply (s, pair[k][0], &st), COUETTE_EINVAL);
+      couette_scene *t = test_scene (cell);
+      ck_assert_int_eq (scene_override_apply_all (t, pair[k], 2, &st), 0);
+      ck_assert_int_eq (t->placement, SCENE_PLACE_RESTART);
+      scene_free (s);
+      scene_free (t);
+    }
+  couette_scene *s = test_scene (cell);
+  char *before = strdup (s->text);
+  const char *bad[] = { "collisions.e_n=0.5", "collisions.e_n=2" };
+  couette_status st;
+  ck_assert_int_eq (scene_override_apply_all (s, bad, 2, &st), COUETTE_EINVAL);
+  ck_assert_str_eq (s->text, before);
+  free (before);
+  scene_free (s);
+}
+END_TEST
+
 START_TEST (test_same_as_written_file)
 {
   /* an assignment gives the scene the file with that value would give */
@@ -145,6 +178,7 @@ scene_override_suite (void)
   tcase_add_test (tc, test_add_missing_key);
   tcase_add_test (tc, test_errors_name_the_assignment);
   tcase_add_test (tc, test_same_as_written_file);
+  tcase_add_test (tc, test_assignments_together);
   suite_add_tcase (s, tc);
   return s;
 }

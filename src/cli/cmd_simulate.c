@@ -269,13 +269,12 @@ simulate_main (int argc, char **argv, const char **sets)
       cli_error ("simulate", "%s", status.msg);
       return 2;
     }
-  for (size_t i = 0; i < n_sets; i++)
-    if (scene_override_apply (scene, sets[i], &status))
-      {
-        cli_error ("simulate", "--set %s", status.msg);
-        scene_free (scene);
-        return 2;
-      }
+  if (scene_override_apply_all (scene, (const char *const *) sets, n_sets, &status))
+    {
+      cli_error ("simulate", "--set %s", status.msg);
+      scene_free (scene);
+      return 2;
+    }
   if (engine)
     {
       scene_engine e = engine_kind;

@@ -7,7 +7,8 @@
  * (--scalar); numbers from a text file (--mean); the hinge fit of a text
  * table (--hinge); binomial bounds (--binomial); Student's t (--student);
  * Welch's test of two seed means (--welch); two estimates in their
- * errors (--compare); the asymmetry over seeds (--seeds). */
+ * errors (--compare); the asymmetry over seeds (--seeds); the onset of a
+ * lasting departure from zero (--onset). */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/read.h"
@@ -17,6 +18,7 @@
 #include "stats/decay.h"
 #include "stats/hinge.h"
 #include "stats/plateau.h"
+#include "stats/onset.h"
 #include "stats/seeds.h"
 #include "stats/tau.h"
 #include "stats/welch.h"
@@ -32,6 +34,11 @@
 #include <string.h>
 
 static const char *const SUB = "stats";
+
+/* A band has formed when the block means of A stay ONSET_LEVEL block
+ * errors from zero for ONSET_HOLD blocks (correlation times) in a row. */
+enum { ONSET_HOLD = 10 };
+static const double ONSET_LEVEL = 3.0;
 
 static void
 stats_usage (FILE *out)
@@ -68,6 +75,15 @@ stats_usage (FILE *out)
            "                      mean is above 3 errors fitted by ln m = c -\n"
            "                      rate t; rate_err from the jackknife over the\n"
            "                      runs, rate_fit_err from the fit's weights\n"
+           "      --onset=BLOCK   per run, when the (signed) series departs\n"
+           "                      from zero for good: its means over blocks of\n"
+           "                      BLOCK (about a correlation time), the first\n"
+           "                      of %d blocks in a row above %g block errors,\n"
+           "                      all of one sign (onset = its start time, inf\n"
+           "                      when none; side = the sign; level = the\n"
+           "                      mean of those blocks; sigma = the block\n"
+           "                      error, from differences of consecutive\n"
+           "                      blocks); formed and upper count the runs\n"
            "      --scalar=PATH   the scalar PATH (e.g. /results/asymmetry) of\n"
            "                      each FILE: runs, mean, err (the scatter of the\n"
            "                      runs over sqrt(runs)), sd\n"
@@ -119,12 +135,12 @@ stats_usage (FILE *out)
            "  couette stats --compare=0.62,0.05,0.50,0 --q=3\n"
            "\n"
            "An estimate the data cannot give prints as nan, with a `note`, and\n"
-           "is no failure.\n");
+           "is no failure.\n", ONSET_HOLD, ONSET_LEVEL);
 }
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE, MODE_WEIGHTED }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE, MODE_WEIGHTED, MODE_ONSET }
 stats_mode;
 
 typedef struct
@@ -140,6 +156,7 @@ typedef struct
   double compare[4]; /* x, ex, y, ey */
   double q, compare_dof;
   int have_compare_dof, plateau;
+  double block;      /* --onset's block length */
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -156,6 +173,19 @@ parse_double (const char *opt, const char *text, double *out)
     }
   *out = v;
   return 1;
+}
+
+/* TEXT as a number > 0 (WHAT names it) into *OUT; else a message. */
+static int
+parse_positive (const char *opt, const char *text, const char *what,
+                double *out)
+{
+  if (!parse_double (opt, text, out))
+    return 0;
+  if (*out > 0.0)
+    return 1;
+  cli_error (SUB, "--%s=%s: allowed %s > 0", opt, text, what);
+  return 0;
 }
 
 /* One run's series over the window, times its sign. */
@@ -406,6 +436,49 @@ run_series (int nfiles, char **files, const stats_options *o,
   if (!rc && several)
     print_ensemble (means, used, "runs");
   free (means);
+  return rc;
+}
+
+static int
+run_onset (int nfiles, char **files, const stats_options *o,
+           const double *signs)
+{
+  int several = nfiles > 1, formed = 0, upper = 0, rc = 0;
+  for (int k = 0; k < nfiles && !rc; k++)
+    {
+      series s;
+      rc = read_series (files[k], o, signs[k], &s);
+      if (rc)
+        break;
+      double dt = s.n >= 2 ? s.t[1] - s.t[0] : 0;
+      size_t rows = dt > 0 ? (size_t) floor (o->block / dt + 0.5) : 0;
+      couette_status st;
+      stats_onset_result r;
+      couette_status_clear (&st);
+      if (rows < 1 || stats_onset (s.x, s.n, rows, ONSET_HOLD, ONSET_LEVEL,
+                                   &r, &st))
+        {
+          cli_error (SUB, "%s: --onset=%g with rows %g apart: %s", files[k],
+                     o->block, dt, rows < 1 ? "allowed a block of at least "
+                     "one row" : st.msg);
+          rc = rows < 1 || st.code == COUETTE_EINVAL ? 2 : 1;
+        }
+      else
+        {
+          print_run ("onset", k, several, "%.6g",
+                     r.found ? s.t[r.block * rows] : INFINITY);
+          print_run ("side", k, several, "%.0f", r.found ? r.side : 0);
+          print_run ("level", k, several, "%.4g", r.found ? r.level : NAN);
+          print_run ("sigma", k, several, "%.4g", r.sigma);
+          print_run ("blocks", k, several, "%.0f", (double) r.blocks);
+          formed += r.found;
+          upper += r.found && r.side > 0;
+        }
+      free (s.t);
+      free (s.x);
+    }
+  if (!rc)
+    printf ("runs = %d\nformed = %d\nupper = %d\n", nfiles, formed, upper);
   return rc;
 }
 
@@ -986,7 +1059,7 @@ run_compare (const stats_options *o)
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
   OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
-  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU, OPT_WEIGHTED };
+  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU, OPT_WEIGHTED, OPT_ONSET };
 
 int
 cmd_stats (int argc, char **argv)
@@ -998,6 +1071,7 @@ cmd_stats (int argc, char **argv)
     { "from", required_argument, NULL, OPT_FROM },
     { "to", required_argument, NULL, OPT_TO },
     { "decay", required_argument, NULL, OPT_DECAY },
+    { "onset", required_argument, NULL, OPT_ONSET },
     { "scalar", required_argument, NULL, OPT_SCALAR },
     { "mean", no_argument, NULL, OPT_MEAN },
     { "seeds", no_argument, NULL, OPT_SEEDS },
@@ -1020,7 +1094,7 @@ cmd_stats (int argc, char **argv)
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
                       0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 }, { 0 },
-                      2.0, 0.0, 0, 0 };
+                      2.0, 0.0, 0, 0, 0.0 };
   int c;
   char slash;
 
@@ -1047,13 +1121,13 @@ cmd_stats (int argc, char **argv)
         break;
       case OPT_DECAY:
         o.mode = MODE_DECAY;
-        if (!parse_double ("decay", optarg, &o.bin))
+        if (!parse_positive ("decay", optarg, "a bin width", &o.bin))
           return cli_usage_error (SUB);
-        if (!(o.bin > 0.0))
-          {
-            cli_error (SUB, "--decay=%s: allowed a bin width > 0", optarg);
-            return cli_usage_error (SUB);
-          }
+        break;
+      case OPT_ONSET:
+        o.mode = MODE_ONSET;
+        if (!parse_positive ("onset", optarg, "a block length", &o.block))
+          return cli_usage_error (SUB);
         break;
       case OPT_SCALAR:
         o.mode = MODE_SCALAR;
@@ -1119,13 +1193,8 @@ cmd_stats (int argc, char **argv)
           return cli_usage_error (SUB);
         break;
       case OPT_Q:
-        if (!parse_double ("q", optarg, &o.q))
+        if (!parse_positive ("q", optarg, "a threshold", &o.q))
           return cli_usage_error (SUB);
-        if (!(o.q > 0.0))
-          {
-            cli_error (SUB, "--q=%s: allowed a threshold > 0", optarg);
-            return cli_usage_error (SUB);
-          }
         break;
       case OPT_DOF:
         if (!parse_double ("dof", optarg, &o.compare_dof))
@@ -1207,6 +1276,8 @@ cmd_stats (int argc, char **argv)
         rc = cli_usage_error (SUB);
       else if (o.mode == MODE_DECAY)
         rc = run_decay (nfiles, files, &o, signs);
+      else if (o.mode == MODE_ONSET)
+        rc = run_onset (nfiles, files, &o, signs);
       else
         rc = run_series (nfiles, files, &o, signs);
       free (signs);

@@ -11,4 +11,5 @@ src_libcouette_a_SOURCES += \
   src/stats/welch.c src/stats/welch.h \
   src/stats/seeds.c src/stats/seeds.h \
   src/stats/compare.c src/stats/compare.h \
-  src/stats/plateau.c src/stats/plateau.h
+  src/stats/plateau.c src/stats/plateau.h \
+  src/stats/onset.c src/stats/onset.h
