@@ -25,10 +25,10 @@ expect_status 0 "$COUETTE" merge part4:4.h5 part0:1.h5 part2:3.h5 -o M.h5 &&
   pass "merge of the parts, out of order"
 for f in S P M; do ensemble_results $f.h5 > $f.txt 2> $f.err || fail "results of $f.h5: $(cat $f.err)"; done
 [ "$(wc -l < S.txt)" -gt 100 ] || fail "too little compared: $(wc -l < S.txt) lines"
-cmp -s S.txt P.txt && pass "3 workers = one process, to the last bit ($(wc -l < S.txt) lines)" ||
-  fail "3 workers differ: $(diff S.txt P.txt | head -n 4)"
-cmp -s S.txt M.txt && pass "merged parts = one process, to the last bit" ||
-  fail "merged parts differ: $(diff S.txt M.txt | head -n 4)"
+cmp -s S.txt P.txt && pass "3 workers = one process, to the last bit ($(wc -l < S.txt) lines)" \
+  || fail "3 workers differ: $(diff S.txt P.txt | head -n 4)"
+cmp -s S.txt M.txt && pass "merged parts = one process, to the last bit" \
+  || fail "merged parts differ: $(diff S.txt M.txt | head -n 4)"
 
 # --jobs defaults to the CPUs of the affinity mask, not the online CPUs
 if command -v taskset >/dev/null && [ "$(nproc --all)" -ge 2 ]; then
@@ -36,8 +36,8 @@ if command -v taskset >/dev/null && [ "$(nproc --all)" -ge 2 ]; then
   expect_status 0 taskset -c 0,1 "$COUETTE" simulate ens.ini -o T2.h5 -q
   j1=$("$COUETTE" info T1.h5 | sed -n 's/^ensemble_jobs = //p')
   j2=$("$COUETTE" info T2.h5 | sed -n 's/^ensemble_jobs = //p')
-  [ "$j1" = 1 ] && [ "$j2" = 2 ] && pass "--jobs default: 1 worker on 1 CPU of the mask, 2 on 2" ||
-    fail "--jobs default under taskset: $j1 and $j2 workers, expected 1 and 2"
+  [ "$j1" = 1 ] && [ "$j2" = 2 ] && pass "--jobs default: 1 worker on 1 CPU of the mask, 2 on 2" \
+    || fail "--jobs default under taskset: $j1 and $j2 workers, expected 1 and 2"
 fi
 
 # refusals: a member missing, a member twice, a foreign file, another seed

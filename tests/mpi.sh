@@ -23,8 +23,8 @@ expect_status 0 "$COUETTE" simulate ens.ini -o S.h5 -j1 -q && ensemble_results S
 for k in 1 2 3; do
   if expect_status 0 mpirun $k "$COUETTE" simulate ens.ini -o R$k.h5 -q; then
     ensemble_results R$k.h5 > R$k.txt
-    cmp -s S.txt R$k.txt && pass "mpirun -np $k = --jobs 1, to the last bit ($(wc -l < S.txt) lines)" ||
-      fail "mpirun -np $k differs: $(diff S.txt R$k.txt | head -n 4)"
+    cmp -s S.txt R$k.txt && pass "mpirun -np $k = --jobs 1, to the last bit ($(wc -l < S.txt) lines)" \
+      || fail "mpirun -np $k differs: $(diff S.txt R$k.txt | head -n 4)"
   fi
   ls R$k.h5.part.* >/dev/null 2>&1 && fail "-np $k left its parts behind"
 done
@@ -44,8 +44,8 @@ expect_status 2 mpirun 2 "$COUETTE" simulate one.ini -o O.h5 -q &&
 sed 's/^ensemble = 5/ensemble = 1/; s/^msd = yes/msd = no/; s/^vacf = yes/vacf = no/' ens.ini > sw.ini
 expect_status 0 "$COUETTE" sweep sw.ini --vary init.seed=1..3 -o one -j1 -q
 expect_status 0 mpirun 2 "$COUETTE" sweep sw.ini --vary init.seed=1..3 -o two -q &&
-  [ "$(grep -c '	done	' two/index.tsv)" -eq 3 ] && pass "sweep over 2 ranks: 3 runs, one index" ||
-  fail "sweep over ranks: $(cat two/index.tsv 2>/dev/null) $(cat "$work/err")"
+  [ "$(grep -c '	done	' two/index.tsv)" -eq 3 ] && pass "sweep over 2 ranks: 3 runs, one index" \
+  || fail "sweep over ranks: $(cat two/index.tsv 2>/dev/null) $(cat "$work/err")"
 for s in 1 2 3; do
   cp "one/seed=$s.h5" A.h5; cp "two/seed=$s.h5" B.h5
   same_run A B "seed=$s: a sweep over ranks and one process"

@@ -110,8 +110,8 @@ resume_case cell.ini
 resume_case soft.ini
 resume_case tc.ini
 tc_elastic=$("$COUETTE" info A.h5 | sed -n 's/^tc_elastic = //p')
-[ "${tc_elastic:-0}" -gt 0 ] && pass "tc.ini: the TC model acted ($tc_elastic elastic collisions)" ||
-  fail "tc.ini: no collision was made elastic (tc_elastic = $tc_elastic): the case tests nothing"
+[ "${tc_elastic:-0}" -gt 0 ] && pass "tc.ini: the TC model acted ($tc_elastic elastic collisions)" \
+  || fail "tc.ini: no collision was made elastic (tc_elastic = $tc_elastic): the case tests nothing"
 
 # A checkpoint whose partial output is gone or damaged is refused,
 # naming that file, and leaves no output.

@@ -181,13 +181,13 @@ expect_status 2 "$COUETTE" stats --compare=1,1,1,1 --q=-1 && grep -q -- '--q' "$
 # error ~ 0.6) never leaves zero for 10 blocks in a row
 if expect_status 0 "$COUETTE" stats -d /timeseries/decay --onset=10 "$work/r1.h5" "$work/r2.h5"; then
   [ "$(v 'onset[0]')" = 0 ] && [ "$(v 'side[0]')" = 1 ] && [ "$(v 'side[1]')" = -1 ] &&
-    [ "$(v formed)" = 2 ] && [ "$(v upper)" = 1 ] && pass "onset of the decay series, both sides" ||
-    fail "onset: $(cat "$work/out")"
+    [ "$(v formed)" = 2 ] && [ "$(v upper)" = 1 ] && pass "onset of the decay series, both sides" \
+    || fail "onset: $(cat "$work/out")"
 fi
 expect_status 0 "$COUETTE" stats -d /timeseries/ar --onset=10 "$work/r1.h5" &&
-  [ "$(v onset)" = inf ] && [ "$(v formed)" = 0 ] && pass "no onset in AR(1) noise" ||
-  fail "onset in noise: $(cat "$work/out")"
+  [ "$(v onset)" = inf ] && [ "$(v formed)" = 0 ] && pass "no onset in AR(1) noise" \
+  || fail "onset in noise: $(cat "$work/out")"
 expect_status 2 "$COUETTE" stats --onset=-1 "$work/r1.h5" &&
-  grep -q -- '--onset=-1: allowed a block length > 0' "$work/err" && pass "--onset=-1 refused" ||
-  fail "--onset=-1: $(cat "$work/err")"
+  grep -q -- '--onset=-1: allowed a block length > 0' "$work/err" && pass "--onset=-1 refused" \
+  || fail "--onset=-1: $(cat "$work/err")"
 done_testing

@@ -14,8 +14,8 @@ names="e_n=0.7,seed=1 e_n=0.7,seed=2 e_n=0.9,seed=1 e_n=0.9,seed=2"
 
 expect_status 0 "$COUETTE" sweep cell.ini $vary -o runs -j2 -q && pass "sweep of 2 x 2 runs"
 for n in $names; do [ -f "runs/$n.h5" ] || fail "runs/$n.h5 not made"; done
-[ "$(grep -c '	done	' runs/index.tsv)" -eq 4 ] && pass "index.tsv: 4 runs done" ||
-  fail "index.tsv: $(cat runs/index.tsv)"
+[ "$(grep -c '	done	' runs/index.tsv)" -eq 4 ] && pass "index.tsv: 4 runs done" \
+  || fail "index.tsv: $(cat runs/index.tsv)"
 expect_in runs/index.tsv '^0.9	2	e_n=0.9,seed=2.h5	done	[0-9.]*$' "index.tsv: values, file, status, CPU"
 
 # one run by hand: the scene with e_n = 0.9 and seed 2 written out
@@ -28,8 +28,8 @@ same_run A B "the sweep's e_n=0.9,seed=2 and simulate"
 # again: everything skipped; then a lost file made again
 cp runs/index.tsv index.first
 expect_status 0 "$COUETTE" sweep cell.ini $vary -o runs -j2 -q
-[ "$(grep -c '	skipped	' runs/index.tsv)" -eq 4 ] && pass "a second sweep skips the 4 complete runs" ||
-  fail "second sweep: $(cat runs/index.tsv)"
+[ "$(grep -c '	skipped	' runs/index.tsv)" -eq 4 ] && pass "a second sweep skips the 4 complete runs" \
+  || fail "second sweep: $(cat runs/index.tsv)"
 rm "runs/e_n=0.7,seed=2.h5"
 expect_status 0 "$COUETTE" sweep cell.ini $vary -o runs -j2 -q
 [ "$(grep -c '	done	' runs/index.tsv)" -eq 1 ] && grep -q 'seed=2.h5	done' runs/index.tsv &&
@@ -54,8 +54,8 @@ if command -v setsid >/dev/null; then
   kill -TERM -- -$pid 2>/dev/null
   wait $pid
   got=$?
-  [ "$got" -eq 143 ] && pass "SIGTERM stops the sweep with 143" ||
-    fail "stopped sweep exited $got: $(cat stop.err)"
+  [ "$got" -eq 143 ] && pass "SIGTERM stops the sweep with 143" \
+    || fail "stopped sweep exited $got: $(cat stop.err)"
   [ "$(grep -c '	stopped	' stop/index.tsv)" -eq 2 ] && ls stop/*.ckpt >/dev/null 2>&1 &&
     pass "both runs stopped at checkpoints" || fail "stopped: $(cat stop/index.tsv)"
   expect_status 0 "$COUETTE" sweep long.ini --vary init.seed=1..2 -o stop -j2 -q &&
