@@ -21,7 +21,7 @@ jr_local (const jr_params *par, double nu, double T, double shear,
   stability_model (par, &m);
   hydro_coeffs (&m, nu / hydro_nu_per_rho (&m), T, &c);
   double p = creal (c.pressure.v), eta = creal (c.shear_viscosity.v);
-  h5_scalar out[16];
+  h5_scalar out[7 + JR_INPUT_SCALARS];
   size_t n = 0;
   out[n++] = h5_text ("constitutive", m.law->name);
   out[n++] = h5_number ("pressure", p);
