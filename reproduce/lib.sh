@@ -288,12 +288,12 @@ isnum () {
   printf '%s\n' "$1" | grep -Eqx '[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?'
 }
 
-# compare A EA B EB: couette stats --compare of A +- EA against B +- EB
+# zcompare A EA B EB: couette stats --compare of A +- EA against B +- EB
 # (an error 0: a value known exactly) as name=value words: diff, err, z,
 # rel, rel_err, q, side; z=nan when an input is not a finite number or
 # both errors are 0 (so that missing data never reads as "no
 # difference").
-compare () {
+zcompare () {
   if [ -n "$(not_numbers a="$1" ea="$2" b="$3" eb="$4")" ]; then
     echo "z=nan rel=nan rel_err=nan side=nan"; return 0
   fi
@@ -302,9 +302,9 @@ compare () {
 }
 
 # zdiff A EA B EB: (A - B) / sqrt(EA^2 + EB^2), the difference in
-# combined standard errors (compare's z).
+# combined standard errors (zcompare's z).
 zdiff () {
-  kv z $(compare "$@")
+  kv z $(zcompare "$@")
 }
 
 # zdof EA NA EB NB: Welch's degrees of freedom, rounded down, of a

@@ -96,12 +96,12 @@ for bad in '' nan -nan inf; do
   holds 'a > b' "a=$bad" b=1 && fail "holds '$bad' > 1 true" || pass "holds '$bad' > 1 false"
   holds 'a <= b' a=1 "b=$bad" && fail "holds 1 <= '$bad' true" || pass "holds 1 <= '$bad' false"
 done
-# compare / zdiff: 3 +- 0.3 against 1 +- 0.4 is 4 errors apart, 100 %
+# zcompare / zdiff: 3 +- 0.3 against 1 +- 0.4 is 4 errors apart, 100 %
 # relative (4 sqrt(0.09 + 1.44) / 16 = 0.3092); no errors or a
 # non-number: nan, never a difference of 0
-w=$(compare 3 0.3 1 0.4)
+w=$(zcompare 3 0.3 1 0.4)
 [ "$(kv z $w)" = 4 ] && [ "$(kv rel $w)" = 1 ] && [ "$(kv rel_err $w)" = 0.3092 ] &&
-  [ "$(kv side $w)" = 1 ] && pass "compare: $w" || fail "compare 3 0.3 1 0.4: $w"
+  [ "$(kv side $w)" = 1 ] && pass "zcompare: $w" || fail "zcompare 3 0.3 1 0.4: $w"
 [ "$(zdiff 1 0.5 3 0)" = -4 ] && pass "zdiff against an exact value" || fail "zdiff 1 0.5 3 0: $(zdiff 1 0.5 3 0)"
 for args in "1 0 1 0" "nan 1 1 1" "1 1 '' 1" "1 inf 1 1"; do
   eval "set -- $args"
