@@ -1,7 +1,7 @@
 /* couette: the comparisons behind the reproduction scripts' verdicts
- * (stats/compare.h) and what a series does on its plateau
- * (stats/plateau.h), against answers worked by hand and, for the errors,
- * against the scatter of many replicas.
+ * (stats/compare.h), what a series does on its plateau (stats/plateau.h)
+ * and a channel's summary (stats/channel.h), against answers worked by
+ * hand and, for the errors, against the scatter of many replicas.
  *
  * Replicas come from gsl_rng_mt19937 with fixed seeds, so each assertion
  * is a deterministic statement about those numbers.  For R replicas of an
@@ -18,6 +18,7 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include "status.h"
+#include "stats/channel.h"
 #include "stats/compare.h"
 #include "stats/plateau.h"
 
@@ -183,6 +184,56 @@ START_TEST (plateau_rejects_bad_input)
 }
 END_TEST
 
+/* A linear shear u = 0.2 y in 10 stripes of width 2 (centres -9 .. 9),
+ * walls at L/2 = 10 moving at +-U = 2.5: the centre's shear rate is 0.2,
+ * the gas reaches +-2 at the walls, slip 0.5; the centre |y| < 1.5 holds
+ * the stripes at -1 and 1, the bulk |y| < 5 those at -3 .. 3. */
+START_TEST (channel_by_hand)
+{
+  enum { N = 10 };
+  double y[N], u[N], tx[N], ty[N], rot[N], nu[N], pyy[N];
+  for (int i = 0; i < N; i++)
+    {
+      y[i] = -9.0 + 2.0 * i;
+      u[i] = 0.2 * y[i];
+      tx[i] = 1.0 + fabs (y[i]);      /* T = 1 + |y| + 0.5 */
+      ty[i] = 2.0 + fabs (y[i]);
+      rot[i] = 0.25 * (1.5 + fabs (y[i]));
+      nu[i] = 0.5 - 0.01 * fabs (y[i]);
+      pyy[i] = 3.0 + 0.1 * y[i];
+    }
+  const double wxy[2] = { -0.3, -0.32 }, wyy[2] = { 3.9, 4.1 };
+  couette_status st;
+  stats_channel_result r;
+  ck_assert_int_eq (stats_channel (y, u, tx, ty, rot, nu, pyy, N, wxy, wyy, 10.0,
+                                   2.5, &r, &st), COUETTE_OK);
+  ck_assert_double_eq_tol (r.T_center, 2.5, EXACT);
+  ck_assert_double_eq_tol (r.T_rot_over_T, 0.25, EXACT);
+  ck_assert_double_eq_tol (r.nu_center, 0.49, EXACT);
+  ck_assert_double_eq_tol (r.shear_rate_center, 0.2, EXACT);
+  ck_assert_double_eq_tol (r.slip, 0.5, EXACT);
+  ck_assert_double_eq_tol (r.P_yy_bulk, 3.0, EXACT);
+  ck_assert_double_eq_tol (r.P_yy_wall, 4.0, EXACT);
+  ck_assert_double_eq_tol (r.S_over_N, 0.31 / 4.0, EXACT);
+  ck_assert_double_eq_tol (r.P_xy_lower, -0.3, EXACT);
+  ck_assert_double_eq_tol (r.P_xy_upper, -0.32, EXACT);
+  /* smooth disks: no rotational temperature */
+  ck_assert_int_eq (stats_channel (y, u, tx, ty, NULL, nu, pyy, N, wxy, wyy, 10.0,
+                                   2.5, &r, &st), COUETTE_OK);
+  ck_assert (isnan (r.T_rot_over_T));
+  /* refused: a non-number, stripes out of order, no centre stripe */
+  u[3] = NAN;
+  ck_assert_int_eq (stats_channel (y, u, tx, ty, NULL, nu, pyy, N, wxy, wyy, 10.0,
+                                   2.5, &r, &st), COUETTE_EINVAL);
+  u[3] = 0.2 * y[3];
+  ck_assert_int_eq (stats_channel (y + 1, u, tx, ty, NULL, nu, pyy, 2, wxy, wyy, 10.0,
+                                   2.5, &r, &st), COUETTE_EINVAL);
+  y[4] = y[6];
+  ck_assert_int_eq (stats_channel (y, u, tx, ty, NULL, nu, pyy, N, wxy, wyy, 10.0,
+                                   2.5, &r, &st), COUETTE_EINVAL);
+}
+END_TEST
+
 static Suite *
 verdicts_suite (void)
 {
@@ -194,6 +245,7 @@ verdicts_suite (void)
   tcase_add_test (tc, plateau_by_hand);
   tcase_add_test (tc, plateau_counts_the_first_row);
   tcase_add_test (tc, plateau_rejects_bad_input);
+  tcase_add_test (tc, channel_by_hand);
   suite_add_tcase (s, tc);
   return s;
 }

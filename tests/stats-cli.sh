@@ -165,6 +165,12 @@ fi
 printf '%s\n' '-1 0' > "$work/wneg.txt"
 expect_status 2 "$COUETTE" stats --weighted "$work/wneg.txt" && grep -q 'weight' "$work/err" \
   && pass "weighted refuses a negative weight" || fail "weighted with weight -1"
+# --channel: a file without profiles and stress is refused, naming what
+# it lacks; the summary's numbers are tests/check_verdicts' (channel_by_hand)
+expect_status 2 "$COUETTE" stats --channel=19.25,5 "$work/r1.h5" && grep -q '/profiles/y' "$work/err" \
+  && pass "--channel names the missing profiles" || fail "--channel on a file without profiles"
+expect_status 2 "$COUETTE" stats --channel=19.25 "$work/r1.h5" && grep -q -- '--channel' "$work/err" \
+  && pass "--channel wants HALF_WIDTH,U" || fail "--channel=19.25"
 # --compare: the numbers, and a refusal of what is not a number
 if expect_status 0 "$COUETTE" stats --compare=0.62,0.05,0.5,0 --q=3; then
   [ "$(v z)" = 2.4 ] && [ "$(v side)" = 0 ] && pass "compare z 2.4 within 3" || fail "compare: z $(v z) side $(v side)"

@@ -14,6 +14,7 @@
 #include "io/read.h"
 #include "stats/binomial.h"
 #include "stats/blocking.h"
+#include "stats/channel.h"
 #include "stats/compare.h"
 #include "stats/decay.h"
 #include "stats/hinge.h"
@@ -93,6 +94,11 @@ stats_usage (FILE *out)
            "      --weighted      the `w x` lines of the text FILE: n, weight\n"
            "                      (sum of w), the weighted mean and var, the\n"
            "                      weighted variance about it\n"
+           "      --channel=HALF,U  the run FILE's profiles and stress summed up\n"
+           "                      for a channel of half width HALF and wall\n"
+           "                      speed U: T_center, T_rot_over_T,\n"
+           "                      shear_rate_center, slip, P_yy_wall, S_over_N,\n"
+           "                      P_yy_bulk, P_xy_lower, P_xy_upper, nu_center\n"
            "      --hinge=SIDE    the two-segment fit of the text FILE of `x y\n"
            "                      err` lines: SIDE below (a plateau above the\n"
            "                      knee, a rise below it) or above (the mirror);\n"
@@ -140,7 +146,8 @@ stats_usage (FILE *out)
 
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
-  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE, MODE_WEIGHTED, MODE_ONSET }
+  MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE, MODE_WEIGHTED, MODE_ONSET,
+  MODE_CHANNEL }
 stats_mode;
 
 typedef struct
@@ -157,6 +164,7 @@ typedef struct
   double q, compare_dof;
   int have_compare_dof, plateau;
   double block;      /* --onset's block length */
+  double channel[2]; /* --channel's L/2 and U */
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -865,6 +873,59 @@ run_weighted (const char *path)
   return 0;
 }
 
+/* --channel: the summary of the run FILE's stripe profiles and stress
+ * (stats/channel.h); T_rot where the file has it. */
+static int
+run_channel (const char *path, const stats_options *o)
+{
+  static const char *const names[] = {
+    "/profiles/y", "/profiles/u_x", "/profiles/T_x", "/profiles/T_y",
+    "/profiles/area_fraction", "/stress/P_yy", "/stress/wall_P_xy",
+    "/stress/wall_P_yy", "/profiles/T_rot" };
+  enum { NAMES = sizeof names / sizeof *names, WALLS = 6, ROT = 8 };
+  couette_status st;
+  couette_status_clear (&st);
+  h5file *file = h5file_open (path, &st);
+  if (!file)
+    return input_error (&st);
+  double *d[NAMES] = { NULL };
+  size_t rows[NAMES] = { 0 }, cols;
+  int rc = 0;
+  for (int k = 0; k < NAMES && !rc; k++)
+    {
+      if (k == ROT && !h5file_has (file, names[k]))
+        break;
+      if (h5file_read (file, names[k], &d[k], &rows[k], &cols, &st))
+        {
+          couette_context (&st, "%s: ", path);
+          rc = input_error (&st);
+        }
+      else if (rows[k] != (k >= WALLS && k < ROT ? 2 : rows[0]))
+        {
+          cli_error (SUB, "%s: %s has %zu rows, expected %zu", path, names[k],
+                     rows[k], k >= WALLS && k < ROT ? (size_t) 2 : rows[0]);
+          rc = 2;
+        }
+    }
+  stats_channel_result r;
+  if (!rc && stats_channel (d[0], d[1], d[2], d[3], d[ROT], d[4], d[5], rows[0], d[6],
+                            d[7], o->channel[0], o->channel[1], &r, &st))
+    {
+      cli_error (SUB, "%s: %s", path, st.msg);
+      rc = 2;
+    }
+  if (!rc)
+    printf ("T_center = %.10g\nT_rot_over_T = %.10g\nshear_rate_center = %.10g\n"
+            "slip = %.10g\nP_yy_wall = %.10g\nS_over_N = %.10g\nP_yy_bulk = %.10g\n"
+            "P_xy_lower = %.10g\nP_xy_upper = %.10g\nnu_center = %.10g\n",
+            r.T_center, r.T_rot_over_T, r.shear_rate_center, r.slip, r.P_yy_wall,
+            r.S_over_N, r.P_yy_bulk, r.P_xy_lower, r.P_xy_upper, r.nu_center);
+  for (int k = 0; k < NAMES; k++)
+    free (d[k]);
+  h5file_close (file);
+  return rc;
+}
+
 static int
 run_hinge (const char *path, const stats_options *o)
 {
@@ -1059,7 +1120,8 @@ run_compare (const stats_options *o)
 enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
   OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
-  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU, OPT_WEIGHTED, OPT_ONSET };
+  OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU, OPT_WEIGHTED, OPT_ONSET,
+  OPT_CHANNEL };
 
 int
 cmd_stats (int argc, char **argv)
@@ -1088,13 +1150,14 @@ cmd_stats (int argc, char **argv)
     { "dof", required_argument, NULL, OPT_DOF },
     { "plateau", no_argument, NULL, OPT_PLATEAU },
     { "weighted", no_argument, NULL, OPT_WEIGHTED },
+    { "channel", required_argument, NULL, OPT_CHANNEL },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
                       0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 }, { 0 },
-                      2.0, 0.0, 0, 0, 0.0 };
+                      2.0, 0.0, 0, 0, 0.0, { 0 } };
   int c;
   char slash;
 
@@ -1201,6 +1264,11 @@ cmd_stats (int argc, char **argv)
           return cli_usage_error (SUB);
         o.have_compare_dof = 1;
         break;
+      case OPT_CHANNEL:
+        o.mode = MODE_CHANNEL;
+        if (!parse_numbers ("channel", "HALF_WIDTH,U", optarg, 2, o.channel))
+          return cli_usage_error (SUB);
+        break;
       case OPT_WEIGHTED:
         o.mode = MODE_WEIGHTED;
         break;
@@ -1241,11 +1309,12 @@ cmd_stats (int argc, char **argv)
       return cli_usage_error (SUB);
     }
   if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE || o.mode == MODE_SEEDS
-       || o.mode == MODE_WEIGHTED) && nfiles != 1)
+       || o.mode == MODE_WEIGHTED || o.mode == MODE_CHANNEL) && nfiles != 1)
     {
-      cli_error (SUB, "--%s takes one text FILE (got %d)",
+      cli_error (SUB, "--%s takes one FILE (got %d)",
                  o.mode == MODE_MEAN ? "mean" : o.mode == MODE_HINGE ? "hinge"
-                 : o.mode == MODE_SEEDS ? "seeds" : "weighted", nfiles);
+                 : o.mode == MODE_SEEDS ? "seeds" : o.mode == MODE_WEIGHTED
+                 ? "weighted" : "channel", nfiles);
       return cli_usage_error (SUB);
     }
   if (o.from > o.to)
@@ -1258,6 +1327,8 @@ cmd_stats (int argc, char **argv)
     rc = run_mean (files[0]);
   else if (o.mode == MODE_WEIGHTED)
     rc = run_weighted (files[0]);
+  else if (o.mode == MODE_CHANNEL)
+    rc = run_channel (files[0], &o);
   else if (o.mode == MODE_SEEDS)
     rc = run_seeds (files[0]);
   else if (o.mode == MODE_HINGE)

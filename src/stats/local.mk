@@ -12,4 +12,5 @@ src_libcouette_a_SOURCES += \
   src/stats/seeds.c src/stats/seeds.h \
   src/stats/compare.c src/stats/compare.h \
   src/stats/plateau.c src/stats/plateau.h \
-  src/stats/onset.c src/stats/onset.h
+  src/stats/onset.c src/stats/onset.h \
+  src/stats/channel.c src/stats/channel.h
