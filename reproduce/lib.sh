@@ -36,10 +36,10 @@ holds () {
 repro_failures=0
 check () {
   name=$1; expr=$2; shift 2
-  bad=$(not_numbers "$@")
-  if [ -z "$bad" ] && holds "$expr" "$@"; then
+  if holds "$expr" "$@"; then
     echo "check $name: ok ($expr; $*)"
   else
+    bad=$(not_numbers "$@")
     echo "check $name: FAILED (${bad:+not a finite number:$bad; }$expr; $*)"
     repro_failures=$((repro_failures + 1))
   fi
@@ -74,19 +74,22 @@ finish () {
 # (every default written out), as the scene file OUT.
 scene_set () {
   _ss_in=$1; _ss_out=$2; shift 2
-  _ss_a=
-  for _ss_k in "$@"; do _ss_a="$_ss_a --set $_ss_k"; done
-  # shellcheck disable=SC2086
-  "$COUETTE" simulate "$_ss_in" --dry-run $_ss_a > "$_ss_out.tmp" &&
+  # shellcheck disable=SC2046
+  "$COUETTE" simulate "$_ss_in" --dry-run $(set_options "$@") > "$_ss_out.tmp" &&
     mv "$_ss_out.tmp" "$_ss_out" || { rm -f "$_ss_out.tmp"; echo "scene_set $_ss_in $*: failed"; exit 1; }
+}
+
+# set_options SECTION.KEY=VALUE...: " --set SECTION.KEY=VALUE" for each
+# (values without blanks).
+set_options () {
+  for _so_a in "$@"; do printf ' --set %s' "$_so_a"; done
 }
 
 # queue_run LIST SCENE OUT SECTION.KEY=VALUE...: add to LIST the run of
 # SCENE into OUT with the given keys set (`couette simulate --set`).
 queue_run () {
   _qr_list=$1; _qr_line="$2 $3"; shift 3
-  for _qr_a in "$@"; do _qr_line="$_qr_line --set $_qr_a"; done
-  echo "$_qr_line" >> "$_qr_list"
+  echo "$_qr_line$(set_options "$@")" >> "$_qr_list"
 }
 
 # simulate_all LIST: run `couette simulate SCENE -o OUT OPTION...` for
