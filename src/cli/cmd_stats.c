@@ -150,6 +150,14 @@ typedef enum
   MODE_CHANNEL }
 stats_mode;
 
+/* The option that selects each mode, for the messages that name it. */
+static const char *const mode_option[] = {
+  [MODE_SERIES] = "dataset", [MODE_DECAY] = "decay", [MODE_SCALAR] = "scalar",
+  [MODE_MEAN] = "mean", [MODE_HINGE] = "hinge", [MODE_BINOMIAL] = "binomial",
+  [MODE_STUDENT] = "student", [MODE_WELCH] = "welch", [MODE_SEEDS] = "seeds",
+  [MODE_COMPARE] = "compare", [MODE_WEIGHTED] = "weighted", [MODE_ONSET] = "onset",
+  [MODE_CHANNEL] = "channel" };
+
 typedef struct
 {
   stats_mode mode;
@@ -1286,17 +1294,15 @@ cmd_stats (int argc, char **argv)
   if (o.mode == MODE_BINOMIAL || o.mode == MODE_STUDENT || o.mode == MODE_WELCH
       || o.mode == MODE_COMPARE)
     {
-      static const char *const names[] = { "binomial", "student", "welch",
-                                           "compare" };
-      int which = o.mode == MODE_BINOMIAL ? 0 : o.mode == MODE_STUDENT ? 1
-        : o.mode == MODE_WELCH ? 2 : 3;
       if (nfiles)
         {
-          cli_error (SUB, "--%s takes no FILE (got %s)", names[which], files[0]);
+          cli_error (SUB, "--%s takes no FILE (got %s)", mode_option[o.mode],
+                     files[0]);
           return cli_usage_error (SUB);
         }
-      return which == 0 ? run_binomial (&o) : which == 1 ? run_student (&o)
-        : which == 2 ? run_welch (&o) : run_compare (&o);
+      return o.mode == MODE_BINOMIAL ? run_binomial (&o)
+        : o.mode == MODE_STUDENT ? run_student (&o)
+        : o.mode == MODE_WELCH ? run_welch (&o) : run_compare (&o);
     }
   if (o.plateau && (o.mode != MODE_SERIES || nfiles != 1))
     {
@@ -1311,10 +1317,8 @@ cmd_stats (int argc, char **argv)
   if ((o.mode == MODE_MEAN || o.mode == MODE_HINGE || o.mode == MODE_SEEDS
        || o.mode == MODE_WEIGHTED || o.mode == MODE_CHANNEL) && nfiles != 1)
     {
-      cli_error (SUB, "--%s takes one FILE (got %d)",
-                 o.mode == MODE_MEAN ? "mean" : o.mode == MODE_HINGE ? "hinge"
-                 : o.mode == MODE_SEEDS ? "seeds" : o.mode == MODE_WEIGHTED
-                 ? "weighted" : "channel", nfiles);
+      cli_error (SUB, "--%s takes one FILE (got %d)", mode_option[o.mode],
+                 nfiles);
       return cli_usage_error (SUB);
     }
   if (o.from > o.to)
