@@ -16,6 +16,12 @@ ini_text_read (char *buf, int size, void *stream)
     n++;
   if (t->rest[n] == '\n' && n < size - 1)
     n++;
+  else if (t->rest[n] != '\0')
+    {
+      t->overlong = t->line + 1;
+      t->line_max = size - 2;   /* the buffer holds the newline and a NUL */
+      return NULL;
+    }
   memcpy (buf, t->rest, (size_t) n);
   buf[n] = '\0';
   t->rest += n;

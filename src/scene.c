@@ -659,7 +659,7 @@ scene_parse (const char *text, const char *path, couette_status *status)
 {
   couette_scene *s = calloc (1, sizeof *s);
   parse_ctx ctx;
-  ini_text stream = { text, 0, count_line, NULL };
+  ini_text stream = { text, 0, count_line, NULL, 0, 0 };
   int rc;
 
   if (!s)
@@ -674,6 +674,11 @@ scene_parse (const char *text, const char *path, couette_status *status)
   ctx.status = status;
   stream.user = &ctx;
   rc = ini_parse_stream (ini_text_read, &stream, handle_key, &ctx);
+  if (!ctx.failed && stream.overlong)
+    fail_at (&ctx, stream.overlong, NULL, NULL,
+             "the line is longer than %d characters, the most a scene "
+             "line may have (a restart_file may be named relative to the "
+             "scene's folder)", stream.line_max);
   if (!ctx.failed && rc > 0)
     fail_at (&ctx, rc, NULL, NULL,
              "syntax error: expected '[section]', 'key = value' or a "

@@ -10,7 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PART_MAX 64
+#define PART_MAX 64      /* a section or key name */
+#define VALUE_MAX 4096   /* a value; the scene line it makes has its own limit */
 
 typedef struct
 {
@@ -35,21 +36,21 @@ note_key (void *user, const char *section, const char *name,
 static int
 key_line (const char *text, const char *section, const char *name)
 {
-  key_search k = { { text, 0, NULL, NULL }, section, name, 0 };
+  key_search k = { { text, 0, NULL, NULL, 0, 0 }, section, name, 0 };
   ini_parse_stream (ini_text_read, &k.text, note_key, &k);
   return k.found;
 }
 
-/* TEXT[0..LEN) without surrounding blanks into OUT (PART_MAX bytes);
- * 0 if empty or too long. */
+/* TEXT[0..LEN) without surrounding blanks into OUT (SIZE bytes); 0 if
+ * empty or too long. */
 static int
-trimmed (const char *text, size_t len, char *out)
+trimmed (const char *text, size_t len, char *out, size_t size)
 {
   while (len && isspace ((unsigned char) *text))
     text++, len--;
   while (len && isspace ((unsigned char) text[len - 1]))
     len--;
-  if (!len || len >= PART_MAX)
+  if (!len || len >= size)
     return 0;
   memcpy (out, text, len);
   out[len] = '\0';
@@ -97,21 +98,22 @@ text_assigned (const char *text, const char *assignment, char **out,
                couette_status *status)
 {
   const char *eq = strchr (assignment, '='), *dot;
-  char section[PART_MAX], name[PART_MAX], value[PART_MAX * 4];
+  char section[PART_MAX], name[PART_MAX], value[VALUE_MAX];
   char *line;
   int at;
 
   dot = eq ? memchr (assignment, '.', (size_t) (eq - assignment)) : NULL;
-  if (!dot || !trimmed (assignment, (size_t) (dot - assignment), section)
-      || !trimmed (dot + 1, (size_t) (eq - dot - 1), name))
+  if (!dot || !trimmed (assignment, (size_t) (dot - assignment), section, PART_MAX)
+      || !trimmed (dot + 1, (size_t) (eq - dot - 1), name, PART_MAX))
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: not an assignment; allowed: section.key=value "
                          "(e.g. collisions.e_n=0.9)", assignment);
-  if (!trimmed (eq + 1, strlen (eq + 1), value) || strpbrk (value, "\r\n"))
+  if (!trimmed (eq + 1, strlen (eq + 1), value, VALUE_MAX)
+      || strpbrk (value, "\r\n"))
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: the value is empty, too long or spans lines; "
                          "allowed: one value of up to %d characters",
-                         assignment, PART_MAX - 1);
+                         assignment, VALUE_MAX - 1);
   if (!text)
     return couette_fail (status, COUETTE_EINVAL,
                          "%s: the scene has no text to set it in (only a "

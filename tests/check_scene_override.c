@@ -141,6 +141,33 @@ START_TEST (test_assignments_together)
 }
 END_TEST
 
+/* A value may be as long as a file name in a deep folder; a line longer
+ * than libinih reads is refused with its line named, not cut in two. */
+START_TEST (test_long_values)
+{
+  char path[160], assignment[200], overlong[400];
+  memset (path, 'd', sizeof path - 1);
+  path[0] = '/';
+  path[sizeof path - 1] = '\0';
+  snprintf (assignment, sizeof assignment, "init.restart_file=%s", path);
+  const char *pair[] = { "init.placement=restart", assignment };
+  couette_status st;
+  couette_status_clear (&st);
+  couette_scene *s = test_scene (cell);
+  ck_assert_msg (scene_override_apply_all (s, pair, 2, &st) == 0, "%s", st.msg);
+  ck_assert_str_eq (s->restart_file, path);
+  scene_free (s);
+
+  memset (path, 'd', sizeof path - 1);
+  snprintf (overlong, sizeof overlong, "init.restart_file=/%s%s", path, path);
+  pair[1] = overlong;
+  s = test_scene (cell);
+  ck_assert_int_eq (scene_override_apply_all (s, pair, 2, &st), COUETTE_EINVAL);
+  ck_assert_msg (strstr (st.msg, ":17: the line is longer than") != NULL, "%s", st.msg);
+  scene_free (s);
+}
+END_TEST
+
 START_TEST (test_same_as_written_file)
 {
   /* an assignment gives the scene the file with that value would give */
@@ -179,6 +206,7 @@ scene_override_suite (void)
   tcase_add_test (tc, test_errors_name_the_assignment);
   tcase_add_test (tc, test_same_as_written_file);
   tcase_add_test (tc, test_assignments_together);
+  tcase_add_test (tc, test_long_values);
   suite_add_tcase (s, tc);
   return s;
 }
