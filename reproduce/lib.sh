@@ -151,7 +151,7 @@ run_name () {
 simulate_list () {
   if [ -z "${REPRODUCE_RESUME:-}" ]; then simulate_all "$1"; return; fi
   while read -r _sl_s _sl_o _sl_set; do
-    [ -f "$_sl_o.rc" ] || echo "$_sl_s $_sl_o $_sl_set"
+    [ -f "$_sl_o.rc" ] || echo "$_sl_s $_sl_o${_sl_set:+ $_sl_set}"   # no trailing blank: xargs -L would join the next line
   done < "$1" > "$1.todo"
   [ ! -s "$1.todo" ] || simulate_all "$1.todo"
 }
