@@ -826,8 +826,8 @@ ensemble_write (const ensemble_result *r, const couette_scene *scene, h5out *out
     { "ensemble_relax", scene->ensemble_relax },
     { "ensemble_profile_time", scene->ensemble_profile_time },
   };
-  couette_store *root = h5_store_create (out, "/", status);
-  couette_store *g = root ? h5_store_create (out, "/ensemble", status) : NULL;
+  couette_store *root = h5_results_create (out, "/", status);
+  couette_store *g = root ? h5_results_create (out, "/ensemble", status) : NULL;
   int rc = !g;
   for (size_t k = 0; k < sizeof v / sizeof *v && !rc; k++)
     rc = store_scalar (root, v[k].name, v[k].value, status);

@@ -72,7 +72,7 @@ write_results (const run *r, h5out *out, couette_status *status)
     { "collapsed", r->collapsed },
     { "collapse_time", r->collapse_time },
   };
-  couette_store *root = h5_store_create (out, "/", status);
+  couette_store *root = h5_results_create (out, "/", status);
   if (!root)
     return status->code;
   /* With a time series the observers give the two powers, with their

@@ -118,7 +118,7 @@ attr (hid_t f, const char *obj, const char *name)
 {
   couette_status st;
   double v = NAN;
-  ck_assert_msg (h5_read_attr_double (f, obj, name, &v, &st) == 0, "%s", st.msg);
+  ck_assert_msg (h5_read_scalar (f, obj, name, &v, &st) == 0, "%s", st.msg);
   return v;
 }
 

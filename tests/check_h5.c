@@ -71,13 +71,13 @@ START_TEST (test_round_trip)
   ck_assert_int_eq (write_file (path, 7.25), 0);
   f = h5in_open (path, &st);
   ck_assert_int_ge (f, 0);
-  ck_assert_int_eq (h5_read_attr_double (f, "/results", "marker", &marker, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (f, "/results", "marker", &marker, &st), 0);
   ck_assert_double_eq (marker, 7.25);
   /* the same through the group itself ("." names the location) */
   {
     hid_t g = H5Gopen2 (f, "/results", H5P_DEFAULT);
     marker = 0;
-    ck_assert_int_eq (h5_read_attr_double (g, ".", "marker", &marker, &st), 0);
+    ck_assert_int_eq (h5_read_scalar (g, ".", "marker", &marker, &st), 0);
     ck_assert_double_eq (marker, 7.25);
     H5Gclose (g);
   }
@@ -143,13 +143,13 @@ START_TEST (test_interrupted_write_keeps_old_file)
   ck_assert (WIFSIGNALED (wstatus));
   f = h5in_open (path, &st);
   ck_assert_int_ge (f, 0);
-  ck_assert_int_eq (h5_read_attr_double (f, "/results", "marker", &marker, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (f, "/results", "marker", &marker, &st), 0);
   ck_assert_double_eq (marker, 1.0);
   h5in_close (f);
   /* A completed write then replaces it. */
   ck_assert_int_eq (write_file (path, 3.0), 0);
   f = h5in_open (path, &st);
-  ck_assert_int_eq (h5_read_attr_double (f, "/results", "marker", &marker, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (f, "/results", "marker", &marker, &st), 0);
   ck_assert_double_eq (marker, 3.0);
   h5in_close (f);
 }

@@ -259,11 +259,11 @@ START_TEST (observer_errors_are_blocking_errors)
       ck_assert_int_eq (stats_blocking (cases[c].x, samples, w, &br, NULL), 0);
       double want_tau = 0.5 * (br.err / w->err[0]) * (br.err / w->err[0]);
       snprintf (name, sizeof name, "%s_err", cases[c].name);
-      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &err, &st), 0);
+      ck_assert_int_eq (h5_read_scalar (file, "/", name, &err, &st), 0);
       snprintf (name, sizeof name, "%s_err_tau", cases[c].name);
-      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &tau, &st), 0);
+      ck_assert_int_eq (h5_read_scalar (file, "/", name, &tau, &st), 0);
       snprintf (name, sizeof name, "%s_err_converged", cases[c].name);
-      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &converged, &st), 0);
+      ck_assert_int_eq (h5_read_scalar (file, "/", name, &converged, &st), 0);
       ck_assert_msg (fabs (err / br.err - 1.0) < 1e-12, "%s: err %.17g, blocking %.17g",
                      cases[c].name, err, br.err);
       ck_assert_msg (fabs (tau / want_tau - 1.0) < 1e-12, "%s: tau %g, blocking %g",
@@ -355,8 +355,8 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
   double tg, tg_err;
   ck_assert_int_eq (observe_profiles_results (p, &fs, &st), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (file, "/", "granular_temperature", &tg, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (file, "/", "granular_temperature_err", &tg_err, &st), 0);
   double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
   ck_assert_msg (fabs (tg - tg_want) < 4.0 * tg_err, "T %g +- %g, want %g", tg, tg_err, tg_want);
   free (y);
@@ -445,7 +445,7 @@ START_TEST (transport_of_ballistic_disks)
   ck_assert_int_eq (h5_read_dataset (file, "msd_x", &msdx, &rows, &cols, &st), 0);
   ck_assert_int_eq (h5_read_dataset (file, "msd_y", &msdy, &rows, &cols, &st), 0);
   ck_assert_int_eq (h5_read_dataset (file, "vacf_x", &cx, &rows, &cols, &st), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "v_drift", &drift, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (file, "/", "v_drift", &drift, &st), 0);
   ck_assert_double_eq_tol (drift, V + abar, 1e-10);
   for (size_t l = 0; l < rows; l++)
     {
@@ -582,7 +582,7 @@ START_TEST (transport_member_errors)
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
   ck_assert_int_eq (h5_read_dataset (file, "vacf_x_err", &vacf_err, &rows, &cols, NULL), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "v_drift", &v, NULL), 0);
+  ck_assert_int_eq (h5_read_scalar (file, "/", "v_drift", &v, NULL), 0);
   for (int l = 0; l < LAGS; l++)
     {
       double f[MEMBERS], g[MEMBERS], fs = 0, gs = 0, fv = 0, gv = 0;
@@ -738,7 +738,7 @@ result (hid_t file, const char *name)
 {
   double v = NAN;
   couette_status st;
-  ck_assert_msg (h5_read_attr_double (file, "/results", name, &v, &st) == 0,
+  ck_assert_msg (h5_read_scalar (file, "/results", name, &v, &st) == 0,
                  "%s", st.msg);
   return v;
 }
@@ -891,7 +891,7 @@ START_TEST (observers_run_an_ensemble)
   write_observers (obs, path);
   hid_t f = h5in_open (path, &st);
   double members;
-  ck_assert_int_eq (h5_read_attr_double (f, "/transport", "members", &members, &st), 0);
+  ck_assert_int_eq (h5_read_scalar (f, "/transport", "members", &members, &st), 0);
   ck_assert_double_eq (members, 2.0);
   ck_assert (h5_has (f, "/transport/msd_x_err"));
   ck_assert_double_eq (result (f, "samples"), 2 * 21);   /* 0 .. 10 every 0.5 */

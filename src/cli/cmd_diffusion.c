@@ -183,7 +183,7 @@ write_fits (h5out *out, const diffusion_estimate *e, const transport_data *d,
 
   if (!model)
     return couette_fail (status, COUETTE_ENOMEM, "out of memory");
-  couette_store *g = h5_store_create (out, "/fits", status);
+  couette_store *g = h5_results_create (out, "/fits", status);
   if (!g)
     {
       free (model);

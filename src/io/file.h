@@ -21,10 +21,12 @@
 typedef struct h5out h5out;
 
 /* The version of the file layout (root attribute format_version), raised
- * when a path, a shape or a dataset's meaning changes: 2 has units,
+ * when a path, a shape or a dataset's meaning changes: 3 stores scalar
+ * results as 0-D datasets with units and descriptions; 2 has units,
  * descriptions, dimension scales, UTF-8 strings and a 2 x 2 pressure
- * tensor; files without the attribute are version 1. */
-#define COUETTE_FORMAT_VERSION 2
+ * tensor, its scalar results attributes; files without the attribute are
+ * version 1. */
+#define COUETTE_FORMAT_VERSION 3
 
 /* Provenance recorded on the root of every file. */
 typedef struct
@@ -40,7 +42,9 @@ typedef struct
 h5out *h5out_create (const char *target, const h5_provenance *prov,
                      couette_status *status);
 /* The existing couette file TARGET, to add groups to: a copy beside it
- * (with its mode) that h5out_commit renames over it. */
+ * (with its mode) that h5out_commit renames over it.  A format 2 file is
+ * brought to the present format first (its scalar results made 0-D
+ * datasets), so that the amended file is of one format. */
 h5out *h5out_amend (const char *target, couette_status *status);
 /* The partial file PARTIAL (h5out_partial of an interrupted run, which a
  * checkpoint names) opened again, to go on writing it and commit it over

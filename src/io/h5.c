@@ -209,6 +209,11 @@ h5out_amend (const char *target, couette_status *status)
       couette_fail (status, COUETTE_EIO, "%s: cannot open the copy", out->tmp);
       goto fail;
     }
+  if (h5_layout_upgrade (out->file, status))
+    {
+      couette_context (status, "%s: ", target);
+      goto fail;
+    }
   return out;
 
 fail:
@@ -442,6 +447,60 @@ h5_write_ivector (hid_t loc, const char *name, const int64_t *data, size_t n,
   return write_dataset (loc, name, H5T_NATIVE_INT64, data, 1, dims, status);
 }
 
+/* A 0-D dataset NAME of LOC holding VALUE of TYPE, or the attribute NAME
+ * where a dataset of that name is there (see h5.h). */
+static int
+write_scalar (hid_t loc, const char *name, hid_t type, const void *value,
+              couette_status *status)
+{
+  if (H5Lexists (loc, name, H5P_DEFAULT) > 0)
+    {
+      hid_t set = H5Dopen2 (loc, name, H5P_DEFAULT);
+      int scalar = h5_is_scalar_set (set);
+      if (set >= 0)
+        H5Dclose (set);
+      if (!scalar)
+        return write_attr (loc, name, type, value, status);
+      H5Ldelete (loc, name, H5P_DEFAULT);
+    }
+  if (H5Aexists (loc, name) > 0)
+    H5Adelete (loc, name);
+  hid_t space = H5Screate (H5S_SCALAR);
+  hid_t set = H5Dcreate2 (loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t err = set < 0 ? -1 : H5Dwrite (set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value);
+  if (set >= 0)
+    H5Dclose (set);
+  H5Sclose (space);
+  if (err < 0)
+    return couette_fail (status, COUETTE_EIO, "cannot write scalar %s", name);
+  return 0;
+}
+
+int
+h5_write_scalar (hid_t loc, const char *name, double value, couette_status *status)
+{
+  return write_scalar (loc, name, H5T_NATIVE_DOUBLE, &value, status);
+}
+
+int
+h5_write_scalar_int (hid_t loc, const char *name, long long value,
+                     couette_status *status)
+{
+  return write_scalar (loc, name, H5T_NATIVE_LLONG, &value, status);
+}
+
+int
+h5_is_scalar_set (hid_t id)
+{
+  if (id < 0 || H5Iget_type (id) != H5I_DATASET)
+    return 0;
+  hid_t space = H5Dget_space (id);
+  int scalar = space >= 0 && H5Sget_simple_extent_type (space) == H5S_SCALAR;
+  if (space >= 0)
+    H5Sclose (space);
+  return scalar;
+}
+
 /* ---- readers ---- */
 
 static int
@@ -624,6 +683,30 @@ h5_read_attr_double (hid_t loc, const char *obj, const char *name,
     return couette_fail (status, COUETTE_EFORMAT,
                          "attribute %s on %s is not a number", name, obj);
   return 0;
+}
+
+int
+h5_read_scalar (hid_t loc, const char *obj, const char *name, double *value,
+                couette_status *status)
+{
+  hid_t group = h5_has (loc, obj) ? H5Oopen (loc, obj, H5P_DEFAULT) : H5I_INVALID_HID;
+  hid_t set = group >= 0 && H5Lexists (group, name, H5P_DEFAULT) > 0
+              ? H5Dopen2 (group, name, H5P_DEFAULT) : H5I_INVALID_HID;
+  int rc;
+  if (h5_is_scalar_set (set))
+    rc = H5Dread (set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, value) < 0
+         ? couette_fail (status, COUETTE_EFORMAT, "scalar %s of %s is not a number",
+                         name, obj)
+         : 0;
+  else if (group >= 0 && H5Aexists (group, name) > 0)
+    rc = h5_read_attr_double (loc, obj, name, value, status);
+  else
+    rc = couette_fail (status, COUETTE_EINVAL, "no scalar %s in %s", name, obj);
+  if (set >= 0)
+    H5Dclose (set);
+  if (group >= 0)
+    H5Oclose (group);
+  return rc;
 }
 
 char *

@@ -35,14 +35,28 @@ int h5_write_matrix (hid_t loc, const char *name, const double *data,
 /* A 1-D int64 dataset. */
 int h5_write_ivector (hid_t loc, const char *name, const int64_t *data,
                       size_t n, couette_status *status);
-/* Scalar results of a group are stored as double attributes; these are
- * what `couette info` prints. */
-#define h5_write_scalar h5_write_attr_double
+/* A scalar result NAME of group LOC (what `couette info` prints): a 0-D
+ * dataset, as H5MD and netCDF-4 store a fixed value, so that it carries
+ * units and a description like any dataset.  Where LOC already has a
+ * dataset NAME (a point scan's kx, /global's convergence: its first row),
+ * HDF5's one name per group leaves the scalar a double attribute of LOC,
+ * whose units are that dataset's.  Format 2 files held every scalar as an
+ * attribute. */
+int h5_write_scalar (hid_t loc, const char *name, double value,
+                     couette_status *status);
+/* An integer scalar result (an error's _err_converged flag). */
+int h5_write_scalar_int (hid_t loc, const char *name, long long value,
+                         couette_status *status);
 
 /* Units, descriptions and dimension scales from the layout tables
  * (io/layout.h) on every dataset of FILE they document; h5out_commit
  * calls it. */
 int h5_layout_apply (hid_t file, couette_status *status);
+/* A format 2 FILE (scalar results as attributes) brought to the present
+ * version before it is amended: each attribute that the layout tables
+ * list as a scalar becomes its 0-D dataset, and format_version is
+ * raised; files of other versions are left as they are. */
+int h5_layout_upgrade (hid_t file, couette_status *status);
 
 /* Reading. */
 hid_t h5in_open (const char *path, couette_status *status);
@@ -57,6 +71,12 @@ int h5_read_exact (hid_t loc, const char *path, size_t n, double *out,
                    couette_status *status);
 int h5_read_attr_double (hid_t loc, const char *obj, const char *name,
                          double *value, couette_status *status);
+/* Scalar result NAME of group OBJ: its 0-D dataset, or its attribute (a
+ * format 2 file, or a name that a dataset of OBJ takes). */
+int h5_read_scalar (hid_t loc, const char *obj, const char *name,
+                    double *value, couette_status *status);
+/* 1 if object ID is a 0-D (scalar) dataset. */
+int h5_is_scalar_set (hid_t id);
 /* *VALUE is malloc'd. */
 int h5_read_attr_string (hid_t loc, const char *obj, const char *name,
                          char **value, couette_status *status);

@@ -1,6 +1,7 @@
 /* couette io: the file layout -- every dataset the commands write, with
  * its units, description and the datasets it is plotted against (HDF5
- * dimension scales), one table per writer (io/layout_tables.c).
+ * dimension scales), and every scalar result (a 0-D dataset) with its
+ * units and description, one table per writer (io/layout_tables.c).
  *
  * h5out_commit writes each dataset's `units` and `description`
  * attributes and attaches its dimension scales from these tables, so a
@@ -29,9 +30,11 @@ typedef struct
   const char *writer;       /* the command and option that write it */
   const h5_layout_row *rows;
   size_t n_rows;
-  /* 1: each row NAME also stands for NAME_err, NAME_err_tau and
-   * NAME_err_converged (Error bars in the manual) */
+  /* 1: each row NAME (dataset or scalar) also stands for NAME_err,
+   * NAME_err_tau and NAME_err_converged (Error bars in the manual) */
   int has_errors;
+  const h5_layout_row *scalars;   /* the scalar results (no scales) */
+  size_t n_scalars;
 } h5_layout_group;
 
 /* Every group's table. */
@@ -42,5 +45,8 @@ const h5_layout_group *h5_layout_groups (size_t *n);
  * NULL when no table documents it. */
 const h5_layout_row *h5_layout_find (const char *group, const char *name,
                                      const char **suffix);
+/* The same for scalar result NAME of GROUP. */
+const h5_layout_row *h5_layout_find_scalar (const char *group, const char *name,
+                                            const char **suffix);
 
 #endif

@@ -59,7 +59,7 @@ int
 h5file_scalar (h5file *f, const char *group, const char *name, double *value,
                couette_status *status)
 {
-  return h5_read_attr_double (f->id, group, name, value, status);
+  return h5_read_scalar (f->id, group, name, value, status);
 }
 
 int
@@ -104,59 +104,132 @@ h5file_read_row (h5file *f, const char *path, size_t row, double **data, size_t 
   return rc;
 }
 
-typedef struct
-{
-  int strings;
-  h5file_visit visit;
-  void *ctx;
-  const char *group;
-} walk;
-
-/* A scalar number attribute as text; 0 if ATTR is none. */
+/* A number (a 0-D dataset's or an attribute's) as text: %lld for
+ * integers, %.17g for doubles; 0 if it holds none. */
 static int
-number_text (hid_t attr, char *text, size_t size)
+number_text (hid_t obj, int is_set, char *text, size_t size)
 {
-  hid_t space = H5Aget_space (attr), type = H5Aget_type (attr);
+  hid_t space = is_set ? H5Dget_space (obj) : H5Aget_space (obj);
+  hid_t type = is_set ? H5Dget_type (obj) : H5Aget_type (obj);
   H5T_class_t cls = H5Tget_class (type);
   int ok = 0;
   if (H5Sget_simple_extent_npoints (space) == 1)
     {
       long long i;
       double d;
-      if (cls == H5T_INTEGER && H5Aread (attr, H5T_NATIVE_LLONG, &i) >= 0)
-        ok = snprintf (text, size, "%lld", i) > 0;
-      else if (cls == H5T_FLOAT && H5Aread (attr, H5T_NATIVE_DOUBLE, &d) >= 0)
-        ok = snprintf (text, size, "%.17g", d) > 0;
+      hid_t mem = cls == H5T_INTEGER ? H5T_NATIVE_LLONG : H5T_NATIVE_DOUBLE;
+      void *v = cls == H5T_INTEGER ? (void *) &i : (void *) &d;
+      herr_t err = cls != H5T_INTEGER && cls != H5T_FLOAT ? -1
+                   : is_set ? H5Dread (obj, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, v)
+                   : H5Aread (obj, mem, v);
+      if (err >= 0)
+        ok = (cls == H5T_INTEGER ? snprintf (text, size, "%lld", i)
+                                 : snprintf (text, size, "%.17g", d)) > 0;
     }
   H5Tclose (type);
   H5Sclose (space);
   return ok;
 }
 
+/* One scalar of a group: its name and its text. */
+typedef struct
+{
+  char *name, *text;
+} named_text;
+
+typedef struct
+{
+  int strings;
+  named_text *v;
+  size_t n, size;
+  int failed;
+} scalar_list;
+
+static void
+add_scalar (scalar_list *l, const char *name, const char *text)
+{
+  if (l->n == l->size)
+    {
+      size_t size = l->size ? 2 * l->size : 32;
+      named_text *v = realloc (l->v, size * sizeof *v);
+      if (!v)
+        {
+          l->failed = 1;
+          return;
+        }
+      l->v = v;
+      l->size = size;
+    }
+  if (!(l->v[l->n].name = strdup (name)) || !(l->v[l->n].text = strdup (text)))
+    {
+      free (l->v[l->n].name);
+      l->failed = 1;
+      return;
+    }
+  l->n++;
+}
+
 static herr_t
 visit_attr (hid_t loc, const char *name, const H5A_info_t *info, void *data)
 {
-  const walk *w = data;
+  scalar_list *l = data;
   hid_t attr = H5Aopen (loc, name, H5P_DEFAULT);
   if (attr < 0)
     return 0;
-  if (w->strings)
+  if (l->strings)
     {
       char *s = h5_attr_text (attr);
       if (s)
-        w->visit (w->ctx, w->group, name, s);
+        add_scalar (l, name, s);
       free (s);
     }
   else
     {
       char text[64];
-      if (number_text (attr, text, sizeof text))
-        w->visit (w->ctx, w->group, name, text);
+      if (number_text (attr, 0, text, sizeof text))
+        add_scalar (l, name, text);
     }
   H5Aclose (attr);
   return 0;
 }
 
+/* The 0-D datasets of group G: its scalar results (format 3). */
+static void
+add_scalar_sets (scalar_list *l, hid_t g)
+{
+  H5G_info_t gi;
+  char name[256], text[64];
+  if (H5Gget_info (g, &gi) < 0)
+    return;
+  for (hsize_t k = 0; k < gi.nlinks; k++)
+    {
+      if (H5Lget_name_by_idx (g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                              H5P_DEFAULT) < 0)
+        continue;
+      hid_t o = H5Oopen (g, name, H5P_DEFAULT);
+      if (h5_is_scalar_set (o) && number_text (o, 1, text, sizeof text))
+        add_scalar (l, name, text);
+      if (o >= 0)
+        H5Oclose (o);
+    }
+}
+
+static int
+by_name (const void *a, const void *b)
+{
+  return strcmp (((const named_text *) a)->name, ((const named_text *) b)->name);
+}
+
+typedef struct
+{
+  int strings;
+  h5file_visit visit;
+  void *ctx;
+  int failed;
+} walk;
+
+/* Group NAME's scalars, attributes and 0-D datasets together, in name
+ * order: a format 2 file (attributes) prints as a format 3 one. */
 static herr_t
 visit_group (hid_t obj, const char *name, const H5O_info_t *info, void *data)
 {
@@ -168,9 +241,24 @@ visit_group (hid_t obj, const char *name, const H5O_info_t *info, void *data)
     strcpy (path, "/");
   else
     snprintf (path, sizeof path, "/%s", name);
-  w->group = path;
-  H5Aiterate_by_name (obj, name, H5_INDEX_NAME, H5_ITER_INC, NULL, visit_attr, w,
+  scalar_list l = { w->strings, NULL, 0, 0, 0 };
+  H5Aiterate_by_name (obj, name, H5_INDEX_NAME, H5_ITER_INC, NULL, visit_attr, &l,
                       H5P_DEFAULT);
+  hid_t g = w->strings ? H5I_INVALID_HID : H5Gopen2 (obj, name, H5P_DEFAULT);
+  if (g >= 0)
+    {
+      add_scalar_sets (&l, g);
+      H5Gclose (g);
+    }
+  qsort (l.v, l.n, sizeof *l.v, by_name);
+  for (size_t k = 0; k < l.n; k++)
+    {
+      w->visit (w->ctx, path, l.v[k].name, l.v[k].text);
+      free (l.v[k].name);
+      free (l.v[k].text);
+    }
+  free (l.v);
+  w->failed |= l.failed;
   return 0;
 }
 
@@ -178,10 +266,13 @@ int
 h5file_scalars (h5file *f, int strings, h5file_visit visit, void *ctx,
                 couette_status *status)
 {
-  walk w = { strings, visit, ctx, "/" };
+  walk w = { strings, visit, ctx, 0 };
   if (H5Ovisit2 (f->id, H5_INDEX_NAME, H5_ITER_INC, visit_group, &w,
                  H5O_INFO_BASIC) < 0)
     return couette_fail (status, COUETTE_EFORMAT, "%s: cannot walk the file (damaged?)",
+                         f->path);
+  if (w.failed)
+    return couette_fail (status, COUETTE_ENOMEM, "%s: out of memory listing the scalars",
                          f->path);
   return 0;
 }

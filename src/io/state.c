@@ -1,6 +1,7 @@
-/* couette io: fields in an HDF5 group (see state.h).  Scalars are double
- * attributes, counts integer attributes, vectors and matrices datasets;
- * 32-bit integers are stored as 64-bit ones. */
+/* couette io: fields in an HDF5 group (see state.h).  Vectors and
+ * matrices are datasets, 32-bit integers stored as 64-bit ones; scalars
+ * and counts are double and integer attributes in a state's store, 0-D
+ * datasets in a results store; either form is read back. */
 #include <config.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -43,9 +44,9 @@ put_bytes (hid_t group, const couette_field *f, couette_status *status)
 }
 
 static int
-store_put (void *ctx, const couette_field *fields, size_t n, couette_status *status)
+put_fields (hid_t group, int results, const couette_field *fields, size_t n,
+            couette_status *status)
 {
-  hid_t group = *(hid_t *) ctx;
   for (size_t k = 0; k < n; k++)
     {
       const couette_field *f = &fields[k];
@@ -53,11 +54,12 @@ store_put (void *ctx, const couette_field *fields, size_t n, couette_status *sta
       switch (f->type)
         {
         case FIELD_SCALAR:
-          rc = h5_write_attr_double (group, f->name, *(const double *) f->pointer, status);
+          rc = (results ? h5_write_scalar : h5_write_attr_double)
+                 (group, f->name, *(const double *) f->pointer, status);
           break;
         case FIELD_COUNT:
-          rc = h5_write_attr_int (group, f->name,
-                                  (long long) *(const uint64_t *) f->pointer, status);
+          rc = (results ? h5_write_scalar_int : h5_write_attr_int)
+                 (group, f->name, (long long) *(const uint64_t *) f->pointer, status);
           break;
         case FIELD_TEXT:
           rc = h5_write_attr_string (group, f->name, f->pointer, status);
@@ -78,6 +80,18 @@ store_put (void *ctx, const couette_field *fields, size_t n, couette_status *sta
         return status->code;
     }
   return 0;
+}
+
+static int
+store_put (void *ctx, const couette_field *fields, size_t n, couette_status *status)
+{
+  return put_fields (*(hid_t *) ctx, 0, fields, n, status);
+}
+
+static int
+results_put (void *ctx, const couette_field *fields, size_t n, couette_status *status)
+{
+  return put_fields (*(hid_t *) ctx, 1, fields, n, status);
 }
 
 /* Values of dataset NAME, or the bytes (with the NUL) of text
@@ -156,11 +170,11 @@ store_get (void *ctx, const couette_field *fields, size_t n, couette_status *sta
       switch (f->type)
         {
         case FIELD_SCALAR:
-          rc = h5_read_attr_double (group, ".", f->name, f->pointer, status);
+          rc = h5_read_scalar (group, ".", f->name, f->pointer, status);
           break;
         case FIELD_COUNT:
           /* exact: counts stay below 2^53 */
-          if (!(rc = h5_read_attr_double (group, ".", f->name, &v, status)))
+          if (!(rc = h5_read_scalar (group, ".", f->name, &v, status)))
             *(uint64_t *) f->pointer = (uint64_t) v;
           break;
         case FIELD_TEXT:
@@ -189,6 +203,13 @@ h5_store (hid_t *group)
   return store;
 }
 
+static couette_store
+h5_results_store (hid_t *group)
+{
+  couette_store store = { group, results_put, store_get, store_count };
+  return store;
+}
+
 /* A store with its own group (and file, when it opened one). */
 typedef struct
 {
@@ -197,7 +218,7 @@ typedef struct
 } owned_store;
 
 static couette_store *
-owned (hid_t file, hid_t group, const char *name, couette_status *status)
+owned (hid_t file, hid_t group, int results, const char *name, couette_status *status)
 {
   owned_store *o = malloc (sizeof *o);
   if (!o)
@@ -211,18 +232,30 @@ owned (hid_t file, hid_t group, const char *name, couette_status *status)
     }
   o->file = file;
   o->group = group;
-  o->store = h5_store (&o->group);
+  o->store = results ? h5_results_store (&o->group) : h5_store (&o->group);
   return &o->store;
 }
 
-couette_store *
-h5_store_create (h5out *out, const char *group, couette_status *status)
+static couette_store *
+create (h5out *out, const char *group, int results, couette_status *status)
 {
   hid_t g = strcmp (group, "/") ? h5out_group (out, group, status)
                                 : H5Gopen2 (h5out_root (out), "/", H5P_DEFAULT);
   if (g < 0)
     couette_fail (status, COUETTE_EIO, "cannot open group %s", group);
-  return g < 0 ? NULL : owned (-1, g, group, status);
+  return g < 0 ? NULL : owned (-1, g, results, group, status);
+}
+
+couette_store *
+h5_store_create (h5out *out, const char *group, couette_status *status)
+{
+  return create (out, group, 0, status);
+}
+
+couette_store *
+h5_results_create (h5out *out, const char *group, couette_status *status)
+{
+  return create (out, group, 1, status);
 }
 
 couette_store *
@@ -238,7 +271,7 @@ h5_store_open (const char *path, const char *group, couette_status *status)
       couette_fail (status, COUETTE_EFORMAT, "%s: no %s group", path, group);
       return NULL;
     }
-  return owned (file, g, group, status);
+  return owned (file, g, 0, group, status);
 }
 
 void

@@ -203,14 +203,14 @@ observe_write (couette_observers *obs, h5out *out, couette_status *status)
         continue;
       char path[64];
       snprintf (path, sizeof path, "/%s", types[k]->name);
-      couette_store *group = h5_store_create (out, path, status);
+      couette_store *group = h5_results_create (out, path, status);
       rc = group ? types[k]->write (obs->part[k], out, group, status)
                  : status ? status->code : COUETTE_EIO;
       h5_store_close (group);
     }
   if (rc)
     return rc;
-  couette_store *results = h5_store_create (out, "/results", status);
+  couette_store *results = h5_results_create (out, "/results", status);
   if (!results)
     return status ? status->code : COUETTE_EIO;
   rc = store_scalar (results, "samples", (double) obs->samples, status);
