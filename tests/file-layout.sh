@@ -14,8 +14,10 @@ else
   fail "doc/layout.texi differs from the layout tables: $(head -40 "$work/diff")"
 fi
 
-# Every dataset that the commands write is in a table: a writer that adds
-# a dataset without a row (no units in `couette ls`) fails here.
+# Every dataset and scalar result that the commands write is in a table:
+# a writer that adds one without a row (no units in `couette ls`), or
+# leaves a scalar result an attribute (tests/attribute_scalars), fails
+# here.
 top=$(cd "$top_srcdir" && pwd)
 cd "$work" || exit 1
 sed -e 's/^\[run\]/[run]\nengine = dem/' -e 's/^time = 5/time = 0.5/' \
@@ -27,7 +29,10 @@ for run in "simulate $top/tests/scenes/observed.ini -q -o edmd.h5" \
            "jr --continue --no-spectrum --en-min 0.95 --en-max 0.99 -o continue.h5" \
            "stability --e-n 0.9 --area-fraction 0.4 -o point.h5" \
            "stability --scan=edge --e-n 0.9 --area-fraction 0.4 -o edge.h5" \
-           "stability --global --e-n 0.9 --points 33 --modes 3 -o global.h5"; do
+           "stability --global --e-n 0.9 --points 33 --modes 3 -o global.h5" \
+           "stability --global --scan=critical --kx 0 --en-min 0.9 --en-max 0.99 --points 25 -o critical.h5" \
+           "stability --scan=angle --e-n 0.9 --area-fraction 0.4 --points 5 -o angle.h5" \
+           "stability --scan=critical --e-n 0.9 --area-fraction 0.4 -o critical-local.h5"; do
   file=${run##* }
   # shellcheck disable=SC2086
   if "$COUETTE" $run > /dev/null 2> err; then
@@ -36,7 +41,12 @@ for run in "simulate $top/tests/scenes/observed.ini -q -o edmd.h5" \
       fail "diffusion edmd.h5"; }
     "$COUETTE" ls "$file" | grep '\]$' > bare
     [ -s bare ] && fail "$file: datasets without units: $(tr '\n' ' ' < bare)" \
-      || pass "$file: every dataset has units"
+      || pass "$file: every dataset and scalar has units"
+    "$COUETTE" ls "$file" | grep -q ' \[\]  ' || fail "$file: no scalar result"
+    "$top_builddir_tests/attribute_scalars" "$file" > loose \
+      || fail "attribute_scalars $file"
+    [ -s loose ] && fail "$file: scalar results left attributes: $(tr '\n' ' ' < loose)" \
+      || pass "$file: no scalar result left an attribute"
   else
     fail "couette $run: $(cat err)"
   fi

@@ -69,10 +69,15 @@ EXTRA_DIST += tests/dist-files.sh
 # Files as a colleague meets them: their mode, their listing, their units
 # and scales through h5py, and the manual's file layout against the
 # tables the files are written from.
-check_PROGRAMS += tests/print_layout
+# Scalar results as 0-D datasets, and the format 2 files (attributes)
+# still read.
+check_PROGRAMS += tests/print_layout tests/attribute_scalars tests/make_format2_h5
 tests_print_layout_LDADD = src/libcouette.a $(COUETTE_LIBS)
-TESTS += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
-EXTRA_DIST += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
+tests_attribute_scalars_LDADD = $(COUETTE_LIBS)
+tests_make_format2_h5_LDADD = $(COUETTE_LIBS)
+TESTS += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh tests/format2.sh
+EXTRA_DIST += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh \
+  tests/format2.sh
 
 # Sweeps over scene keys (src/sweep.h).
 check_PROGRAMS += tests/check_sweep

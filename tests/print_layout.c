@@ -1,4 +1,4 @@
-/* Print the layout tables (io/layout.h) as the Texinfo tables of the
+/* Print the layout tables (io/layout.h), datasets and scalars, as the Texinfo tables of the
  * manual's file-layout section (doc/layout.texi, between its
  * "@c layout begin" and "@c layout end" lines), which
  * tests/file-layout.sh compares with the manual. */
@@ -18,6 +18,32 @@ put_texi (const char *s)
     }
 }
 
+/* One table of rows: name, units, description and the scales. */
+static void
+put_rows (const h5_layout_row *rows, size_t n)
+{
+  printf ("@multitable @columnfractions .22 .16 .62\n");
+  for (size_t r = 0; r < n; r++)
+    {
+      const h5_layout_row *row = &rows[r];
+      printf ("@item @code{");
+      put_texi (row->name);
+      printf ("} @tab ");
+      put_texi (row->units);
+      printf (" @tab ");
+      put_texi (row->description);
+      for (int d = 0; d < 2; d++)
+        if (row->scale[d])
+          {
+            printf ("%s", d && row->scale[0] ? ", by @code{" : d ? "; dimension 2 against @code{" : "; against @code{");
+            put_texi (row->scale[d]);
+            printf ("}");
+          }
+      printf ("\n");
+    }
+  printf ("@end multitable\n");
+}
+
 int
 main (void)
 {
@@ -29,27 +55,15 @@ main (void)
       put_texi (g[k].group);
       printf ("} (couette ");
       put_texi (g[k].writer);
-      printf (")%s\n@multitable @columnfractions .22 .16 .62\n",
+      printf (")%s\n",
               g[k].has_errors ? ": each with @code{_err}, @code{_err_tau}, @code{_err_converged}" : "");
-      for (size_t r = 0; r < g[k].n_rows; r++)
+      if (g[k].n_rows)
+        put_rows (g[k].rows, g[k].n_rows);
+      if (g[k].n_scalars)
         {
-          const h5_layout_row *row = &g[k].rows[r];
-          printf ("@item @code{");
-          put_texi (row->name);
-          printf ("} @tab ");
-          put_texi (row->units);
-          printf (" @tab ");
-          put_texi (row->description);
-          for (int d = 0; d < 2; d++)
-            if (row->scale[d])
-              {
-                printf ("%s", d && row->scale[0] ? ", by @code{" : d ? "; dimension 2 against @code{" : "; against @code{");
-                put_texi (row->scale[d]);
-                printf ("}");
-              }
-          printf ("\n");
+          printf ("Scalars (0-D datasets):\n");
+          put_rows (g[k].scalars, g[k].n_scalars);
         }
-      printf ("@end multitable\n");
     }
   return 0;
 }

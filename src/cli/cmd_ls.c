@@ -1,5 +1,5 @@
-/* couette ls: the groups and datasets of a couette file, with their
- * shapes and units -- what is in a file, without HDF5's tools. */
+/* couette ls: the groups, datasets and scalars of a couette file, with
+ * their shapes and units -- what is in a file, without HDF5's tools. */
 #include <config.h>
 #include "cli/commands.h"
 #include "io/read.h"
@@ -13,8 +13,9 @@ ls_usage (FILE *out)
 {
   fprintf (out,
            "Usage: couette ls [OPTION]... FILE\n"
-           "List the groups and datasets of a couette HDF5 file, one a line:\n"
-           "a group as `PATH/`, a dataset as `PATH  [ROWS x COLS]  UNITS`\n"
+           "List the groups, datasets and scalar results of a couette HDF5\n"
+           "file, one a line: a group as `PATH/`, a dataset as\n"
+           "`PATH  [ROWS x COLS]  UNITS`, a scalar as `PATH  []  UNITS`\n"
            "(units in the scene's units: L length, M mass, T time).\n"
            "\n"
            "  -h, --help     display this help and exit\n");
