@@ -4,7 +4,8 @@
 # time series and snapshots against t and correlations against the lag
 # through HDF5 dimension scales, snapshots are compressed [S, N] datasets
 # that can grow, strings come back as str, the pressure tensor is 2 x 2,
-# and the root carries format_version.  Skipped (77) without python3-h5py.
+# scalar results are 0-D datasets with units and descriptions, and the
+# root carries format_version.  Skipped (77) without python3-h5py.
 . "$srcdir/tests/testlib.sh"
 # the Debian package python3-h5py serves the system's python3, which
 # another python3 earlier on PATH may hide
@@ -42,7 +43,20 @@ check(x.compression == "gzip" and x.shuffle and x.maxshape[0] is None,
       "snapshots chunked, shuffled, deflated, extendible: %s %s %s" % (x.compression, x.shuffle, x.maxshape))
 check(f["/timeseries/t"].maxshape == (None,), "time series extendible")
 check(f["/pressure/tensor"].shape == (2, 2), "/pressure/tensor shape %s" % (f["/pressure/tensor"].shape,))
-check(f.attrs.get("format_version") == 2, "format_version %r" % f.attrs.get("format_version"))
+check(f.attrs.get("format_version") == 3, "format_version %r" % f.attrs.get("format_version"))
+tg = f["/results/granular_temperature"]
+check(tg.shape == () and 0 < tg[()] < 10, "/results/granular_temperature a 0-D dataset: %s %r"
+      % (tg.shape, tg[()]))
+check(tg.attrs.get("units") == "M L^2 T^-2" and "T_x" in tg.attrs.get("description", ""),
+      "granular_temperature: units %r, description %r"
+      % (tg.attrs.get("units"), tg.attrs.get("description")))
+te = f["/results/granular_temperature_err"]
+check(te.attrs.get("units") == "M L^2 T^-2" and "standard error" in te.attrs.get("description", ""),
+      "its error: units %r, description %r" % (te.attrs.get("units"), te.attrs.get("description")))
+check(f["/collisions"][()] > 0 and f["/collisions"].attrs.get("units") == "1",
+      "/collisions: %r, units %r" % (f["/collisions"][()], f["/collisions"].attrs.get("units")))
+numbers = [k for k, v in f["/results"].attrs.items() if not isinstance(v, str)]
+check(not numbers, "no scalar result left an attribute of /results: %s" % numbers)
 cl = f.attrs.get("command_line")
 check(isinstance(cl, str) and cl.startswith("couette simulate "), "command_line a str: %r" % cl)
 missing = []
