@@ -14,6 +14,8 @@ grep -Eq '^/jr/T +\[33\]  M L\^2 T\^-2$' ls.txt && pass "ls: /jr/T, its shape an
   || fail "ls: $(grep -c '^/jr/.* \[[0-9]' ls.txt) datasets under /jr"
 grep -Eq '^/jr/T_center +\[\]  M L\^2 T\^-2$' ls.txt && pass "ls: a scalar, shape [] and its units" \
   || fail "ls: no '/jr/T_center [] M L^2 T^-2' line in: $(cat ls.txt)"
+expect_status 2 "$COUETTE" export jr.h5 /jr/T_center \
+  && expect_in "$work/err" "/jr/T_center is a scalar" "export of a scalar: exit 2, pointing to info"
 expect_status 2 "$COUETTE" ls missing.h5 && expect_in "$work/err" "missing.h5" "ls of a missing file: exit 2 naming it"
 echo "not hdf5" > text.h5
 expect_status 2 "$COUETTE" ls text.h5 && expect_in "$work/err" "not an HDF5" "ls of a text file: exit 2"

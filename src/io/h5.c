@@ -601,9 +601,11 @@ h5_read_dataset (hid_t file, const char *path, double **data, size_t *rows,
     {
       H5Sclose (space);
       H5Dclose (set);
-      return couette_fail (status, COUETTE_EFORMAT,
-                           "%s has rank %d: only vectors and matrices", path,
-                           rank);
+      return rank == 0
+             ? couette_fail (status, COUETTE_EFORMAT, "%s is a scalar (`couette info` "
+                             "prints it): only vectors and matrices", path)
+             : couette_fail (status, COUETTE_EFORMAT,
+                             "%s has rank %d: only vectors and matrices", path, rank);
     }
   H5Sget_simple_extent_dims (space, dims, NULL);
   H5Sclose (space);
