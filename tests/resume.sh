@@ -77,8 +77,8 @@ resume_case () {
       "$COUETTE" export $f.h5 /stress/wall_P_xy &&
       "$COUETTE" export $f.h5 $series; } > $f.txt || fail "$scene: export of $f.h5"
   done
-  "$COUETTE" ls A.h5 | awk '$2 ~ /^\[/ { print $1 }' > A.sets
-  "$COUETTE" ls B.h5 | awk '$2 ~ /^\[/ { print $1 }' > B.sets
+  "$COUETTE" ls A.h5 | awk '$2 ~ /^\[[0-9]/ { print $1 }' > A.sets
+  "$COUETTE" ls B.h5 | awk '$2 ~ /^\[[0-9]/ { print $1 }' > B.sets
   if [ "$(grep -c . A.sets)" -gt 40 ] && cmp -s A.sets B.sets; then
     same=0
     while read -r set; do

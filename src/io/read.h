@@ -20,7 +20,8 @@ int h5file_has (h5file *file, const char *path);
 int h5file_read (h5file *file, const char *path, double **data, size_t *rows,
                  size_t *cols, couette_status *status);
 
-/* The number attribute NAME of GROUP ("/" or "/a/b"). */
+/* The scalar result NAME of GROUP ("/" or "/a/b"): its 0-D dataset, or
+ * its attribute (format 2 files; io/h5.h h5_write_scalar). */
 int h5file_scalar (h5file *file, const char *group, const char *name,
                    double *value, couette_status *status);
 
@@ -29,10 +30,11 @@ int h5file_scalar (h5file *file, const char *group, const char *name,
 int h5file_read_row (h5file *file, const char *path, size_t row, double **data,
                      size_t *n, couette_status *status);
 
-/* Each scalar attribute of each group, groups and names in name order:
- * VISIT (CTX, GROUP, NAME, TEXT), GROUP "/" or "/a/b", numbers as text
- * (%lld for integers, %.17g for doubles); STRINGS = 1: the string
- * attributes instead of the numbers. */
+/* Each scalar of each group -- its 0-D datasets and number attributes
+ * together, so that a format 2 file lists as a format 3 one -- groups and
+ * names in name order: VISIT (CTX, GROUP, NAME, TEXT), GROUP "/" or
+ * "/a/b", numbers as text (%lld for integers, %.17g for doubles);
+ * STRINGS = 1: the string attributes instead of the numbers. */
 typedef void (*h5file_visit) (void *ctx, const char *group, const char *name,
                               const char *text);
 int h5file_scalars (h5file *file, int strings, h5file_visit visit, void *ctx,
@@ -43,7 +45,8 @@ typedef struct
 {
   const char *path;    /* "/" or "/a/b" */
   int is_group;
-  int rank;            /* datasets: the number of dimensions (up to 8 given) */
+  int rank;            /* datasets: the number of dimensions (up to 8
+                          given); 0 for a scalar */
   unsigned long long dims[8];
   const char *units;   /* datasets: the units attribute, NULL if none */
 } h5file_entry;

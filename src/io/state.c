@@ -204,7 +204,7 @@ h5_store (hid_t *group)
 }
 
 static couette_store
-h5_results_store (hid_t *group)
+results_store (hid_t *group)
 {
   couette_store store = { group, results_put, store_get, store_count };
   return store;
@@ -232,7 +232,7 @@ owned (hid_t file, hid_t group, int results, const char *name, couette_status *s
     }
   o->file = file;
   o->group = group;
-  o->store = results ? h5_results_store (&o->group) : h5_store (&o->group);
+  o->store = results ? results_store (&o->group) : h5_store (&o->group);
   return &o->store;
 }
 
