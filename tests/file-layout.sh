@@ -24,6 +24,7 @@ sed -e 's/^\[run\]/[run]\nengine = dem/' -e 's/^time = 5/time = 0.5/' \
   "$top/tests/scenes/observed.ini" > soft.ini
 for run in "simulate $top/tests/scenes/observed.ini -q -o edmd.h5" \
            "simulate soft.ini -q -o dem.h5" \
+           "simulate $top/tests/scenes/ensemble-cell.ini -q -o ensemble.h5" \
            "jr --e-n 0.9 --area-fraction 0.4 -o jr.h5" \
            "jr --steady --e-n 0.99 --points 33 -o steady.h5" \
            "jr --continue --no-spectrum --en-min 0.95 --en-max 0.99 -o continue.h5" \
