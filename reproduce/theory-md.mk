@@ -9,4 +9,5 @@ reproduce-theory-md: all
 	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/theory-md/run
 
 EXTRA_DIST += reproduce/theory-md/run reproduce/theory-md/cell.ini \
+  reproduce/theory-md/profiles.gp \
   doc/results-theory-md.md

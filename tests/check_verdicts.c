@@ -1,7 +1,7 @@
 /* couette: the comparisons behind the reproduction scripts' verdicts
- * (stats/compare.h), what a series does on its plateau (stats/plateau.h)
- * and a channel's summary (stats/channel.h), against answers worked by
- * hand and, for the errors, against the scatter of many replicas.
+ * (stats/compare.h), what a series does on its plateau (stats/plateau.h),
+ * a channel's summary (stats/channel.h) and a profile against a theory
+ * stripe by stripe (stats/profile.h), against answers worked by hand and, for the errors, against the scatter of many replicas.
  *
  * Replicas come from gsl_rng_mt19937 with fixed seeds, so each assertion
  * is a deterministic statement about those numbers.  For R replicas of an
@@ -21,6 +21,7 @@
 #include "stats/channel.h"
 #include "stats/compare.h"
 #include "stats/plateau.h"
+#include "stats/profile.h"
 
 enum { REPLICAS = 400 };
 
@@ -234,6 +235,108 @@ START_TEST (channel_by_hand)
 }
 END_TEST
 
+/* Three runs in four stripes at y = -3, -1, 1, 3, run r's value
+ * 1 + i + (r - 1) delta_i (r = 0, 1, 2): mean 1 + i and error
+ * delta_i sqrt(2/2) / sqrt(3) = delta_i / sqrt(3).  The theory is the
+ * mean plus 3, 1, 0.5 errors and nothing (NAN) in the last stripe: z = 3,
+ * 1, 0.5; |z| > 2 once; the bulk |y| <= 1.5 holds the stripes at -1 and
+ * 1.  */
+START_TEST (profile_by_hand)
+{
+  enum { S = 4, R = 3 };
+  const double y[S] = { -3, -1, 1, 3 }, delta[S] = { 0.3, 0.6, 0.9, 1.2 },
+    zs[S] = { 3, 1, 0.5, NAN };
+  double md[R * S], th[S];
+  for (int i = 0; i < S; i++)
+    {
+      for (int r = 0; r < R; r++)
+        md[r * S + i] = 1.0 + i + (r - 1) * delta[i];
+      th[i] = 1.0 + i + zs[i] * delta[i] / sqrt (3.0);
+    }
+  stats_stripe out[S];
+  stats_profile_summary sum;
+  couette_status st;
+  ck_assert_int_eq (stats_profile (y, md, S, R, th, 2.0, 1.5, out, &sum, &st),
+                    COUETTE_OK);
+  for (int i = 0; i < S; i++)
+    {
+      ck_assert_double_eq_tol (out[i].mean, 1.0 + i, EXACT);
+      ck_assert_double_eq_tol (out[i].err, delta[i] / sqrt (3.0), EXACT);
+    }
+  ck_assert_double_eq_tol (out[0].z, 3.0, EXACT);
+  ck_assert_double_eq_tol (out[1].z, 1.0, EXACT);
+  ck_assert_double_eq_tol (out[0].rel, 0.9 / sqrt (3.0), EXACT);   /* 3 err / 1 */
+  ck_assert (isnan (out[3].z) && isnan (out[3].rel));
+  ck_assert_uint_eq (sum.compared, 3);
+  ck_assert_uint_eq (sum.beyond, 1);
+  ck_assert_uint_eq (sum.worst, 0);
+  ck_assert_double_eq_tol (sum.max_abs_z, 3.0, EXACT);
+  ck_assert_double_eq_tol (sum.bulk_max_abs_z, 1.0, EXACT);
+  ck_assert_double_eq_tol (sum.rms_z, sqrt ((9.0 + 1.0 + 0.25) / 3.0), EXACT);
+  ck_assert_double_eq_tol (sum.max_abs_rel, 0.9 / sqrt (3.0), EXACT);
+  /* a theory below the data counts as far as one above it */
+  th[2] = 3.0 - 2.5 * delta[2] / sqrt (3.0);
+  ck_assert_int_eq (stats_profile (y, md, S, R, th, 2.0, 1.5, out, &sum, &st),
+                    COUETTE_OK);
+  ck_assert_uint_eq (sum.beyond, 2);
+  ck_assert_double_eq_tol (sum.bulk_max_abs_z, 2.5, EXACT);
+  /* no theory anywhere: nothing compared, no failure */
+  for (int i = 0; i < S; i++)
+    th[i] = NAN;
+  ck_assert_int_eq (stats_profile (y, md, S, R, th, 2.0, 1.5, out, &sum, &st),
+                    COUETTE_OK);
+  ck_assert_uint_eq (sum.compared, 0);
+  ck_assert (isnan (sum.max_abs_z) && isnan (sum.rms_z));
+  /* refused: one run, a non-number, stripes out of order */
+  ck_assert_int_eq (stats_profile (y, md, S, 1, th, 2.0, 1.5, out, &sum, &st),
+                    COUETTE_EINVAL);
+  md[5] = NAN;
+  ck_assert_int_eq (stats_profile (y, md, S, R, th, 2.0, 1.5, out, &sum, &st),
+                    COUETTE_EINVAL);
+  md[5] = 2.0;
+  const double swapped[S] = { -3, 1, -1, 3 };
+  ck_assert_int_eq (stats_profile (swapped, md, S, R, th, 2.0, 1.5, out, &sum,
+                                   &st), COUETTE_EINVAL);
+}
+END_TEST
+
+/* The seed error of a stripe is honest: for R = 5 runs of Gaussian noise
+ * about a known profile, the z of the exact theory over many replicas
+ * are Student's t with 4 dof, whose fraction beyond 2 is 0.1161 (the
+ * Gaussian's would be 0.0455); asserted to 3 binomial errors over
+ * REPLICAS x S stripes. */
+START_TEST (profile_z_is_student)
+{
+  enum { S = 10, R = 5 };
+  double y[S], md[R * S], th[S];
+  for (int i = 0; i < S; i++)
+    {
+      y[i] = -9.0 + 2.0 * i;
+      th[i] = 0.5 + 0.01 * y[i] * y[i];
+    }
+  gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (rng, 15);
+  size_t beyond = 0, n = 0;
+  for (int k = 0; k < REPLICAS; k++)
+    {
+      for (int r = 0; r < R; r++)
+        for (int i = 0; i < S; i++)
+          md[r * S + i] = th[i] + gsl_ran_gaussian (rng, 0.02 * (1 + i));
+      stats_stripe out[S];
+      stats_profile_summary sum;
+      couette_status st;
+      ck_assert_int_eq (stats_profile (y, md, S, R, th, 2.0, 100.0, out, &sum,
+                                       &st), COUETTE_OK);
+      beyond += sum.beyond;
+      n += sum.compared;
+    }
+  gsl_rng_free (rng);
+  const double p = 0.116117;       /* P(|t_4| > 2) */
+  double f = (double) beyond / (double) n;
+  ck_assert_double_le (fabs (f - p), 3.0 * sqrt (p * (1 - p) / (double) n));
+}
+END_TEST
+
 static Suite *
 verdicts_suite (void)
 {
@@ -246,6 +349,8 @@ verdicts_suite (void)
   tcase_add_test (tc, plateau_counts_the_first_row);
   tcase_add_test (tc, plateau_rejects_bad_input);
   tcase_add_test (tc, channel_by_hand);
+  tcase_add_test (tc, profile_by_hand);
+  tcase_add_test (tc, profile_z_is_student);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -171,6 +171,20 @@ expect_status 2 "$COUETTE" stats --channel=19.25,5 "$work/r1.h5" && grep -q '/pr
   && pass "--channel names the missing profiles" || fail "--channel on a file without profiles"
 expect_status 2 "$COUETTE" stats --channel=19.25 "$work/r1.h5" && grep -q -- '--channel' "$work/err" \
   && pass "--channel wants HALF_WIDTH,U" || fail "--channel=19.25"
+
+# --profiles: the theory must be a steady state, the runs at least two
+# (their scatter is the error), --table only with --profiles; the
+# numbers are tests/check_verdicts' (profile_by_hand), the whole mode
+# runs in tests/reproduce-theory-md.sh
+expect_status 2 "$COUETTE" stats --profiles="$work/r1.h5" "$work/r1.h5" "$work/r2.h5" \
+  && grep -q '/steady/y' "$work/err" \
+  && pass "--profiles names the missing steady state" || fail "--profiles on a run as theory"
+expect_status 2 "$COUETTE" stats --profiles="$work/r1.h5" "$work/r1.h5" \
+  && grep -q '2 or more run' "$work/err" \
+  && pass "--profiles wants two runs" || fail "--profiles with one run"
+expect_status 2 "$COUETTE" stats --table="$work/t.txt" --mean "$work/r1.h5" \
+  && grep -q -- '--table' "$work/err" \
+  && pass "--table only with --profiles" || fail "--table with --mean"
 # --compare: the numbers, and a refusal of what is not a number
 if expect_status 0 "$COUETTE" stats --compare=0.62,0.05,0.5,0 --q=3; then
   [ "$(v z)" = 2.4 ] && [ "$(v side)" = 0 ] && pass "compare z 2.4 within 3" || fail "compare: z $(v z) side $(v side)"

@@ -8,9 +8,12 @@
  * table (--hinge); binomial bounds (--binomial); Student's t (--student);
  * Welch's test of two seed means (--welch); two estimates in their
  * errors (--compare); the asymmetry over seeds (--seeds); the onset of a
- * lasting departure from zero (--onset). */
+ * lasting departure from zero (--onset); a channel's summary (--channel);
+ * the runs' profiles against a theory's, stripe by stripe (--profiles,
+ * cli/stats_profiles.c). */
 #include <config.h>
 #include "cli/commands.h"
+#include "cli/stats_profiles.h"
 #include "io/read.h"
 #include "stats/binomial.h"
 #include "stats/blocking.h"
@@ -99,6 +102,17 @@ stats_usage (FILE *out)
            "                      speed U: T_center, T_rot_over_T,\n"
            "                      shear_rate_center, slip, P_yy_wall, S_over_N,\n"
            "                      P_yy_bulk, P_xy_lower, P_xy_upper, nu_center\n"
+           "      --profiles=THEORY  the runs FILE... (one scene, independent\n"
+           "                      seeds) against the steady state THEORY (couette\n"
+           "                      jr --steady -o), stripe by stripe: for each of\n"
+           "                      nu, u_x, T, T_rot, P_xy, P_yy the runs' mean and\n"
+           "                      error per stripe beside the theory at the\n"
+           "                      stripe centre, z = (theory - mean) / err and\n"
+           "                      rel = theory / mean - 1; printed per profile:\n"
+           "                      compared (stripes), max_abs_z at worst_y,\n"
+           "                      beyond (|z| > Q), rms_z, max_abs_rel,\n"
+           "                      bulk_max_abs_z (|y| <= L/4)\n"
+           "      --table=FILE    (--profiles) every stripe's numbers to FILE\n"
            "      --hinge=SIDE    the two-segment fit of the text FILE of `x y\n"
            "                      err` lines: SIDE below (a plateau above the\n"
            "                      knee, a rise below it) or above (the mirror);\n"
@@ -126,7 +140,8 @@ stats_usage (FILE *out)
            "                      z = diff / err, rel = 2 diff / (X + Y), rel_err,\n"
            "                      q and side = 1, -1 or 0 as z > q, z < -q or\n"
            "                      neither (nan when both errors are 0)\n"
-           "      --q=Q           the threshold of --compare (default 2), or\n"
+           "      --q=Q           the threshold of --compare and --profiles\n"
+           "                      (default 2), or\n"
            "      --dof=NU        Student's two-sided quantile at level ALPHA\n"
            "                      with NU degrees of freedom as the threshold\n"
            "\n"
@@ -147,7 +162,7 @@ stats_usage (FILE *out)
 typedef enum
 { MODE_SERIES, MODE_DECAY, MODE_SCALAR, MODE_MEAN, MODE_HINGE, MODE_BINOMIAL,
   MODE_STUDENT, MODE_WELCH, MODE_SEEDS, MODE_COMPARE, MODE_WEIGHTED, MODE_ONSET,
-  MODE_CHANNEL }
+  MODE_CHANNEL, MODE_PROFILES }
 stats_mode;
 
 /* The option that selects each mode, for the messages that name it. */
@@ -156,7 +171,7 @@ static const char *const mode_option[] = {
   [MODE_MEAN] = "mean", [MODE_HINGE] = "hinge", [MODE_BINOMIAL] = "binomial",
   [MODE_STUDENT] = "student", [MODE_WELCH] = "welch", [MODE_SEEDS] = "seeds",
   [MODE_COMPARE] = "compare", [MODE_WEIGHTED] = "weighted", [MODE_ONSET] = "onset",
-  [MODE_CHANNEL] = "channel" };
+  [MODE_CHANNEL] = "channel", [MODE_PROFILES] = "profiles" };
 
 typedef struct
 {
@@ -173,6 +188,7 @@ typedef struct
   int have_compare_dof, plateau;
   double block;      /* --onset's block length */
   double channel[2]; /* --channel's L/2 and U */
+  const char *theory, *table; /* --profiles, --table */
 } stats_options;
 
 /* TEXT as a finite number into *OUT; else a message naming --OPT. */
@@ -1129,7 +1145,7 @@ enum
 { OPT_FROM = 256, OPT_TO, OPT_DECAY, OPT_SCALAR, OPT_MEAN, OPT_HINGE, OPT_STEP,
   OPT_BINOMIAL, OPT_ALPHA, OPT_P, OPT_STUDENT, OPT_T, OPT_WELCH,
   OPT_SEEDS, OPT_COMPARE, OPT_Q, OPT_DOF, OPT_PLATEAU, OPT_WEIGHTED, OPT_ONSET,
-  OPT_CHANNEL };
+  OPT_CHANNEL, OPT_PROFILES, OPT_TABLE };
 
 int
 cmd_stats (int argc, char **argv)
@@ -1159,13 +1175,15 @@ cmd_stats (int argc, char **argv)
     { "plateau", no_argument, NULL, OPT_PLATEAU },
     { "weighted", no_argument, NULL, OPT_WEIGHTED },
     { "channel", required_argument, NULL, OPT_CHANNEL },
+    { "profiles", required_argument, NULL, OPT_PROFILES },
+    { "table", required_argument, NULL, OPT_TABLE },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 }
   };
   stats_options o = { MODE_SERIES, "/timeseries/asymmetry", "/timeseries/t",
                       NULL, NULL, -INFINITY, INFINITY, 0.0, 0.001, 0.05, 0.0,
                       0.0, 0, 0, 0.0, STATS_HINGE_BELOW, 0, 0, { 0 }, { 0 },
-                      2.0, 0.0, 0, 0, 0.0, { 0 } };
+                      2.0, 0.0, 0, 0, 0.0, { 0 }, NULL, NULL };
   int c;
   char slash;
 
@@ -1277,6 +1295,13 @@ cmd_stats (int argc, char **argv)
         if (!parse_numbers ("channel", "HALF_WIDTH,U", optarg, 2, o.channel))
           return cli_usage_error (SUB);
         break;
+      case OPT_PROFILES:
+        o.mode = MODE_PROFILES;
+        o.theory = optarg;
+        break;
+      case OPT_TABLE:
+        o.table = optarg;
+        break;
       case OPT_WEIGHTED:
         o.mode = MODE_WEIGHTED;
         break;
@@ -1309,6 +1334,11 @@ cmd_stats (int argc, char **argv)
       cli_error (SUB, "--plateau: allowed with one FILE's series only");
       return cli_usage_error (SUB);
     }
+  if (o.table && o.mode != MODE_PROFILES)
+    {
+      cli_error (SUB, "--table=%s: allowed with --profiles only", o.table);
+      return cli_usage_error (SUB);
+    }
   if (nfiles < 1)
     {
       cli_error (SUB, "expected at least one FILE");
@@ -1333,6 +1363,8 @@ cmd_stats (int argc, char **argv)
     rc = run_weighted (files[0]);
   else if (o.mode == MODE_CHANNEL)
     rc = run_channel (files[0], &o);
+  else if (o.mode == MODE_PROFILES)
+    rc = stats_profiles (o.theory, nfiles, files, o.q, o.table);
   else if (o.mode == MODE_SEEDS)
     rc = run_seeds (files[0]);
   else if (o.mode == MODE_HINGE)
