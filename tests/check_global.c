@@ -239,7 +239,8 @@ START_TEST (elastic_shear_modes)
   double complex *ev = malloc (4 * n * sizeof *ev);
   constitutive_coeffs cc;
   double nu = 0.3, T = 1, rho, eta, chi, c, br, h, worst = 0;
-  jr_params par = { 2.0, 1.0, PAPER_WIDTH, M_PI / 6, 0.9, nu, 0.0, 0, 1.0, 0.0, 0.4 };
+  jr_params par = { 2.0, 1.0, PAPER_WIDTH, M_PI / 6, 0.9, nu, 0.0, 0, 1.0, 0.0, 0.4,
+                    WALL_CONTACT_PAPER };
   ck_assert (s && gw && g && ev);
   steady_problem_from_jr (&par, law, &p);
   p.model.e_n = 1.0;          /* steady_problem_check rejects it: by hand */

@@ -18,7 +18,8 @@
 static jr_params
 paper (double e_n, double nu)
 {
-  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, e_n, nu, 5.0, NULL, 1.0, 0.0, 0.4 };
+  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, e_n, nu, 5.0, NULL, 1.0, 0.0, 0.4,
+                  WALL_CONTACT_PAPER };
   return p;
 }
 

@@ -17,7 +17,8 @@
 static scan_base
 base_at (double e_n, double y)
 {
-  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, e_n, 0.486, 5.0, NULL, 1.0, 0.0, 0.4 };
+  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, e_n, 0.486, 5.0, NULL, 1.0, 0.0, 0.4,
+                  WALL_CONTACT_PAPER };
   couette_status st;
   jr_workspace *w = jr_alloc (32, &st);
   scan_base b;
@@ -233,7 +234,8 @@ START_TEST (scales_with_wall_speed)
 {
   /* T ~ U^2, du/dy ~ U: every rate scales with U, so doubling U doubles
      every eigenvalue (1e-11: a JR solve and an eigensolve on each side). */
-  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, 0.95, 0.486, 5.0, NULL, 1.0, 0.0, 0.4 };
+  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, 0.95, 0.486, 5.0, NULL, 1.0, 0.0, 0.4,
+                  WALL_CONTACT_PAPER };
   couette_status st;
   jr_workspace *w = jr_alloc (32, &st);
   scan_base b1, b2;

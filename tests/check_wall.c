@@ -32,7 +32,10 @@
  * rho T as well, the closed form's contact density is too small by
  * P_yy / |M_y| (1.36 - 1.55 for nu = 0.48 - 0.40).
  *
- * Random numbers: gsl_rng_mt19937, seed 13.  Each average's error is its
+ * WALL_CONTACT_BALANCE (wall_contact.h) takes that contact density from
+ * the row's pressure; the closed forms at it are again the rule averaged.
+ *
+ * Random numbers: gsl_rng_mt19937, seeds 13, 14, 41, 42.  Each average's error is its
  * sample standard deviation over sqrt(samples); the assertions allow 4 of
  * them (a false alarm about once in 16000 per assertion).  */
 #include <config.h>
@@ -203,6 +206,37 @@ START_TEST (contact_density_and_the_pressure)
 }
 END_TEST
 
+/* WALL_CONTACT_BALANCE: the closed forms at the contact density
+ * 2 p / ((1 + e_n) T) of the row's pressure p.  The Monte Carlo at that
+ * density must be wall.c's M_x and D (first order, as above), and its
+ * normal push the pressure: normal momentum balance holds by
+ * construction, for both rows. */
+START_TEST (balance_pushes_with_the_pressure)
+{
+  const double sigma = 2.0, theta = M_PI / 6, U = 5.0, T = 6.0, e_n = 0.99,
+    nu = 0.45, v = 0.8;
+  const constitutive_type *laws[2] = { &constitutive_enskog, &constitutive_dense };
+  for (int k = 0; k < 2; k++)
+    {
+      hydro_model m = { .sigma = sigma, .mass = 1.0, .e_n = e_n, .law = laws[k],
+                        .contact = WALL_CONTACT_BALANCE };
+      hydro_model_roughness (&m, 1.0, 0.0, 0.4);
+      double rho = nu / hydro_nu_per_rho (&m), mx, d;
+      constitutive_coeffs c;
+      hydro_coeffs (&m, rho, T, &c);
+      double p = creal (c.pressure.v), nc = 2 * p / ((1 + e_n) * T);
+      closed_form (&m, theta, U, v, rho, T, &mx, &d);
+      wall_supply mc = monte_carlo (e_n, sigma, theta, U, v, T, nc, 41 + k);
+      wall_supply ex = quadrature (e_n, sigma, theta, v, T, nc);
+      ck_assert_double_le (fabs (mc.mx - ex.mx), PULLS * mc.mx_err);
+      ck_assert_double_le (fabs (mx / ex.mx - 1), v * v / T / 8);
+      ck_assert_double_le (fabs (d / ex.d - 1), 0.5 * (1 - e_n) + v * v / T);
+      wall_supply still = quadrature (e_n, sigma, theta, 0.0, T, nc);
+      ck_assert_double_eq_tol (-still.my / p, 1.0, 1e-10);
+    }
+}
+END_TEST
+
 static Suite *
 wall_suite (void)
 {
@@ -211,6 +245,7 @@ wall_suite (void)
   tcase_set_timeout (tc, 120);
   tcase_add_test (tc, closed_form_is_the_rule_averaged);
   tcase_add_test (tc, contact_density_and_the_pressure);
+  tcase_add_test (tc, balance_pushes_with_the_pressure);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -12,7 +12,8 @@
 static inline steady_problem
 paper_problem (const constitutive_type *law, double e_n, double width)
 {
-  jr_params par = { 2.0, 1.0, width, M_PI / 6, e_n, 0.486, 5.0, NULL, 1.0, 0.0, 0.4 };
+  jr_params par = { 2.0, 1.0, width, M_PI / 6, e_n, 0.486, 5.0, NULL, 1.0, 0.0, 0.4,
+                  WALL_CONTACT_PAPER };
   steady_problem p;
   steady_problem_from_jr (&par, law, &p);
   return p;

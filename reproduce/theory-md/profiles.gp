@@ -6,10 +6,12 @@
 # Given by reproduce/theory-md/run: outbase, outdir, label (the case, for
 # the titles), stripes (a `couette stats --profiles --table` file: the
 # MD columns and, per stripe, the theory's constant stresses of every
-# row), rows (the rows drawn, words), and for each row R in rows the
+# row), rows (the rows drawn, words, - written _: dense, enskog,
+# enskog_balance, rough, rough_balance; rough third when there), and for
+# each row R in rows the
 # files curve_R (its /steady/y nu u T on the Chebyshev points) and
 # table_R (its --table file); rough = 1 draws T_rot.
-array rc[3] = ["#b22222", "#1f4e9c", "#2e8b57"]
+array rc[5] = ["#b22222", "#1f4e9c", "#2e8b57", "#8b008b", "#d2691e"]
 nrows = words(rows)
 do for [term = 1:2] {
   if (term == 1) {
@@ -38,7 +40,7 @@ do for [term = 1:2] {
     plot stripes using 1:12:13 with yerrorbars pt 7 ps 0.6 lc "black" title "MD T", \
          stripes using 1:17:18 with yerrorbars pt 6 ps 0.6 lc "black" title "MD T_{rot}", \
          for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:4 with lines lw 1.5 lc rgb rc[i] title word(rows, i), \
-         value("table_rough") using 1:19 with lines dt 2 lw 1.5 lc rgb rc[nrows] title "rough T_{rot}"
+         value("table_rough") using 1:19 with lines dt 2 lw 1.5 lc rgb rc[3] title "rough T_{rot}"
   } else {
     plot stripes using 1:12:13 with yerrorbars pt 7 ps 0.6 lc "black" title "MD", \
          for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:4 with lines lw 1.5 lc rgb rc[i] title word(rows, i)

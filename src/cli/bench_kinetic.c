@@ -49,7 +49,8 @@ bench_kinetic_usage (FILE *out)
 static jr_params
 paper (double e_n)
 {
-  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, e_n, 0.486, 5.0, NULL, 1.0, 0.0, 0.4 };
+  jr_params p = { 2.0, 1.0, 38.5, M_PI / 6, e_n, 0.486, 5.0, NULL, 1.0, 0.0, 0.4,
+                  WALL_CONTACT_PAPER };
   return p;
 }
 

@@ -61,6 +61,7 @@ stability_usage (FILE *out)
     "                            with enskog or rough the base state is the\n"
     "                            steady state of the discretised equations\n"
     "                            (couette jr --steady)\n"
+    "      --wall-contact=C      paper (default) or balance (couette jr)\n"
     "Global analysis of the whole channel, walls included:\n"
     "      --global              the spectrum of perturbations f(y)\n"
     "                            exp(i kx x + s t) of the steady state, with\n"

@@ -10,9 +10,9 @@
 #include "status.h"
 
 /* The inputs of PAR as results (sigma, width, L_over_sigma, theta, e_n,
- * area_fraction, U, e_t, mu, T_rot_over_T) into OUT, which has room for
- * JR_INPUT_SCALARS: their number. */
-#define JR_INPUT_SCALARS 10
+ * area_fraction, U, e_t, mu, T_rot_over_T, wall_contact) into OUT, which
+ * has room for JR_INPUT_SCALARS: their number. */
+#define JR_INPUT_SCALARS 11
 size_t jr_input_scalars (const jr_params *par, h5_scalar *out);
 
 /* The steady state of PAR on POINTS Chebyshev points: its scalars printed

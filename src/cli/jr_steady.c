@@ -30,6 +30,7 @@ jr_input_scalars (const jr_params *par, h5_scalar *out)
   rough_averages r;
   out[n++] = h5_number ("T_rot_over_T", rough_average (par->e_n, par->e_t, par->mu,
                                                        par->q, &r) ? NAN : r.ratio);
+  out[n++] = h5_text ("wall_contact", wall_contact_name (par->contact));
   return n;
 }
 

@@ -20,6 +20,7 @@
 
 #include <complex.h>
 #include "kinetic/constitutive.h"
+#include "kinetic/wall_contact.h"
 
 enum { HYDRO_RHO = 0, HYDRO_UX = 1, HYDRO_UY = 2, HYDRO_T = 3,
        HYDRO_NFIELDS = 4 };
@@ -33,6 +34,7 @@ typedef struct
   /* e_t, mu, q of rough disks and their rule's averages at e_n
    * (hydro_model_roughness) */
   rough_averages rough;
+  wall_contact contact;   /* the gas's contact density at a wall */
 } hydro_model;
 
 /* M's rough-disk averages for its e_n and the rule E_T, MU, Q; smooth

@@ -13,6 +13,7 @@ jr_input_init (jr_input *in)
 {
   in->scene_path = NULL;
   in->constitutive = NULL;
+  in->wall_contact = NULL;
   in->e_n = in->area_fraction = in->ly = in->radius = in->mass = NAN;
   in->spacing = in->wall_u = in->width = in->theta = NAN;
   in->e_t = in->mu = NAN;
@@ -66,6 +67,15 @@ jr_input_set (jr_input *in, const char *name, const char *text, int *known,
       if (!constitutive_find (text, status))
         return couette_context (status, "--constitutive: ");
       in->constitutive = text;
+      return 0;
+    }
+  if (!strcmp (name, "wall-contact"))
+    {
+      wall_contact c;
+      if (wall_contact_find (text, &c))
+        return couette_fail (status, COUETTE_EINVAL, "--wall-contact = '%s': "
+                             "allowed %s", text, wall_contact_names ());
+      in->wall_contact = text;
       return 0;
     }
   for (i = 0; i < sizeof keys / sizeof keys[0]; i++)
@@ -144,6 +154,9 @@ jr_input_params (const jr_input *in, jr_params *par, couette_scene **scene,
     par->width = in->width;
   par->law = in->constitutive ? constitutive_find (in->constitutive, status)
                               : constitutive_types[0];
+  par->contact = WALL_CONTACT_PAPER;
+  if (in->wall_contact)
+    wall_contact_find (in->wall_contact, &par->contact);
   if ((rc = jr_params_check (par, status)))
     {
       scene_free (sc);

@@ -13,6 +13,7 @@ typedef struct
 {
   const char *scene_path;   /* NULL: the default scene */
   const char *constitutive; /* a row of constitutive.h; NULL: the first */
+  const char *wall_contact; /* wall_contact.h's name; NULL: paper */
   double e_n, area_fraction, ly, radius, mass, spacing, wall_u;
   double e_t, mu;           /* the rough-disk rule (constitutive rough) */
   double width;             /* L; default Ly - 1.5 r */
@@ -36,11 +37,12 @@ void jr_input_init (jr_input *in);
   { "wall-speed", required_argument, NULL, (code) }, \
   { "width", required_argument, NULL, (code) }, \
   { "theta", required_argument, NULL, (code) }, \
-  { "constitutive", required_argument, NULL, (code) }
+  { "constitutive", required_argument, NULL, (code) }, \
+  { "wall-contact", required_argument, NULL, (code) }
 
 /* Set the input named NAME (an option name without "--": scene, e-n,
  * e-t, mu, area-fraction, ly, radius, mass, spacing, wall-speed, width, theta,
- * constitutive) from
+ * constitutive, wall-contact) from
  * TEXT.  Returns 1 (not 0) in *KNOWN when NAME is one of these. */
 int jr_input_set (jr_input *in, const char *name, const char *text,
                   int *known, couette_status *status);

@@ -475,6 +475,12 @@ jr_solve (jr_workspace *w, const jr_params *par, jr_solution *sol,
                          "relations only (constitutive = %s): use the steady "
                          "state of the discretised equations (--steady)",
                          par->law->name);
+  if (par->contact != WALL_CONTACT_PAPER)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "jr: the analytic JR state exists for the paper's "
+                         "wall contact only (wall-contact = %s): use the "
+                         "steady state of the discretised equations (--steady)",
+                         wall_contact_name (par->contact));
   sol->par = *par;
   if ((rc = solve_lambda (w, par, sol, status)))
     return rc;

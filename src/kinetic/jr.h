@@ -29,6 +29,7 @@
 
 #include <stddef.h>
 #include "kinetic/constitutive.h"
+#include "kinetic/wall_contact.h"
 #include "scene.h"
 #include "status.h"
 
@@ -51,6 +52,9 @@ typedef struct
   /* the rough-disk rule (rough.h) for the rows that read it: the scene's,
      or smooth (e_t = 1, mu = 0) for a smooth scene */
   double e_t, mu, q;
+  /* the bumpy walls' contact density (wall_contact.h); the analytic
+     state exists for the paper's only */
+  wall_contact contact;
 } jr_params;
 
 typedef struct

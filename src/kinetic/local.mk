@@ -5,7 +5,7 @@ src_libcouette_a_SOURCES += src/kinetic/jr.c src/kinetic/jr.h \
   src/kinetic/constitutive.c src/kinetic/constitutive.h \
   src/kinetic/rough.c src/kinetic/rough.h \
   src/kinetic/cheb.c src/kinetic/cheb.h \
-  src/kinetic/wall.c src/kinetic/wall.h \
+  src/kinetic/wall.c src/kinetic/wall.h src/kinetic/wall_contact.h \
   src/kinetic/steady.c src/kinetic/steady.h \
   src/kinetic/global.c src/kinetic/global.h \
   src/kinetic/global_scan.c src/kinetic/global_scan.h \

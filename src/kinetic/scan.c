@@ -19,7 +19,7 @@ scan_base_init (jr_workspace *w, const jr_params *par, double y,
   int rc;
   b->par = *par;
   stability_model (par, &b->model);
-  if (b->model.law == &constitutive_dense)
+  if (b->model.law == &constitutive_dense && par->contact == WALL_CONTACT_PAPER)
     {
       if ((rc = jr_solve (w, par, &sol, status)))
         return rc;

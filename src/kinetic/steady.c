@@ -150,6 +150,7 @@ steady_problem_from_jr (const jr_params *par, const constitutive_type *law,
   p->model.mass = par->mass;
   p->model.e_n = par->e_n;
   p->model.law = law;
+  p->model.contact = par->contact;
   hydro_model_roughness (&p->model, par->e_t, par->mu, par->q);
   p->width = par->width;
   p->theta = par->theta;
@@ -162,7 +163,8 @@ steady_problem_check (const steady_problem *p, couette_status *status)
 {
   jr_params par = { p->model.sigma, p->model.mass, p->width, p->theta,
                     p->model.e_n, p->area_fraction, p->wall_u, NULL,
-                    p->model.rough.e_t, p->model.rough.mu, p->model.rough.q };
+                    p->model.rough.e_t, p->model.rough.mu, p->model.rough.q,
+                    p->model.contact };
   if (!p->model.law)
     return couette_fail (status, COUETTE_EINVAL,
                          "steady: no constitutive relations: allowed %s",
@@ -630,9 +632,11 @@ int
 steady_guess_jr (steady_workspace *w, const steady_problem *p,
                  steady_state *s, couette_status *status)
 {
+  /* the analytic state (dense, the paper's walls) as the guess */
   jr_params par = { p->model.sigma, p->model.mass, p->width, p->theta,
                     p->model.e_n, p->area_fraction, p->wall_u, NULL,
-                    p->model.rough.e_t, p->model.rough.mu, p->model.rough.q };
+                    p->model.rough.e_t, p->model.rough.mu, p->model.rough.q,
+                    WALL_CONTACT_PAPER };
   jr_workspace *jw;
   jr_solution sol;
   size_t j;

@@ -10,7 +10,9 @@
  *          - (2/3) sin^2 theta N_Y sigma (du_x/dy + du_y/dx)],
  * v_x = WALL_U - u_x the slip, and the fluctuation energy
  *   D = sqrt(2/pi) rho chi (1 - e_n) T^1.5 theta / sin theta,
- * with chi = 2 nu g0 at the wall.  The gas must take them up:
+ * with chi = 2 nu g0 at the wall (the paper's contact density; with
+ * WALL_CONTACT_BALANCE rho chi = 2 p / ((1 + e_n) T) instead, p the row's
+ * pressure: wall_contact.h).  The gas must take them up:
  *   tangential   M_x - (P.n)_x = M_x - P_xy N_Y = 0,
  *   energy       M_x v_x - D - Q.n = M_x v_x - D - Q_y N_Y = 0,
  * with P_xy = -eta (du_x/dy + du_y/dx), Q_y = -lambda dT/dy from the
