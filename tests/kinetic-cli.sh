@@ -85,6 +85,24 @@ expect_status 2 "$COUETTE" jr --print --constitutive nonsense \
   && grep -q 'allowed dense, enskog' "$work/err" && pass "bad constitutive" || fail "bad constitutive: $(cat "$work/err")"
 expect_status 2 "$COUETTE" jr --print --constitutive enskog \
   && grep -q 'use the steady state' "$work/err" && pass "analytic JR needs dense" || fail "enskog analytic: $(cat "$work/err")"
+# --wall-contact: a bad name names the choices; the analytic state has
+# the paper's only; the steady state records which; balance changes the
+# enskog state (its wall transmits the row's whole pressure: a smaller
+# slip, 0.92 against 1.28 at e_n = 0.99) and leaves the bulk relations
+expect_status 2 "$COUETTE" jr --print --wall-contact=bogus \
+  && grep -q 'allowed paper, balance' "$work/err" && pass "bad wall contact" || fail "bad wall contact: $(cat "$work/err")"
+expect_status 2 "$COUETTE" jr --print --wall-contact=balance \
+  && grep -q 'use the steady state' "$work/err" && pass "analytic JR needs the paper's wall contact" \
+  || fail "analytic balance: $(cat "$work/err")"
+for w in paper balance; do
+  expect_status 0 "$COUETTE" jr --steady --e-n 0.99 --points 33 --constitutive=enskog --wall-contact=$w --print \
+    && grep -q "^wall_contact = $w\$" "$work/out" || fail "jr --steady --wall-contact=$w: $(cat "$work/err")"
+  eval "slip_$w=\$(awk -F' = ' '\$1 == \"slip\" { print \$2 }' \"\$work/out\")"
+done
+# shellcheck disable=SC2154
+printf '%s\n%s\n' "$slip_paper" "$slip_balance" | grep -Evq "$num" && fail "slips '$slip_paper', '$slip_balance' not numbers"
+awk -v p="$slip_paper" -v b="$slip_balance" 'BEGIN { exit !(b < 0.8 * p) }' \
+  && pass "balance: slip $slip_balance below the paper contact's $slip_paper" || fail "slips $slip_paper, $slip_balance"
 expect_status 2 "$COUETTE" stability --global --points 5 --print \
   && grep -q 'allowed 9..683' "$work/err" && pass "stability --global bad points" || fail "global points: $(cat "$work/err")"
 # the rough row and the relations alone: --local prints the row's numbers

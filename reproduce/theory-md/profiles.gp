@@ -27,23 +27,23 @@ do for [term = 1:2] {
   set ylabel "area fraction"
   set title "(a) area fraction"
   plot stripes using 1:2:3 with yerrorbars pt 7 ps 0.6 lc "black" title "MD", \
-       for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:2 with lines lw 1.5 lc rgb rc[i] title word(rows, i)
+       for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:2 with lines lw 1.5 lc rgb rc[i] title word(rows, i) noenhanced
   set ylabel "u_x"
   set title "(b) velocity"
   set key top left
   plot stripes using 1:7:8 with yerrorbars pt 7 ps 0.6 lc "black" title "MD", \
-       for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:3 with lines lw 1.5 lc rgb rc[i] title word(rows, i)
+       for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:3 with lines lw 1.5 lc rgb rc[i] title word(rows, i) noenhanced
   set ylabel "temperature"
   set title (rough ? "(c) T (filled) and T_{rot} (open)" : "(c) T")
   set key top center
   if (rough) {
     plot stripes using 1:12:13 with yerrorbars pt 7 ps 0.6 lc "black" title "MD T", \
          stripes using 1:17:18 with yerrorbars pt 6 ps 0.6 lc "black" title "MD T_{rot}", \
-         for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:4 with lines lw 1.5 lc rgb rc[i] title word(rows, i), \
+         for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:4 with lines lw 1.5 lc rgb rc[i] title word(rows, i) noenhanced, \
          value("table_rough") using 1:19 with lines dt 2 lw 1.5 lc rgb rc[3] title "rough T_{rot}"
   } else {
     plot stripes using 1:12:13 with yerrorbars pt 7 ps 0.6 lc "black" title "MD", \
-         for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:4 with lines lw 1.5 lc rgb rc[i] title word(rows, i)
+         for [i = 1:nrows] value("curve_" . word(rows, i)) using 1:4 with lines lw 1.5 lc rgb rc[i] title word(rows, i) noenhanced
   }
   set ylabel "stress"
   set title "(d) P_{yy} (filled), -P_{xy} (open)"
