@@ -8,7 +8,8 @@ src_couette_SOURCES += src/cli/couette.c src/cli/commands.h src/cli/cli.c \
   src/cli/stability_global.c src/cli/bench_kinetic.c \
   src/cli/cmd_diffusion.c src/cli/bench.h src/cli/bench_cell.c \
   src/cli/bench_dem.c src/cli/bench_speed_error.c \
-  src/cli/cmd_stats.c
+  src/cli/cmd_stats.c src/cli/stats_modes.h src/cli/stats_runs.c \
+  src/cli/stats_tables.c src/cli/stats_numbers.c
 src_couette_SOURCES += src/cli/cmd_ls.c
 src_couette_SOURCES += src/cli/run_control.c src/cli/run_control.h
 src_couette_SOURCES += src/cli/cmd_merge.c
