@@ -25,6 +25,7 @@
 #include "observe/profiles.h"
 #include "observe/timeseries.h"
 #include "observe/transport.h"
+#include "observe/type.h"
 #include "scene.h"
 #include "stats/blocking.h"
 #include "status.h"
@@ -239,15 +240,15 @@ START_TEST (observer_errors_are_blocking_errors)
       temp[s] = t->f.mass * c2 / (2.0 * (double) n);
       energy[s] = 0.5 * t->f.mass * v2;
       t->f.t = (double) s;
-      observe_pressure_sample (p, &t->f, &tally, s);
-      ck_assert_int_eq (observe_timeseries_sample (ts, &t->f, &tally, &st), 0);
+      observe_pressure_type.sample (p, &t->f, &tally, s, NULL);
+      ck_assert_int_eq (observe_timeseries_type.sample (ts, &t->f, &tally, 0, &st), 0);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_pressure_results (p, &fs, &st), 0);
-  ck_assert_int_eq (observe_timeseries_results (ts, &fs, &st), 0);
+  ck_assert_int_eq (observe_pressure_type.results (p, &fs, &st), 0);
+  ck_assert_int_eq (observe_timeseries_type.results (ts, &fs, &st), 0);
   stats_blocking_workspace *w = stats_blocking_alloc (samples, NULL);
   const struct { const char *name; const double *x; } cases[] = {
     { "temperature", temp }, { "e_trans", energy } };
@@ -276,8 +277,8 @@ START_TEST (observer_errors_are_blocking_errors)
   stats_blocking_free (w);
   H5Fclose (file);
   unlink (path);
-  observe_pressure_free (p);
-  observe_timeseries_free (ts);
+  observe_pressure_type.free (p);
+  observe_timeseries_type.free (ts);
   frame_free (t);
   gsl_rng_free (r);
   free (amp);
@@ -316,7 +317,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
           t->vy[i] = gsl_ran_gaussian (r, sqrt (T / t->f.mass));
           t->omega[i] = gsl_ran_gaussian (r, sqrt (T / t->f.inertia));
         }
-      observe_profiles_sample (p, &t->f, s);
+      observe_profiles_type.sample (p, &t->f, NULL, s, NULL);
     }
 
   char path[] = "/tmp/check_observe.XXXXXX";
@@ -324,7 +325,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   close (fd);
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_profiles_write (p, &fs, &st), 0);
+  ck_assert_int_eq (observe_profiles_type.write (p, NULL, &fs, &st), 0);
   const char *fields[] = { "density", "u_x", "T_x", "T_y", "T_rot" };
   double *y, *v, *e, sum2 = 0.0, worst = 0.0;
   size_t rows, cols, pulls = 0;
@@ -354,7 +355,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   ck_assert_msg (worst < 4.5, "worst pull %g", worst);
   /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
   double tg, tg_err;
-  ck_assert_int_eq (observe_profiles_results (p, &fs, &st), 0);
+  ck_assert_int_eq (observe_profiles_type.results (p, &fs, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
   ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
   double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
@@ -362,7 +363,7 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   free (y);
   H5Fclose (file);
   unlink (path);
-  observe_profiles_free (p);
+  observe_profiles_type.free (p);
   frame_free (t);
   gsl_rng_free (r);
 }
@@ -376,18 +377,18 @@ START_TEST (profiles_without_spins_omit_T_rot)
   for (int i = 0; i < 4; i++)
     t->y[i] = -4.0 + 2.5 * i;
   observe_profiles *p = observe_profiles_alloc (10, 10, 5, observe_blocks_layout (2), NULL);
-  observe_profiles_sample (p, &t->f, 0);
-  observe_profiles_sample (p, &t->f, 1);
+  observe_profiles_type.sample (p, &t->f, NULL, 0, NULL);
+  observe_profiles_type.sample (p, &t->f, NULL, 1, NULL);
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_profiles_write (p, &fs, NULL), 0);
+  ck_assert_int_eq (observe_profiles_type.write (p, NULL, &fs, NULL), 0);
   ck_assert (h5_has (file, "/T_y"));
   ck_assert (!h5_has (file, "/T_rot"));
   H5Fclose (file);
   unlink (path);
-  observe_profiles_free (p);
+  observe_profiles_type.free (p);
   frame_free (t);
 }
 END_TEST
@@ -431,13 +432,13 @@ START_TEST (transport_of_ballistic_disks)
           t->image_x[i] = (int32_t) img;
           t->vx[i] = V + a[i];
         }
-      ck_assert_int_eq (observe_transport_sample (tr, &t->f, &st), 0);
+      ck_assert_int_eq (observe_transport_type.sample (tr, &t->f, NULL, 0, &st), 0);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_transport_write (tr, &fs, &st), 0);
+  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &fs, &st), 0);
   double *time, *msdx, *msdy, *cx, drift;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "t", &time, &rows, &cols, &st), 0);
@@ -458,7 +459,7 @@ START_TEST (transport_of_ballistic_disks)
   free (time); free (msdx); free (msdy); free (cx);
   H5Fclose (file);
   unlink (path);
-  observe_transport_free (tr);
+  observe_transport_type.free (tr);
   frame_free (t);
   free (x0); free (a);
   gsl_rng_free (r);
@@ -487,13 +488,13 @@ START_TEST (transport_stripes_match_definition)
           t->vx[i] = VX[s * n + i] = 1.0 + gsl_ran_gaussian (r, 1.0);
           t->vy[i] = VY[s * n + i] = gsl_ran_gaussian (r, 1.0);
         }
-      observe_transport_sample (tr, &t->f, NULL);
+      observe_transport_type.sample (tr, &t->f, NULL, 0, NULL);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_transport_write (tr, &fs, NULL), 0);
+  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &fs, NULL), 0);
   double *cx, *cy;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
@@ -532,7 +533,7 @@ START_TEST (transport_stripes_match_definition)
   free (cx); free (cy);
   H5Fclose (file);
   unlink (path);
-  observe_transport_free (tr);
+  observe_transport_type.free (tr);
   frame_free (t);
   free (Y); free (VX); free (VY);
   gsl_rng_free (r);
@@ -569,15 +570,15 @@ START_TEST (transport_member_errors)
               t->x[i] = X[e][s][i];   /* unwrapped: image_x is NULL */
               t->vx[i] = VX[e][s][i];
             }
-          observe_transport_sample (tr, &t->f, NULL);
+          observe_transport_type.sample (tr, &t->f, NULL, 0, NULL);
         }
-      observe_transport_restart (tr, NULL);
+      observe_transport_type.restart (tr, NULL);
     }
   char path[] = "/tmp/check_observe.XXXXXX";
   close (mkstemp (path));
   hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_transport_write (tr, &fs, NULL), 0);
+  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &fs, NULL), 0);
   double *msd_err, *vacf_err, v;
   size_t rows, cols;
   ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
@@ -617,7 +618,7 @@ START_TEST (transport_member_errors)
   free (vacf_err);
   H5Fclose (file);
   unlink (path);
-  observe_transport_free (tr);
+  observe_transport_type.free (tr);
   frame_free (t);
   gsl_rng_free (r);
 }

@@ -6,8 +6,8 @@ src_libcouette_a_SOURCES += \
   src/observe/checkpoint.c src/observe/checkpoint.h \
   src/observe/profiles.c src/observe/profiles.h \
   src/observe/timeseries.c src/observe/timeseries.h \
-  src/observe/snapshots.c src/observe/snapshots.h \
+  src/observe/snapshots.c \
   src/observe/pressure.c src/observe/pressure.h \
-  src/observe/walls.c src/observe/walls.h \
+  src/observe/walls.c \
   src/observe/transport.c src/observe/transport.h \
   src/observe/stress.c src/observe/stripes.h

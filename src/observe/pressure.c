@@ -25,6 +25,16 @@ struct observe_pressure
   double prev[P_N];
 };
 
+static void
+row_free (void *o)
+{
+  observe_pressure *p = o;
+  if (!p)
+    return;
+  free (p->blocks);
+  free (p);
+}
+
 observe_pressure *
 observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
                 couette_status *status)
@@ -34,7 +44,7 @@ observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
     p->blocks = calloc (layout.n_blocks * B_N, sizeof *p->blocks);
   if (!p || !p->blocks)
     {
-      observe_pressure_free (p);
+      row_free (p);
       couette_fail (status, COUETTE_ENOMEM, "pressure: out of memory");
       return NULL;
     }
@@ -44,10 +54,11 @@ observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
   return p;
 }
 
-void
-observe_pressure_sample (observe_pressure *p, const couette_frame *f, const couette_tally *tally,
-                 size_t sample)
+static int
+row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t sample,
+            couette_status *status)
 {
+  observe_pressure *p = o;
   double *b = p->blocks + observe_blocks_of (&p->layout, sample) * B_N;
   double vx = 0.0, vy = 0.0, k[4] = { 0 };
   for (size_t i = 0; i < f->n; i++)
@@ -83,12 +94,15 @@ observe_pressure_sample (observe_pressure *p, const couette_frame *f, const coue
   for (int a = 0; a < 4; a++)
     p->prev[P_VIR + a] = tally->virial[a];
   p->prev[P_COLL] = (double) tally->collisions;
+  return 0;
 }
 
-void
-observe_pressure_restart (observe_pressure *p)
+static int
+row_restart (void *o, couette_status *status)
 {
+  observe_pressure *p = o;
   p->prev[P_HAVE] = 0.0;
+  return 0;
 }
 
 /* The estimates of one set of sums S (a block, or the whole run). */
@@ -135,9 +149,10 @@ estimates (const observe_pressure *p, double *value, observe_error *err,
   return rc;
 }
 
-int
-observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status)
+static int
+row_write (void *o, h5out *out, const couette_store *store, couette_status *status)
 {
+  const observe_pressure *p = o;
   double v[E_N], e[4], tau[4], converged[4];
   observe_error err[E_N];
   int rc = estimates (p, v, err, status);
@@ -164,9 +179,10 @@ observe_pressure_write (const observe_pressure *p, const couette_store *store, c
   return rc;
 }
 
-int
-observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status)
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
 {
+  const observe_pressure *p = o;
   static const struct { const char *name; int k; } out[] = {
     { "pressure", E_P },
     { "P_xx", E_TENSOR + 0 },
@@ -225,15 +241,6 @@ row_load (void *o, const couette_store *store, couette_status *status)
   return rc;
 }
 
-void
-observe_pressure_free (observe_pressure *p)
-{
-  if (!p)
-    return;
-  free (p->blocks);
-  free (p);
-}
-
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
@@ -266,39 +273,6 @@ row_alloc (const observe_setup *setup, void **o, couette_status *status)
                                         setup->layout, status)))
     return status ? status->code : COUETTE_ENOMEM;
   return 0;
-}
-
-static int
-row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
-            couette_status *status)
-{
-  observe_pressure_sample (o, frame, tally, sample);
-  return 0;
-}
-
-static int
-row_restart (void *o, couette_status *status)
-{
-  observe_pressure_restart (o);
-  return 0;
-}
-
-static int
-row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
-{
-  return observe_pressure_write (o, group, status);
-}
-
-static int
-row_results (const void *o, const couette_store *results, couette_status *status)
-{
-  return observe_pressure_results (o, results, status);
-}
-
-static void
-row_free (void *o)
-{
-  observe_pressure_free (o);
 }
 
 const observe_type observe_pressure_type = {

@@ -34,15 +34,10 @@ typedef struct observe_pressure observe_pressure;
 /* AREA as above; WANT_Z: also report Z. */
 observe_pressure *observe_pressure_alloc (double area, int want_z, observe_block_layout layout,
                           couette_status *status);
-void observe_pressure_sample (observe_pressure *p, const couette_frame *frame,
-                      const couette_tally *tally, size_t sample);
-/* The next sample opens a new measurement: no interval across the gap. */
-void observe_pressure_restart (observe_pressure *p);
-/* Datasets tensor, tensor_err, tensor_err_tau, tensor_err_converged,
- * kinetic, collisional, each a 2 x 2 matrix P_ab (row a, column b: x, y)
- * into GROUP. */
-int observe_pressure_write (const observe_pressure *p, const couette_store *store, couette_status *status);
-int observe_pressure_results (const observe_pressure *p, const couette_store *results, couette_status *status);
-void observe_pressure_free (observe_pressure *p);
+/* The rest through observe_pressure_type (observe/type.h): sample,
+ * restart (the next sample opens a new measurement: no interval across
+ * the gap), write (datasets tensor, tensor_err, tensor_err_tau,
+ * tensor_err_converged, kinetic, collisional, each a 2 x 2 matrix P_ab,
+ * row a, column b: x, y, into GROUP), results, save, load, merge, free. */
 
 #endif

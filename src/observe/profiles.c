@@ -37,6 +37,17 @@ sums_len (const observe_profiles *p)
   return p->layout.n_blocks * p->n_stripes * S_N;
 }
 
+static void
+row_free (void *o)
+{
+  observe_profiles *p = o;
+  if (!p)
+    return;
+  free (p->meta);
+  free (p->sums);
+  free (p);
+}
+
 observe_profiles *
 observe_profiles_alloc (double lx, double ly, double width, observe_block_layout layout,
                 couette_status *status)
@@ -64,7 +75,7 @@ observe_profiles_alloc (double lx, double ly, double width, observe_block_layout
   p->sums = calloc (sums_len (p), sizeof *p->sums);
   if (!p->meta || !p->sums)
     {
-      observe_profiles_free (p);
+      row_free (p);
       couette_fail (status, COUETTE_ENOMEM, "profiles: out of memory");
       return NULL;
     }
@@ -84,9 +95,11 @@ stripe_of (const observe_profiles *p, double y)
   return observe_stripe_at (&st, y);
 }
 
-void
-observe_profiles_sample (observe_profiles *p, const couette_frame *f, size_t sample)
+static int
+row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t sample,
+            couette_status *status)
 {
+  observe_profiles *p = o;
   size_t b = observe_blocks_of (&p->layout, sample);
   double *block = p->sums + b * p->n_stripes * S_N;
 
@@ -109,6 +122,7 @@ observe_profiles_sample (observe_profiles *p, const couette_frame *f, size_t sam
           s[S_W2] += f->omega[i] * f->omega[i];
         }
     }
+  return 0;
 }
 
 enum { F_DENSITY, F_AREA, F_UX, F_TX, F_TY, F_TROT, F_N };
@@ -135,9 +149,10 @@ fields_of (const observe_profiles *p, const double *s, double samples, double *o
     out[F_UX] = out[F_TX] = out[F_TY] = out[F_TROT] = NAN;
 }
 
-int
-observe_profiles_write (const observe_profiles *p, const couette_store *store, couette_status *status)
+static int
+row_write (void *o, h5out *out, const couette_store *store, couette_status *status)
 {
+  const observe_profiles *p = o;
   size_t ns = p->n_stripes, nb = p->layout.n_blocks;
   double *y = malloc (ns * sizeof *y);
   double *total = calloc (ns * F_N, sizeof *total);
@@ -235,9 +250,10 @@ granular_temperature (const observe_profiles *p, size_t first, size_t end)
   return disks > 0 ? weighted / disks : NAN;
 }
 
-int
-observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status)
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
 {
+  const observe_profiles *p = o;
   size_t nb = p->layout.n_blocks;
   double *per_block = malloc (nb * sizeof *per_block);
   if (!per_block)
@@ -291,16 +307,6 @@ row_load (void *o, const couette_store *store, couette_status *status)
   return rc;
 }
 
-void
-observe_profiles_free (observe_profiles *p)
-{
-  if (!p)
-    return;
-  free (p->meta);
-  free (p->sums);
-  free (p);
-}
-
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
@@ -344,32 +350,6 @@ row_alloc (const observe_setup *setup, void **o, couette_status *status)
                                         status)))
     return status ? status->code : COUETTE_ENOMEM;
   return 0;
-}
-
-static int
-row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
-            couette_status *status)
-{
-  observe_profiles_sample (o, frame, sample);
-  return 0;
-}
-
-static int
-row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
-{
-  return observe_profiles_write (o, group, status);
-}
-
-static int
-row_results (const void *o, const couette_store *results, couette_status *status)
-{
-  return observe_profiles_results (o, results, status);
-}
-
-static void
-row_free (void *o)
-{
-  observe_profiles_free (o);
 }
 
 const observe_type observe_profiles_type = {

@@ -30,13 +30,10 @@ typedef struct observe_profiles observe_profiles;
 observe_profiles *observe_profiles_alloc (double lx, double ly, double width,
                           observe_block_layout layout, couette_status *status);
 size_t observe_profiles_stripes (const observe_profiles *p);
-/* SAMPLE counts the samples of the whole measurement from 0. */
-void observe_profiles_sample (observe_profiles *p, const couette_frame *frame, size_t sample);
-/* The datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and their
- * *_err, *_err_tau, *_err_converged into GROUP. */
-int observe_profiles_write (const observe_profiles *p, const couette_store *store, couette_status *status);
-/* The result above as attributes of RESULTS. */
-int observe_profiles_results (const observe_profiles *p, const couette_store *results, couette_status *status);
-void observe_profiles_free (observe_profiles *p);
+/* The rest through observe_profiles_type (observe/type.h): sample
+ * (SAMPLE counts the samples of the whole measurement from 0), write
+ * (the datasets y, density, area_fraction, u_x, T_x, T_y, T_rot and
+ * their *_err, *_err_tau, *_err_converged into GROUP), results (the
+ * result above as attributes of RESULTS), save, load, merge, free. */
 
 #endif

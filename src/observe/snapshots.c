@@ -1,6 +1,13 @@
-/* couette: snapshots (see snapshots.h). */
+/* couette: snapshots of the whole state (Fig. 1 of the paper).
+ *
+ * observe.snapshots = S evenly spaced snapshots of a measurement of length
+ * T, at t0 + k T / S, k = 0 .. S-1, written into the group /snapshots as
+ * datasets t [S] and x, y, vx, vy, omega (with spins) [S, N], chunked by
+ * snapshot and compressed.  x is folded into the box (0 <= x < Lx).
+ * A run streams them into its output as they are taken (memory does not
+ * grow with S, and checkpoints count them without copying them); an
+ * ensemble's worker holds its member's in memory to hand them on.  */
 #include <config.h>
-#include "observe/snapshots.h"
 #include "observe/type.h"
 
 #include <stdio.h>
@@ -15,7 +22,7 @@ static const char *const field_names[F_N] = { "t", "x", "y", "vx", "vy", "omega"
  * fewer. */
 enum { CHUNK_VALUES = 8192 };
 
-struct observe_snapshots
+typedef struct
 {
   size_t count, n, taken;
   int rough;        /* the scene's disks have spins: omega is written */
@@ -26,22 +33,7 @@ struct observe_snapshots
   size_t first, capacity;
   double *data[F_N];
   h5stream *stream;
-};
-
-observe_snapshots *
-observe_snapshots_alloc (size_t count, size_t n, int rough, couette_status *status)
-{
-  observe_snapshots *s = calloc (1, sizeof *s);
-  if (!s)
-    couette_fail (status, COUETTE_ENOMEM, "snapshots: out of memory");
-  else
-    {
-      s->count = count;
-      s->n = n;
-      s->rough = rough;
-    }
-  return s;
-}
+} observe_snapshots;
 
 static size_t
 width (const observe_snapshots *s, int field)
@@ -76,9 +68,10 @@ unhold (observe_snapshots *s)
   s->capacity = 0;
 }
 
-int
-observe_snapshots_stream (observe_snapshots *s, h5out *out, couette_status *status)
+static int
+row_stream (void *o, h5out *out, couette_status *status)
 {
+  observe_snapshots *s = o;
   size_t widths[F_N] = { 0, s->n, s->n, s->n, s->n, s->n };
   int fields = s->rough ? F_N : F_OMEGA;
   size_t chunk = s->n < CHUNK_VALUES ? CHUNK_VALUES / s->n : 1;
@@ -100,9 +93,11 @@ observe_snapshots_stream (observe_snapshots *s, h5out *out, couette_status *stat
   return rc;
 }
 
-int
-observe_snapshots_take (observe_snapshots *s, const couette_frame *f, couette_status *status)
+static int
+row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t sample,
+            couette_status *status)
 {
+  observe_snapshots *s = o;
   if (s->taken >= s->count)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "snapshots: all %zu snapshots already taken", s->count);
@@ -127,16 +122,11 @@ observe_snapshots_take (observe_snapshots *s, const couette_frame *f, couette_st
   return rc;
 }
 
-size_t
-observe_snapshots_taken (const observe_snapshots *s)
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
 {
-  return s->taken;
-}
-
-int
-observe_snapshots_write (observe_snapshots *s, h5out *out, couette_status *status)
-{
-  int rc = s->stream ? 0 : observe_snapshots_stream (s, out, status);
+  observe_snapshots *s = o;
+  int rc = s->stream ? 0 : row_stream (s, out, status);
   if (!rc)
     rc = h5stream_finish (s->stream, status);
   /* the output is closed after this: no dataset may stay open */
@@ -200,9 +190,10 @@ row_load (void *o, const couette_store *store, couette_status *status)
   return rc;
 }
 
-void
-observe_snapshots_free (observe_snapshots *s)
+static void
+row_free (void *o)
 {
+  observe_snapshots *s = o;
   if (!s)
     return;
   h5stream_close (s->stream);
@@ -241,36 +232,16 @@ row_alloc (const observe_setup *setup, void **o, couette_status *status)
 {
   const couette_scene *s = setup->scene;
   *o = NULL;
-  if (s->snapshots
-      && !(*o = observe_snapshots_alloc (s->snapshots, s->n,
-                                         s->model != SCENE_MODEL_SMOOTH, status)))
+  if (!s->snapshots)
+    return 0;
+  observe_snapshots *snap = couette_calloc (1, sizeof *snap, "snapshots", status);
+  if (!snap)
     return status ? status->code : COUETTE_ENOMEM;
+  snap->count = s->snapshots;
+  snap->n = s->n;
+  snap->rough = s->model != SCENE_MODEL_SMOOTH;
+  *o = snap;
   return 0;
-}
-
-static int
-row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
-            couette_status *status)
-{
-  return observe_snapshots_take (o, frame, status);
-}
-
-static int
-row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
-{
-  return observe_snapshots_write (o, out, status);
-}
-
-static int
-row_stream (void *o, h5out *out, couette_status *status)
-{
-  return observe_snapshots_stream (o, out, status);
-}
-
-static void
-row_free (void *o)
-{
-  observe_snapshots_free (o);
 }
 
 const observe_type observe_snapshots_type = {

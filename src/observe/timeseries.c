@@ -39,7 +39,7 @@ struct observe_timeseries
    * resumed run until it streams them */
   size_t first;
   double *data;
-  h5stream *stream;      /* the rows in the output (observe_timeseries_stream) */
+  h5stream *stream;      /* the rows in the output (row_stream) */
   double prev[P_N];      /* the previous row's time and tally */
   summary summary[N_WANTED];  /* the results, once the rows are written */
   int summarized;
@@ -75,10 +75,11 @@ grow (observe_timeseries *ts, size_t rows, couette_status *status)
   return 0;
 }
 
-int
-observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
-                   const couette_tally *tally, couette_status *status)
+static int
+row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t sample,
+            couette_status *status)
 {
+  observe_timeseries *ts = o;
   double streamed[C_N];
   int rc = ts->stream ? 0 : grow (ts, ts->rows - ts->first + 1, status);
   if (rc)
@@ -127,9 +128,10 @@ observe_timeseries_sample (observe_timeseries *ts, const couette_frame *f,
   return 0;
 }
 
-int
-observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *status)
+static int
+row_stream (void *o, h5out *out, couette_status *status)
 {
+  observe_timeseries *ts = o;
   static const size_t widths[C_N];
   /* the rows held in memory follow those in the file */
   size_t held = ts->rows - ts->first;
@@ -151,16 +153,12 @@ observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *s
   return rc;
 }
 
-void
-observe_timeseries_restart (observe_timeseries *ts)
+static int
+row_restart (void *o, couette_status *status)
 {
+  observe_timeseries *ts = o;
   ts->prev[P_HAVE] = 0.0;
-}
-
-size_t
-observe_timeseries_rows (const observe_timeseries *ts)
-{
-  return ts->rows;
+  return 0;
 }
 
 /* Mean of column C over the rows where it is finite, and its error by the
@@ -204,10 +202,11 @@ summarize (const observe_timeseries *ts, summary out[N_WANTED], couette_status *
   return rc ? status->code : 0;
 }
 
-int
-observe_timeseries_write (observe_timeseries *ts, h5out *out, couette_status *status)
+static int
+row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
 {
-  int rc = ts->stream ? 0 : observe_timeseries_stream (ts, out, status);
+  observe_timeseries *ts = o;
+  int rc = ts->stream ? 0 : row_stream (ts, out, status);
   if (!rc)
     rc = h5stream_finish (ts->stream, status);
   if (!rc && !(rc = summarize (ts, ts->summary, status)))
@@ -218,10 +217,10 @@ observe_timeseries_write (observe_timeseries *ts, h5out *out, couette_status *st
   return rc;
 }
 
-int
-observe_timeseries_results (const observe_timeseries *ts, const couette_store *results,
-                            couette_status *status)
+static int
+row_results (const void *o, const couette_store *results, couette_status *status)
 {
+  const observe_timeseries *ts = o;
   summary computed[N_WANTED];
   const summary *sum = ts->summarized ? ts->summary : computed;
   int rc = ts->summarized ? 0 : summarize (ts, computed, status);
@@ -293,9 +292,10 @@ row_load (void *o, const couette_store *store, couette_status *status)
   return observe_checkpoint_get (store, "timeseries_prev", ts->prev, P_N, status);
 }
 
-void
-observe_timeseries_free (observe_timeseries *ts)
+static void
+row_free (void *o)
 {
+  observe_timeseries *ts = o;
   if (!ts)
     return;
   h5stream_close (ts->stream);
@@ -333,44 +333,6 @@ row_alloc (const observe_setup *setup, void **o, couette_status *status)
                                           status)))
     return status ? status->code : COUETTE_ENOMEM;
   return 0;
-}
-
-static int
-row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
-            couette_status *status)
-{
-  return observe_timeseries_sample (o, frame, tally, status);
-}
-
-static int
-row_restart (void *o, couette_status *status)
-{
-  observe_timeseries_restart (o);
-  return 0;
-}
-
-static int
-row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
-{
-  return observe_timeseries_write (o, out, status);
-}
-
-static int
-row_stream (void *o, h5out *out, couette_status *status)
-{
-  return observe_timeseries_stream (o, out, status);
-}
-
-static int
-row_results (const void *o, const couette_store *results, couette_status *status)
-{
-  return observe_timeseries_results (o, results, status);
-}
-
-static void
-row_free (void *o)
-{
-  observe_timeseries_free (o);
 }
 
 const observe_type observe_timeseries_type = {

@@ -31,22 +31,15 @@ typedef struct observe_timeseries observe_timeseries;
 
 observe_timeseries *observe_timeseries_alloc (double ly, size_t expected_rows,
                               couette_status *status);
-int observe_timeseries_sample (observe_timeseries *ts, const couette_frame *frame,
-                       const couette_tally *tally, couette_status *status);
-/* The next row opens a new measurement (an ensemble member): no power
- * is computed across the gap. */
-void observe_timeseries_restart (observe_timeseries *ts);
-size_t observe_timeseries_rows (const observe_timeseries *ts);
-/* From now on append each row to /timeseries of OUT (rows held in memory
- * first); datasets there already (a resumed run's partial output) are cut
- * to the rows counted. */
-int observe_timeseries_stream (observe_timeseries *ts, h5out *out, couette_status *status);
-/* Datasets t, mean_y, asymmetry, dn, e_trans, e_rot, power_in,
- * power_dissipated, mean_vx of /timeseries in OUT complete (written now
- * if held in memory) and closed; the results computed from them. */
-int observe_timeseries_write (observe_timeseries *ts, h5out *out, couette_status *status);
-/* Scalar results as attributes of RESULTS. */
-int observe_timeseries_results (const observe_timeseries *ts, const couette_store *results, couette_status *status);
-void observe_timeseries_free (observe_timeseries *ts);
+/* The rest through observe_timeseries_type (observe/type.h): sample (one
+ * row), restart (the next row opens a new measurement, an ensemble
+ * member: no power is computed across the gap), stream (from now on
+ * append each row to /timeseries of OUT, rows held in memory first;
+ * datasets there already, a resumed run's partial output, are cut to the
+ * rows counted), write (datasets t, mean_y, asymmetry, dn, e_trans,
+ * e_rot, power_in, power_dissipated, mean_vx of /timeseries in OUT
+ * complete, written now if held in memory, and closed; the results
+ * computed from them), results (scalars as attributes of RESULTS), save,
+ * load, merge, free. */
 
 #endif

@@ -42,6 +42,28 @@ struct observe_transport
   double *s_count, *s_v0, *s_v, *s_pxx, *s_pyy;
 };
 
+static void
+row_free (void *o)
+{
+  observe_transport *tr = o;
+  if (!tr)
+    return;
+  free (tr->traj);
+  free (tr->acc);
+  free (tr->member);
+  free (tr->spread);
+  free (tr->stripe_acc);
+  free (tr->series);
+  free (tr->out);
+  free (tr->work);
+  free (tr->s_count);
+  free (tr->s_v0);
+  free (tr->s_v);
+  free (tr->s_pxx);
+  free (tr->s_pyy);
+  free (tr);
+}
+
 observe_transport *
 observe_transport_alloc (const observe_transport_config *c, couette_status *status)
 {
@@ -86,16 +108,18 @@ observe_transport_alloc (const observe_transport_config *c, couette_status *stat
   return tr;
 
 nomem:
-  observe_transport_free (tr);
+  row_free (tr);
   couette_fail (status, COUETTE_ENOMEM,
                 "transport: no memory for %zu samples of %zu disks",
                 c->samples, c->n);
   return NULL;
 }
 
-int
-observe_transport_sample (observe_transport *tr, const couette_frame *f, couette_status *status)
+static int
+row_sample (void *o, const couette_frame *f, const couette_tally *tally, size_t sample,
+            couette_status *status)
 {
+  observe_transport *tr = o;
   if (f->n != tr->c.n)
     return couette_fail (status, COUETTE_EINTERNAL,
                          "transport: frame of %zu disks, expected %zu", f->n, tr->c.n);
@@ -243,9 +267,10 @@ fold_stripes (observe_transport *tr, size_t lags)
     }
 }
 
-int
-observe_transport_restart (observe_transport *tr, couette_status *status)
+static int
+row_restart (void *o, couette_status *status)
 {
+  observe_transport *tr = o;
   size_t m = tr->taken, n = tr->c.n;
   size_t lags = tr->c.lags < m ? tr->c.lags : m;
   int rc = 0;
@@ -326,11 +351,12 @@ put_column (observe_transport *tr, const couette_store *store, const char *name,
   return store_vector (store, name, w, lags, status);
 }
 
-int
-observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status)
+static int
+row_write (void *o, h5out *out, const couette_store *store, couette_status *status)
 {
+  observe_transport *tr = o;
   size_t L = tr->c.lags, ns = tr->n_stripes;
-  int rc = observe_transport_restart (tr, status);
+  int rc = row_restart (tr, status);
   if (rc)
     return rc;
   /* lags no member reached (members shorter than corr_time) are left out */
@@ -483,27 +509,6 @@ row_load (void *o, const couette_store *store, couette_status *status)
   return rc;
 }
 
-void
-observe_transport_free (observe_transport *tr)
-{
-  if (!tr)
-    return;
-  free (tr->traj);
-  free (tr->acc);
-  free (tr->member);
-  free (tr->spread);
-  free (tr->stripe_acc);
-  free (tr->series);
-  free (tr->out);
-  free (tr->work);
-  free (tr->s_count);
-  free (tr->s_v0);
-  free (tr->s_v);
-  free (tr->s_pxx);
-  free (tr->s_pyy);
-  free (tr);
-}
-
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
@@ -551,31 +556,6 @@ row_alloc (const observe_setup *setup, void **o, couette_status *status)
   if (!(*o = observe_transport_alloc (&c, status)))
     return status ? status->code : COUETTE_ENOMEM;
   return 0;
-}
-
-static int
-row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
-            couette_status *status)
-{
-  return observe_transport_sample (o, frame, status);
-}
-
-static int
-row_restart (void *o, couette_status *status)
-{
-  return observe_transport_restart (o, status);
-}
-
-static int
-row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
-{
-  return observe_transport_write (o, group, status);
-}
-
-static void
-row_free (void *o)
-{
-  observe_transport_free (o);
 }
 
 const observe_type observe_transport_type = {

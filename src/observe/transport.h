@@ -46,11 +46,9 @@ typedef struct
 } observe_transport_config;
 
 observe_transport *observe_transport_alloc (const observe_transport_config *config, couette_status *status);
-int observe_transport_sample (observe_transport *tr, const couette_frame *frame, couette_status *status);
-/* End the ensemble member: fold its trajectories into the averages. */
-int observe_transport_restart (observe_transport *tr, couette_status *status);
-/* Datasets into GROUP (ends the current member first). */
-int observe_transport_write (observe_transport *tr, const couette_store *store, couette_status *status);
-void observe_transport_free (observe_transport *tr);
+/* The rest through observe_transport_type (observe/type.h): sample,
+ * restart (end the ensemble member: fold its trajectories into the
+ * averages), write (datasets into GROUP, ending the current member
+ * first), save, load, merge, free. */
 
 #endif

@@ -1,6 +1,15 @@
-/* couette: per-wall tallies over the measurement (see walls.h). */
+/* couette: what happened at each wall during the measurement.
+ *
+ * Per wall (index 0 lower, 1 upper), differences of the engine's tally
+ * over the measured time (summed over ensemble members):
+ *   collisions   disk-wall-disk collisions
+ *   sequences    a disk hitting two different wall disks of the same wall
+ *                with no other collision in between (Sec. V)
+ *   backstop     collisions with the flat backstop wall
+ *   work         work done by the wall on the gas
+ *   impulse      momentum given to the gas, (x, y) per wall
+ * and the measured time as attribute time.  */
 #include <config.h>
-#include "observe/walls.h"
 #include "observe/type.h"
 
 #include <stdlib.h>
@@ -10,19 +19,13 @@
 enum { Q_TIME, Q_COLL, Q_SEQ = Q_COLL + 2, Q_BACK = Q_SEQ + 2,
        Q_WORK = Q_BACK + 2, Q_IMP = Q_WORK + 2, Q_N = Q_IMP + 4 };
 
-struct observe_walls
+typedef struct
 {
   double have;        /* a baseline exists in this measurement */
   double base[Q_N];   /* at the measurement's first sample */
   double last[Q_N];   /* at its latest sample */
   double done[Q_N];   /* totals of the finished measurements */
-};
-
-observe_walls *
-observe_walls_alloc (couette_status *status)
-{
-  return couette_calloc (1, sizeof (observe_walls), "walls", status);
-}
+} observe_walls;
 
 static void
 read_tally (double t, const couette_tally *tally, double *q)
@@ -39,30 +42,35 @@ read_tally (double t, const couette_tally *tally, double *q)
     }
 }
 
-void
-observe_walls_sample (observe_walls *w, double t, const couette_tally *tally)
+static int
+row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
+            couette_status *status)
 {
+  observe_walls *w = o;
   if (!w->have)
     {
-      read_tally (t, tally, w->base);
+      read_tally (frame->t, tally, w->base);
       w->have = 1.0;
     }
-  read_tally (t, tally, w->last);
+  read_tally (frame->t, tally, w->last);
+  return 0;
 }
 
-void
-observe_walls_restart (observe_walls *w)
+static int
+row_restart (void *o, couette_status *status)
 {
-  if (!w->have)
-    return;
-  for (int q = 0; q < Q_N; q++)
-    w->done[q] += w->last[q] - w->base[q];
+  observe_walls *w = o;
+  if (w->have)
+    for (int q = 0; q < Q_N; q++)
+      w->done[q] += w->last[q] - w->base[q];
   w->have = 0.0;
+  return 0;
 }
 
-int
-observe_walls_write (const observe_walls *w, const couette_store *store, couette_status *status)
+static int
+row_write (void *o, h5out *out, const couette_store *store, couette_status *status)
 {
+  const observe_walls *w = o;
   double q[Q_N];
   for (int k = 0; k < Q_N; k++)
     q[k] = w->done[k] + (w->have ? w->last[k] - w->base[k] : 0.0);
@@ -113,12 +121,6 @@ row_load (void *o, const couette_store *store, couette_status *status)
   return 0;
 }
 
-void
-observe_walls_free (observe_walls *w)
-{
-  free (w);
-}
-
 /* ---- merging ensemble members (see observe/type.h) ---- */
 
 static int
@@ -140,39 +142,12 @@ static int
 row_alloc (const observe_setup *setup, void **o, couette_status *status)
 {
   *o = NULL;
-  if (setup->scene->wall_sequences && !(*o = observe_walls_alloc (status)))
+  if (setup->scene->wall_sequences && !(*o = couette_calloc (1, sizeof (observe_walls), "walls", status)))
     return status ? status->code : COUETTE_ENOMEM;
   return 0;
 }
 
-static int
-row_sample (void *o, const couette_frame *frame, const couette_tally *tally, size_t sample,
-            couette_status *status)
-{
-  observe_walls_sample (o, frame->t, tally);
-  return 0;
-}
-
-static int
-row_restart (void *o, couette_status *status)
-{
-  observe_walls_restart (o);
-  return 0;
-}
-
-static int
-row_write (void *o, h5out *out, const couette_store *group, couette_status *status)
-{
-  return observe_walls_write (o, group, status);
-}
-
-static void
-row_free (void *o)
-{
-  observe_walls_free (o);
-}
-
 const observe_type observe_walls_type = {
   "walls", OBSERVE_SAMPLE, row_alloc, row_sample, row_restart, row_write,
-  NULL, row_save, row_load, row_merge, row_free, NULL, NULL
+  NULL, row_save, row_load, row_merge, free, NULL, NULL
 };
