@@ -459,16 +459,12 @@ cmd_stats (int argc, char **argv)
       return cli_usage_error (STATS_SUB);
     }
   int rc;
-  if (o.mode == MODE_MEAN)
-    rc = cmd_stats_mean (files[0]);
-  else if (o.mode == MODE_WEIGHTED)
-    rc = cmd_stats_weighted (files[0]);
+  if (o.mode == MODE_MEAN || o.mode == MODE_WEIGHTED || o.mode == MODE_HINGE)
+    rc = cmd_stats_table (files[0], &o);
   else if (o.mode == MODE_CHANNEL)
     rc = cmd_stats_channel (files[0], &o);
   else if (o.mode == MODE_SEEDS)
     rc = cmd_stats_seeds (files[0]);
-  else if (o.mode == MODE_HINGE)
-    rc = cmd_stats_hinge (files[0], &o);
   else if (o.mode == MODE_SCALAR)
     rc = cmd_stats_scalar (nfiles, files, &o);
   else

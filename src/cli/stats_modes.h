@@ -63,10 +63,10 @@ int cmd_stats_scalar (int nfiles, char **files, const stats_options *o);
 /* The run FILE's profiles and stress. */
 int cmd_stats_channel (const char *path, const stats_options *o);
 
-/* The text table PATH (`-`: standard input). */
-int cmd_stats_mean (const char *path);
-int cmd_stats_weighted (const char *path);
-int cmd_stats_hinge (const char *path, const stats_options *o);
+/* The text table PATH (`-`: standard input): the numbers of a column
+ * (--mean), the `w x` rows (--weighted) or the `x y err` rows (--hinge)
+ * as o->mode says; the `SIGN key=value...` lines of the seeds. */
+int cmd_stats_table (const char *path, const stats_options *o);
 int cmd_stats_seeds (const char *path);
 
 /* The numbers of the options. */

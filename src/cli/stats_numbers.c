@@ -12,7 +12,22 @@
 
 #include <gsl/gsl_cdf.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
+
+/* A mode's numbers refused: "couette stats: WHAT: the cause" (WHAT from
+ * FMT, naming the options), exit status 2. */
+static int __attribute__ ((format (printf, 2, 3)))
+refuse (const couette_status *st, const char *fmt, ...)
+{
+  char what[256];
+  va_list ap;
+  va_start (ap, fmt);
+  vsnprintf (what, sizeof what, fmt, ap);
+  va_end (ap);
+  cli_error (STATS_SUB, "%s: %s", what, st->msg);
+  return 2;
+}
 
 int
 cmd_stats_binomial (const stats_options *o)
@@ -22,10 +37,7 @@ cmd_stats_binomial (const stats_options *o)
   if (stats_binomial_lower (o->k, o->n, o->alpha, &lo, &st)
       || stats_binomial_upper (o->k, o->n, o->alpha, &hi, &st)
       || (o->have_p && stats_binomial_cdf (o->k, o->n, o->p, &cdf, &st)))
-    {
-      cli_error (STATS_SUB, "--binomial=%u/%u: %s", o->k, o->n, st.msg);
-      return 2;
-    }
+    return refuse (&st, "--binomial=%u/%u", o->k, o->n);
   printf ("k = %u\nn = %u\nfraction = %.6g\nlower = %.6g\nupper = %.6g\n",
           o->k, o->n, (double) o->k / o->n, lo, hi);
   if (o->have_p)
@@ -42,10 +54,7 @@ cmd_stats_student (const stats_options *o)
   couette_status st;
   double q;
   if (stats_student_quantile (o->dof, o->alpha, &q, &st))
-    {
-      cli_error (STATS_SUB, "--student=%g --alpha=%g: %s", o->dof, o->alpha, st.msg);
-      return 2;
-    }
+    return refuse (&st, "--student=%g --alpha=%g", o->dof, o->alpha);
   printf ("dof = %g\nalpha = %g\nquantile = %.6g\n", o->dof, o->alpha, q);
   if (o->have_t)
     printf ("p = %.6g\n", 2.0 * gsl_cdf_tdist_Q (fabs (o->t), o->dof));
@@ -64,16 +73,10 @@ cmd_stats_welch (const stats_options *o)
   stats_welch_result r;
   double q;
   if (stats_welch (w[0], w[1], (size_t) w[2], w[3], w[4], (size_t) w[5], &r, &st))
-    {
-      cli_error (STATS_SUB, "--welch: %s", st.msg);
-      return 2;
-    }
+    return refuse (&st, "--welch");
   double dof = floor (r.dof);
   if (stats_student_quantile (dof, o->alpha, &q, &st))
-    {
-      cli_error (STATS_SUB, "--welch --alpha=%g: %s", o->alpha, st.msg);
-      return 2;
-    }
+    return refuse (&st, "--welch --alpha=%g", o->alpha);
   double p = 2.0 * gsl_cdf_tdist_Q (fabs (r.t), dof);
   printf ("diff = %.17g\nerr = %.17g\nt = %.6g\ndof = %.6g\ntest_dof = %g\n"
           "p = %.6g\nalpha = %g\nquantile = %.6g\nagree = %d\n", r.diff, r.err,
@@ -92,17 +95,10 @@ cmd_stats_compare (const stats_options *o)
   couette_status_clear (&st);
   if (o->have_compare_dof
       && stats_student_quantile (o->compare_dof, o->alpha, &q, &st))
-    {
-      cli_error (STATS_SUB, "--compare --dof=%g --alpha=%g: %s", o->compare_dof,
-                 o->alpha, st.msg);
-      return 2;
-    }
+    return refuse (&st, "--compare --dof=%g --alpha=%g", o->compare_dof, o->alpha);
   int rc = stats_compare (c[0], c[1], c[2], c[3], &r, &st);
   if (rc == COUETTE_EINVAL)
-    {
-      cli_error (STATS_SUB, "--compare: %s", st.msg);
-      return 2;
-    }
+    return refuse (&st, "--compare");
   printf ("diff = %.10g\nerr = %.6g\nz = %.4g\nrel = %.6g\nrel_err = %.4g\n"
           "q = %.6g\n", r.diff, r.err, r.z, r.rel, r.rel_err, q);
   if (rc == COUETTE_OK)

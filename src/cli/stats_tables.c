@@ -206,37 +206,18 @@ cmd_stats_seeds (const char *path)
   return 0;
 }
 
-int
-cmd_stats_mean (const char *path)
+/* The `w x` rows D[0..N-1] of PATH: the weighted mean of x and its
+ * weighted variance about it, sum w (x - mean)^2 / sum w (the variance of
+ * the distribution the weights describe, as of a profile's stripes). */
+static int
+weighted (const char *path, const double *d, size_t n)
 {
-  double *v;
-  size_t n;
-  int rc = read_table (path, 1, &v, &n);
-  if (rc)
-    return rc;
-  cmd_stats_print_ensemble (v, n, "n");
-  free (v);
-  return 0;
-}
-
-/* The `w x` lines of PATH: the weighted mean of x and its weighted
- * variance about it, sum w (x - mean)^2 / sum w (the variance of the
- * distribution the weights describe, as of a profile's stripes). */
-int
-cmd_stats_weighted (const char *path)
-{
-  double *d;
-  size_t n;
-  int rc = read_table (path, 2, &d, &n);
-  if (rc)
-    return rc;
   double w = 0.0, wx = 0.0, wv = 0.0;
   for (size_t i = 0; i < n; i++)
     if (d[2 * i] < 0.0)
       {
         cli_error (STATS_SUB, "%s: weight %g on row %zu: allowed weights >= 0", path,
                    d[2 * i], i + 1);
-        free (d);
         return 2;
       }
     else
@@ -249,18 +230,14 @@ cmd_stats_weighted (const char *path)
     wv += d[2 * i] * (d[2 * i + 1] - m) * (d[2 * i + 1] - m);
   printf ("n = %zu\nweight = %.10g\nmean = %.10g\nvar = %.10g\n", n, w, m,
           w > 0.0 ? wv / w : NAN);
-  free (d);
   return 0;
 }
 
-int
-cmd_stats_hinge (const char *path, const stats_options *o)
+/* The hinge fit of the `x y err` rows D[0..N-1] of PATH. */
+static int
+hinge (const char *path, const double *d, size_t n, const stats_options *o)
 {
-  double *d;
-  size_t n;
-  int rc = read_table (path, 3, &d, &n);
-  if (rc)
-    return rc;
+  int rc;
   double *x = malloc (3 * (n + 1) * sizeof *x);
   couette_status st;
   stats_hinge_workspace *w = stats_hinge_alloc (n + 1, &st);
@@ -302,6 +279,24 @@ cmd_stats_hinge (const char *path, const stats_options *o)
 done:
   stats_hinge_free (w);
   free (x);
+  return rc;
+}
+
+int
+cmd_stats_table (const char *path, const stats_options *o)
+{
+  int cols = o->mode == MODE_MEAN ? 1 : o->mode == MODE_WEIGHTED ? 2 : 3;
+  double *d;
+  size_t n;
+  int rc = read_table (path, cols, &d, &n);
+  if (rc)
+    return rc;
+  if (o->mode == MODE_MEAN)
+    cmd_stats_print_ensemble (d, n, "n");
+  else if (o->mode == MODE_WEIGHTED)
+    rc = weighted (path, d, n);
+  else
+    rc = hinge (path, d, n, o);
   free (d);
   return rc;
 }
