@@ -178,6 +178,11 @@ dem_alloc (const couette_scene *scene, couette_status *status)
       couette_fail (status, COUETTE_ENOMEM, "dem: no memory for %zu disks", n);
       goto fail;
     }
+  sim->frame = (couette_frame) {
+    .n = n, .lx = sim->lx, .ly = sim->ly, .x = sim->frame_x, .y = sim->frame_y,
+    .vx = sim->vx, .vy = sim->vy, .omega = sim->rough ? sim->omega : NULL,
+    .image_x = sim->frame_image_x, .image_y = sim->walls ? NULL : sim->frame_image_y,
+    .mass = sim->mass, .inertia = sim->inertia, .radius = sim->radius };
   return sim;
 
 fail:
@@ -386,20 +391,8 @@ void
 dem_frame (dem_engine *sim, couette_frame *frame)
 {
   dem_wrap_copies (sim);
-  frame->n = sim->n;
-  frame->t = dem_time (sim);
-  frame->lx = sim->lx;
-  frame->ly = sim->ly;
-  frame->x = sim->frame_x;
-  frame->y = sim->frame_y;
-  frame->vx = sim->vx;
-  frame->vy = sim->vy;
-  frame->omega = sim->rough ? sim->omega : NULL;
-  frame->image_x = sim->frame_image_x;
-  frame->image_y = sim->walls ? NULL : sim->frame_image_y;
-  frame->mass = sim->mass;
-  frame->inertia = sim->inertia;
-  frame->radius = sim->radius;
+  sim->frame.t = dem_time (sim);
+  *frame = sim->frame;
 }
 
 couette_tally *

@@ -83,6 +83,9 @@ struct dem_engine
    * that go with them. */
   double *frame_x, *frame_y;
   int32_t *frame_image_x, *frame_image_y;
+  couette_frame frame;        /* points at them and at the velocities and
+                                 spins, set at alloc; dem_frame fills them
+                                 and its time */
 };
 
 /* contacts.c: rebuild the Verlet list (wraps positions, carries histories). */

@@ -869,6 +869,11 @@ edmd_alloc (const couette_scene *scene, const double *x, const double *y,
       couette_fail (status, COUETTE_ENOMEM, "edmd: out of memory for %zu disks", n);
       return NULL;
     }
+  sim->frame = (couette_frame) {
+    .n = n, .lx = sim->lx, .ly = sim->ly, .x = sim->fx, .y = sim->fy, .vx = sim->fvx,
+    .vy = sim->fvy, .omega = sim->rough ? sim->fw : NULL, .image_x = sim->fix,
+    .image_y = periodic_y ? sim->fiy : NULL, .mass = sim->mass, .inertia = sim->inertia,
+    .radius = sim->radius };
   for (size_t i = 0; i < n; i++)
     {
       sim->s.m[i].x = x[i];
@@ -933,20 +938,8 @@ edmd_frame (edmd_engine *sim, couette_frame *f)
       sim->fix[k] = ix;
       sim->fiy[k] = iy;
     }
-  f->n = s->n;
-  f->t = edmd_time (sim);
-  f->lx = sim->lx;
-  f->ly = sim->ly;
-  f->x = sim->fx;
-  f->y = sim->fy;
-  f->vx = sim->fvx;
-  f->vy = sim->fvy;
-  f->omega = sim->rough ? sim->fw : NULL;
-  f->image_x = sim->fix;
-  f->image_y = sim->cells.periodic_y ? sim->fiy : NULL;
-  f->mass = sim->mass;
-  f->inertia = sim->inertia;
-  f->radius = sim->radius;
+  sim->frame.t = edmd_time (sim);
+  *f = sim->frame;
 }
 
 double

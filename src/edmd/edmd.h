@@ -75,6 +75,8 @@ typedef struct
   /* frame buffers, in the scene's numbering */
   double *fx, *fy, *fvx, *fvy, *fw;
   int32_t *fix, *fiy;
+  couette_frame frame;    /* points at them, set at alloc; edmd_frame
+                             fills them and its time */
 } edmd_engine;
 
 /* An engine for SCENE with the disks at X, Y, velocities VX, VY and spins
