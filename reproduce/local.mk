@@ -9,6 +9,9 @@ REPRODUCE_ENV = COUETTE='$(COUETTE)' GNUPLOT='$(GNUPLOT)' \
   REPRODUCE_MODE='$(REPRODUCE_MODE)' REPRODUCE_OUT='$(REPRODUCE_OUT)' \
   srcdir='$(abs_top_srcdir)'
 REPRODUCE_FIGS =
+# The figures whose script is reproduce/NAME/run, each the target
+# reproduce-NAME (the rule below).
+REPRODUCE_RUNS =
 
 include reproduce/examples.mk
 include reproduce/kinetic.mk
@@ -17,6 +20,9 @@ include reproduce/transport.mk
 include reproduce/speed-error/rules.mk
 include reproduce/theory-md.mk
 include reproduce/instability.mk
+REPRODUCE_FIGS += $(REPRODUCE_RUNS:%=reproduce-%)
+$(REPRODUCE_RUNS:%=reproduce-%): reproduce-%: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/$*/run
 # after the simulations: its bifurcation diagram draws their measured |A|
 include reproduce/global.mk
 

@@ -1,16 +1,7 @@
 # reproduce targets for the simulation figures:
 # Figs. 1-3 of the paper and the simulation's bifurcation diagram
 # (reproduce/asymmetry), each with its measured claims.
-REPRODUCE_FIGS += reproduce-fig01 reproduce-fig02 reproduce-fig03 \
-  reproduce-asymmetry
-reproduce-fig01: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig01/run
-reproduce-fig02: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig02/run
-reproduce-fig03: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig03/run
-reproduce-asymmetry: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/asymmetry/run
+REPRODUCE_RUNS += fig01 fig02 fig03 asymmetry
 EXTRA_DIST += reproduce/fig01/run reproduce/fig01/fig01.gp \
   reproduce/fig01/snapshot.gp reproduce/fig01/en070.ini \
   reproduce/fig01/en080.ini reproduce/fig01/en090.ini \

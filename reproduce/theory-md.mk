@@ -3,10 +3,7 @@
 # checks and claims of reproduce/theory-md/run.  REPRODUCE_MODE=quick:
 # e_n = 0.99, smooth and rough disks, 3 short seeds (about 40 s on 2
 # cores); full: 4 e_n, 2 channel widths, 5 seeds (minutes).
-REPRODUCE_FIGS += reproduce-theory-md
-
-reproduce-theory-md: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/theory-md/run
+REPRODUCE_RUNS += theory-md
 
 EXTRA_DIST += reproduce/theory-md/run reproduce/theory-md/cell.ini \
   doc/results-theory-md.md

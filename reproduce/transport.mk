@@ -1,11 +1,7 @@
 # reproduce targets for the transport figures (Sec. IV): Fig. 10 (the
 # velocity autocorrelation c_x and, in the inset, c_x^i at the walls) and
 # Fig. 11 (D against e_n from the MSD and the VACF, and the transition).
-REPRODUCE_FIGS += reproduce-fig10 reproduce-fig11
-reproduce-fig10: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig10/run
-reproduce-fig11: all
-	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/fig11/run
+REPRODUCE_RUNS += fig10 fig11
 EXTRA_DIST += reproduce/fig10/run reproduce/fig10/fig10.gp \
   reproduce/fig10/cell.ini reproduce/fig10/long.ini \
   reproduce/fig11/run reproduce/fig11/fig11.gp reproduce/fig11/cell.ini \
