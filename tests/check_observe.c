@@ -30,6 +30,32 @@
 #include "stats/blocking.h"
 #include "status.h"
 
+/* A new HDF5 file to write an observable's output into and read it back
+ * from; scratch_close closes and removes it. */
+typedef struct
+{
+  char path[32];
+  hid_t file;
+  couette_store store;
+} scratch;
+
+static void
+scratch_open (scratch *s)
+{
+  strcpy (s->path, "/tmp/check_observe.XXXXXX");
+  close (mkstemp (s->path));
+  s->file = H5Fcreate (s->path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert (s->file >= 0);
+  s->store = h5_store (&s->file);
+}
+
+static void
+scratch_close (scratch *s)
+{
+  H5Fclose (s->file);
+  unlink (s->path);
+}
+
 /* A frame that owns its arrays. */
 typedef struct
 {
@@ -243,12 +269,10 @@ START_TEST (observer_errors_are_blocking_errors)
       observe_pressure_type.sample (p, &t->f, &tally, s, NULL);
       ck_assert_int_eq (observe_timeseries_type.sample (ts, &t->f, &tally, 0, &st), 0);
     }
-  char path[] = "/tmp/check_observe.XXXXXX";
-  close (mkstemp (path));
-  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_pressure_type.results (p, &fs, &st), 0);
-  ck_assert_int_eq (observe_timeseries_type.results (ts, &fs, &st), 0);
+  scratch out;
+  scratch_open (&out);
+  ck_assert_int_eq (observe_pressure_type.results (p, &out.store, &st), 0);
+  ck_assert_int_eq (observe_timeseries_type.results (ts, &out.store, &st), 0);
   stats_blocking_workspace *w = stats_blocking_alloc (samples, NULL);
   const struct { const char *name; const double *x; } cases[] = {
     { "temperature", temp }, { "e_trans", energy } };
@@ -260,11 +284,11 @@ START_TEST (observer_errors_are_blocking_errors)
       ck_assert_int_eq (stats_blocking (cases[c].x, samples, w, &br, NULL), 0);
       double want_tau = 0.5 * (br.err / w->err[0]) * (br.err / w->err[0]);
       snprintf (name, sizeof name, "%s_err", cases[c].name);
-      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &err, &st), 0);
+      ck_assert_int_eq (h5_read_attr_double (out.file, "/", name, &err, &st), 0);
       snprintf (name, sizeof name, "%s_err_tau", cases[c].name);
-      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &tau, &st), 0);
+      ck_assert_int_eq (h5_read_attr_double (out.file, "/", name, &tau, &st), 0);
       snprintf (name, sizeof name, "%s_err_converged", cases[c].name);
-      ck_assert_int_eq (h5_read_attr_double (file, "/", name, &converged, &st), 0);
+      ck_assert_int_eq (h5_read_attr_double (out.file, "/", name, &converged, &st), 0);
       ck_assert_msg (fabs (err / br.err - 1.0) < 1e-12, "%s: err %.17g, blocking %.17g",
                      cases[c].name, err, br.err);
       ck_assert_msg (fabs (tau / want_tau - 1.0) < 1e-12, "%s: tau %g, blocking %g",
@@ -275,8 +299,7 @@ START_TEST (observer_errors_are_blocking_errors)
       ck_assert_msg (tau > 0.75, "%s: tau %g", cases[c].name, tau);
     }
   stats_blocking_free (w);
-  H5Fclose (file);
-  unlink (path);
+  scratch_close (&out);
   observe_pressure_type.free (p);
   observe_timeseries_type.free (ts);
   frame_free (t);
@@ -320,23 +343,20 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
       observe_profiles_type.sample (p, &t->f, NULL, s, NULL);
     }
 
-  char path[] = "/tmp/check_observe.XXXXXX";
-  int fd = mkstemp (path);
-  close (fd);
-  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_profiles_type.write (p, NULL, &fs, &st), 0);
+  scratch out;
+  scratch_open (&out);
+  ck_assert_int_eq (observe_profiles_type.write (p, NULL, &out.store, &st), 0);
   const char *fields[] = { "density", "u_x", "T_x", "T_y", "T_rot" };
   double *y, *v, *e, sum2 = 0.0, worst = 0.0;
   size_t rows, cols, pulls = 0;
-  ck_assert_int_eq (h5_read_dataset (file, "y", &y, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "y", &y, &rows, &cols, &st), 0);
   ck_assert_uint_eq (rows, 10);
   for (int k = 0; k < 5; k++)
     {
       char name[32];
       snprintf (name, sizeof name, "%s_err", fields[k]);
-      ck_assert_int_eq (h5_read_dataset (file, fields[k], &v, &rows, &cols, &st), 0);
-      ck_assert_int_eq (h5_read_dataset (file, name, &e, &rows, &cols, &st), 0);
+      ck_assert_int_eq (h5_read_dataset (out.file, fields[k], &v, &rows, &cols, &st), 0);
+      ck_assert_int_eq (h5_read_dataset (out.file, name, &e, &rows, &cols, &st), 0);
       for (size_t i = 0; i < rows; i++)
         {
           double want[] = { n / (lx * ly), gamma * y[i],
@@ -355,14 +375,13 @@ START_TEST (profiles_of_a_sheared_uniform_gas)
   ck_assert_msg (worst < 4.5, "worst pull %g", worst);
   /* the disk-weighted (T_x + T_y)/2, within 4 of its errors */
   double tg, tg_err;
-  ck_assert_int_eq (observe_profiles_type.results (p, &fs, &st), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature", &tg, &st), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "granular_temperature_err", &tg_err, &st), 0);
+  ck_assert_int_eq (observe_profiles_type.results (p, &out.store, &st), 0);
+  ck_assert_int_eq (h5_read_attr_double (out.file, "/", "granular_temperature", &tg, &st), 0);
+  ck_assert_int_eq (h5_read_attr_double (out.file, "/", "granular_temperature_err", &tg_err, &st), 0);
   double tg_want = T + t->f.mass * gamma * gamma * width * width / 24.0;
   ck_assert_msg (fabs (tg - tg_want) < 4.0 * tg_err, "T %g +- %g, want %g", tg, tg_err, tg_want);
   free (y);
-  H5Fclose (file);
-  unlink (path);
+  scratch_close (&out);
   observe_profiles_type.free (p);
   frame_free (t);
   gsl_rng_free (r);
@@ -379,15 +398,12 @@ START_TEST (profiles_without_spins_omit_T_rot)
   observe_profiles *p = observe_profiles_alloc (10, 10, 5, observe_blocks_layout (2), NULL);
   observe_profiles_type.sample (p, &t->f, NULL, 0, NULL);
   observe_profiles_type.sample (p, &t->f, NULL, 1, NULL);
-  char path[] = "/tmp/check_observe.XXXXXX";
-  close (mkstemp (path));
-  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_profiles_type.write (p, NULL, &fs, NULL), 0);
-  ck_assert (h5_has (file, "/T_y"));
-  ck_assert (!h5_has (file, "/T_rot"));
-  H5Fclose (file);
-  unlink (path);
+  scratch out;
+  scratch_open (&out);
+  ck_assert_int_eq (observe_profiles_type.write (p, NULL, &out.store, NULL), 0);
+  ck_assert (h5_has (out.file, "/T_y"));
+  ck_assert (!h5_has (out.file, "/T_rot"));
+  scratch_close (&out);
   observe_profiles_type.free (p);
   frame_free (t);
 }
@@ -434,19 +450,17 @@ START_TEST (transport_of_ballistic_disks)
         }
       ck_assert_int_eq (observe_transport_type.sample (tr, &t->f, NULL, 0, &st), 0);
     }
-  char path[] = "/tmp/check_observe.XXXXXX";
-  close (mkstemp (path));
-  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &fs, &st), 0);
+  scratch out;
+  scratch_open (&out);
+  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &out.store, &st), 0);
   double *time, *msdx, *msdy, *cx, drift;
   size_t rows, cols;
-  ck_assert_int_eq (h5_read_dataset (file, "t", &time, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "t", &time, &rows, &cols, &st), 0);
   ck_assert_uint_eq (rows, 41);
-  ck_assert_int_eq (h5_read_dataset (file, "msd_x", &msdx, &rows, &cols, &st), 0);
-  ck_assert_int_eq (h5_read_dataset (file, "msd_y", &msdy, &rows, &cols, &st), 0);
-  ck_assert_int_eq (h5_read_dataset (file, "vacf_x", &cx, &rows, &cols, &st), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "v_drift", &drift, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "msd_x", &msdx, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "msd_y", &msdy, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "vacf_x", &cx, &rows, &cols, &st), 0);
+  ck_assert_int_eq (h5_read_attr_double (out.file, "/", "v_drift", &drift, &st), 0);
   ck_assert_double_eq_tol (drift, V + abar, 1e-10);
   for (size_t l = 0; l < rows; l++)
     {
@@ -457,8 +471,7 @@ START_TEST (transport_of_ballistic_disks)
       ck_assert_double_eq_tol (cx[l], var, 1e-12 * (1.0 + var));
     }
   free (time); free (msdx); free (msdy); free (cx);
-  H5Fclose (file);
-  unlink (path);
+  scratch_close (&out);
   observe_transport_type.free (tr);
   frame_free (t);
   free (x0); free (a);
@@ -490,15 +503,13 @@ START_TEST (transport_stripes_match_definition)
         }
       observe_transport_type.sample (tr, &t->f, NULL, 0, NULL);
     }
-  char path[] = "/tmp/check_observe.XXXXXX";
-  close (mkstemp (path));
-  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &fs, NULL), 0);
+  scratch out;
+  scratch_open (&out);
+  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &out.store, NULL), 0);
   double *cx, *cy;
   size_t rows, cols;
-  ck_assert_int_eq (h5_read_dataset (file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
-  ck_assert_int_eq (h5_read_dataset (file, "vacf_y_stripe", &cy, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "vacf_x_stripe", &cx, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "vacf_y_stripe", &cy, &rows, &cols, NULL), 0);
   ck_assert_uint_eq (rows, ns);
   ck_assert_uint_eq (cols, lags);
   for (size_t g = 0; g < ns; g++)
@@ -531,8 +542,7 @@ START_TEST (transport_stripes_match_definition)
         ck_assert_double_eq_tol (cy[g * lags + l], sy / pairs, 1e-12);
       }
   free (cx); free (cy);
-  H5Fclose (file);
-  unlink (path);
+  scratch_close (&out);
   observe_transport_type.free (tr);
   frame_free (t);
   free (Y); free (VX); free (VY);
@@ -574,16 +584,14 @@ START_TEST (transport_member_errors)
         }
       observe_transport_type.restart (tr, NULL);
     }
-  char path[] = "/tmp/check_observe.XXXXXX";
-  close (mkstemp (path));
-  hid_t file = H5Fcreate (path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  couette_store fs = h5_store (&file);
-  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &fs, NULL), 0);
+  scratch out;
+  scratch_open (&out);
+  ck_assert_int_eq (observe_transport_type.write (tr, NULL, &out.store, NULL), 0);
   double *msd_err, *vacf_err, v;
   size_t rows, cols;
-  ck_assert_int_eq (h5_read_dataset (file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
-  ck_assert_int_eq (h5_read_dataset (file, "vacf_x_err", &vacf_err, &rows, &cols, NULL), 0);
-  ck_assert_int_eq (h5_read_attr_double (file, "/", "v_drift", &v, NULL), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "msd_x_err", &msd_err, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_dataset (out.file, "vacf_x_err", &vacf_err, &rows, &cols, NULL), 0);
+  ck_assert_int_eq (h5_read_attr_double (out.file, "/", "v_drift", &v, NULL), 0);
   for (int l = 0; l < LAGS; l++)
     {
       double f[MEMBERS], g[MEMBERS], fs = 0, gs = 0, fv = 0, gv = 0;
@@ -616,8 +624,7 @@ START_TEST (transport_member_errors)
   ck_assert (msd_err[LAGS - 1] > 0.0);
   free (msd_err);
   free (vacf_err);
-  H5Fclose (file);
-  unlink (path);
+  scratch_close (&out);
   observe_transport_type.free (tr);
   frame_free (t);
   gsl_rng_free (r);
