@@ -13,9 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_INPUT = 256, OPT_POINTS, OPT_QUAD, OPT_STEADY, OPT_CONTINUE,
-       OPT_EN_MIN, OPT_EN_MAX, OPT_CONTINUE_IN, OPT_FROM, OPT_TO,
-       OPT_NO_SPECTRUM, OPT_LOCAL };
+enum { OPT_INPUT = 256, OPT_RANGE, OPT_QUAD, OPT_STEADY, OPT_CONTINUE,
+       OPT_CONTINUE_IN, OPT_NO_SPECTRUM, OPT_LOCAL };
 
 static void
 jr_usage (FILE *out)
@@ -180,15 +179,11 @@ cmd_jr (int argc, char **argv)
 {
   static const struct option longopts[] = {
     JR_INPUT_OPTIONS (OPT_INPUT),
-    { "points", required_argument, NULL, OPT_POINTS },
+    JR_RANGE_OPTIONS (OPT_RANGE),
     { "quad", required_argument, NULL, OPT_QUAD },
     { "steady", no_argument, NULL, OPT_STEADY },
     { "continue", no_argument, NULL, OPT_CONTINUE },
-    { "en-min", required_argument, NULL, OPT_EN_MIN },
-    { "en-max", required_argument, NULL, OPT_EN_MAX },
     { "continue-in", required_argument, NULL, OPT_CONTINUE_IN },
-    { "from", required_argument, NULL, OPT_FROM },
-    { "to", required_argument, NULL, OPT_TO },
     { "no-spectrum", no_argument, NULL, OPT_NO_SPECTRUM },
     { "local", required_argument, NULL, OPT_LOCAL },
     CLI_RESULT_OPTIONS
@@ -202,10 +197,10 @@ cmd_jr (int argc, char **argv)
   jr_workspace *w = NULL;
   const char *output = NULL;
   double num;
-  size_t points = 0, quad = 32, n;
+  size_t quad = 32, n;
   int c, idx, known, print = 0, steady = 0, cont = 0, table = 0, rc;
   branch_options bo;
-  double en_min = 0.5, en_max = 0.9999, from = NAN, to = NAN;
+  jr_range r = { NAN, NAN, 0.5, 0.9999, 0 };
   double local[3] = { NAN, NAN, NAN };
   int have_local = 0;
 
@@ -224,19 +219,15 @@ cmd_jr (int argc, char **argv)
             return cli_usage_error ("jr");
           }
         break;
-      case OPT_POINTS:
       case OPT_QUAD:
-        if (jr_input_number (longopts[idx].name, optarg, &num, &status)
+        if (jr_input_number ("quad", optarg, &num, &status)
             || !(num >= 2 && num <= 1e6 && num == floor (num)))
           {
-            cli_error ("jr", "--%s = '%s': allowed a whole number 2..1e6",
-                       longopts[idx].name, optarg);
+            cli_error ("jr", "--quad = '%s': allowed a whole number 2..1e6",
+                       optarg);
             return cli_usage_error ("jr");
           }
-        if (c == OPT_POINTS)
-          points = (size_t) num;
-        else
-          quad = (size_t) num;
+        quad = (size_t) num;
         break;
       case OPT_STEADY:
         steady = 1;
@@ -275,17 +266,12 @@ cmd_jr (int argc, char **argv)
             return cli_usage_error ("jr");
           }
         break;
-      case OPT_EN_MIN:
-      case OPT_EN_MAX:
-      case OPT_FROM:
-      case OPT_TO:
-        if (jr_input_number (longopts[idx].name, optarg, &num, &status))
+      case OPT_RANGE:
+        if (jr_range_set (&r, longopts[idx].name, optarg, &status))
           {
             cli_error ("jr", "%s", status.msg);
             return cli_usage_error ("jr");
           }
-        *(c == OPT_EN_MIN ? &en_min : c == OPT_EN_MAX ? &en_max
-          : c == OPT_FROM ? &from : &to) = num;
         break;
       case 'o':
         output = optarg;
@@ -324,15 +310,15 @@ cmd_jr (int argc, char **argv)
     }
   if (bo.parameter == BRANCH_EN)
     {
-      if (!(en_min > 0 && en_min < en_max && en_max < 1))
+      if (!(r.en_min > 0 && r.en_min < r.en_max && r.en_max < 1))
         {
           cli_error ("jr", "--en-min = %g, --en-max = %g: allowed 0 < min "
-                     "< max < 1", en_min, en_max);
+                     "< max < 1", r.en_min, r.en_max);
           return cli_usage_error ("jr");
         }
-      bo.from = en_max;
-      bo.to = en_min;
-      if (!isnan (from) || !isnan (to))
+      bo.from = r.en_max;
+      bo.to = r.en_min;
+      if (!isnan (r.from) || !isnan (r.to))
         {
           cli_error ("jr", "--from and --to are for --continue-in="
                      "area-fraction or L-over-sigma; e_n takes --en-min and "
@@ -340,7 +326,7 @@ cmd_jr (int argc, char **argv)
           return cli_usage_error ("jr");
         }
     }
-  else if (isnan (from) || isnan (to))
+  else if (isnan (r.from) || isnan (r.to))
     {
       cli_error ("jr", "--continue-in=%s needs --from and --to",
                  bo.parameter == BRANCH_AREA ? "area-fraction"
@@ -349,14 +335,14 @@ cmd_jr (int argc, char **argv)
     }
   else
     {
-      bo.from = from;
-      bo.to = to;
+      bo.from = r.from;
+      bo.to = r.to;
     }
 
-  if ((steady && points && (points < 5 || points > 1025))
-      || (cont && points && (points < 9 || points > 683)))
+  if ((steady && r.points && (r.points < 5 || r.points > 1025))
+      || (cont && r.points && (r.points < 9 || r.points > 683)))
     {
-      cli_error ("jr", "--points = %zu: allowed %s with --%s", points,
+      cli_error ("jr", "--points = %zu: allowed %s with --%s", r.points,
                  steady ? "5..1025" : "9..683", steady ? "steady"
                                                        : "continue");
       return cli_usage_error ("jr");
@@ -370,19 +356,19 @@ cmd_jr (int argc, char **argv)
   if (!rc && steady)
     {
       h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
-      rc = jr_steady (&par, points ? points : 65, print, output, &prov,
+      rc = jr_steady (&par, r.points ? r.points : 65, print, output, &prov,
                       &status);
       goto done;
     }
   if (!rc && cont)
     {
       h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
-      rc = jr_continue (&par, &bo, points ? points : 33, print, table,
+      rc = jr_continue (&par, &bo, r.points ? r.points : 33, print, table,
                         output, &prov, &status);
       goto done;
     }
-  if (!points)
-    points = 201;
+  if (!r.points)
+    r.points = 201;
   if (!rc)
     w = jr_alloc (quad, &status);
   if (!rc && !w)
@@ -395,7 +381,7 @@ cmd_jr (int argc, char **argv)
       if (print)
         cli_print_scalars (scalars, n);
       if (output)
-        rc = jr_write (output, argc, argv, scene, &sol, scalars, n, w, points,
+        rc = jr_write (output, argc, argv, scene, &sol, scalars, n, w, r.points,
                        &status);
     }
 done:

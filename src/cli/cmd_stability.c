@@ -14,9 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_INPUT = 256, OPT_Y, OPT_KX, OPT_KY, OPT_ALPHA, OPT_KABS, OPT_FROM,
-       OPT_TO, OPT_POINTS, OPT_SCAN, OPT_TABLE, OPT_EN_MIN, OPT_EN_MAX,
-       OPT_MODES, OPT_GLOBAL };
+enum { OPT_INPUT = 256, OPT_RANGE, OPT_Y, OPT_KX, OPT_KY, OPT_ALPHA, OPT_KABS,
+       OPT_SCAN, OPT_TABLE, OPT_MODES, OPT_GLOBAL };
 
 typedef enum { SCAN_POINT, SCAN_K, SCAN_KY, SCAN_ANGLE, SCAN_EDGE,
                SCAN_CRITICAL } scan_kind;
@@ -104,8 +103,8 @@ stability_usage (FILE *out)
 typedef struct
 {
   scan_kind kind;
-  double y, kx, ky, alpha, kabs, from, to, en_min, en_max;
-  size_t points;
+  double y, kx, ky, alpha, kabs;
+  jr_range range;
 } stab_opts;
 
 typedef struct
@@ -220,17 +219,18 @@ edge_scan (jr_workspace *w, const jr_params *par, const stab_opts *o,
 {
   size_t i;
   int rc;
-  if (!(o->en_min > 0 && o->en_min < o->en_max && o->en_max < 1))
+  if (!(o->range.en_min > 0 && o->range.en_min < o->range.en_max
+        && o->range.en_max < 1))
     return couette_fail (status, COUETTE_EINVAL,
                          "stability: --en-min = %g, --en-max = %g: allowed "
-                         "0 < min < max < 1", o->en_min, o->en_max);
-  if ((rc = table_alloc (t, o->points, status)))
+                         "0 < min < max < 1", o->range.en_min, o->range.en_max);
+  if ((rc = table_alloc (t, o->range.points, status)))
     return rc;
   for (i = 0; i < t->n; i++)
     {
       jr_params p = *par;
       scan_base b;
-      double k0, lq = lerp (log (1 - o->en_min), log (1 - o->en_max), i,
+      double k0, lq = lerp (log (1 - o->range.en_min), log (1 - o->range.en_max), i,
                             t->n);
       p.e_n = 1 - exp (lq);
       if ((rc = scan_base_init (w, &p, o->y, &b, status))
@@ -272,11 +272,7 @@ cmd_stability (int argc, char **argv)
     { "ky", required_argument, NULL, OPT_KY },
     { "alpha", required_argument, NULL, OPT_ALPHA },
     { "kabs", required_argument, NULL, OPT_KABS },
-    { "from", required_argument, NULL, OPT_FROM },
-    { "to", required_argument, NULL, OPT_TO },
-    { "points", required_argument, NULL, OPT_POINTS },
-    { "en-min", required_argument, NULL, OPT_EN_MIN },
-    { "en-max", required_argument, NULL, OPT_EN_MAX },
+    JR_RANGE_OPTIONS (OPT_RANGE),
     { "scan", required_argument, NULL, OPT_SCAN },
     { "global", no_argument, NULL, OPT_GLOBAL },
     { "modes", required_argument, NULL, OPT_MODES },
@@ -285,8 +281,8 @@ cmd_stability (int argc, char **argv)
   couette_status status;
   jr_input in;
   jr_params par;
-  stab_opts o = { SCAN_POINT, 0, NAN, NAN, M_PI / 4, NAN, NAN, NAN, 0.9,
-                  0.999999, 0 };
+  stab_opts o = { SCAN_POINT, 0, NAN, NAN, M_PI / 4, NAN,
+                  { NAN, NAN, 0.9, 0.999999, 0 } };
   stab_table t;
   h5_scalar sc[16];
   size_t ns = 0, i, j;
@@ -308,6 +304,10 @@ cmd_stability (int argc, char **argv)
         {
         case OPT_INPUT:
           if (jr_input_set (&in, longopts[idx].name, optarg, &known, &status))
+            goto bad_option;
+          continue;
+        case OPT_RANGE:
+          if (jr_range_set (&o.range, longopts[idx].name, optarg, &status))
             goto bad_option;
           continue;
         case OPT_SCAN:
@@ -352,19 +352,6 @@ cmd_stability (int argc, char **argv)
         case OPT_KY: o.ky = num; break;
         case OPT_ALPHA: o.alpha = num; break;
         case OPT_KABS: o.kabs = num; break;
-        case OPT_FROM: o.from = num; break;
-        case OPT_TO: o.to = num; break;
-        case OPT_EN_MIN: o.en_min = num; break;
-        case OPT_EN_MAX: o.en_max = num; break;
-        case OPT_POINTS:
-          if (!(num >= 2 && num <= 1e6 && num == floor (num)))
-            {
-              cli_error ("stability", "--points = '%s': allowed a whole "
-                         "number 2..1e6", optarg);
-              return cli_usage_error ("stability");
-            }
-          o.points = (size_t) num;
-          break;
         }
       continue;
     bad_option:
@@ -387,10 +374,10 @@ cmd_stability (int argc, char **argv)
                  "--table are for the local analysis");
       return cli_usage_error ("stability");
     }
-  if (global && o.points && (o.points < 9 || o.points > 683))
+  if (global && o.range.points && (o.range.points < 9 || o.range.points > 683))
     {
       cli_error ("stability", "--points = %zu: allowed 9..683 with --global",
-                 o.points);
+                 o.range.points);
       return cli_usage_error ("stability");
     }
   rc = jr_input_params (&in, &par, &scene, &status);
@@ -399,17 +386,17 @@ cmd_stability (int argc, char **argv)
       h5_provenance prov = { argc, argv, 0, scene->text, scene->path };
       if (o.kind == SCAN_CRITICAL)
         rc = stability_global_critical (&par, isnan (o.kx) ? 0 : o.kx,
-                                        o.points ? o.points : 33, o.en_min,
-                                        o.en_max, print, output, &prov,
-                                        &status);
+                                        o.range.points ? o.range.points : 33,
+                                        o.range.en_min, o.range.en_max, print,
+                                        output, &prov, &status);
       else
         rc = stability_global (&par, isnan (o.kx) ? 0 : o.kx,
-                               o.points ? o.points : 65, (size_t) modes,
+                               o.range.points ? o.range.points : 65, (size_t) modes,
                                print, output, &prov, &status);
       goto done;
     }
-  if (o.points == 0)
-    o.points = o.kind == SCAN_EDGE ? 41 : 201;
+  if (o.range.points == 0)
+    o.range.points = o.kind == SCAN_EDGE ? 41 : 201;
 
   if (!rc && !(w = jr_alloc (32, &status)))
     rc = status.code;
@@ -443,9 +430,9 @@ cmd_stability (int argc, char **argv)
       }
     case SCAN_K:
       {
-        double from = isnan (o.from) ? 0.02 : o.from,
-               to = isnan (o.to) ? 8 : o.to, k0;
-        if ((rc = table_alloc (&t, o.points, &status)))
+        double from = isnan (o.range.from) ? 0.02 : o.range.from,
+               to = isnan (o.range.to) ? 8 : o.range.to, k0;
+        if ((rc = table_alloc (&t, o.range.points, &status)))
           goto done;
         for (i = 0; i < t.n && !rc; i++)
           {
@@ -462,9 +449,9 @@ cmd_stability (int argc, char **argv)
       }
     case SCAN_KY:
       {
-        double from = isnan (o.from) ? -8 : o.from,
-               to = isnan (o.to) ? 8 : o.to, kx = isnan (o.kx) ? ksys : o.kx;
-        if ((rc = table_alloc (&t, o.points, &status)))
+        double from = isnan (o.range.from) ? -8 : o.range.from,
+               to = isnan (o.range.to) ? 8 : o.range.to, kx = isnan (o.kx) ? ksys : o.kx;
+        if ((rc = table_alloc (&t, o.range.points, &status)))
           goto done;
         for (i = 0; i < t.n && !rc; i++)
           {
@@ -480,7 +467,7 @@ cmd_stability (int argc, char **argv)
     case SCAN_ANGLE:
       {
         double kabs = isnan (o.kabs) ? ksys : o.kabs, am, rm;
-        if ((rc = table_alloc (&t, o.points, &status)))
+        if ((rc = table_alloc (&t, o.range.points, &status)))
           goto done;
         for (i = 0; i < t.n && !rc; i++)
           {
@@ -504,8 +491,8 @@ cmd_stability (int argc, char **argv)
     case SCAN_CRITICAL:
       {
         double ec;
-        if ((rc = scan_critical_en (w, &par, o.y, o.alpha, ksys, o.en_min,
-                                    o.en_max, &ec, &status)))
+        if ((rc = scan_critical_en (w, &par, o.y, o.alpha, ksys, o.range.en_min,
+                                    o.range.en_max, &ec, &status)))
           goto done;
         SCALAR ("alpha", o.alpha);
         SCALAR ("critical_e_n", ec);

@@ -34,6 +34,26 @@ jr_input_number (const char *name, const char *text, double *value,
 }
 
 int
+jr_range_set (jr_range *r, const char *name, const char *text,
+              couette_status *status)
+{
+  double v;
+  int rc = jr_input_number (name, text, &v, status);
+  if (!strcmp (name, "points"))
+    {
+      if (rc || !(v >= 2 && v <= 1e6 && v == floor (v)))
+        return couette_fail (status, COUETTE_EINVAL,
+                             "--points = '%s': allowed a whole number 2..1e6", text);
+      r->points = (size_t) v;
+      return 0;
+    }
+  if (!rc)
+    *(!strcmp (name, "from") ? &r->from : !strcmp (name, "to") ? &r->to
+      : !strcmp (name, "en-min") ? &r->en_min : &r->en_max) = v;
+  return rc;
+}
+
+int
 jr_input_set (jr_input *in, const char *name, const char *text, int *known,
               couette_status *status)
 {

@@ -38,6 +38,30 @@ void jr_input_init (jr_input *in);
   { "theta", required_argument, NULL, (code) }, \
   { "constitutive", required_argument, NULL, (code) }
 
+/* The range of a scan or a continuation, options of `couette jr` and
+ * `couette stability`: --from and --to (the parameter scanned), --en-min
+ * and --en-max (the range of e_n) and --points (how many; 0: the
+ * command's default). */
+typedef struct
+{
+  double from, to, en_min, en_max;
+  size_t points;
+} jr_range;
+
+/* The getopt_long entries of the range, each returning CODE. */
+#define JR_RANGE_OPTIONS(code) \
+  { "from", required_argument, NULL, (code) }, \
+  { "to", required_argument, NULL, (code) }, \
+  { "en-min", required_argument, NULL, (code) }, \
+  { "en-max", required_argument, NULL, (code) }, \
+  { "points", required_argument, NULL, (code) }
+
+/* Set the option NAME of the range (from, to, en-min, en-max: a finite
+ * number; points: a whole number 2..1e6) from TEXT, with a message
+ * naming it. */
+int jr_range_set (jr_range *r, const char *name, const char *text,
+                  couette_status *status);
+
 /* Set the input named NAME (an option name without "--": scene, e-n,
  * e-t, mu, area-fraction, ly, radius, mass, spacing, wall-speed, width, theta,
  * constitutive) from
