@@ -22,12 +22,8 @@
 #ifndef COUETTE_OBSERVE_PRESSURE_H
 #define COUETTE_OBSERVE_PRESSURE_H
 
-#include <stddef.h>
-#include "field.h"
 #include "status.h"
 #include "observe/blocks.h"
-#include "frame.h"
-#include "tally.h"
 
 typedef struct observe_pressure observe_pressure;
 

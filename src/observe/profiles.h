@@ -20,10 +20,8 @@
 #define COUETTE_OBSERVE_PROFILES_H
 
 #include <stddef.h>
-#include "field.h"
 #include "status.h"
 #include "observe/blocks.h"
-#include "frame.h"
 
 typedef struct observe_profiles observe_profiles;
 

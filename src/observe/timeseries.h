@@ -21,11 +21,7 @@
 #define COUETTE_OBSERVE_TIMESERIES_H
 
 #include <stddef.h>
-#include "field.h"
 #include "status.h"
-#include "frame.h"
-#include "tally.h"
-#include "io/file.h"
 
 typedef struct observe_timeseries observe_timeseries;
 

@@ -28,9 +28,7 @@
 #define COUETTE_OBSERVE_TRANSPORT_H
 
 #include <stddef.h>
-#include "field.h"
 #include "status.h"
-#include "frame.h"
 
 typedef struct observe_transport observe_transport;
 
