@@ -9,14 +9,17 @@ AC_REQUIRE_AUX_FILE([tap-driver.sh])
 AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 AM_SILENT_RULES([yes])
 
-# MPI (optional): ensembles and sweeps over the ranks of `mpirun`.
-# --with-mpi=check (the default) builds with MPI when mpicc is there,
-# --with-mpi insists on it, --without-mpi builds without.
+# MPI (opt-in): ensembles and sweeps over the ranks of `mpirun`.
+# Without --with-mpi nothing of MPI is looked for or needed, even where
+# mpicc is installed; --with-mpi insists on it.
 AC_ARG_WITH([mpi],
-  [AS_HELP_STRING([--with-mpi], [spread ensembles and sweeps over MPI ranks (OpenMPI:
-    apt-get install libopenmpi-dev openmpi-bin; default: when mpicc is found)])],
-  [], [with_mpi=check])
-AX_PROG_CC_MPI_CHOOSE([test "x$with_mpi" != xno])
+  [AS_HELP_STRING([--with-mpi], [spread ensembles and sweeps over MPI ranks as well as
+    forked workers; requires mpicc (OpenMPI: apt-get install libopenmpi-dev
+    openmpi-bin; default: without MPI)])],
+  [AS_CASE([$withval], [yes|no], [],
+     [AC_MSG_ERROR([--with-mpi=$withval: allowed --with-mpi or --without-mpi])])],
+  [with_mpi=no])
+AX_PROG_CC_MPI_CHOOSE([test "x$with_mpi" = xyes])
 AC_PROG_CC
 AX_PROG_CC_MPI_CHECK(
   [AC_DEFINE([HAVE_MPI], [1], [Define to 1 to run ensembles and sweeps over MPI ranks.])
@@ -97,5 +100,5 @@ AC_MSG_NOTICE([
     Check:      ${CHECK_LIBS:-no (tests disabled)}
     gnuplot:    ${GNUPLOT:-no (figures are not drawn)}
     help2man:   ${HELP2MAN:-no (no man page)}
-    MPI:        ${MPIRUN:-no (ensembles and sweeps over forked workers only)}
+    MPI:        ${MPIRUN:-no (no --with-mpi: ensembles and sweeps over forked workers only)}
 ])
