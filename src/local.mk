@@ -12,7 +12,7 @@ src_libcouette_a_SOURCES += src/scene.c src/scene.h \
   src/pool.c src/pool.h src/seeds.c src/seeds.h \
   src/ensemble.c src/ensemble.h src/simulate.c src/simulate.h
 src_libcouette_a_SOURCES += src/cpus.c src/cpus.h src/progress.c src/progress.h \
-  src/sweep.c src/sweep.h
+  src/sweep.c src/sweep.h src/run_list.c src/run_list.h
 include src/edmd/local.mk
 include src/dem/local.mk
 include src/observe/local.mk

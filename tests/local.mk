@@ -78,3 +78,7 @@ EXTRA_DIST += tests/umask.sh tests/ls.sh tests/h5py.sh tests/file-layout.sh
 check_PROGRAMS += tests/check_sweep
 TESTS += tests/check_sweep
 tests_check_sweep_CFLAGS = $(TESTS_CFLAGS)
+# Run lists (src/run_list.h): couette sweep --runs.
+check_PROGRAMS += tests/check_run_list
+TESTS += tests/check_run_list
+tests_check_run_list_CFLAGS = $(TESTS_CFLAGS)

@@ -1,12 +1,15 @@
-/* couette sweep: `couette simulate` over the product of the values of
- * scene keys (src/sweep.h), one output file each, in worker processes or
- * the slices of a job array, resuming where a killed sweep stopped. */
+/* couette sweep: `couette simulate` over the runs of a run list
+ * (src/run_list.h) -- the product of the values of scene keys
+ * (src/sweep.h) or the lines of a list file -- one output file each, in
+ * worker processes, MPI ranks or the slices of a job array, resuming
+ * where a killed sweep stopped. */
 #include <config.h>
 #include "cli/commands.h"
 #include "cli/run_control.h"
 #include "cli/ranks.h"
 #include "cpus.h"
 #include "pool.h"
+#include "run_list.h"
 #include "scene.h"
 #include "scene_override.h"
 #include "simulate.h"
@@ -23,13 +26,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-enum { OPT_VARY = 256, OPT_SET, OPT_TASK, OPT_TASKS, OPT_PROGRESS };
+enum { OPT_VARY = 256, OPT_SET, OPT_RUNS, OPT_TASK, OPT_TASKS, OPT_PROGRESS };
 
 static void
 sweep_usage (FILE *out)
 {
   fprintf (out,
     "Usage: couette sweep SCENE --vary SECTION.KEY=VALUES... -o DIR [OPTION]...\n"
+    "  or:  couette sweep --runs LIST -o DIR [OPTION]...\n"
     "Run `couette simulate` on SCENE for every combination of the values of\n"
     "the keys varied (the product; the first --vary varies slowest), one\n"
     "output file each, DIR/NAME.h5 with NAME made of the values\n"
@@ -37,18 +41,30 @@ sweep_usage (FILE *out)
     "integer ranges A..B (init.seed=1..8); every value is checked on the scene\n"
     "as the scene file's own would be before anything runs.\n"
     "\n"
+    "With --runs, the runs are the lines of the file LIST instead, one run a\n"
+    "line ('#' starts a comment):\n"
+    "  SCENE [SECTION.KEY=VALUE]... [-o NAME]\n"
+    "the scene file SCENE with the keys set as --set sets them, into\n"
+    "DIR/NAME.h5 (NAME: letters, digits and . + - _ = ,; without -o, SCENE's\n"
+    "file name without its extension and the KEY=VALUEs, joined by commas).\n"
+    "Every line is checked before anything runs; a bad one is refused with\n"
+    "LIST:LINE and what is allowed.\n"
+    "\n"
     "A file already in DIR from the same scene and values is complete (files\n"
     "are renamed into place only when complete) and is skipped, and a run\n"
     "with a checkpoint DIR/NAME.h5.ckpt continues from it: a killed or\n"
     "stopped sweep goes on where it ended when run again.  DIR/index.tsv (with\n"
-    "--tasks, DIR/index.I.tsv) gets one line per run: its values, file,\n"
+    "--tasks, DIR/index.I.tsv) gets one line per run: its values (with --runs:\n"
+    "its scene and assignments), file,\n"
     "status (done, collapsed, skipped, stopped, failed, not-run) and the CPU\n"
     "seconds it took here.\n"
     "\n"
     "  -o, --output=DIR        directory of the output files (made if need be)\n"
     "      --vary=SECTION.KEY=VALUES  a key and its values (repeatable)\n"
+    "      --runs=LIST         the runs of the run list LIST (no SCENE, no --vary)\n"
     "      --set=SECTION.KEY=VALUE    a key set the same in every run, before\n"
-    "                          the --vary keys (repeatable; not in the names)\n"
+    "                          the --vary keys or the list's (repeatable; not\n"
+    "                          in the names)\n"
     "  -j, --jobs=N            runs at a time, each in its own process (default:\n"
     "                          the CPUs this process may use); an ensemble\n"
     "                          scene's members run in turn within each run\n"
@@ -73,7 +89,7 @@ sweep_usage (FILE *out)
 typedef struct
 {
   const char *dir;
-  sweep *sw;
+  run_list *runs;
   size_t task, tasks;
   progress_mode progress;
   volatile sig_atomic_t *stop;
@@ -87,10 +103,10 @@ typedef struct
 static char *
 run_path (const sweep_run *r, size_t i, const char *suffix)
 {
-  size_t len = strlen (r->dir) + strlen (sweep_name (r->sw, i)) + strlen (suffix) + 8;
+  size_t len = strlen (r->dir) + strlen (run_list_name (r->runs, i)) + strlen (suffix) + 8;
   char *p = malloc (len);
   if (p)
-    snprintf (p, len, "%s/%s.h5%s", r->dir, sweep_name (r->sw, i), suffix);
+    snprintf (p, len, "%s/%s.h5%s", r->dir, run_list_name (r->runs, i), suffix);
   return p;
 }
 
@@ -121,7 +137,7 @@ wanted (void *ctx, size_t i)
   char *out = run_path (r, i, "");
   couette_status st;
   couette_status_clear (&st);
-  couette_scene *scene = out ? sweep_scene (r->sw, i, &st) : NULL;
+  couette_scene *scene = out ? run_list_scene (r->runs, i, &st) : NULL;
   /* 1: complete, 0: another scene's, -1: unreadable, 2: not there */
   int have = !scene ? -1 : access (out, F_OK) ? 2 : simulate_holds (out, scene->text, &st);
   if (have == 1)
@@ -145,10 +161,10 @@ job (void *ctx, size_t i)
   couette_status st;
   couette_status_clear (&st);
   char *out = run_path (r, i, ""), *ckpt = run_path (r, i, ".ckpt");
-  couette_scene *scene = out && ckpt ? sweep_scene (r->sw, i, &st) : NULL;
+  couette_scene *scene = out && ckpt ? run_list_scene (r->runs, i, &st) : NULL;
   if (!scene)
     {
-      cli_error ("sweep", "%s: %s", sweep_name (r->sw, i), st.msg);
+      cli_error ("sweep", "%s: %s", run_list_name (r->runs, i), st.msg);
       return 1;
     }
   simulate_options opt = { out, ckpt, NULL, PROGRESS_NONE, 60, 1, r->stop, 0, 0 };
@@ -164,7 +180,7 @@ job (void *ctx, size_t i)
     }
   int rc = simulate_run (scene, r->argc, r->argv, &opt, &st);
   if (rc)
-    cli_error ("sweep", "%s: %s", sweep_name (r->sw, i), st.msg);
+    cli_error ("sweep", "%s: %s", run_list_name (r->runs, i), st.msg);
   scene_free (scene);
   free (out);
   free (ckpt);
@@ -186,7 +202,7 @@ ended (void *ctx, size_t i, int ws, double cpu_s, couette_status *status)
   if (code != 0 && code != 3 && code <= 128 && !r->failed)
     r->failed = 1;
   if (r->progress != PROGRESS_NONE)
-    fprintf (stderr, "couette sweep: %s: %s, %.1f s CPU\n", sweep_name (r->sw, i), word,
+    fprintf (stderr, "couette sweep: %s: %s, %.1f s CPU\n", run_list_name (r->runs, i), word,
              cpu_s);
   return 0;
 }
@@ -208,16 +224,16 @@ write_index (const sweep_run *r)
       return 1;
     }
   fputs ("# ", f);
-  for (size_t k = 0; k < sweep_keys (r->sw); k++)
-    fprintf (f, "%s\t", sweep_key (r->sw, k));
+  for (size_t k = 0; k < run_list_columns (r->runs); k++)
+    fprintf (f, "%s\t", run_list_column (r->runs, k));
   fprintf (f, "file\tstatus\tcpu_s\n");
-  for (size_t i = 0; i < sweep_runs (r->sw); i++)
+  for (size_t i = 0; i < run_list_runs (r->runs); i++)
     {
       if (!sweep_in_slice (i, r->task, r->tasks))
         continue;
-      for (size_t k = 0; k < sweep_keys (r->sw); k++)
-        fprintf (f, "%s\t", sweep_value (r->sw, i, k));
-      fprintf (f, "%s.h5\t%s\t%.3f\n", sweep_name (r->sw, i),
+      for (size_t k = 0; k < run_list_columns (r->runs); k++)
+        fprintf (f, "%s\t", run_list_word (r->runs, i, k));
+      fprintf (f, "%s.h5\t%s\t%.3f\n", run_list_name (r->runs, i),
                r->status[i][0] ? r->status[i] : "not-run", r->cpu[i]);
     }
   if (fclose (f) || rename (tmp, path))
@@ -229,12 +245,63 @@ write_index (const sweep_run *r)
   return 0;
 }
 
+/* The product of the N_VARY --vary options over SCENE_PATH with the N_SETS
+ * --set assignments made first, as a run list whose words are the
+ * values.  NULL on failure (STATUS says why). */
+static run_list *
+product_runs (const char *scene_path, const char *const *sets, size_t n_sets,
+              const char *const *vary, size_t n_vary, couette_status *status)
+{
+  couette_scene *base = scene_load (scene_path, status);
+  for (size_t k = 0; base && k < n_sets; k++)
+    if (scene_override_apply (base, sets[k], status))
+      {
+        scene_free (base);
+        base = NULL;
+      }
+  if (!base)
+    return NULL;
+  sweep *sw = sweep_alloc (base, status);
+  scene_free (base);
+  int rc = !sw;
+  for (size_t k = 0; k < n_vary && !rc; k++)
+    rc = sweep_add (sw, vary[k], status);
+  const char **keys = rc ? NULL : calloc (sweep_keys (sw), sizeof *keys);
+  const char **values = keys ? calloc (sweep_keys (sw), sizeof *values) : NULL;
+  run_list *runs = NULL;
+  if (!rc && !values)
+    couette_fail (status, COUETTE_ENOMEM, "sweep: out of memory");
+  else if (!rc)
+    {
+      for (size_t k = 0; k < sweep_keys (sw); k++)
+        keys[k] = sweep_key (sw, k);
+      runs = run_list_alloc (sweep_keys (sw), keys, status);
+      for (size_t i = 0; runs && i < sweep_runs (sw); i++)
+        {
+          couette_scene *scene = sweep_scene (sw, i, status);
+          for (size_t k = 0; k < sweep_keys (sw); k++)
+            values[k] = sweep_value (sw, i, k);
+          if (!scene || run_list_add (runs, sweep_name (sw, i), scene, values, NULL, status))
+            {
+              run_list_free (runs);
+              runs = NULL;
+            }
+          scene_free (scene);
+        }
+    }
+  free (keys);
+  free (values);
+  sweep_free (sw);
+  return runs;
+}
+
 int
 cmd_sweep (int argc, char **argv)
 {
   static const struct option longopts[] = {
     { "output", required_argument, NULL, 'o' },
     { "vary", required_argument, NULL, OPT_VARY },
+    { "runs", required_argument, NULL, OPT_RUNS },
     { "set", required_argument, NULL, OPT_SET },
     { "jobs", required_argument, NULL, 'j' },
     { "task", required_argument, NULL, OPT_TASK },
@@ -251,6 +318,7 @@ cmd_sweep (int argc, char **argv)
   r.argv = argv;
   const char **vary = calloc ((size_t) argc, sizeof *vary);
   const char **set = calloc ((size_t) argc, sizeof *set);
+  const char *list = NULL;
   size_t n_vary = 0, n_set = 0;
   int jobs = 0, task = -1, tasks = 0, quiet = 0, c, rc = 1;
   couette_gsl_quiet ();
@@ -265,6 +333,9 @@ cmd_sweep (int argc, char **argv)
         break;
       case OPT_VARY:
         vary[n_vary++] = optarg;
+        break;
+      case OPT_RUNS:
+        list = optarg;
         break;
       case OPT_SET:
         set[n_set++] = optarg;
@@ -301,11 +372,14 @@ cmd_sweep (int argc, char **argv)
       default:
         goto usage;
       }
-  if (!r.dir || argc - optind != 1 || !n_vary || (task >= 0) != (tasks > 0)
-      || task >= tasks)
+  int scenes = argc - optind;
+  if (!r.dir || (list ? scenes != 0 || n_vary : scenes != 1 || !n_vary)
+      || (task >= 0) != (tasks > 0) || task >= tasks)
     {
       cli_error ("sweep", !r.dir ? "no output directory: give -o DIR"
-                 : argc - optind != 1 ? "give one SCENE file"
+                 : list && scenes ? "--runs takes the scenes from the list: give no SCENE"
+                 : list ? "--runs and --vary do not go together: give the values in the list"
+                 : scenes != 1 ? "give one SCENE file (or --runs LIST)"
                  : !n_vary ? "nothing to vary: give --vary SECTION.KEY=VALUES"
                  : (task >= 0) != (tasks > 0) ? "--task and --tasks go together"
                  : "--task=I: allowed 0 <= I < --tasks");
@@ -315,36 +389,21 @@ cmd_sweep (int argc, char **argv)
   r.tasks = (size_t) tasks;
   couette_status st;
   couette_status_clear (&st);
-  couette_scene *base = scene_load (argv[optind], &st);
-  int bad = !base;
-  for (size_t k = 0; k < n_set && !bad; k++)
-    bad = scene_override_apply (base, set[k], &st);
-  if (bad || !(r.sw = sweep_alloc (base, &st)))
+  r.runs = list ? run_list_read (list, set, n_set, &st)
+                : product_runs (argv[optind], set, n_set, vary, n_vary, &st);
+  free (vary);
+  free (set);
+  vary = set = NULL;
+  if (!r.runs)
     {
       cli_error ("sweep", "%s", st.msg);
-      scene_free (base);
-      free (vary);
-      free (set);
       return 2;
     }
-  scene_free (base);
-  free (set);
-  set = NULL;
-  for (size_t k = 0; k < n_vary; k++)
-    if (sweep_add (r.sw, vary[k], &st))
-      {
-        cli_error ("sweep", "%s", st.msg);
-        sweep_free (r.sw);
-        free (vary);
-        return 2;
-      }
-  free (vary);
-  vary = NULL;
   struct stat sb;
   if (ranks_start (&argc, &argv))
     {
       cli_error ("sweep", "MPI_Init failed");
-      sweep_free (r.sw);
+      run_list_free (r.runs);
       return 1;
     }
   if (mkdir (r.dir, 0777) && (errno != EEXIST || stat (r.dir, &sb) || !S_ISDIR (sb.st_mode)))
@@ -352,12 +411,12 @@ cmd_sweep (int argc, char **argv)
       if (errno == EEXIST)
         errno = ENOTDIR;
       cli_error ("sweep", "%s: %s", r.dir, strerror (errno));
-      sweep_free (r.sw);
+      run_list_free (r.runs);
       return 1;
     }
   if (quiet)
     r.progress = PROGRESS_NONE;
-  size_t runs = sweep_runs (r.sw);
+  size_t runs = run_list_runs (r.runs);
   r.status = calloc (runs, sizeof *r.status);
   r.cpu = calloc (runs, sizeof *r.cpu);
   r.stop = run_control_catch ();
@@ -381,7 +440,7 @@ cmd_sweep (int argc, char **argv)
   ranks_end ();
   free (r.status);
   free (r.cpu);
-  sweep_free (r.sw);
+  run_list_free (r.runs);
   return rc;
 
 usage:
