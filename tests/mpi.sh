@@ -4,8 +4,8 @@
 # them on rank 0 into one file equal to the last bit to `--jobs 1`, for
 # K = 1, 2, 3 (--oversubscribe: this machine has 2 cores); a rank that
 # fails ends the job with its message and no output file; `couette
-# sweep` under mpirun divides its runs, and makes the files of a sweep
-# in one process.
+# sweep` under mpirun divides its runs, of a product or of a run list,
+# and makes the files of a sweep in one process.
 . "$srcdir/tests/testlib.sh"
 if [ -z "${MPIRUN:-}" ]; then
   echo "couette is built without MPI (./configure --with-mpi): skipped"
@@ -50,4 +50,10 @@ for s in 1 2 3; do
   cp "one/seed=$s.h5" A.h5; cp "two/seed=$s.h5" B.h5
   same_run A B "seed=$s: a sweep over ranks and one process"
 done
+for s in 1 2 3; do echo "sw.ini init.seed=$s -o seed=$s"; done > runs.txt
+expect_status 0 mpirun 2 "$COUETTE" sweep --runs runs.txt -o list -q &&
+  [ "$(grep -c '	done	' list/index.tsv)" -eq 3 ] && pass "a run list over 2 ranks: 3 runs, one index" \
+  || fail "run list over ranks: $(cat list/index.tsv 2>/dev/null) $(cat "$work/err")"
+cp one/seed=2.h5 A.h5; cp list/seed=2.h5 B.h5
+same_run A B "seed=2: a run list over ranks and a product in one process"
 done_testing
