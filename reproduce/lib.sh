@@ -85,40 +85,63 @@ set_options () {
   for _so_a in "$@"; do printf ' --set %s' "$_so_a"; done
 }
 
-# queue_run LIST SCENE OUT SECTION.KEY=VALUE...: add to LIST the run of
-# SCENE into OUT with the given keys set (`couette simulate --set`).
+# queue_run LIST SCENE NAME SECTION.KEY=VALUE...: add to the run list
+# LIST (`couette sweep --runs`: one run a line) the run of SCENE with
+# the given keys set, as `couette simulate --set` sets them, into
+# NAME.h5 of the directory sweep_runs runs LIST into.
 queue_run () {
-  _qr_list=$1; _qr_line="$2 $3"; shift 3
-  echo "$_qr_line$(set_options "$@")" >> "$_qr_list"
+  _qr_list=$1; _qr_scene=$2; _qr_name=$3; shift 3
+  echo "$_qr_scene${*:+ $*} -o $_qr_name" >> "$_qr_list"
 }
 
-# simulate_all LIST: run `couette simulate SCENE -o OUT OPTION...` for
-# every "SCENE OUT OPTION..." line of the file LIST (queue_run), REPRODUCE_JOBS
-# (default 2) at a time.
-# Each run's stderr goes to OUT.log and its exit status to OUT.rc; a run
-# that ends in inelastic collapse (exit 3) is kept as data, any other
-# failure stops the script.  It prints how many of the runs collapsed
-# (`collapsed=K of N runs`; the goal with the TC model is 0).
+# sweep_runs LIST DIR [keep]: the runs of the run list LIST (queue_run):
+# `couette sweep --runs LIST -o DIR`, REPRODUCE_JOBS at a time, each
+# into DIR/NAME.h5, the sweep's messages in LIST.log and the runs'
+# statuses in DIR/index.tsv.  Each listed run's file is removed first (a
+# reproduction makes every run anew), unless REPRODUCE_RESUME=1 or keep
+# is given: then a complete run of the same scene is kept and a stopped
+# one goes on from its checkpoint, so that a long experiment is taken up
+# where it stopped.  A run that ends in inelastic collapse is kept as
+# data, any other failure stops the script.  It prints how many of the
+# runs collapsed (`collapsed=K of N runs`; the goal with the TC model is
+# 0), kept runs included.
 REPRODUCE_JOBS=${REPRODUCE_JOBS:-2}
-simulate_all () {
-  # shellcheck disable=SC2016
-  xargs -P "$REPRODUCE_JOBS" -L 1 sh -c \
-    '_sa_s=$1 _sa_o=$2; shift 2
-     "$0" simulate "$_sa_s" -o "$_sa_o" "$@" >"$_sa_o.log" 2>&1; echo $? >"$_sa_o.rc"' \
-    "$COUETTE" < "$1"
-  _sa_bad=0; _sa_col=0; _sa_n=0
-  while read -r _sa_s _sa_o _sa_set; do
-    _sa_rc=$(cat "$_sa_o.rc" 2>/dev/null || echo 99)
-    _sa_n=$((_sa_n + 1))
-    case $_sa_rc in
-      0) ;;
-      3) echo "note: $_sa_o: inelastic collapse (exit 3): $(tail -n 1 "$_sa_o.log")"
-         _sa_col=$((_sa_col + 1)) ;;
-      *) echo "simulate $_sa_s failed (exit $_sa_rc): $(tail -n 3 "$_sa_o.log")"; _sa_bad=1 ;;
+sweep_runs () {
+  _su_l=$1; _su_d=$2
+  if [ -z "${REPRODUCE_RESUME:-}" ] && [ "${3:-}" != keep ]; then
+    sed -n 's/.* -o \([^ ]*\)$/\1/p' "$_su_l" | while read -r _su_n; do
+      rm -f "$_su_d/$_su_n.h5" "$_su_d/$_su_n.h5.ckpt"
+    done
+  fi
+  _su_rc=0
+  "$COUETTE" sweep --runs "$_su_l" -o "$_su_d" -j "$REPRODUCE_JOBS" -q 2> "$_su_l.log" ||
+    _su_rc=$?
+  case $_su_rc in
+    0|1) ;;    # 1: a run failed, named below
+    *) echo "sweep --runs $_su_l failed (exit $_su_rc): $(tail -n 3 "$_su_l.log")"; exit 1 ;;
+  esac
+  _su_col=0; _su_n=0
+  # each run's status and file (awk: the scene's assignments may be empty)
+  awk -F'\t' '!/^#/ { print $(NF - 1), $(NF - 2) }' "$_su_d/index.tsv" > "$_su_l.status"
+  while read -r _su_st _su_f; do
+    _su_n=$((_su_n + 1))
+    case $_su_st in
+      done) ;;
+      collapsed|skipped)
+        [ "$_su_st" = collapsed ] || run_collapsed "$_su_d/$_su_f" || continue
+        echo "note: $_su_d/$_su_f: inelastic collapse at t = $(value "$_su_d/$_su_f" collapse_time)"
+        _su_col=$((_su_col + 1)) ;;
+      *) echo "run $_su_d/$_su_f: $_su_st: $(grep -F "sweep: ${_su_f%.h5}: " "$_su_l.log" | tail -n 3)" ;;
     esac
-  done < "$1"
-  echo "collapsed=$_sa_col of $_sa_n runs"
-  [ "$_sa_bad" -eq 0 ] || { echo "simulation failed"; exit 1; }
+  done < "$_su_l.status"
+  echo "collapsed=$_su_col of $_su_n runs"
+  [ "$_su_rc" -eq 0 ] || { echo "simulation failed"; exit 1; }
+}
+
+# run_collapsed FILE: true when the run FILE ended in inelastic collapse
+# (its output, written up to the collapse, says so).
+run_collapsed () {
+  [ "$(value "$1" collapsed)" = 1 ]
 }
 
 # sweep_all DIR SCENE OPTION...: `couette sweep SCENE OPTION... -o DIR`,
@@ -143,17 +166,6 @@ sweep_all () {
 run_name () {
   _rn=; for _rn_a in "$@"; do _rn="$_rn${_rn:+,}$_rn_a"; done
   printf '%s\n' "$_rn"
-}
-
-# simulate_list LIST: simulate_all LIST; with REPRODUCE_RESUME=1 only its
-# runs that have not ended yet (no OUT.rc): a long experiment taken up
-# again where it stopped, or analysed without running anything.
-simulate_list () {
-  if [ -z "${REPRODUCE_RESUME:-}" ]; then simulate_all "$1"; return; fi
-  while read -r _sl_s _sl_o _sl_set; do
-    [ -f "$_sl_o.rc" ] || echo "$_sl_s $_sl_o $_sl_set"
-  done < "$1" > "$1.todo"
-  [ ! -s "$1.todo" ] || simulate_all "$1.todo"
 }
 
 # cost FILE...: total CPU seconds and collisions of the runs (from

@@ -50,14 +50,13 @@ sweep_usage (FILE *out)
     "Every line is checked before anything runs; a bad one is refused with\n"
     "LIST:LINE and what is allowed.\n"
     "\n"
-    "A file already in DIR from the same scene and values is complete (files\n"
+    "A file already in DIR from the same scene is complete (files\n"
     "are renamed into place only when complete) and is skipped, and a run\n"
     "with a checkpoint DIR/NAME.h5.ckpt continues from it: a killed or\n"
     "stopped sweep goes on where it ended when run again.  DIR/index.tsv (with\n"
     "--tasks, DIR/index.I.tsv) gets one line per run: its values (with --runs:\n"
-    "its scene and assignments), file,\n"
-    "status (done, collapsed, skipped, stopped, failed, not-run) and the CPU\n"
-    "seconds it took here.\n"
+    "its scene and assignments), file, status (done, collapsed, skipped,\n"
+    "stopped, failed, not-run) and the CPU seconds it took here.\n"
     "\n"
     "  -o, --output=DIR        directory of the output files (made if need be)\n"
     "      --vary=SECTION.KEY=VALUES  a key and its values (repeatable)\n"
@@ -82,8 +81,9 @@ sweep_usage (FILE *out)
     "no more; run the same command again to go on.\n"
     "\n"
     "Exit status: 0 when every run of the slice is done (or collapsed: exit\n"
-    "3 of simulate, file written), 2 on bad input, 143 (SIGTERM) or 130\n"
-    "(SIGINT) when stopped, 1 when a run failed.\n");
+    "3 of simulate, file written), 2 on bad input (a bad line of LIST\n"
+    "included), 143 (SIGTERM) or 130 (SIGINT) when stopped, 1 when a run\n"
+    "failed (the others still run).\n");
 }
 
 typedef struct
