@@ -3,6 +3,9 @@
 # binom_ok fail on an empty, nan, -nan or infinite input (awk reads an
 # empty value as 0 and mawk compares nan as true), zverdict is undecided
 # on one, and they pass or fail on numbers as their expressions say.
+# sweep_runs runs a run list through couette sweep: a collapsed run kept,
+# named and counted, kept runs counted too under REPRODUCE_RESUME=1, a
+# failed run named and the script stopped.
 . "${srcdir:-.}/tests/testlib.sh"
 top=$(cd "$top_srcdir" && pwd)
 REPRODUCE_OUT=$work srcdir=$top
@@ -112,4 +115,33 @@ done
 [ "$(zdof 0.1 5 0.1 5)" = 8 ] && pass "zdof pooled" || fail "zdof 0.1 5 0.1 5: $(zdof 0.1 5 0.1 5)"
 [ "$(zdof 0.01 4 0.005 8)" = 4 ] && pass "zdof 4 and 8" || fail "zdof 0.01 4 0.005 8: $(zdof 0.01 4 0.005 8)"
 [ -z "$(zdof 0.1 1 0.1 5)" ] && pass "zdof of one seed is empty" || fail "zdof of one seed: $(zdof 0.1 1 0.1 5)"
+# sweep_runs: one run that ends normally, one that collapses (hard disks
+# at e_n = 0.5 without the TC model collapse at t = 12.5)
+base=$top/reproduce/asymmetry/base.ini
+: > "$work/list"
+queue_run "$work/list" "$base" fine collisions.e_n=0.9 run.relax=10 run.time=10 observe.profiles=no
+queue_run "$work/list" "$base" falls collisions.e_n=0.5 collisions.tc=0 run.time=30 observe.profiles=no
+[ "$(sed -n 2p "$work/list")" = "$base collisions.e_n=0.5 collisions.tc=0 run.time=30 observe.profiles=no -o falls" ] &&
+  pass "queue_run: a run list line" || fail "queue_run: $(cat "$work/list")"
+said=$(sweep_runs "$work/list" "$work/sr")
+case $said in
+  *"note: $work/sr/falls.h5: inelastic collapse at t = "[0-9]*"collapsed=1 of 2 runs") pass "sweep_runs: the collapse named and counted" ;;
+  *) fail "sweep_runs: $said" ;;
+esac
+run_collapsed "$work/sr/falls.h5" && ! run_collapsed "$work/sr/fine.h5" &&
+  pass "run_collapsed: from the run's file" || fail "run_collapsed"
+said=$(REPRODUCE_RESUME=1; sweep_runs "$work/list" "$work/sr")
+[ "$(grep -c '	skipped	' "$work/sr/index.tsv")" = 2 ] && case $said in *"collapsed=1 of 2 runs") true ;; *) false ;; esac &&
+  pass "sweep_runs under REPRODUCE_RESUME=1: both kept, the kept collapse counted" || fail "resumed: $said"
+said=$(sweep_runs "$work/list" "$work/sr")
+[ "$(grep -c '	skipped	' "$work/sr/index.tsv")" = 0 ] && pass "sweep_runs: without resuming every run made anew" \
+  || fail "fresh: $(cat "$work/sr/index.tsv")"
+queue_run "$work/list" "$base" broken init.placement=restart init.restart_file="$base"
+said=$(sweep_runs "$work/list" "$work/sr")
+said="$said exit $?"
+case $said in
+  *"run $work/sr/broken.h5: failed(2): couette sweep: broken: init.restart_file: "*"simulation failed exit 1")
+    pass "sweep_runs: a failed run named, the script stopped" ;;
+  *) fail "a failed run: $said" ;;
+esac
 done_testing
