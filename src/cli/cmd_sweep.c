@@ -416,21 +416,21 @@ cmd_sweep (int argc, char **argv)
     }
   if (quiet)
     r.progress = PROGRESS_NONE;
-  size_t runs = run_list_runs (r.runs);
-  r.status = calloc (runs, sizeof *r.status);
-  r.cpu = calloc (runs, sizeof *r.cpu);
+  size_t n_runs = run_list_runs (r.runs);
+  r.status = calloc (n_runs, sizeof *r.status);
+  r.cpu = calloc (n_runs, sizeof *r.cpu);
   r.stop = run_control_catch ();
   if (!r.status || !r.cpu)
     cli_error ("sweep", "out of memory");
-  else if (pool_run_each (runs, jobs > 0 ? jobs : cpus_available (), wanted, job, ended,
+  else if (pool_run_each (n_runs, jobs > 0 ? jobs : cpus_available (), wanted, job, ended,
                           &r, r.stop, &st))
     cli_error ("sweep", "%s", st.msg);
   else
     {
       /* every rank's runs and failures to rank 0, which writes the index */
       double failed[3] = { r.failed == 1, r.failed == 2, run_control_signal () };
-      ranks_sum (r.cpu, runs);
-      ranks_max_bytes (&r.status[0][0], runs * sizeof *r.status);
+      ranks_sum (r.cpu, n_runs);
+      ranks_max_bytes (&r.status[0][0], n_runs * sizeof *r.status);
       ranks_sum (failed, 3);
       rc = failed[1] ? 2 : ranks_rank () || !write_index (&r) ? failed[0] ? 1 : 0 : 1;
       if (!rc && failed[2])   /* a batch system signals every rank */
