@@ -129,7 +129,13 @@ sweep_runs () {
       done) ;;
       collapsed|skipped)
         [ "$_su_st" = collapsed ] || run_collapsed "$_su_d/$_su_f" || continue
-        echo "note: $_su_d/$_su_f: inelastic collapse at t = $(value "$_su_d/$_su_f" collapse_time)"
+        if [ "$_su_st" = collapsed ]; then   # the run's message, from the sweep's log
+          _su_m=$(grep -F "sweep: ${_su_f%.h5}: " "$_su_l.log" | tail -n 1)
+          _su_m=${_su_m#*": ${_su_f%.h5}: "}
+        else
+          _su_m="inelastic collapse at t = $(value "$_su_d/$_su_f" collapse_time) (a run kept)"
+        fi
+        echo "note: $_su_d/$_su_f: $_su_m"
         _su_col=$((_su_col + 1)) ;;
       *) echo "run $_su_d/$_su_f: $_su_st: $(grep -F "sweep: ${_su_f%.h5}: " "$_su_l.log" | tail -n 3)" ;;
     esac

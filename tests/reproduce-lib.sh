@@ -125,13 +125,15 @@ queue_run "$work/list" "$base" falls collisions.e_n=0.5 collisions.tc=0 run.time
   pass "queue_run: a run list line" || fail "queue_run: $(cat "$work/list")"
 said=$(sweep_runs "$work/list" "$work/sr")
 case $said in
-  *"note: $work/sr/falls.h5: inelastic collapse at t = "[0-9]*"collapsed=1 of 2 runs") pass "sweep_runs: the collapse named and counted" ;;
+  *"note: $work/sr/falls.h5: inelastic collapse at t = "[0-9]*": disk "*"collapsed=1 of 2 runs")
+    pass "sweep_runs: the collapse named with its message and counted" ;;
   *) fail "sweep_runs: $said" ;;
 esac
 run_collapsed "$work/sr/falls.h5" && ! run_collapsed "$work/sr/fine.h5" &&
   pass "run_collapsed: from the run's file" || fail "run_collapsed"
 said=$(REPRODUCE_RESUME=1; sweep_runs "$work/list" "$work/sr")
-[ "$(grep -c '	skipped	' "$work/sr/index.tsv")" = 2 ] && case $said in *"collapsed=1 of 2 runs") true ;; *) false ;; esac &&
+[ "$(grep -c '	skipped	' "$work/sr/index.tsv")" = 2 ] &&
+  case $said in *"falls.h5: inelastic collapse at t = "[0-9]*" (a run kept)"*"collapsed=1 of 2 runs") true ;; *) false ;; esac &&
   pass "sweep_runs under REPRODUCE_RESUME=1: both kept, the kept collapse counted" || fail "resumed: $said"
 said=$(sweep_runs "$work/list" "$work/sr")
 [ "$(grep -c '	skipped	' "$work/sr/index.tsv")" = 0 ] && pass "sweep_runs: without resuming every run made anew" \
