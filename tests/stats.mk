@@ -30,3 +30,10 @@ TESTS += tests/check_onset
 tests_check_onset_SOURCES = tests/check_onset.c
 tests_check_onset_LDADD = $(TESTS_LDADD)
 tests_check_onset_CFLAGS = $(TESTS_CFLAGS)
+
+# Decay to zero against decay to a plateau (the lifetime of the band).
+check_PROGRAMS += tests/check_lifetime
+TESTS += tests/check_lifetime
+tests_check_lifetime_SOURCES = tests/check_lifetime.c
+tests_check_lifetime_LDADD = $(TESTS_LDADD)
+tests_check_lifetime_CFLAGS = $(TESTS_CFLAGS)

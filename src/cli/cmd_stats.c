@@ -11,6 +11,7 @@
  * lasting departure from zero (--onset). */
 #include <config.h>
 #include "cli/commands.h"
+#include "cli/stats_lifetime.h"
 #include "io/read.h"
 #include "stats/binomial.h"
 #include "stats/blocking.h"
@@ -76,6 +77,11 @@ stats_usage (FILE *out)
            "                      mean is above 3 errors fitted by ln m = c -\n"
            "                      rate t; rate_err from the jackknife over the\n"
            "                      runs, rate_fit_err from the fit's weights\n"
+           "      --lifetime FILE (first, alone) decay to zero, y = a\n"
+           "                      exp(-rate t), against decay to a plateau, y =\n"
+           "                      c + a exp(-rate t), fitted to the `t y err`\n"
+           "                      lines of the text FILE: each model's chi2 and\n"
+           "                      p, the F-test p_f, the plateau's intervals\n"
            "      --onset=BLOCK   per run, when the (signed) series departs\n"
            "                      from zero for good: its means over blocks of\n"
            "                      BLOCK (about a correlation time), the first\n"
@@ -1134,6 +1140,9 @@ enum
 int
 cmd_stats (int argc, char **argv)
 {
+  /* --lifetime FILE: its own command (src/cli/stats_lifetime.c) */
+  if (argc >= 2 && strcmp (argv[1], "--lifetime") == 0)
+    return stats_lifetime_command (argc, argv);
   static const struct option longopts[] = {
     { "dataset", required_argument, NULL, 'd' },
     { "time", required_argument, NULL, 't' },

@@ -10,6 +10,7 @@ src_couette_SOURCES += src/cli/couette.c src/cli/commands.h src/cli/cli.c \
   src/cli/bench_dem.c src/cli/bench_speed_error.c \
   src/cli/cmd_stats.c
 src_couette_SOURCES += src/cli/cmd_ls.c
+src_couette_SOURCES += src/cli/stats_lifetime.c src/cli/stats_lifetime.h
 src_couette_SOURCES += src/cli/run_control.c src/cli/run_control.h
 src_couette_SOURCES += src/cli/cmd_merge.c
 src_couette_SOURCES += src/cli/cmd_sweep.c

@@ -13,4 +13,5 @@ src_libcouette_a_SOURCES += \
   src/stats/compare.c src/stats/compare.h \
   src/stats/plateau.c src/stats/plateau.h \
   src/stats/onset.c src/stats/onset.h \
+  src/stats/lifetime.c src/stats/lifetime.h \
   src/stats/channel.c src/stats/channel.h
