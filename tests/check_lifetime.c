@@ -61,6 +61,7 @@ START_TEST (decay_to_plateau_exact)
   ck_assert_double_eq_tol (r.plateau.c, 0.05, 1e-7);
   ck_assert_double_eq_tol (r.plateau.rate, 2e-5, 1e-10);
   ck_assert_double_le (r.plateau.chi2, 1e-8);
+  ck_assert_int_eq (r.plateau.resolved, 1);
   /* a plateau of 0.05 against errors 0.003: the zero model misses by
    * many errors, the F-test rejects it outright */
   ck_assert_double_ge (r.zero.chi2, 100.0);
@@ -71,6 +72,13 @@ START_TEST (decay_to_plateau_exact)
   ck_assert_int_eq (stats_lifetime (t, y, e, POINTS, &r, NULL), 0);
   ck_assert_double_eq_tol (r.plateau.c, 0.27, 1e-7);
   ck_assert_double_eq_tol (r.plateau.amp, -0.13, 1e-6);
+  ck_assert_int_eq (r.plateau.resolved, 1);
+  /* a straight rise is no plateau: the slow exponential that fits it
+   * leaves c undetermined */
+  for (int i = 0; i < POINTS; i++)
+    y[i] = 0.13 + 1e-7 * t[i];
+  ck_assert_int_eq (stats_lifetime (t, y, e, POINTS, &r, NULL), 0);
+  ck_assert_int_eq (r.plateau.resolved, 0);
 }
 END_TEST
 

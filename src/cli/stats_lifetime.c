@@ -111,12 +111,13 @@ stats_lifetime_command (int argc, char **argv)
             "plateau = %.6g\nplateau_lo = %.6g\nplateau_hi = %.6g\n"
             "plateau_lo95 = %.6g\nplateau_hi95 = %.6g\n"
             "plateau_amp = %.6g\nplateau_rate = %.6g\nplateau_chi2 = %.6g\n"
-            "plateau_dof = %zu\nplateau_p = %.4g\n"
+            "plateau_dof = %zu\nplateau_p = %.4g\nplateau_resolved = %d\n"
             "delta_chi2 = %.6g\nf = %.6g\np_f = %.4g\nbirge = %.4g\n",
             r.points, r.zero.amp, r.zero.rate, r.zero.chi2, r.zero.dof,
             r.zero.p, r.plateau.c, r.plateau.c_lo, r.plateau.c_hi,
             r.plateau.c_lo95, r.plateau.c_hi95, r.plateau.amp,
             r.plateau.rate, r.plateau.chi2, r.plateau.dof, r.plateau.p,
+            r.plateau.resolved,
             r.delta_chi2, r.f, r.p_f, r.birge);
   free (t);
   free (y);

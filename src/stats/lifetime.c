@@ -195,6 +195,7 @@ stats_lifetime (const double *t, const double *y, const double *e, size_t n,
   r->plateau.chi2 = fp.chi2;
   r->plateau.dof = n - 3;
   r->plateau.p = gsl_cdf_chisq_Q (fp.chi2, (double) r->plateau.dof);
+  r->plateau.resolved = rp * (t[n - 1] - t[0]) >= 3.0;
   r->points = n;
 
   r->delta_chi2 = fmax (0.0, fz.chi2 - fp.chi2);

@@ -22,7 +22,10 @@
  * (68 %) and 3.84 (95 %), each times the Birge factor max(1, chi2_plateau
  * / dof_plateau) when the plateau model does not describe the scatter;
  * an end the profile does not reach within 100 widths of the linear
- * error of c is infinite.  */
+ * error of c is infinite.  The plateau is resolved when its exponential
+ * has fallen below exp(-3) = 5 % by the last time (rate span >= 3);
+ * otherwise c is an extrapolation of a slow drift (a straight line is
+ * the limit of a slow exponential, with any c) and says nothing.  */
 #ifndef COUETTE_STATS_LIFETIME_H
 #define COUETTE_STATS_LIFETIME_H
 
@@ -40,6 +43,7 @@ typedef struct
   double c, c_lo, c_hi, c_lo95, c_hi95;
   double amp, rate, chi2, p;          /* the plateau model */
   size_t dof;
+  int resolved;                       /* rate span >= 3 */
 } stats_lifetime_plateau;
 
 typedef struct
