@@ -3,13 +3,18 @@
 #   reproduce-tc           the TC model against the soft-sphere engine
 #   reproduce-symstart     the paper's symmetric start: when a band forms
 #   reproduce-instability  decay rates of an odd perturbation against theory
-REPRODUCE_FIGS += reproduce-tc reproduce-symstart reproduce-instability
+#   reproduce-lifetime     the band at e_n <= 0.7: decay to zero or a plateau
+REPRODUCE_FIGS += reproduce-tc reproduce-symstart reproduce-instability \
+  reproduce-lifetime
 reproduce-tc: all
 	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/tc/run
 reproduce-symstart: all
 	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/symstart/run
 reproduce-instability: all
 	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/instability/run
+reproduce-lifetime: all
+	$(REPRODUCE_ENV) $(SHELL) $(srcdir)/reproduce/lifetime/run
 EXTRA_DIST += reproduce/instability.mk reproduce/tc/run reproduce/symstart/run \
   reproduce/instability/run reproduce/instability/instability.gp \
+  reproduce/lifetime/run \
   doc/results-instability.md
