@@ -131,6 +131,41 @@ START_TEST (plateau_interval_covers)
 }
 END_TEST
 
+START_TEST (runs_jackknife_covers)
+{
+  /* RUNS_N runs, each a decay to c = 0.05 plus an offset of its own
+   * (sd 0.01, the same at every time: the bins of a run share its
+   * history) and white noise 0.003.  The seed mean's bin errors see the
+   * offsets, but the chi^2 takes the bins as independent; the jackknife
+   * over the runs does not.  |c - 0.05| <= c_err in a fraction near 0.68
+   * (binomial sd 0.047 for 100 sets: +- 0.14 is 3 sd). */
+  enum { RUNS_N = 8, SETS = 100 };
+  gsl_rng *rng = gsl_rng_alloc (gsl_rng_mt19937);
+  gsl_rng_set (rng, 41);
+  double t[POINTS], y[RUNS_N * POINTS], e[POINTS];
+  int covered = 0;
+  for (int k = 0; k < SETS; k++)
+    {
+      for (int r = 0; r < RUNS_N; r++)
+        {
+          double offset = gsl_ran_gaussian (rng, 0.01);
+          series (0.05 + offset, 0.10, 2e-5, 0.003, rng, t, y + r * POINTS, e);
+        }
+      stats_lifetime_runs_result res;
+      ck_assert_int_eq (stats_lifetime_runs (t, y, RUNS_N, POINTS, &res, NULL), 0);
+      ck_assert_uint_eq (res.runs, RUNS_N);
+      covered += fabs (res.fit.plateau.c - 0.05) <= res.c_err;
+    }
+  double f = covered / (double) SETS;
+  ck_assert_msg (fabs (f - 0.68) <= 0.14, "covered %g", f);
+  /* two runs have no scatter to speak of */
+  couette_status st;
+  stats_lifetime_runs_result res;
+  ck_assert_int_eq (stats_lifetime_runs (t, y, 2, POINTS, &res, &st), COUETTE_EINVAL);
+  gsl_rng_free (rng);
+}
+END_TEST
+
 START_TEST (lifetime_rejects_bad_input)
 {
   double t[POINTS], y[POINTS], e[POINTS];
@@ -161,6 +196,7 @@ main (void)
   tcase_add_test (tc, decay_to_plateau_exact);
   tcase_add_test (tc, f_test_holds_its_level);
   tcase_add_test (tc, plateau_interval_covers);
+  tcase_add_test (tc, runs_jackknife_covers);
   tcase_add_test (tc, lifetime_rejects_bad_input);
   suite_add_tcase (s, tc);
   return check_run (s);

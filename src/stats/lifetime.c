@@ -3,7 +3,9 @@
 #include "stats/lifetime.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_cdf.h>
+#include <stdint.h>
 
 enum { RATE_GRID = 200, GOLDEN_STEPS = 60, BISECTIONS = 60 };
 /* the farthest an interval end is looked for, in linear errors of c */
@@ -146,9 +148,11 @@ interval_end (const problem *p, double c, double sigma, double min,
   return 0.5 * (inner + outer);
 }
 
-int
-stats_lifetime (const double *t, const double *y, const double *e, size_t n,
-                stats_lifetime_result *r, couette_status *status)
+/* The fits into R; the intervals of c only with INTERVALS (they cost
+ * most of the time, and the jackknife does not use them). */
+static int
+lifetime_fit (const double *t, const double *y, const double *e, size_t n,
+              int intervals, stats_lifetime_result *r, couette_status *status)
 {
   if (n < 4)
     return couette_fail (status, COUETTE_EINVAL,
@@ -204,6 +208,8 @@ stats_lifetime (const double *t, const double *y, const double *e, size_t n,
   r->p_f = s2 > 0 ? gsl_cdf_fdist_Q (r->f, 1.0, (double) r->plateau.dof) : 0.0;
   r->birge = fmax (1.0, s2);
 
+  if (!intervals)
+    return COUETTE_OK;
   double min = fmin (fp.chi2, profile (plat, fp.c, lo, hi));
   double sigma = sqrt (fp.var_c * r->birge);
   r->plateau.c_lo = interval_end (&plat, fp.c, sigma, min, r->birge, -1, lo, hi);
@@ -211,4 +217,87 @@ stats_lifetime (const double *t, const double *y, const double *e, size_t n,
   r->plateau.c_lo95 = interval_end (&plat, fp.c, sigma, min, 3.84 * r->birge, -1, lo, hi);
   r->plateau.c_hi95 = interval_end (&plat, fp.c, sigma, min, 3.84 * r->birge, +1, lo, hi);
   return COUETTE_OK;
+}
+
+int
+stats_lifetime (const double *t, const double *y, const double *e, size_t n,
+                stats_lifetime_result *r, couette_status *status)
+{
+  return lifetime_fit (t, y, e, n, 1, r, status);
+}
+
+/* The mean over the runs but OMIT (SIZE_MAX: none) at each time of Y,
+ * with its error from their scatter, into MEAN and ERR, and their fit
+ * into R. */
+static int
+fit_runs (const double *t, const double *y, size_t runs, size_t n,
+          size_t omit, double *mean, double *err, int intervals,
+          stats_lifetime_result *r, couette_status *status)
+{
+  size_t m = runs - (omit < runs);
+  for (size_t i = 0; i < n; i++)
+    {
+      double s = 0, ss = 0;
+      for (size_t k = 0; k < runs; k++)
+        if (k != omit)
+          s += y[k * n + i];
+      mean[i] = s / (double) m;
+      for (size_t k = 0; k < runs; k++)
+        if (k != omit)
+          ss += (y[k * n + i] - mean[i]) * (y[k * n + i] - mean[i]);
+      err[i] = sqrt (ss / ((double) m - 1) / (double) m);
+    }
+  return lifetime_fit (t, mean, err, n, intervals, r, status);
+}
+
+/* The jackknife error of the N values THETA (Efron and Tibshirani, ch.
+ * 11): sqrt((N - 1) / N sum (theta_i - mean)^2). */
+static double
+jackknife_err (const double *theta, size_t n)
+{
+  double s = 0, ss = 0;
+  for (size_t i = 0; i < n; i++)
+    s += theta[i];
+  for (size_t i = 0; i < n; i++)
+    ss += (theta[i] - s / (double) n) * (theta[i] - s / (double) n);
+  return sqrt ((double) (n - 1) / (double) n * ss);
+}
+
+int
+stats_lifetime_runs (const double *t, const double *y, size_t runs, size_t n,
+                     stats_lifetime_runs_result *r, couette_status *status)
+{
+  if (runs < 3)
+    return couette_fail (status, COUETTE_EINVAL,
+                         "stats_lifetime_runs: %zu runs: allowed >= 3", runs);
+  double *mean = malloc (n * sizeof *mean), *err = malloc (n * sizeof *err);
+  double *theta = malloc (4 * runs * sizeof *theta);
+  int rc = COUETTE_OK;
+  if (!mean || !err || !theta)
+    rc = couette_fail (status, COUETTE_ENOMEM,
+                       "stats_lifetime_runs: no memory for %zu runs of %zu times",
+                       runs, n);
+  if (!rc)
+    rc = fit_runs (t, y, runs, n, SIZE_MAX, mean, err, 1, &r->fit, status);
+  for (size_t k = 0; k < runs && !rc; k++)
+    {
+      stats_lifetime_result j;
+      rc = fit_runs (t, y, runs, n, k, mean, err, 0, &j, status);
+      theta[k] = j.plateau.c;
+      theta[runs + k] = j.zero.rate;
+      theta[2 * runs + k] = j.plateau.rate;
+      theta[3 * runs + k] = j.delta_chi2;
+    }
+  if (!rc)
+    {
+      r->c_err = jackknife_err (theta, runs);
+      r->zero_rate_err = jackknife_err (theta + runs, runs);
+      r->plateau_rate_err = jackknife_err (theta + 2 * runs, runs);
+      r->delta_chi2_err = jackknife_err (theta + 3 * runs, runs);
+    }
+  r->runs = runs;
+  free (mean);
+  free (err);
+  free (theta);
+  return rc;
 }

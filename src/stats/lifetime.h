@@ -62,4 +62,24 @@ int stats_lifetime (const double *t, const double *y, const double *e,
                     size_t n, stats_lifetime_result *result,
                     couette_status *status);
 
+/* Several runs: Y holds RUNS x N values (run r's value at t_i in
+ * y[r N + i]).  The mean over the runs at each t_i, with the error from
+ * their scatter, is fitted as above (FIT); the bins of one run share its
+ * history, which the chi^2 of FIT does not know, so the errors that
+ * count are the jackknife over the runs (each left out in turn, the
+ * means, errors and fits made again): of the plateau c, of both rates,
+ * and of Delta chi^2.  */
+typedef struct
+{
+  stats_lifetime_result fit;
+  double c_err, zero_rate_err, plateau_rate_err, delta_chi2_err;
+  size_t runs;
+} stats_lifetime_runs_result;
+
+/* RUNS >= 3, N >= 4, as stats_lifetime; COUETTE_EINVAL otherwise (a
+ * time with no scatter between the runs included). */
+int stats_lifetime_runs (const double *t, const double *y, size_t runs,
+                         size_t n, stats_lifetime_runs_result *result,
+                         couette_status *status);
+
 #endif
