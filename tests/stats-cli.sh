@@ -196,4 +196,21 @@ expect_status 0 "$COUETTE" stats -d /timeseries/ar --onset=10 "$work/r1.h5" &&
 expect_status 2 "$COUETTE" stats --onset=-1 "$work/r1.h5" &&
   grep -q -- '--onset=-1: allowed a block length > 0' "$work/err" && pass "--onset=-1 refused" \
   || fail "--onset=-1: $(cat "$work/err")"
+# --lifetime: a noiseless decay to the plateau 0.05 is found as one; a
+# second run with the other times, a bad line and too few runs refused
+awk 'BEGIN { for (i = 0; i < 20; i++) { t = 1e4 + 2e4 * i
+  printf "%g %.9f 0.003\n", t, 0.05 + 0.1 * exp(-2e-5 * (t - 1e4)) } }' > "$work/life"
+expect_status 0 "$COUETTE" stats --lifetime "$work/life" && within "$(v plateau)" 0.05 1e-6 \
+  && [ "$(v plateau_resolved)" = 1 ] && pass "lifetime plateau 0.05" || fail "lifetime: $(cat "$work/out")"
+sed '1d' "$work/life" > "$work/life2"
+expect_status 2 "$COUETTE" stats --lifetime "$work/life" "$work/life" "$work/life2" &&
+  grep -q 'times differ' "$work/err" && pass "--lifetime: runs of other times refused" \
+  || fail "--lifetime other times: $(cat "$work/err")"
+printf '1 2\n' > "$work/life3"
+expect_status 2 "$COUETTE" stats --lifetime "$work/life3" &&
+  grep -q 'life3:1: column 3: allowed a finite number' "$work/err" && pass "--lifetime: short line refused" \
+  || fail "--lifetime short line: $(cat "$work/err")"
+expect_status 2 "$COUETTE" stats --lifetime "$work/life" "$work/life" &&
+  grep -q '2 runs: allowed >= 3' "$work/err" && pass "--lifetime: two runs refused" \
+  || fail "--lifetime two runs: $(cat "$work/err")"
 done_testing
