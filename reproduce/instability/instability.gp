@@ -4,9 +4,11 @@
 # k_x = 0 mode and the local theory at k = (0, pi/L) (lines, smooth disks).
 # Given by reproduce/instability/run: outbase, outdir, couette, and data,
 # a file of "model e_n delta rate rate_err global local box global_second
-# size" lines (box: Lx / Ly; size: L / (20 sigma); global and local with
-# the row of the model's gas, the paper's dense row for smooth disks, the
-# rough row for rough ones; global_second: the Enskog row, smooth disks).
+# size global_balance" lines (box: Lx / Ly; size: L / (20 sigma); global
+# and local with the row of the model's gas, the paper's dense row for
+# smooth disks, the rough row for rough ones; global_second: the Enskog
+# row, smooth disks; global_balance: the Enskog row with the wall contact
+# from momentum balance).
 set terminal pdfcairo size 5in,3.5in font ",10"
 set output sprintf("%s/%s.pdf", outdir, outbase)
 set xlabel "e_n"
@@ -27,6 +29,7 @@ plot data using 2:(cell("smooth") ? $4 : NaN):5 with yerrorbars pt 7 title "simu
      data using 2:(cell("rough") ? $4 : NaN):5 with yerrorbars pt 6 title "simulation, rough", \
      data using 2:(cell("smooth") ? $6 : NaN) with linespoints pt 1 lw 1.5 title "global theory (dense), odd k_x = 0", \
      data using 2:(cell("smooth") ? $9 : NaN) with linespoints pt 3 lw 1.5 title "global theory (Enskog), odd k_x = 0", \
+     data using 2:(cell("smooth") ? $11 : NaN) with linespoints pt 8 lw 1.5 title "global theory (Enskog, balance wall), odd k_x = 0", \
      data using 2:(strcol(1) eq "smooth" && $10 > 1 ? $6 : NaN) with points pt 1 ps 1.5 title "global (dense), L/sigma = 40", \
      data using 2:(strcol(1) eq "smooth" && $10 > 1 ? $9 : NaN) with points pt 3 ps 1.5 title "global (Enskog), L/sigma = 40", \
      data using 2:(cell("rough") ? $6 : NaN) with linespoints pt 6 dt 3 title "global theory (rough row), rough disks", \
