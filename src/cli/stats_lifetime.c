@@ -2,93 +2,42 @@
 #include <config.h>
 #include "cli/stats_lifetime.h"
 #include "cli/commands.h"
+#include "cli/stats_modes.h"
 #include "stats/lifetime.h"
 #include "status.h"
 
-#include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const SUB = "stats";
-
-/* The `t y err` lines of IN into T, Y, E (malloc'd), *N of them; blank
- * lines and `#` comments skipped.  0, or the exit status. */
-static int
-read_points (FILE *in, const char *path, double **t, double **y, double **e,
-             size_t *n)
-{
-  size_t cap = 0, m = 0, line = 0;
-  char buf[4096];
-  *t = *y = *e = NULL;
-  while (fgets (buf, sizeof buf, in))
-    {
-      line++;
-      char *p = buf;
-      while (*p == ' ' || *p == '\t')
-        p++;
-      if (*p == '#' || *p == '\n' || *p == '\0')
-        continue;
-      if (m == cap)
-        {
-          cap = cap ? 2 * cap : 64;
-          double *nt = realloc (*t, cap * sizeof *nt);
-          if (nt)
-            *t = nt;
-          double *ny = realloc (*y, cap * sizeof *ny);
-          if (ny)
-            *y = ny;
-          double *ne = realloc (*e, cap * sizeof *ne);
-          if (ne)
-            *e = ne;
-          if (!nt || !ny || !ne)
-            {
-              cli_error (SUB, "--lifetime: out of memory");
-              return 1;
-            }
-        }
-      double v[3];
-      for (int c = 0; c < 3; c++)
-        {
-          char *end;
-          v[c] = strtod (p, &end);
-          if (end == p || !isfinite (v[c]))
-            {
-              cli_error (SUB, "--lifetime %s:%zu: column %d: allowed a finite "
-                         "number (the columns: t y err)", path, line, c + 1);
-              return 2;
-            }
-          p = end;
-        }
-      (*t)[m] = v[0];
-      (*y)[m] = v[1];
-      (*e)[m] = v[2];
-      m++;
-    }
-  if (ferror (in))
-    {
-      cli_error (SUB, "--lifetime %s: %s", path, strerror (errno));
-      return 2;
-    }
-  *n = m;
-  return 0;
-}
-
-/* The points of the text file PATH (`-`: standard input). */
+/* The `t y err` lines of the text file PATH (`-`: standard input) into
+ * T, Y, E (malloc'd), *N of them; 0, or the exit status. */
 static int
 read_file (const char *path, double **t, double **y, double **e, size_t *n)
 {
-  FILE *in = strcmp (path, "-") ? fopen (path, "r") : stdin;
-  if (!in)
+  double *rows;
+  int rc = cmd_stats_read_table (path, 3, &rows, n);
+  if (rc)
+    return rc;
+  size_t m = *n ? *n : 1;
+  *t = malloc (m * sizeof **t);
+  *y = malloc (m * sizeof **y);
+  *e = malloc (m * sizeof **e);
+  if (!*t || !*y || !*e)
     {
-      cli_error (SUB, "--lifetime %s: %s", path, strerror (errno));
-      return 2;
+      free (*t), free (*y), free (*e), free (rows);
+      *t = *y = *e = NULL;
+      cli_error (STATS_SUB, "--lifetime: out of memory");
+      return 1;
     }
-  int rc = read_points (in, path, t, y, e, n);
-  if (in != stdin)
-    fclose (in);
-  return rc;
+  for (size_t i = 0; i < *n; i++)
+    {
+      (*t)[i] = rows[3 * i];
+      (*y)[i] = rows[3 * i + 1];
+      (*e)[i] = rows[3 * i + 2];
+    }
+  free (rows);
+  return 0;
 }
 
 static void
@@ -114,7 +63,7 @@ stats_lifetime_command (int argc, char **argv)
 {
   if (argc < 3)
     {
-      cli_error (SUB, "--lifetime: allowed one FILE of `t y err` lines "
+      cli_error (STATS_SUB, "--lifetime: allowed one FILE of `t y err` lines "
                  "(`-`: standard input), or three or more, one per run");
       return 2;
     }
@@ -132,7 +81,7 @@ stats_lifetime_command (int argc, char **argv)
           all = malloc (runs * (n ? n : 1) * sizeof *all);
           if (!all)
             {
-              cli_error (SUB, "--lifetime: out of memory");
+              cli_error (STATS_SUB, "--lifetime: out of memory");
               rc = 1;
             }
         }
@@ -140,7 +89,7 @@ stats_lifetime_command (int argc, char **argv)
         for (size_t i = 0; i < n && !rc; i++)
           if (nk != n || tk[i] != t[i])
             {
-              cli_error (SUB, "--lifetime %s: its times differ from those of "
+              cli_error (STATS_SUB, "--lifetime %s: its times differ from those of "
                          "%s: allowed the same times in every FILE",
                          argv[2 + k], argv[2]);
               rc = 2;
@@ -167,7 +116,7 @@ stats_lifetime_command (int argc, char **argv)
       stats_lifetime_result r;
       if (stats_lifetime (t, y, e, n, &r, &st))
         {
-          cli_error (SUB, "--lifetime %s: %s", argv[2], st.msg);
+          cli_error (STATS_SUB, "--lifetime %s: %s", argv[2], st.msg);
           rc = 2;
         }
       else
@@ -178,7 +127,7 @@ stats_lifetime_command (int argc, char **argv)
       stats_lifetime_runs_result r;
       if (stats_lifetime_runs (t, all, runs, n, &r, &st))
         {
-          cli_error (SUB, "--lifetime: %s", st.msg);
+          cli_error (STATS_SUB, "--lifetime: %s", st.msg);
           rc = st.code == COUETTE_ENOMEM ? 1 : 2;
         }
       else

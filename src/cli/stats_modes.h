@@ -69,6 +69,12 @@ int cmd_stats_channel (const char *path, const stats_options *o);
  * (--mean), the `w x` rows (--weighted) or the `x y err` rows (--hinge)
  * as o->mode says; the `SIGN key=value...` lines of the seeds. */
 int cmd_stats_table (const char *path, const stats_options *o);
+/* Rows of COLS finite numbers from the text file PATH (`-`: standard
+ * input) into *DATA (malloc'd, row after row), *ROWS of them; blank lines
+ * and `#` comments skipped.  0, or the exit status (a bad number is named
+ * by PATH:LINE and column). */
+int cmd_stats_read_table (const char *path, int cols, double **data,
+                          size_t *rows);
 int cmd_stats_seeds (const char *path);
 
 /* The numbers of the options. */

@@ -32,10 +32,8 @@ close_input (FILE *in, const char *path, int rc)
   return rc;
 }
 
-/* Rows of COLS finite numbers from the text file PATH (`-`: stdin) into
- * *DATA (malloc'd), *ROWS of them; blank lines and `#` comments skipped. */
-static int
-read_table (const char *path, int cols, double **data, size_t *rows)
+int
+cmd_stats_read_table (const char *path, int cols, double **data, size_t *rows)
 {
   FILE *in = strcmp (path, "-") ? fopen (path, "r") : stdin;
   if (!in)
@@ -288,7 +286,7 @@ cmd_stats_table (const char *path, const stats_options *o)
   int cols = o->mode == MODE_MEAN ? 1 : o->mode == MODE_WEIGHTED ? 2 : 3;
   double *d;
   size_t n;
-  int rc = read_table (path, cols, &d, &n);
+  int rc = cmd_stats_read_table (path, cols, &d, &n);
   if (rc)
     return rc;
   if (o->mode == MODE_MEAN)
