@@ -194,16 +194,26 @@ collect (hid_t obj, const char *name, const H5O_info_t *info, void *data)
   return add_path (l, "/", strcmp (name, ".") ? name : "");
 }
 
-int
-h5_layout_apply (hid_t file, couette_status *status)
+/* EACH on every object of TYPE in FILE, listed first (EACH may change
+ * the file, which an open visit must not see); the first failure. */
+static int
+for_each_object (hid_t file, H5O_type_t type,
+                 int (*each) (hid_t, const char *, couette_status *),
+                 couette_status *status)
 {
-  path_list l = { NULL, 0, 0, H5O_TYPE_DATASET };
+  path_list l = { NULL, 0, 0, type };
   int rc = H5Ovisit2 (file, H5_INDEX_NAME, H5_ITER_INC, collect, &l, H5O_INFO_BASIC) < 0
            ? couette_fail (status, COUETTE_ENOMEM, "out of memory listing the file") : 0;
   for (size_t k = 0; k < l.n && !rc; k++)
-    rc = apply_one (file, l.paths[k], status);
+    rc = each (file, l.paths[k], status);
   free_paths (&l);
   return rc;
+}
+
+int
+h5_layout_apply (hid_t file, couette_status *status)
+{
+  return for_each_object (file, H5O_TYPE_DATASET, apply_one, status);
 }
 
 static herr_t
@@ -264,11 +274,6 @@ h5_layout_upgrade (hid_t file, couette_status *status)
     H5Aclose (attr);
   if (err < 0 || version != 2)
     return 0;
-  path_list l = { NULL, 0, 0, H5O_TYPE_GROUP };
-  int rc = H5Ovisit2 (file, H5_INDEX_NAME, H5_ITER_INC, collect, &l, H5O_INFO_BASIC) < 0
-           ? couette_fail (status, COUETTE_ENOMEM, "out of memory listing the file") : 0;
-  for (size_t k = 0; k < l.n && !rc; k++)
-    rc = upgrade_group (file, l.paths[k], status);
-  free_paths (&l);
+  int rc = for_each_object (file, H5O_TYPE_GROUP, upgrade_group, status);
   return rc ? rc : h5_write_attr_int (file, "format_version", COUETTE_FORMAT_VERSION, status);
 }
